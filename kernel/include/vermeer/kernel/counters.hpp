@@ -1,0 +1,27 @@
+#pragma once
+#include <cstdint>
+
+namespace vermeer {
+
+/// Rays and samples by kind. Each render thread keeps its own and the
+/// totals are summed at the end (DESIGN-NOTES 7), so counting costs an
+/// increment of a thread-local integer.
+struct RayCounters {
+  uint64_t camera = 0;
+  uint64_t shadow = 0;
+  uint64_t reflection = 0;
+  uint64_t refraction = 0;
+  uint64_t bailed_out = 0;     ///< secondary rays not traced: weight below adc_bailout
+  uint64_t depth_limited = 0;  ///< secondary rays not traced: max_trace_level reached
+  uint64_t samples = 0;        ///< film samples (camera rays that reached the film)
+  uint64_t non_finite = 0;     ///< samples that came out NaN/inf and were dropped
+
+  RayCounters& operator+=(const RayCounters& o) {
+    camera += o.camera; shadow += o.shadow; reflection += o.reflection; refraction += o.refraction;
+    bailed_out += o.bailed_out; depth_limited += o.depth_limited; samples += o.samples;
+    non_finite += o.non_finite;
+    return *this;
+  }
+};
+
+}  // namespace vermeer

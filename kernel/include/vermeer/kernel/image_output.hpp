@@ -1,0 +1,30 @@
+#pragma once
+// Writes a film with OpenImageIO, the format chosen by the file's
+// extension (PNG, EXR, TIFF, JPEG, ...), encoded with POV-Ray 3.7's gamma
+// rules: scene colours are in assumed_gamma space, the file is written in
+// the file's own gamma (sRGB by default).
+
+#include <vermeer/kernel/film.hpp>
+
+#include <filesystem>
+
+namespace vermeer {
+
+struct OutputOptions {
+  double assumed_gamma = 1.0;  ///< from the scene description's globals
+  /// The file's gamma; <= 0 means the sRGB transfer curve (POV-Ray's
+  /// default File_Gamma). Float formats (EXR, HDR) are always linear.
+  double file_gamma = 0.0;
+  bool alpha = false;          ///< write an alpha channel (POV-Ray +UA)
+  int bits_per_channel = 8;    ///< 8 or 16 for integer formats
+};
+
+/// Writes to a temporary file beside `path`, then renames it over `path`,
+/// so an existing file is never half-overwritten. Throws KernelError on
+/// failure, leaving any existing file untouched.
+void write_image(const Film& film, const std::filesystem::path& path, const OutputOptions& options);
+
+/// The 8-bit value POV-Ray would store for a linear scene value (for tests).
+double encode_channel(double value, const OutputOptions& options);
+
+}  // namespace vermeer

@@ -1,0 +1,60 @@
+#pragma once
+// Build a kernel scene from a scene description, plan it, render it.
+
+#include <vermeer/kernel/counters.hpp>
+#include <vermeer/description/scene.hpp>
+#include <vermeer/kernel/effect_plan.hpp>
+#include <vermeer/kernel/film.hpp>
+#include <vermeer/kernel/plugin_registry.hpp>
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <memory>
+
+namespace vermeer {
+
+struct RenderOptions {
+  int width = 320;
+  int height = 240;
+  int threads = 0;           ///< 0: all cores
+  int tile_size = 16;
+  bool antialias = false;    ///< POV-Ray +A
+  double antialias_threshold = 0.3;
+  int antialias_depth = 3;   ///< POV-Ray +R
+  uint64_t seed = 0;
+  /// Called now and then from render threads with the finished fraction.
+  std::function<void(double)> progress;
+  /// Set to true from elsewhere (a signal handler) to stop early.
+  const std::atomic<bool>* cancel = nullptr;
+};
+
+struct BuildStatistics {
+  double seconds = 0;
+  size_t objects = 0;
+  size_t lights = 0;
+  size_t unbounded_objects = 0;  ///< planes and the like, kept out of the BVH
+};
+
+struct RenderStatistics {
+  double seconds = 0;
+  RayCounters rays;
+  bool cancelled = false;
+};
+
+/// A scene ready to render: plugin objects built, acceleration structure
+/// built, effect plan made.
+class KernelScene {
+ public:
+  virtual ~KernelScene() = default;
+  virtual const EffectPlan& plan() const = 0;
+  virtual const BuildStatistics& build_statistics() const = 0;
+  /// Renders into a new film. Thread-safe to call once at a time.
+  virtual Film render(const RenderOptions& options, RenderStatistics& stats) const = 0;
+};
+
+/// Throws KernelError (with the scene position) when a plugin refuses.
+std::unique_ptr<KernelScene> build_scene(const description::Scene& scene, const PluginRegistry& plugins,
+                                         const RenderOptions& options);
+
+}  // namespace vermeer

@@ -1,0 +1,104 @@
+#pragma once
+// The typed parameter map a plugin is built from. Every value remembers
+// where it was written; every lookup is recorded so that the loader, not
+// the plugin, can report parameters nobody read (DESIGN-NOTES 4).
+
+#include <vermeer/color.hpp>
+#include <vermeer/math.hpp>
+#include <vermeer/plugin_abi.h>
+#include <vermeer/source_location.hpp>
+
+#include <stdexcept>
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace vermeer {
+
+/// A parameter's value; the alternative follows the declared vm_param_type:
+/// FLOAT and INT -> double, VECTOR -> Vec3, COLOR -> Color5, STRING ->
+/// std::string, BOOL -> bool.
+using ParameterValue = std::variant<double, Vec3, Color5, std::string, bool>;
+
+struct Parameter {
+  std::string name;
+  ParameterValue value;
+  SourceLocation where;        ///< unknown (line 0) when the value is the declared default
+  bool given = false;          ///< written in the scene, not defaulted
+  mutable bool read = false;   ///< set by ParameterMap lookups
+};
+
+/// Thrown by ParameterMap on a missing or mistyped parameter, and by a
+/// plugin that rejects a value; the SDK's entry point turns it into an
+/// error message at the C boundary.
+class ParameterError : public std::runtime_error {
+ public:
+  ParameterError(const std::string& message, SourceLocation where)
+      : std::runtime_error(message), where_(std::move(where)) {}
+  const SourceLocation& where() const { return where_; }
+
+ private:
+  SourceLocation where_;
+};
+
+class ParameterMap {
+ public:
+  ParameterMap() = default;
+  explicit ParameterMap(SourceLocation owner) : owner_(std::move(owner)) {}
+
+  void set(Parameter p) {
+    for (auto& existing : entries_)
+      if (existing.name == p.name) { existing = std::move(p); return; }
+    entries_.push_back(std::move(p));
+  }
+
+  bool has(const std::string& name) const { return find(name) != nullptr; }
+
+  double get_float(const std::string& name) const { return get<double>(name, "a float"); }
+  int get_int(const std::string& name) const {
+    const double v = get<double>(name, "an integer");
+    if (v != static_cast<double>(static_cast<int>(v)))
+      throw ParameterError("'" + name + "' must be a whole number", where(name));
+    return static_cast<int>(v);
+  }
+  Vec3 get_vector(const std::string& name) const { return get<Vec3>(name, "a vector"); }
+  Color5 get_color(const std::string& name) const { return get<Color5>(name, "a colour"); }
+  std::string get_string(const std::string& name) const { return get<std::string>(name, "a string"); }
+  bool get_bool(const std::string& name) const { return get<bool>(name, "a boolean"); }
+
+  /// Where a parameter was written (or the owning block, if it was defaulted).
+  SourceLocation where(const std::string& name) const {
+    const Parameter* p = find(name);
+    return p && p->where.known() ? p->where : owner_;
+  }
+  const SourceLocation& owner() const { return owner_; }
+
+  /// Parameters the scene gave that no lookup read.
+  std::vector<const Parameter*> unread() const {
+    std::vector<const Parameter*> out;
+    for (const auto& p : entries_)
+      if (p.given && !p.read) out.push_back(&p);
+    return out;
+  }
+  const std::vector<Parameter>& entries() const { return entries_; }
+
+ private:
+  const Parameter* find(const std::string& name) const {
+    for (const auto& p : entries_)
+      if (p.name == name) return &p;
+    return nullptr;
+  }
+  template <class T>
+  const T& get(const std::string& name, const char* what) const {
+    const Parameter* p = find(name);
+    if (!p) throw ParameterError("missing parameter '" + name + "'", owner_);
+    p->read = true;
+    if (const T* v = std::get_if<T>(&p->value)) return *v;
+    throw ParameterError("parameter '" + name + "' is not " + std::string(what), where(name));
+  }
+
+  SourceLocation owner_;
+  std::vector<Parameter> entries_;
+};
+
+}  // namespace vermeer
