@@ -54,6 +54,13 @@ class ParameterMap {
 
   bool has(const std::string& name) const { return find(name) != nullptr; }
 
+  /// Whether the scene wrote the parameter (rather than it being the
+  /// declared default). Does not count as reading it.
+  bool given(const std::string& name) const {
+    const Parameter* p = find(name);
+    return p && p->given;
+  }
+
   double get_float(const std::string& name) const { return get<double>(name, "a float"); }
   int get_int(const std::string& name) const {
     const double v = get<double>(name, "an integer");

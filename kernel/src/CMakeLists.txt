@@ -1,0 +1,12 @@
+file(GLOB VERMEER_KERNEL_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
+add_library(vermeer_kernel ${VERMEER_KERNEL_SOURCES})
+add_library(vermeer::kernel ALIAS vermeer_kernel)
+target_include_directories(vermeer_kernel PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/../include"
+                                          PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(vermeer_kernel
+  PUBLIC vermeer::sdk
+  PRIVATE embree TBB::tbb OpenImageIO::OpenImageIO ${CMAKE_DL_LIBS} Threads::Threads)
+# Where an installed vermeer looks for its plugins (relative to the prefix).
+target_compile_definitions(vermeer_kernel PRIVATE
+  VERMEER_INSTALL_PLUGIN_DIR="${CMAKE_INSTALL_PREFIX}/${VERMEER_PLUGIN_INSTALL_DIR}")
+vermeer_warnings(vermeer_kernel)

@@ -1,0 +1,13 @@
+# One plugin per file: plugins/<kind>/<name>.cpp becomes <name>.so.
+file(GLOB VERMEER_PLUGIN_SOURCES CONFIGURE_DEPENDS
+  "${CMAKE_CURRENT_SOURCE_DIR}/primitive/*.cpp"
+  "${CMAKE_CURRENT_SOURCE_DIR}/camera/*.cpp"
+  "${CMAKE_CURRENT_SOURCE_DIR}/light/*.cpp")
+set(VERMEER_PLUGIN_TARGETS "")
+foreach(source IN LISTS VERMEER_PLUGIN_SOURCES)
+  get_filename_component(name "${source}" NAME_WE)
+  vermeer_add_plugin(${name} SOURCES "${source}")
+  list(APPEND VERMEER_PLUGIN_TARGETS ${name})
+endforeach()
+# Everything that renders depends on the plugins being built.
+add_custom_target(vermeer_plugins DEPENDS ${VERMEER_PLUGIN_TARGETS})
