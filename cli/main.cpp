@@ -1,0 +1,110 @@
+// The `vermeer` command: POV-Ray's command line (switches, INI files,
+// Name=Value settings), or Vermeer's own subcommands.
+
+#include "pipeline.hpp"
+#include "povray_options.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <set>
+#include <string>
+#include <vector>
+
+using namespace vermeer::cli;
+
+namespace {
+
+std::filesystem::path executable_path(const char* argv0) {
+  std::error_code error;
+  auto self = std::filesystem::read_symlink("/proc/self/exe", error);
+  if (!error) return self;
+  return std::filesystem::absolute(argv0);
+}
+
+int usage_error(const std::string& message) {
+  std::fprintf(stderr, "vermeer: error: %s\n(run 'vermeer --help' for usage)\n", message.c_str());
+  return kExitUsage;
+}
+
+int run_subcommands(int argc, char** argv, const PipelineContext& context) {
+  CLI::App app{"Vermeer: a ray tracer for POV-Ray 3.7 scenes.\n"
+               "Also accepts POV-Ray's own command line: vermeer [+switches] [file.ini] [Name=Value] scene.pov"};
+  app.set_version_flag("--version", "vermeer 0.1.0");
+  app.require_subcommand(1);
+
+  RenderRequest request;
+  std::vector<std::string> povray_arguments;
+  std::string output;
+  std::string stats;
+
+  auto add_common = [&](CLI::App* command) {
+    command->add_option("arguments", povray_arguments, "the scene file, and any POV-Ray switches (+A0.3, +W640, …)");
+    command->add_option("--library-path,-L", request.library_paths, "folder searched for #include files (repeatable)");
+    command->add_option("--plugin-path", request.plugin_paths, "folder searched for plugins (repeatable)");
+    command->add_option("--width", request.width, "image width in pixels")->check(CLI::PositiveNumber);
+    command->add_option("--height", request.height, "image height in pixels")->check(CLI::PositiveNumber);
+    command->allow_extras();
+  };
+
+  CLI::App* render = app.add_subcommand("render", "render a scene to an image");
+  add_common(render);
+  render->add_option("-o,--output", output, "output image (PNG, EXR, TIFF, JPEG by extension)");
+  render->add_option("--threads", request.threads, "render threads (default: all cores)")->check(CLI::NonNegativeNumber);
+  render->add_option("--stats", stats, "write the render statistics as JSON");
+  render->add_flag("--quiet,-q", request.quiet, "no progress bar and no summary");
+
+  CLI::App* check = app.add_subcommand("check", "parse, evaluate and build a scene without rendering (exit 0 when valid)");
+  add_common(check);
+
+  bool markdown = false;
+  CLI::App* plugins = app.add_subcommand("plugins", "list the plugins that loaded, with their parameters");
+  plugins->add_option("--plugin-path", request.plugin_paths, "folder searched for plugins (repeatable)");
+  plugins->add_flag("--markdown", markdown, "print Markdown (as in docs/plugins/)");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? kExitOk : kExitUsage;
+  }
+
+  if (plugins->parsed()) return list_plugins(request, context, markdown);
+
+  CLI::App* command = render->parsed() ? render : check;
+  // Options this form does not know are taken as POV-Ray switches.
+  std::vector<std::string> rest = command->remaining();
+  povray_arguments.insert(povray_arguments.end(), rest.begin(), rest.end());
+  const int width = request.width, height = request.height;
+  try {
+    apply_povray_arguments(povray_arguments, request);
+  } catch (const OptionError& e) {
+    return usage_error(e.what());
+  }
+  // Named options win over switches given alongside them.
+  if (command->count("--width")) request.width = width;
+  if (command->count("--height")) request.height = height;
+  if (!output.empty()) request.output = output;
+  if (!stats.empty()) request.stats_json = stats;
+  return run_pipeline(request, render->parsed() ? PipelineMode::Render : PipelineMode::Check, context);
+}
+
+int run_povray_form(int argc, char** argv, const PipelineContext& context) {
+  RenderRequest request;
+  try {
+    apply_povray_arguments(std::vector<std::string>(argv + 1, argv + argc), request);
+  } catch (const OptionError& e) {
+    return usage_error(e.what());
+  }
+  return run_pipeline(request, PipelineMode::Render, context);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const PipelineContext context{executable_path(argv[0])};
+  static const std::set<std::string> kSubcommands = {"render", "check", "plugins", "--help", "-h", "--version"};
+  if (argc < 2) return usage_error("no scene file given");
+  if (kSubcommands.count(argv[1])) return run_subcommands(argc, argv, context);
+  return run_povray_form(argc, argv, context);
+}

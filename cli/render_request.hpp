@@ -1,0 +1,42 @@
+#pragma once
+// Everything one render needs from the command line, whichever form it
+// was given in: POV-Ray's switches and .ini files, or `vermeer render`.
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace vermeer::cli {
+
+struct RenderRequest {
+  std::filesystem::path input;
+  std::optional<std::filesystem::path> output;  ///< +O / -o; derived from input when absent
+  bool write_output = true;                     ///< POV-Ray -F: no output file
+  std::string output_type = "png";              ///< extension used when +O names none
+  int width = 320;                              ///< POV-Ray's built-in default
+  int height = 240;
+  bool antialias = false;
+  double antialias_threshold = 0.3;
+  int antialias_depth = 3;
+  int threads = 0;  ///< 0: all cores
+  std::vector<std::filesystem::path> library_paths;
+  std::vector<std::filesystem::path> plugin_paths;
+  std::vector<std::pair<std::string, double>> declares;
+  bool alpha = false;
+  int bits_per_channel = 8;
+  double file_gamma = 0.0;  ///< <= 0: sRGB
+  bool quiet = false;
+  std::optional<std::filesystem::path> stats_json;
+  /// Switches and ini settings that were understood but are not supported
+  /// yet; each becomes a warning, never a silent no-op.
+  std::vector<std::string> warnings;
+};
+
+/// The file the render is written to: +O as given (with the output type's
+/// extension added when it has none), else the input's name with it.
+std::filesystem::path output_path(const RenderRequest& request);
+
+}  // namespace vermeer::cli

@@ -1,0 +1,2 @@
+vermeer_add_test(cli_options_test SOURCES test_povray_options.cpp LIBS vermeer_cli_lib)
+vermeer_add_test(image_metrics_test SOURCES test_image_metrics.cpp LIBS vermeer_cli_lib)
