@@ -1,0 +1,186 @@
+// The `vermeer` command end to end: exit codes, output files, messages.
+
+#include "compare/image_metrics.hpp"
+#include "run_process.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+namespace fs = std::filesystem;
+using vermeer::test_support::ProcessResult;
+using vermeer::test_support::run_process;
+
+namespace {
+
+class CommandLine : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::temp_directory_path() / ("vermeer-cli-" + std::string(info->name()) + "-" + std::to_string(getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  fs::path write(const std::string& name, const std::string& text) {
+    const fs::path p = dir_ / name;
+    std::ofstream(p, std::ios::binary) << text;
+    return p;
+  }
+  static std::string read(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+  }
+  ProcessResult vermeer(std::vector<std::string> args) {
+    args.insert(args.begin(), VERMEER_EXECUTABLE);
+    return run_process(args, dir_, std::chrono::seconds(60));
+  }
+
+  fs::path dir_;
+};
+
+const char* kValidScene = R"(#include "colors.inc"
+camera { location <0, 0, -3> look_at 0 }
+light_source { <2, 3, -4> color White }
+sphere { 0, 1 pigment { color Red } finish { phong 0.5 } }
+)";
+
+}  // namespace
+
+TEST_F(CommandLine, NoArgumentsIsAUsageError) {
+  const auto r = vermeer({});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("no scene file"), std::string::npos) << r.err;
+}
+
+TEST_F(CommandLine, BadSwitchValueIsAUsageError) {
+  write("s.pov", kValidScene);
+  const auto r = vermeer({"+Wbig", "s.pov"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("invalid number 'big' for +W"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / "s.png"));
+}
+
+TEST_F(CommandLine, UnknownSubcommandOptionIsAUsageError) {
+  const auto r = vermeer({"render"});
+  EXPECT_EQ(r.exit_code, 2);
+}
+
+TEST_F(CommandLine, RendersAPngOfTheRequestedSize) {
+  write("s.pov", kValidScene);
+  const auto r = vermeer({"+Is.pov", "+Oout.png", "+W40", "+H30", "-D"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto image = vermeer::compare::read_rgb_image(dir_ / "out.png");
+  EXPECT_EQ(image.width, 40);
+  EXPECT_EQ(image.height, 30);
+  // The sphere is red in the middle, the background black in the corner.
+  EXPECT_GT(image.at(20, 15, 0), 0.3f);
+  EXPECT_LT(image.at(20, 15, 1), 0.2f);
+  EXPECT_EQ(image.at(0, 0, 0), 0.0f);
+  EXPECT_NE(r.err.find("Render statistics"), std::string::npos) << r.err;
+}
+
+TEST_F(CommandLine, OutputNameDefaultsToTheSceneName) {
+  write("ball.pov", kValidScene);
+  const auto r = vermeer({"ball.pov", "+W8", "+H8"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(dir_ / "ball.png"));
+}
+
+TEST_F(CommandLine, RenderSubcommandWithStatsJson) {
+  write("s.pov", kValidScene);
+  const auto r = vermeer({"render", "s.pov", "-o", "x.png", "--width", "16", "--height", "12", "--threads", "2",
+                          "--stats", "stats.json", "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(dir_ / "x.png"));
+  EXPECT_EQ(r.err.find("Render statistics"), std::string::npos) << "--quiet printed a summary";
+  const auto stats = nlohmann::json::parse(read(dir_ / "stats.json"));
+  EXPECT_EQ(stats["width"], 16);
+  EXPECT_EQ(stats["height"], 12);
+  EXPECT_EQ(stats["threads"], 2);
+  // Without antialiasing: one camera ray per pixel.
+  EXPECT_EQ(stats["rays"]["camera"], 16 * 12);
+  EXPECT_EQ(stats["rays"]["reflection"], 0);
+  EXPECT_GT(stats["rays"]["shadow"].get<int>(), 0);
+  EXPECT_TRUE(stats["seconds"].contains("parse"));
+  EXPECT_TRUE(stats["seconds"].contains("render"));
+}
+
+TEST_F(CommandLine, CheckValidatesWithoutRendering) {
+  write("s.pov", kValidScene);
+  const auto r = vermeer({"check", "s.pov"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("s.pov: valid (1 objects, 1 lights)"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(dir_ / "s.png"));
+}
+
+TEST_F(CommandLine, SceneErrorWritesNoOutputAndLeavesAnExistingFileAlone) {
+  write("bad.pov", "sphere { 0, 1 pigment { color Red }\n");  // Red undeclared, brace unclosed
+  write("keep.png", "not really a png, but it must survive");
+  const auto r = vermeer({"+Ibad.pov", "+Okeep.png", "+W8", "+H8"});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("bad.pov:1:"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(": error: "), std::string::npos) << r.err;
+  EXPECT_EQ(read(dir_ / "keep.png"), "not really a png, but it must survive");
+  for (const auto& entry : fs::directory_iterator(dir_))
+    EXPECT_TRUE(entry.path().filename() == "bad.pov" || entry.path().filename() == "keep.png")
+        << "stray file " << entry.path();
+}
+
+TEST_F(CommandLine, MissingSceneFileIsASceneError) {
+  const auto r = vermeer({"+Inothere.pov", "+W8", "+H8"});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("nothere.pov"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / "nothere.png"));
+}
+
+TEST_F(CommandLine, UnwritableOutputFailsCleanly) {
+  write("s.pov", kValidScene);
+  const auto r = vermeer({"+Is.pov", "+Ono/such/folder/out.png", "+W8", "+H8"});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("error"), std::string::npos) << r.err;
+}
+
+TEST_F(CommandLine, UnsupportedSwitchIsWarnedAbout) {
+  write("s.pov", kValidScene);
+  const auto r = vermeer({"+Is.pov", "+W8", "+H8", "+KFI1"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("warning: animation switch +KFI1 is not supported yet"), std::string::npos) << r.err;
+}
+
+TEST_F(CommandLine, DeclareReachesTheScene) {
+  // The sphere's radius comes from the command line: at 0.01 it misses
+  // the centre pixel's neighbours, at 1 it fills the middle.
+  write("s.pov", R"(camera { location <0, 0, -3> look_at 0 }
+light_source { <2, 3, -4> color rgb 1 }
+sphere { 0, R pigment { color rgb <1, 0, 0> } }
+)");
+  auto r = vermeer({"+Is.pov", "+Osmall.png", "+W20", "+H20", "Declare=R=0.01"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = vermeer({"+Is.pov", "+Obig.png", "+W20", "+H20", "Declare=R=1"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto small = vermeer::compare::read_rgb_image(dir_ / "small.png");
+  const auto big = vermeer::compare::read_rgb_image(dir_ / "big.png");
+  EXPECT_EQ(small.at(12, 12, 0), 0.0f);
+  EXPECT_GT(big.at(12, 12, 0), 0.3f);
+}
+
+TEST_F(CommandLine, PluginsCommandListsTheBuiltIns) {
+  const auto r = vermeer({"plugins"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* keyword : {"sphere", "plane", "box", "perspective", "point"})
+    EXPECT_NE(r.out.find(keyword), std::string::npos) << keyword << " missing from:\n" << r.out;
+}
+
+TEST_F(CommandLine, SameImageForAnyThreadCount) {
+  write("s.pov", kValidScene);
+  ASSERT_EQ(vermeer({"render", "s.pov", "-o", "one.png", "--threads", "1", "--width", "64", "--height", "48", "+A0.1"}).exit_code, 0);
+  ASSERT_EQ(vermeer({"render", "s.pov", "-o", "two.png", "--threads", "2", "--width", "64", "--height", "48", "+A0.1"}).exit_code, 0);
+  EXPECT_EQ(read(dir_ / "one.png"), read(dir_ / "two.png"));
+}
