@@ -14,3 +14,23 @@ target_compile_features(vermeer_sdk INTERFACE cxx_std_20)
 # The kernel library: plugin loading, scene building, Embree, rendering,
 # image output. Sources are listed in kernel/src/CMakeLists.txt.
 add_subdirectory(src)
+
+# Installing the SDK: headers, the vermeer::sdk target and the
+# vermeer_add_plugin helper, for plugins built outside this tree with
+#   find_package(vermeer) + vermeer_add_plugin(<name> SOURCES <file>)
+include(CMakePackageConfigHelpers)
+set_target_properties(vermeer_sdk PROPERTIES EXPORT_NAME sdk)
+install(TARGETS vermeer_sdk EXPORT vermeerTargets)
+install(DIRECTORY include/vermeer DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}")
+set(VERMEER_CMAKE_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/cmake/vermeer")
+install(EXPORT vermeerTargets NAMESPACE vermeer:: DESTINATION "${VERMEER_CMAKE_INSTALL_DIR}")
+configure_package_config_file("${PROJECT_SOURCE_DIR}/cmake/vermeerConfig.cmake.in"
+  "${CMAKE_CURRENT_BINARY_DIR}/vermeerConfig.cmake"
+  INSTALL_DESTINATION "${VERMEER_CMAKE_INSTALL_DIR}"
+  PATH_VARS VERMEER_PLUGIN_INSTALL_DIR)
+write_basic_package_version_file("${CMAKE_CURRENT_BINARY_DIR}/vermeerConfigVersion.cmake"
+  COMPATIBILITY SameMinorVersion)
+install(FILES "${CMAKE_CURRENT_BINARY_DIR}/vermeerConfig.cmake"
+              "${CMAKE_CURRENT_BINARY_DIR}/vermeerConfigVersion.cmake"
+              "${PROJECT_SOURCE_DIR}/cmake/VermeerPlugin.cmake"
+        DESTINATION "${VERMEER_CMAKE_INSTALL_DIR}")
