@@ -119,8 +119,8 @@ PluginDeclaration declaration_from(const vm_plugin_descriptor& d, const fs::path
       fail(what + " parameter " + in_quotes(name) + " has unknown type " + std::to_string(static_cast<long>(p.type)));
     if (out.find(name)) fail(what + " declares parameter " + in_quotes(name) + " twice");
     if (p.positional && !first_named.empty())
-      fail(what + " positional parameter " + in_quotes(name) + " comes after named parameter " + in_quotes(first_named) +
-           "; positional parameters must come first");
+      fail(what + " positional parameter " + in_quotes(name) + " comes after named parameter " +
+           in_quotes(first_named) + "; positional parameters must come first");
     // `k { a, b }` with a optional and b required cannot be parsed: a lone
     // value would be both.
     if (p.positional && p.required && !optional_positional.empty())
@@ -185,6 +185,10 @@ ParameterValue checked_value(const std::string& keyword, const ParameterDeclarat
       throw mistyped();
     case VM_PARAM_INT:
       if (const double* d = std::get_if<double>(&v)) {
+        if (std::isfinite(*d) && *d == std::trunc(*d) && !is_whole(*d))
+          throw KernelError(keyword + ": parameter " + in_quotes(decl.name) +
+                                " is out of range for an int: " + format_parameter_value(*d),
+                            where);
         if (!is_whole(*d))
           throw KernelError(keyword + ": parameter " + in_quotes(decl.name) + " must be a whole number, not " +
                                 format_parameter_value(*d),
@@ -292,9 +296,9 @@ const LoadedPlugin& PluginRegistry::Impl::find(vm_plugin_kind kind, const descri
   std::lock_guard lock(mutex);
   for (const auto& loaded : plugins)
     if (loaded->declaration.kind == kind && loaded->declaration.keyword == call.keyword) return *loaded;
-  throw KernelError("unknown " + std::string(to_string(kind)) + " " + in_quotes(call.keyword) +
-                        ": no loaded plugin declares it",
-                    call.where);
+  throw KernelError(
+      "unknown " + std::string(to_string(kind)) + " " + in_quotes(call.keyword) + ": no loaded plugin declares it",
+      call.where);
 }
 
 template <class T>
@@ -342,10 +346,12 @@ PluginObject<T> PluginRegistry::Impl::create(vm_plugin_kind kind, const descript
   }
 
   // The deleter holds the library, so the plugin's destroy() stays mapped
-  // for as long as the object lives.
+  // for as long as the object lives; it lets go once the object is gone
+  // (unique_ptr::reset keeps the deleter, and with it the library, alive).
   PluginObject<T> object(static_cast<T*>(raw),
-                         [library = plugin.library, destroy = plugin.descriptor->destroy](T* created) {
+                         [library = plugin.library, destroy = plugin.descriptor->destroy](T* created) mutable {
                            destroy(static_cast<void*>(created));
+                           library.reset();
                          });
 
   const auto unread = map.unread();
@@ -388,7 +394,9 @@ std::vector<fs::path> PluginRegistry::default_search_path(const fs::path& execut
     if (!ec) binary = self;
   }
   if (binary.has_parent_path()) {
-    const fs::path dir = fs::absolute(binary).parent_path();
+    std::error_code ec;
+    fs::path absolute = fs::absolute(binary, ec);
+    const fs::path dir = (ec ? binary : absolute).parent_path();
     add(dir / "plugins");
     add(dir / ".." / "lib" / "vermeer" / "plugins");
   }

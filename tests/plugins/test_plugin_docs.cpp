@@ -14,7 +14,7 @@ namespace {
 
 ParameterDeclaration parameter(std::string name, vm_param_type type, bool positional, bool required,
                                ParameterValue default_value, std::string description) {
-  return ParameterDeclaration{std::move(name), type, positional, required, std::move(default_value),
+  return ParameterDeclaration{std::move(name),       type, positional, required, std::move(default_value),
                               std::move(description)};
 }
 

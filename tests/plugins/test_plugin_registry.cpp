@@ -141,8 +141,8 @@ TEST(RegistryLoading, RefusesALibraryWithoutTheEntrySymbolQuotingDlerror) {
   PluginRegistry registry;
   const fs::path file = kBad / "no_entry.so";
   const std::string message = kernel_error([&] { registry.load_file(file); }).what();
-  const std::string expected = plugin_name(file) +
-                               " is not a Vermeer plugin: it has no entry point 'vermeer_plugin_descriptor' (";
+  const std::string expected =
+      plugin_name(file) + " is not a Vermeer plugin: it has no entry point 'vermeer_plugin_descriptor' (";
   EXPECT_EQ(message.substr(0, expected.size()), expected) << message;
   EXPECT_NE(message.find("undefined symbol: vermeer_plugin_descriptor"), std::string::npos) << message;
   EXPECT_TRUE(registry.catalog().plugins.empty());
@@ -201,7 +201,8 @@ TEST(RegistryLoading, RefusesDefectiveDescriptorsSayingWhy) {
       {"invalid_duplicate_param.so", "'test_invalid' declares parameter 'a' twice"},
       {"invalid_required_after_optional.so",
        "'test_invalid' required positional parameter 'b' follows optional positional parameter 'a'"},
-      {"invalid_fractional_int.so", "'test_invalid' parameter 'steps' is an int but its default 2.5 is not a whole number"},
+      {"invalid_fractional_int.so",
+       "'test_invalid' parameter 'steps' is an int but its default 2.5 is not a whole number"},
       {"invalid_no_create.so", "'test_invalid' has no create function"},
       {"invalid_no_destroy.so", "'test_invalid' has no destroy function"},
   };
@@ -361,7 +362,7 @@ TEST_F(Registry, MistypedValuesAreReportedAtTheValue) {
       {given("center", std::string("up"), 3, 14), "test_ball: parameter 'center' must be a vector, not a string"},
       {given("radius", Vec3(1), 3, 15), "test_ball: parameter 'radius' must be a float, not a vector"},
       {given("depth", 2.5, 3, 16), "test_ball: parameter 'depth' must be a whole number, not 2.5"},
-      {given("depth", 1e12, 3, 17), "test_ball: parameter 'depth' must be a whole number, not 1000000000000"},
+      {given("depth", 1e12, 3, 17), "test_ball: parameter 'depth' is out of range for an int: 1e+12"},
       {given("depth", true, 3, 18), "test_ball: parameter 'depth' must be a whole number, not a boolean"},
       {given("hollow", std::string("yes"), 3, 19), "test_ball: parameter 'hollow' must be a boolean, not a string"},
       {given("tint", 0.5, 3, 20), "test_ball: parameter 'tint' must be a colour, not a float"},
@@ -387,7 +388,8 @@ TEST_F(Registry, UnknownParameterIsReportedAtItsPosition) {
 }
 
 TEST_F(Registry, MissingRequiredParameterIsReportedAtTheCall) {
-  const KernelError e = kernel_error([&] { registry.create_primitive(call("test_ball", {given("radius", 2.0, 2, 12)})); });
+  const KernelError e =
+      kernel_error([&] { registry.create_primitive(call("test_ball", {given("radius", 2.0, 2, 12)})); });
   EXPECT_EQ(std::string(e.what()), "test_ball: missing required parameter 'center'");
   EXPECT_EQ(to_string(e.where()), "scene.pov:2:1");
 }

@@ -60,8 +60,14 @@ constexpr vm_param_decl param(const char* name, vm_param_type type, int position
 const vm_param_decl kParams[] = {PARAMS};
 
 const vm_plugin_descriptor kDescriptor = {
-    VERMEER_PLUGIN_ABI_VERSION, KIND,    KEYWORD, "a defective descriptor", kParams,
-    static_cast<uint32_t>(sizeof kParams / sizeof kParams[0]),    CREATE,  DESTROY,
+    VERMEER_PLUGIN_ABI_VERSION,
+    KIND,
+    KEYWORD,
+    "a defective descriptor",
+    kParams,
+    static_cast<uint32_t>(sizeof kParams / sizeof kParams[0]),
+    CREATE,
+    DESTROY,
 };
 
 }  // namespace

@@ -31,8 +31,7 @@ const vm_param_decl kParams[] = {
 
 class TestBall final : public vermeer::Primitive {
  public:
-  explicit TestBall(const vermeer::ParameterMap& p)
-      : center_(p.get_vector("center")), radius_(p.get_float("radius")) {
+  explicit TestBall(const vermeer::ParameterMap& p) : center_(p.get_vector("center")), radius_(p.get_float("radius")) {
     const int depth = p.get_int("depth");
     const bool hollow = p.get_bool("hollow");
     const vermeer::Color5 tint = p.get_color("tint");
@@ -44,9 +43,10 @@ class TestBall final : public vermeer::Primitive {
         given += name;
       }
     char text[512];
-    std::snprintf(text, sizeof text, "center=<%g,%g,%g> radius=%g depth=%d hollow=%d tint=<%g,%g,%g,%g,%g> label=%s given=%s",
-                  center_.x, center_.y, center_.z, radius_, depth, hollow ? 1 : 0, tint.red, tint.green, tint.blue,
-                  tint.filter, tint.transmit, label.c_str(), given.c_str());
+    std::snprintf(text, sizeof text,
+                  "center=<%g,%g,%g> radius=%g depth=%d hollow=%d tint=<%g,%g,%g,%g,%g> label=%s given=%s", center_.x,
+                  center_.y, center_.z, radius_, depth, hollow ? 1 : 0, tint.red, tint.green, tint.blue, tint.filter,
+                  tint.transmit, label.c_str(), given.c_str());
     {
       std::lock_guard lock(last_seen_mutex);
       last_seen = text;
@@ -60,9 +60,7 @@ class TestBall final : public vermeer::Primitive {
     return {center_ - vermeer::Vec3(radius_), center_ + vermeer::Vec3(radius_)};
   }
   bool intersect(const vermeer::Ray&, double, double, vermeer::SurfaceHit&) const noexcept override { return false; }
-  bool inside(const vermeer::Vec3& point) const noexcept override {
-    return glm::length(point - center_) < radius_;
-  }
+  bool inside(const vermeer::Vec3& point) const noexcept override { return glm::length(point - center_) < radius_; }
 
  private:
   vermeer::Vec3 center_;

@@ -12,7 +12,8 @@ const vm_param_decl kParams[] = {
 
 class TestCam final : public vermeer::Camera {
  public:
-  explicit TestCam(const vermeer::ParameterMap& p) : location_(p.get_vector("location")), angle_(p.get_float("angle")) {}
+  explicit TestCam(const vermeer::ParameterMap& p)
+      : location_(p.get_vector("location")), angle_(p.get_float("angle")) {}
   bool generate_ray(const vermeer::CameraSample&, vermeer::Ray& ray) const noexcept override {
     ray.origin = location_;
     ray.direction = vermeer::Vec3(0, 0, angle_);
