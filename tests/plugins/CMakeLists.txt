@@ -13,13 +13,18 @@ set(test_plugin_sources "${CMAKE_CURRENT_SOURCE_DIR}/test_plugins")
 set(test_plugin_targets "")
 
 # vermeer_add_test_plugin(<name> <folder> <source> [definitions...])
+# Builds <folder>/<name>.so; the target is prefixed so that it cannot clash
+# with a real plugin's or another test's target name.
 function(vermeer_add_test_plugin name folder source)
-  vermeer_add_plugin(${name} SOURCES "${test_plugin_sources}/${source}")
-  set_target_properties(${name} PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${VERMEER_TEST_PLUGIN_ROOT}/${folder}")
+  set(target vermeer_test_plugin_${name})
+  vermeer_add_plugin(${target} SOURCES "${test_plugin_sources}/${source}")
+  set_target_properties(${target} PROPERTIES
+    OUTPUT_NAME ${name}
+    LIBRARY_OUTPUT_DIRECTORY "${VERMEER_TEST_PLUGIN_ROOT}/${folder}")
   if(ARGN)
-    target_compile_definitions(${name} PRIVATE ${ARGN})
+    target_compile_definitions(${target} PRIVATE ${ARGN})
   endif()
-  set(test_plugin_targets ${test_plugin_targets} ${name} PARENT_SCOPE)
+  set(test_plugin_targets ${test_plugin_targets} ${target} PARENT_SCOPE)
 endfunction()
 
 # good/: plugins that load; the tests create objects from them.
