@@ -18,7 +18,7 @@ esac
 # Everything Vermeer builds and tests with, from Debian 12.
 packages=(
   g++ cmake ninja-build pkg-config
-  tao-pegtl-dev libglm-dev libopenimageio-dev libembree-dev libtbb-dev
+  tao-pegtl-dev libglm-dev libopenimageio-dev openimageio-tools libembree-dev libtbb-dev
   libcli11-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev
   povray povray-includes
 )
