@@ -1,0 +1,51 @@
+// POV-Ray 3.7 measures colour differences after an antialiasing gamma
+// (Antialias_Gamma, default 2.5) applied to the linear value, i.e. the
+// working-gamma value decoded first; the distance is the sum of absolute
+// differences of red, green, blue and transmit (colour.cpp,
+// Colour_Distance_RGBT; documentation "Anti-Aliasing Options").
+#include "antialiasing.hpp"
+
+#include "gamma.hpp"
+
+#include <cmath>
+
+namespace vermeer {
+namespace {
+
+constexpr double kAntialiasGamma = 2.5;
+
+TraceResult encode(const TraceResult& r, double assumed_gamma) {
+  TraceResult e;
+  for (int k = 0; k < 3; ++k)
+    e.color[k] = std::pow(gamma::decode_working(r.color[k], assumed_gamma), 1.0 / kAntialiasGamma);
+  e.transmit = r.transmit;
+  return e;
+}
+
+double distance(const TraceResult& a, const TraceResult& b) {
+  return std::abs(a.color.x - b.color.x) + std::abs(a.color.y - b.color.y) + std::abs(a.color.z - b.color.z) +
+         std::abs(a.transmit - b.transmit);
+}
+
+}  // namespace
+
+AntialiasDecision::AntialiasDecision(const std::vector<TraceResult>& centres, int width, int height,
+                                     double threshold, double assumed_gamma)
+    : width_(width), flags_(centres.size(), 0) {
+  std::vector<TraceResult> encoded(centres.size());
+  for (size_t i = 0; i < centres.size(); ++i) encoded[i] = encode(centres[i], assumed_gamma);
+  auto at = [&](int x, int y) -> const TraceResult& {
+    return encoded[static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x)];
+  };
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x) {
+      const TraceResult& c = at(x, y);
+      const bool differs = (x > 0 && distance(c, at(x - 1, y)) >= threshold) ||
+                           (y > 0 && distance(c, at(x, y - 1)) >= threshold) ||
+                           (x + 1 < width && distance(c, at(x + 1, y)) >= threshold) ||
+                           (y + 1 < height && distance(c, at(x, y + 1)) >= threshold);
+      flags_[static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x)] = differs ? 1 : 0;
+    }
+}
+
+}  // namespace vermeer

@@ -1,0 +1,85 @@
+// The effect plan. Each decision follows from the scene alone (plus the
+// antialiasing option), is made once, and names its cause:
+//  - Shadows: some light casts shadows and some object is not no_shadow
+//    (POV-Ray 3.7 documentation "shadowless", "no_shadow").
+//  - Reflection: some finish has a reflection colour above zero
+//    ("Reflection").
+//  - Refraction: some pigment has filter or transmit above zero; without
+//    an interior the index of refraction is 1, so the transmitted ray
+//    continues straight on ("Filter and Transmit", "Interior").
+//  - Antialiasing: the options ask for it (+A).
+#include "effect_planner.hpp"
+
+namespace vermeer {
+
+const char* to_string(Effect effect) {
+  switch (effect) {
+    case Effect::Shadows: return "shadows";
+    case Effect::Reflection: return "reflection";
+    case Effect::Refraction: return "refraction";
+    case Effect::Antialiasing: return "antialiasing";
+  }
+  return "?";
+}
+
+namespace {
+
+EffectDecision shadows(const description::Scene& scene, const BuiltScene& built) {
+  EffectDecision d{Effect::Shadows};
+  std::vector<SourceLocation> casting_lights;
+  for (const auto& light : built.lights)
+    if (light.casts_shadows) casting_lights.push_back(light.where);
+  bool receiver_casts = false;
+  for (const auto& object : scene.objects) receiver_casts = receiver_casts || !object.no_shadow;
+  if (casting_lights.empty()) {
+    d.reason = built.lights.empty() ? "the scene has no light" : "every light is shadowless";
+  } else if (!receiver_casts) {
+    d.reason = scene.objects.empty() ? "the scene has no object" : "every object is no_shadow";
+  } else {
+    d.enabled = true;
+    d.reason = std::to_string(casting_lights.size()) + " light(s) cast shadows";
+    d.cause = std::move(casting_lights);
+  }
+  return d;
+}
+
+EffectDecision reflection(const description::Scene& scene) {
+  EffectDecision d{Effect::Reflection};
+  for (const auto& object : scene.objects) {
+    const Rgb& r = object.texture.finish.reflection;
+    if (r.x > 0 || r.y > 0 || r.z > 0) d.cause.push_back(object.texture.finish.where);
+  }
+  d.enabled = !d.cause.empty();
+  d.reason = d.enabled ? std::to_string(d.cause.size()) + " finish(es) reflect"
+                       : "no finish has reflection above 0";
+  return d;
+}
+
+EffectDecision refraction(const description::Scene& scene) {
+  EffectDecision d{Effect::Refraction};
+  for (const auto& object : scene.objects) {
+    const Color5& c = object.texture.pigment.color;
+    if (c.filter > 0 || c.transmit > 0) d.cause.push_back(object.texture.pigment.where);
+  }
+  d.enabled = !d.cause.empty();
+  d.reason = d.enabled ? std::to_string(d.cause.size()) +
+                             " pigment(s) filter or transmit (index of refraction 1: rays pass straight through)"
+                       : "no pigment has filter or transmit above 0";
+  return d;
+}
+
+}  // namespace
+
+EffectPlan plan_effects(const description::Scene& scene, const BuiltScene& built, bool antialias) {
+  EffectPlan plan;
+  plan.decisions.push_back(shadows(scene, built));
+  plan.decisions.push_back(reflection(scene));
+  plan.decisions.push_back(refraction(scene));
+  EffectDecision aa{Effect::Antialiasing};
+  aa.enabled = antialias;
+  aa.reason = antialias ? "antialiasing requested (+A)" : "antialiasing not requested";
+  plan.decisions.push_back(aa);
+  return plan;
+}
+
+}  // namespace vermeer

@@ -1,0 +1,134 @@
+// Image output through OpenImageIO with POV-Ray 3.7's gamma rule
+// (gamma.hpp). The file is written beside its destination under a
+// temporary name and renamed over it only when complete, so an existing
+// image survives any failure (DESIGN-NOTES 8).
+#include <vermeer/kernel/error.hpp>
+#include <vermeer/kernel/image_output.hpp>
+
+#include "gamma.hpp"
+
+#include <OpenImageIO/imageio.h>
+
+#include <algorithm>
+#include <cctype>
+#include <string>
+#include <system_error>
+#include <unistd.h>
+#include <vector>
+
+namespace vermeer {
+namespace {
+
+bool is_float_format(const std::filesystem::path& path) {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return ext == ".exr" || ext == ".hdr" || ext == ".pfm";
+}
+
+std::filesystem::path temporary_beside(const std::filesystem::path& path) {
+  // Appended piecewise: GCC 12 warns falsely (-Wrestrict) on "." + string.
+  std::string name(1, '.');
+  name.append(path.filename().string());
+  name.append(".vermeer-");
+  name.append(std::to_string(::getpid()));
+  name.append(".tmp");
+  std::filesystem::path tmp = path;
+  tmp.replace_filename(name);
+  return tmp;
+}
+
+void remove_quietly(const std::filesystem::path& path) {
+  std::error_code ignored;
+  std::filesystem::remove(path, ignored);
+}
+
+}  // namespace
+
+double encode_channel(double value, const OutputOptions& options) {
+  const double linear = gamma::decode_working(value, options.assumed_gamma);
+  return static_cast<double>(gamma::quantize(gamma::encode_file(linear, options.file_gamma), 255));
+}
+
+void write_image(const Film& film, const std::filesystem::path& path, const OutputOptions& options) {
+  if (film.width() <= 0 || film.height() <= 0) throw KernelError("cannot write an empty image to " + path.string());
+  if (options.bits_per_channel != 8 && options.bits_per_channel != 16)
+    throw KernelError("bits per channel must be 8 or 16, not " + std::to_string(options.bits_per_channel));
+
+  // The format follows the destination's extension, not the temporary name.
+  auto out = OIIO::ImageOutput::create(path.string());
+  if (!out) throw KernelError("cannot write " + path.string() + ": " + OIIO::geterror());
+
+  const bool linear_file = is_float_format(path);
+  const int channels = options.alpha ? 4 : 3;
+  const int w = film.width(), h = film.height();
+  const OIIO::TypeDesc type = linear_file ? OIIO::TypeDesc::FLOAT
+                              : options.bits_per_channel == 16 ? OIIO::TypeDesc::UINT16
+                                                               : OIIO::TypeDesc::UINT8;
+  OIIO::ImageSpec spec(w, h, channels, type);
+  if (options.alpha) spec.alpha_channel = 3;
+  if (!linear_file && options.file_gamma <= 0.0) spec.attribute("oiio:ColorSpace", "sRGB");
+
+  const unsigned max_value = options.bits_per_channel == 16 ? 65535u : 255u;
+  std::vector<float> fpixels;
+  std::vector<uint16_t> ipixels;
+  const size_t count = static_cast<size_t>(w) * static_cast<size_t>(h) * static_cast<size_t>(channels);
+  if (linear_file) fpixels.resize(count); else ipixels.resize(count);
+
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const Rgb c = film.mean(x, y);
+      const size_t base = (static_cast<size_t>(y) * static_cast<size_t>(w) + static_cast<size_t>(x)) *
+                          static_cast<size_t>(channels);
+      for (int k = 0; k < 3; ++k) {
+        const double linear = gamma::decode_working(c[k], options.assumed_gamma);
+        if (linear_file)
+          fpixels[base + k] = static_cast<float>(linear);
+        else
+          ipixels[base + k] =
+              static_cast<uint16_t>(gamma::quantize(gamma::encode_file(linear, options.file_gamma), max_value));
+      }
+      if (options.alpha) {
+        const double a = std::clamp(film.alpha(x, y), 0.0, 1.0);
+        if (linear_file) fpixels[base + 3] = static_cast<float>(a);
+        else ipixels[base + 3] = static_cast<uint16_t>(gamma::quantize(a, max_value));
+      }
+    }
+
+  std::vector<uint8_t> bytes;
+  const void* data = nullptr;
+  OIIO::TypeDesc data_type;
+  if (linear_file) {
+    data = fpixels.data();
+    data_type = OIIO::TypeDesc::FLOAT;
+  } else if (max_value == 255u) {
+    bytes.assign(ipixels.begin(), ipixels.end());
+    data = bytes.data();
+    data_type = OIIO::TypeDesc::UINT8;
+  } else {
+    data = ipixels.data();
+    data_type = OIIO::TypeDesc::UINT16;
+  }
+
+  const std::filesystem::path tmp = temporary_beside(path);
+  if (!out->open(tmp.string(), spec)) {
+    const std::string why = out->geterror();
+    remove_quietly(tmp);
+    throw KernelError("cannot write " + path.string() + ": " + why);
+  }
+  const bool wrote = out->write_image(data_type, data);
+  const std::string write_error = wrote ? std::string() : out->geterror();
+  const bool closed = out->close();
+  if (!wrote || !closed) {
+    const std::string why = wrote ? out->geterror() : write_error;
+    remove_quietly(tmp);
+    throw KernelError("cannot write " + path.string() + ": " + why);
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    remove_quietly(tmp);
+    throw KernelError("cannot write " + path.string() + ": " + ec.message());
+  }
+}
+
+}  // namespace vermeer

@@ -1,0 +1,23 @@
+# Kernel tests. Those that load plugins depend on vermeer_plugins so the
+# plugin folder (VERMEER_PLUGIN_BUILD_DIR) is up to date when they run.
+set(VERMEER_KERNEL_TESTS
+  film_test
+  image_output_test
+  sampler_test
+  spawn_test
+  primitive_test
+  camera_test
+  effect_plan_test
+  render_test
+  determinism_test)
+set(VERMEER_KERNEL_TESTS_WITH_PLUGINS primitive_test camera_test effect_plan_test render_test determinism_test)
+
+foreach(test IN LISTS VERMEER_KERNEL_TESTS)
+  vermeer_add_test(${test} SOURCES ${test}.cpp LIBS vermeer::kernel)
+  # Internal kernel headers (sampler.hpp, spawn.hpp, ...) are tested directly.
+  target_include_directories(${test} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/../../kernel/src" "${CMAKE_CURRENT_SOURCE_DIR}")
+endforeach()
+foreach(test IN LISTS VERMEER_KERNEL_TESTS_WITH_PLUGINS)
+  add_dependencies(${test} vermeer_plugins)
+endforeach()
+target_link_libraries(image_output_test PRIVATE OpenImageIO::OpenImageIO)
