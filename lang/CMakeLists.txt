@@ -1,1 +1,19 @@
-# filled in by the lang work
+# The scene language: POV-Ray 3.7 text to a scene description. Links only the
+# header-only SDK (for the description's types and plugin declarations) and
+# PEGTL; it knows nothing of rendering (DESIGN-NOTES 1).
+add_library(vermeer_lang STATIC
+  src/builtins.cpp
+  src/diagnostic.cpp
+  src/evaluator.cpp
+  src/expressions.cpp
+  src/keywords.cpp
+  src/load.cpp
+  src/parser.cpp
+  src/scene_builder.cpp
+  src/source_files.cpp
+  src/transforms.cpp
+  src/values.cpp)
+add_library(vermeer::lang ALIAS vermeer_lang)
+target_include_directories(vermeer_lang PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(vermeer_lang PUBLIC vermeer::sdk PRIVATE taocpp::pegtl Threads::Threads)
+vermeer_warnings(vermeer_lang)

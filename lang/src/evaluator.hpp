@@ -1,0 +1,99 @@
+#pragma once
+// Runs the syntax tree: directives, scopes, macros and includes, and the
+// evaluation of expressions. Items come out as EItems for the scene builder.
+// Recursion the scene can drive is bounded: includes by the include depth,
+// macros by the macro depth, nesting by the parser's limit, loops by the
+// iteration limit.
+
+#include "ast.hpp"
+#include "evaluated.hpp"
+#include "keywords.hpp"
+#include "reporter.hpp"
+#include "scene_builder.hpp"
+#include "source_files.hpp"
+
+#include <vermeer/lang/load.hpp>
+
+#include <map>
+#include <memory>
+#include <unordered_map>
+#include <variant>
+
+namespace vermeer::lang {
+
+struct Macro {
+  std::string name;
+  std::vector<std::string> params;
+  ast::SourceSpan body;
+  SourceLocation where;
+};
+
+using Symbol = std::variant<Value, Macro>;
+
+class Evaluator {
+ public:
+  Evaluator(const LoadOptions& options, SourceFiles& files, const KeywordTable& keywords,
+            Reporter& reporter, SceneBuilder& builder);
+
+  /// Runs a whole scene file (already added to the SourceFiles).
+  void run_scene(int file);
+
+  double version() const { return version_; }
+  bool version_given() const { return version_given_; }
+  const SourceLocation& version_where() const { return version_where_; }
+
+  // Expressions (expressions.cpp, builtins.cpp).
+  Value eval(const ast::Expr& e);
+  double eval_float(const ast::Expr& e, const char* what);
+
+ private:
+  enum class Flow { Normal, Break };
+  struct Sink {
+    virtual ~Sink() = default;
+    virtual void take(EItem&& item) = 0;
+  };
+  struct Collect;
+  struct TopLevel;
+
+  Flow run_items(const ast::ItemList& items, Sink& sink);
+  Flow run_item(const ast::Item& item, Sink& sink);
+  Flow run_directive(const ast::Directive& d, Sink& sink);
+  EItem evaluate_block(const ast::Item& item);
+  void include(const ast::Directive& d, Sink& sink);
+  void invoke(const Macro& m, const ast::Expr& call, Sink& sink);
+  std::shared_ptr<const ast::ItemList> parse_span(int file, std::size_t begin, std::size_t end,
+                                                  std::size_t line, std::size_t column);
+  Value macro_value(const Macro& m, const ast::Expr& call);
+  Value call_builtin(const ast::Expr& e);
+  Value binary(const std::string& op, const Value& a, const Value& b, const SourceLocation& where);
+  Value color_expression(const ast::Expr& e);
+  Value dot(const Value& v, const std::string& member, const SourceLocation& where);
+  Value constant(const ast::Expr& e);
+
+  const Symbol* lookup(const std::string& name) const;
+  void declare(const std::string& name, Symbol value, bool local);
+  bool truth(const ast::Expr& e);
+  std::string eval_string(const ast::Expr& e, const char* what);
+  void console(const std::string& text);
+
+  const LoadOptions& options_;
+  SourceFiles& files_;
+  const KeywordTable& keywords_;
+  Reporter& reporter_;
+  SceneBuilder& builder_;
+
+  std::vector<std::unordered_map<std::string, Symbol>> scopes_;  ///< [0] is global
+  std::map<std::tuple<int, std::size_t, std::size_t>, std::shared_ptr<const ast::ItemList>> parsed_;
+  std::map<std::string, int> loaded_;  ///< include path -> file index
+  std::vector<std::filesystem::path> folders_;  ///< the folder of each file being run
+  std::filesystem::path scene_folder_;
+  int include_depth_ = 0;
+  int macro_depth_ = 0;
+  double version_ = 3.7;
+  bool version_given_ = false;
+  SourceLocation version_where_;
+  uint64_t rand_state_[64] = {};
+  int rand_streams_ = 0;
+};
+
+}  // namespace vermeer::lang

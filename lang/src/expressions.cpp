@@ -1,0 +1,239 @@
+// Expression evaluation (POV-Ray 3.7 documentation, "Float Expressions",
+// "Vector Expressions", "Color Expressions"): floats, vectors and colours
+// mix with POV-Ray's promotions; operators work component by component.
+
+#include "evaluator.hpp"
+
+#include <cmath>
+
+namespace vermeer::lang {
+namespace {
+
+/// POV-Ray compares floats for equality with a small tolerance.
+constexpr double kEqualEpsilon = 1e-10;
+
+double srgb_to_linear(double c) {
+  return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
+}
+
+}  // namespace
+
+double Evaluator::eval_float(const ast::Expr& e, const char* what) {
+  Value v = eval(e);
+  if (const double* f = std::get_if<double>(&v)) return *f;
+  reporter_.fail(e.where, std::string("expected a float for ") + what + ", found " + type_name(v));
+}
+
+Value Evaluator::eval(const ast::Expr& e) {
+  using K = ast::Expr::Kind;
+  switch (e.kind) {
+    case K::Number: return e.number;
+    case K::String: return e.text;
+    case K::Identifier: {
+      const Symbol* s = lookup(e.text);
+      if (!s) reporter_.fail(e.where, "undeclared identifier '" + e.text + "'");
+      if (const Value* v = std::get_if<Value>(s)) return *v;
+      reporter_.fail(e.where, "macro '" + e.text + "' used without '()'");
+    }
+    case K::Constant: return constant(e);
+    case K::Vector: {
+      if (e.operands.size() < 2 || e.operands.size() > 5)
+        reporter_.fail(e.where, "a vector has 2 to 5 components, not " + std::to_string(e.operands.size()));
+      Vector v;
+      v.size = static_cast<int>(e.operands.size());
+      for (std::size_t i = 0; i < e.operands.size(); ++i) v.c[i] = eval_float(e.operands[i], "a vector component");
+      return v;
+    }
+    case K::Unary: {
+      Value v = eval(e.operands.at(0));
+      if (e.text == "!") {
+        double f;
+        if (!to_float(v, f)) reporter_.fail(e.where, "'!' needs a float, found " + type_name(v));
+        return f == 0.0 ? 1.0 : 0.0;
+      }
+      if (e.text == "+") return v;
+      if (double* f = std::get_if<double>(&v)) return -*f;
+      if (Vector* x = std::get_if<Vector>(&v)) {
+        for (auto& c : x->c) c = -c;
+        return v;
+      }
+      if (Color5* c = std::get_if<Color5>(&v)) {
+        *c = {-c->red, -c->green, -c->blue, -c->filter, -c->transmit};
+        return v;
+      }
+      reporter_.fail(e.where, "cannot negate " + type_name(v));
+    }
+    case K::Binary: {
+      Value acc = eval(e.operands.at(0));
+      for (std::size_t i = 0; i < e.operators.size(); ++i) {
+        const std::string& op = e.operators[i];
+        // & and | do not short-circuit in POV-Ray; evaluate both sides.
+        Value rhs = eval(e.operands.at(i + 1));
+        acc = binary(op, acc, rhs, e.operands[i + 1].where);
+      }
+      return acc;
+    }
+    case K::Ternary:
+      return truth(e.operands.at(0)) ? eval(e.operands.at(1)) : eval(e.operands.at(2));
+    case K::Call: return call_builtin(e);
+    case K::MacroCall: {
+      const Symbol* s = lookup(e.text);
+      if (!s) reporter_.fail(e.where, "undeclared identifier '" + e.text + "'");
+      if (const Macro* m = std::get_if<Macro>(s)) return macro_value(*m, e);
+      reporter_.fail(e.where, "'" + e.text + "' is not a macro");
+    }
+    case K::Dot: return dot(eval(e.operands.at(0)), e.text, e.where);
+    case K::Color: return color_expression(e);
+    case K::Block: {
+      reporter_.fail(e.where, "a '" + e.block->keyword + "' block cannot be used here");
+    }
+  }
+  reporter_.fail(e.where, "cannot evaluate this expression");
+}
+
+Value Evaluator::constant(const ast::Expr& e) {
+  const std::string& w = e.text;
+  auto vec = [](int n, double a, double b, double c = 0, double d = 0) {
+    Vector v;
+    v.size = n;
+    v.c = {a, b, c, d, 0};
+    return Value{v};
+  };
+  if (w == "x") return vec(3, 1, 0, 0);
+  if (w == "y") return vec(3, 0, 1, 0);
+  if (w == "z") return vec(3, 0, 0, 1);
+  if (w == "t") return vec(4, 0, 0, 0, 1);
+  if (w == "u") return vec(2, 1, 0);
+  if (w == "v") return vec(2, 0, 1);
+  if (w == "pi") return kPi;
+  if (w == "true" || w == "yes" || w == "on") return 1.0;
+  if (w == "false" || w == "no" || w == "off") return 0.0;
+  if (w == "clock" || w == "initial_clock" || w == "final_clock") return options_.clock;
+  if (w == "clock_delta") return 0.0;
+  if (w == "clock_on") return 0.0;
+  if (w == "initial_frame" || w == "final_frame" || w == "frame_number") return 0.0;
+  if (w == "image_width") return static_cast<double>(options_.image_width);
+  if (w == "image_height") return static_cast<double>(options_.image_height);
+  if (w == "version") return version_;
+  reporter_.fail(e.where, "'" + w + "' is not supported yet");
+}
+
+Value Evaluator::binary(const std::string& op, const Value& a, const Value& b, const SourceLocation& where) {
+  const double* fa = std::get_if<double>(&a);
+  const double* fb = std::get_if<double>(&b);
+  if (op == "&" || op == "|") {
+    if (!fa || !fb) reporter_.fail(where, "'" + op + "' needs floats, found " + type_name(fa ? b : a));
+    return op == "&" ? ((*fa != 0 && *fb != 0) ? 1.0 : 0.0) : ((*fa != 0 || *fb != 0) ? 1.0 : 0.0);
+  }
+  if (op == "<" || op == "<=" || op == ">" || op == ">=" || op == "=" || op == "!=") {
+    if (!fa || !fb) reporter_.fail(where, "'" + op + "' compares floats, found " + type_name(fa ? b : a));
+    const double x = *fa, y = *fb;
+    bool r = false;
+    if (op == "<") r = x < y;
+    else if (op == "<=") r = x <= y;
+    else if (op == ">") r = x > y;
+    else if (op == ">=") r = x >= y;
+    else if (op == "=") r = std::abs(x - y) < kEqualEpsilon;
+    else r = std::abs(x - y) >= kEqualEpsilon;
+    return r ? 1.0 : 0.0;
+  }
+  auto apply = [&](double x, double y) {
+    switch (op[0]) {
+      case '+': return x + y;
+      case '-': return x - y;
+      case '*': return x * y;
+      default:
+        if (y == 0.0) reporter_.fail(where, "division by zero");
+        return x / y;
+    }
+  };
+  if (fa && fb) return apply(*fa, *fb);
+  // A colour on either side makes a colour: floats fill all five channels,
+  // vectors give rgb (and f, t when they have them).
+  if (std::holds_alternative<Color5>(a) || std::holds_alternative<Color5>(b)) {
+    Color5 x, y;
+    if (!to_color(a, x) || !to_color(b, y))
+      reporter_.fail(where, "cannot use '" + op + "' with " + type_name(a) + " and " + type_name(b));
+    return Color5{apply(x.red, y.red), apply(x.green, y.green), apply(x.blue, y.blue),
+                  apply(x.filter, y.filter), apply(x.transmit, y.transmit)};
+  }
+  Vector x, y;
+  if (!to_components(a, x) || !to_components(b, y))
+    reporter_.fail(where, "cannot use '" + op + "' with " + type_name(a) + " and " + type_name(b));
+  // A float takes the other's size; a shorter vector is padded with zeros.
+  const int size = std::max(x.size == 1 ? 0 : x.size, y.size == 1 ? 0 : y.size);
+  auto pad = [size](Vector& v) {
+    if (v.size == 1) return;
+    for (int i = v.size; i < size; ++i) v.c[static_cast<std::size_t>(i)] = 0.0;
+  };
+  pad(x);
+  pad(y);
+  Vector r;
+  r.size = size;
+  for (int i = 0; i < size; ++i) r.c[static_cast<std::size_t>(i)] = apply(x.c[static_cast<std::size_t>(i)], y.c[static_cast<std::size_t>(i)]);
+  return r;
+}
+
+Value Evaluator::dot(const Value& v, const std::string& member, const SourceLocation& where) {
+  Vector c;
+  if (std::holds_alternative<double>(v) || !to_components(v, c))
+    reporter_.fail(where, "'." + member + "' needs a vector or colour, found " + type_name(v));
+  if (member == "gray" || member == "grey") {
+    // POV-Ray's grey value of a colour: 0.3 red + 0.59 green + 0.11 blue.
+    return 0.3 * c.c[0] + 0.59 * c.c[1] + 0.11 * (c.size > 2 ? c.c[2] : 0.0);
+  }
+  int index = -1;
+  if (member == "x" || member == "u" || member == "red") index = 0;
+  else if (member == "y" || member == "v" || member == "green") index = 1;
+  else if (member == "z" || member == "blue") index = 2;
+  else if (member == "t" || member == "filter") index = 3;
+  else if (member == "transmit") index = 4;
+  if (index < 0) reporter_.fail(where, "unknown member '." + member + "'");
+  if (index >= c.size) reporter_.fail(where, "'." + member + "' is beyond the " + std::to_string(c.size) + " components of " + type_name(v));
+  return c.c[static_cast<std::size_t>(index)];
+}
+
+Value Evaluator::color_expression(const ast::Expr& e) {
+  Color5 color{};
+  if (!e.operands.empty()) {
+    const Value base = eval(e.operands.front());
+    const std::string& p = e.text;
+    if (p.empty()) {
+      if (!to_color(base, color)) reporter_.fail(e.operands.front().where, "expected a colour, found " + type_name(base));
+    } else {
+      // rgb takes 3 values, rgbf and rgbt 4, rgbft 5; a float fills them all.
+      Vector v;
+      if (!to_components(base, v)) reporter_.fail(e.operands.front().where, "expected a vector after '" + p + "', found " + type_name(base));
+      const bool linear = p.rfind("srgb", 0) != 0;
+      const std::string kind = linear ? p.substr(3) : p.substr(4);
+      const int want = kind.empty() ? 3 : kind == "ft" ? 5 : 4;
+      if (v.size == 1) v.size = want;
+      if (v.size < want)
+        reporter_.fail(e.operands.front().where, "'" + p + "' needs " + std::to_string(want) + " components, found " + type_name(base));
+      color.red = v.c[0];
+      color.green = v.c[1];
+      color.blue = v.c[2];
+      if (kind == "f") color.filter = v.c[3];
+      else if (kind == "t") color.transmit = v.c[3];
+      else if (kind == "ft") { color.filter = v.c[3]; color.transmit = v.c[4]; }
+      if (!linear) {
+        // srgb: the values are sRGB-encoded; store them linear.
+        color.red = srgb_to_linear(color.red);
+        color.green = srgb_to_linear(color.green);
+        color.blue = srgb_to_linear(color.blue);
+      }
+    }
+  }
+  for (std::size_t i = 0; i < e.modifier_names.size(); ++i) {
+    const double f = eval_float(e.modifier_values[i], e.modifier_names[i].c_str());
+    const std::string& m = e.modifier_names[i];
+    if (m == "red") color.red = f;
+    else if (m == "green") color.green = f;
+    else if (m == "blue") color.blue = f;
+    else if (m == "filter") color.filter = f;
+    else if (m == "transmit") color.transmit = f;
+  }
+  return color;
+}
+
+}  // namespace vermeer::lang

@@ -1,0 +1,377 @@
+#pragma once
+// The scene language's grammar: PEGTL rules only. The grammar is generic
+// (a block is `keyword { item* }`) and keywords are data: whether a word is
+// a keyword is decided by the table in the ParseContext, so plugins add
+// syntax without a grammar change. Comments are whitespace. `must<>`
+// marks commit points, so an error points where the input went wrong; the
+// messages live in errors.hpp.
+//
+// Semantics follow the POV-Ray 3.7 documentation, "Scene Description
+// Language" (3.2 "Language Basics", 3.3 "Language Directives").
+
+#include "parse_context.hpp"
+
+#include <tao/pegtl.hpp>
+#include <tao/pegtl/contrib/analyze_traits.hpp>
+
+namespace vermeer::lang::grammar {
+
+namespace pegtl = tao::pegtl;
+using namespace tao::pegtl;
+
+// ---------------------------------------------------------------- whitespace
+
+/// `/* ... */`; POV-Ray's block comments nest ("Comments", 3.2.1.3). Matched
+/// by a loop, not by recursion, so deep nesting cannot overflow the stack.
+struct block_comment {
+  using rule_t = block_comment;
+  using subs_t = empty_list;
+  template <apply_mode, rewind_mode, template <class...> class, template <class...> class,
+            class Input, class... States>
+  static bool match(Input& in, States&&...) {
+    if (in.size(2) < 2 || in.peek_char(0) != '/' || in.peek_char(1) != '*') return false;
+    const auto start = in.position();
+    in.bump(2);
+    long depth = 1;
+    while (depth > 0) {
+      if (in.size(2) < 2) throw parse_error("unterminated comment", start);
+      const char a = in.peek_char(0), b = in.peek_char(1);
+      if (a == '/' && b == '*') { ++depth; in.bump(2); }
+      else if (a == '*' && b == '/') { --depth; in.bump(2); }
+      else in.bump(1);
+    }
+    return true;
+  }
+};
+struct line_comment : seq<two<'/'>, until<eolf>> {};
+struct ws : sor<space, line_comment, block_comment> {};
+struct sp : star<ws> {};
+template <class R> struct pad : seq<R, sp> {};
+
+template <char C> struct sym : pad<one<C>> {};
+struct comma : sym<','> {};
+struct semicolon : sym<';'> {};
+
+// ---------------------------------------------------------------- words
+
+/// A word of the kind K in the keyword table (WordKind::None: an identifier,
+/// i.e. a word that is not reserved).
+template <WordKind K>
+struct word_of {
+  using rule_t = word_of;
+  using subs_t = empty_list;
+  template <apply_mode, rewind_mode, template <class...> class, template <class...> class,
+            class Input, class... States>
+  static bool match(Input& in, States&&... st) {
+    const std::size_t available = in.size(64);
+    if (available == 0) return false;
+    const char first = in.peek_char(0);
+    if (!(std::isalpha(static_cast<unsigned char>(first)) || first == '_')) return false;
+    std::size_t n = 1;
+    while (true) {
+      if (n >= in.size(n + 1)) break;
+      const char c = in.peek_char(n);
+      if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_')) break;
+      ++n;
+    }
+    ParseContext& ctx = find_context(st...);
+    const std::string_view word(in.current(), n);
+    if (ctx.keywords->kind(word) != K) return false;
+    if constexpr (K == WordKind::Statement) {
+      ctx.last_word = std::string(word);
+      ctx.last_line = in.line();
+      ctx.last_column = in.column();
+    }
+    in.bump_in_this_line(n);
+    return true;
+  }
+};
+
+struct identifier : word_of<WordKind::None> {};
+struct statement_word : word_of<WordKind::Statement> {};
+struct constant_word : word_of<WordKind::Constant> {};
+struct function_word : word_of<WordKind::Function> {};
+struct color_word : word_of<WordKind::ColorWord> {};
+struct color_prefix : word_of<WordKind::ColorPrefix> {};
+struct color_component : word_of<WordKind::ColorComponent> {};
+/// Any word at all, reserved or not (after '.', in #ifdef).
+struct any_word : pegtl::identifier {};
+
+// ---------------------------------------------------------------- literals
+
+/// `1`, `.5`, `2.`, `1e-3` ("Float Literals", 3.2.1.3.1).
+struct digits : plus<digit> {};
+struct exponent : seq<one<'e', 'E'>, opt<one<'+', '-'>>, digits> {};
+struct number : seq<sor<seq<digits, opt<one<'.'>, star<digit>>>, seq<one<'.'>, digits>>, opt<exponent>> {};
+
+/// `"text"` with backslash escapes ("String Literals", 3.2.1.7.1).
+struct escaped : seq<one<'\\'>, not_one<'\r', '\n'>> {};
+struct string_char : sor<escaped, not_one<'\r', '\n', '"'>> {};
+struct string_end : one<'"'> {};
+struct string_body : seq<star<string_char>, string_end> {};
+struct string_literal : seq<one<'"'>, must<string_body>> {};
+
+// ---------------------------------------------------------------- expressions
+// Precedence, loosest first ("Float Expressions: Operators", 3.2.1.3.3):
+// ?:  then | then & then comparisons then + - then * / then unary - + !.
+// Inside a vector literal `>` closes the vector, so the comparisons there
+// leave out `>` and `>=` (InVector).
+
+template <bool InVector> struct expression;
+struct sum;
+struct unary;
+struct block;
+
+struct expr_any : seq<expression<false>> {};
+struct vector_open : sym<'<'> {};
+struct vector_close : sym<'>'> {};
+struct vector_component : seq<expression<true>> {};
+struct vector_literal : seq<vector_open, must<vector_component>, star<comma, must<vector_component>>, must<vector_close>> {};
+
+struct paren_open : sym<'('> {};
+struct paren_close : sym<')'> {};
+struct parenthesised : seq<paren_open, must<expr_any>, must<paren_close>> {};
+
+struct argument : sor<block, expr_any> {};
+struct argument_list : opt<list<argument, comma>> {};
+struct call_args : seq<paren_open, argument_list, must<paren_close>> {};
+struct function_call : seq<pad<function_word>, must<call_args>> {};
+/// An identifier, or a macro call `Name(args)`.
+struct identifier_use : seq<pad<identifier>, opt<call_args>> {};
+struct constant : pad<constant_word> {};
+struct number_token : pad<number> {};
+struct string_token : pad<string_literal> {};
+
+/// Colour expressions ("Color Expressions", 3.2.1.6): `rgb <1,0,0>`,
+/// `color red 1 green .5`, `color White filter .5`; `color` is optional.
+struct color_value : seq<sum> {};
+struct color_modifier : seq<pad<color_component>, must<color_value>> {};
+struct color_prefixed : seq<pad<color_prefix>, must<color_value>, star<color_modifier>> {};
+struct color_modifiers : plus<color_modifier> {};
+struct color_plain : seq<color_value, star<color_modifier>> {};
+struct color_body : sor<color_prefixed, color_modifiers, color_plain> {};
+struct color_keyworded : seq<pad<color_word>, must<color_body>> {};
+struct color_expression : sor<color_keyworded, color_prefixed, color_modifiers> {};
+
+struct primary : sor<number_token, string_token, parenthesised, vector_literal, color_expression,
+                     function_call, constant, identifier_use> {};
+struct dot_member : pad<any_word> {};
+struct dot_access : seq<one<'.'>, must<dot_member>> {};
+struct postfix : seq<primary, star<dot_access>> {};
+
+struct unary_operator : pad<one<'-', '+', '!'>> {};
+struct unary_operand : seq<unary> {};
+/// Recursive; guarded by the nesting limit (see errors.hpp's control).
+struct unary : sor<seq<unary_operator, must<unary_operand>>, postfix> {};
+
+struct mul_operator : pad<one<'*', '/'>> {};
+struct mul_operand : seq<unary> {};
+struct product : seq<unary, star<mul_operator, must<mul_operand>>> {};
+
+struct add_operator : pad<one<'+', '-'>> {};
+struct add_operand : seq<product> {};
+struct sum : seq<product, star<add_operator, must<add_operand>>> {};
+
+template <bool InVector>
+struct compare_operator
+    : pad<sor<string<'<', '='>, string<'>', '='>, string<'!', '='>, one<'<'>, one<'>'>, one<'='>>> {};
+template <>
+struct compare_operator<true> : pad<sor<string<'<', '='>, string<'!', '='>, one<'<'>, one<'='>>> {};
+// Comparisons may backtrack: `<0,0,0> <1,1,1>` (two vectors, comma left
+// out) must not commit to a comparison.
+template <bool InVector> struct comparison : seq<sum, star<compare_operator<InVector>, sum>> {};
+
+struct and_operator : sym<'&'> {};
+template <bool InVector> struct and_operand : seq<comparison<InVector>> {};
+template <bool InVector> struct conjunction : seq<comparison<InVector>, star<and_operator, must<and_operand<InVector>>>> {};
+
+struct or_operator : sym<'|'> {};
+template <bool InVector> struct or_operand : seq<conjunction<InVector>> {};
+template <bool InVector> struct disjunction : seq<conjunction<InVector>, star<or_operator, must<or_operand<InVector>>>> {};
+
+struct question : sym<'?'> {};
+struct colon : sym<':'> {};
+template <bool InVector> struct branch : seq<expression<InVector>> {};
+template <bool InVector>
+struct conditional : seq<disjunction<InVector>, opt<question, must<branch<InVector>>, must<colon>, must<branch<InVector>>>> {};
+template <bool InVector> struct expression : seq<conditional<InVector>> {};
+
+// ---------------------------------------------------------------- items
+// Everything inside a block, and the file itself, is a list of items
+// (DESIGN-NOTES 10): directives, blocks, keyword items, bracket groups,
+// bare values; commas between items are optional.
+
+struct item;
+struct items : star<item> {};
+
+struct brace_open : sym<'{'> {};
+struct brace_close : sym<'}'> {};
+/// The inside of a block; guarded by the nesting limit.
+struct block_body : seq<items, must<brace_close>> {};
+struct keyword_arguments : star<opt<comma>, expr_any> {};
+struct block : seq<pad<statement_word>, brace_open, block_body> {};
+/// `phong 0.5`, `area_light <1,0,0>, <0,0,1>, 5, 5`, `shadowless`.
+struct keyword_item : seq<pad<statement_word>, keyword_arguments> {};
+struct bracket_open : sym<'['> {};
+struct bracket_close : sym<']'> {};
+struct bracket_body : seq<items, must<bracket_close>> {};
+/// `[0.5 color White]` in maps.
+struct bracket_group : seq<bracket_open, bracket_body> {};
+struct value_item : seq<expr_any> {};
+
+// ---------------------------------------------------------------- directives
+// "Language Directives", 3.3.
+
+struct hash : seq<one<'#'>, sp> {};
+template <class Word> struct directive_word : pad<Word> {};
+
+struct kw_declare : TAO_PEGTL_KEYWORD("declare") {};
+struct kw_local : TAO_PEGTL_KEYWORD("local") {};
+struct kw_undef : TAO_PEGTL_KEYWORD("undef") {};
+struct kw_include : TAO_PEGTL_KEYWORD("include") {};
+struct kw_version : TAO_PEGTL_KEYWORD("version") {};
+struct kw_if : TAO_PEGTL_KEYWORD("if") {};
+struct kw_ifdef : TAO_PEGTL_KEYWORD("ifdef") {};
+struct kw_ifndef : TAO_PEGTL_KEYWORD("ifndef") {};
+struct kw_elseif : TAO_PEGTL_KEYWORD("elseif") {};
+struct kw_else : TAO_PEGTL_KEYWORD("else") {};
+struct kw_end : TAO_PEGTL_KEYWORD("end") {};
+struct kw_switch : TAO_PEGTL_KEYWORD("switch") {};
+struct kw_case : TAO_PEGTL_KEYWORD("case") {};
+struct kw_range : TAO_PEGTL_KEYWORD("range") {};
+struct kw_break : TAO_PEGTL_KEYWORD("break") {};
+struct kw_while : TAO_PEGTL_KEYWORD("while") {};
+struct kw_for : TAO_PEGTL_KEYWORD("for") {};
+struct kw_macro : TAO_PEGTL_KEYWORD("macro") {};
+struct kw_debug : TAO_PEGTL_KEYWORD("debug") {};
+struct kw_warning : TAO_PEGTL_KEYWORD("warning") {};
+struct kw_error : TAO_PEGTL_KEYWORD("error") {};
+struct kw_default : TAO_PEGTL_KEYWORD("default") {};
+
+struct declared_name : pad<identifier> {};
+struct equals : sym<'='> {};
+struct rvalue : sor<block, expr_any> {};
+struct condition : seq<paren_open, must<expr_any>, must<paren_close>> {};
+struct directive_end : seq<hash, directive_word<kw_end>> {};
+
+struct d_declare : seq<directive_word<kw_declare>, must<declared_name>, must<equals>, must<rvalue>, opt<semicolon>> {};
+struct d_local : seq<directive_word<kw_local>, must<declared_name>, must<equals>, must<rvalue>, opt<semicolon>> {};
+struct d_undef : seq<directive_word<kw_undef>, must<declared_name>> {};
+struct d_include : seq<directive_word<kw_include>, must<expr_any>> {};
+struct d_version : seq<directive_word<kw_version>, must<expr_any>, opt<semicolon>> {};
+
+struct elseif_clause : seq<hash, directive_word<kw_elseif>, must<condition>, items> {};
+struct else_clause : seq<hash, directive_word<kw_else>, items> {};
+struct d_if : seq<directive_word<kw_if>, must<condition>, items, star<elseif_clause>, opt<else_clause>, must<directive_end>> {};
+
+struct tested_name : pad<any_word> {};
+struct name_condition : seq<paren_open, must<tested_name>, must<paren_close>> {};
+struct d_ifdef : seq<directive_word<kw_ifdef>, must<name_condition>, items, opt<else_clause>, must<directive_end>> {};
+struct d_ifndef : seq<directive_word<kw_ifndef>, must<name_condition>, items, opt<else_clause>, must<directive_end>> {};
+
+struct range_bounds : seq<paren_open, must<expr_any>, must<comma>, must<expr_any>, must<paren_close>> {};
+struct case_clause : seq<hash, directive_word<kw_case>, must<condition>, items> {};
+struct range_clause : seq<hash, directive_word<kw_range>, must<range_bounds>, items> {};
+struct switch_else : seq<hash, directive_word<kw_else>, items> {};
+struct d_switch : seq<directive_word<kw_switch>, must<condition>, star<sor<case_clause, range_clause>>, opt<switch_else>, must<directive_end>> {};
+struct d_break : directive_word<kw_break> {};
+
+struct d_while : seq<directive_word<kw_while>, must<condition>, items, must<directive_end>> {};
+struct for_head : seq<paren_open, must<declared_name>, must<comma>, must<expr_any>, must<comma>, must<expr_any>,
+                      opt<comma, must<expr_any>>, must<paren_close>> {};
+struct d_for : seq<directive_word<kw_for>, must<for_head>, items, must<directive_end>> {};
+
+/// A macro's body, stored as text and parsed where the macro is used
+/// (DESIGN-NOTES 10). Scans to the `#end` that matches the `#macro`,
+/// skipping strings, comments and balanced nested directives; stops before
+/// that `#end`.
+struct macro_body {
+  using rule_t = macro_body;
+  using subs_t = empty_list;
+  template <apply_mode, rewind_mode, template <class...> class, template <class...> class,
+            class Input, class... States>
+  static bool match(Input& in, States&&...) {
+    long depth = 0;
+    while (!in.empty()) {
+      const char c = in.peek_char(0);
+      if (c == '"') {
+        in.bump(1);
+        while (!in.empty() && in.peek_char(0) != '"' && in.peek_char(0) != '\n') {
+          in.bump(in.peek_char(0) == '\\' && in.size(2) >= 2 ? 2 : 1);
+        }
+        if (!in.empty() && in.peek_char(0) == '"') in.bump(1);
+      } else if (c == '/' && in.size(2) >= 2 && in.peek_char(1) == '/') {
+        while (!in.empty() && in.peek_char(0) != '\n') in.bump(1);
+      } else if (c == '/' && in.size(2) >= 2 && in.peek_char(1) == '*') {
+        if (!block_comment::match<apply_mode::nothing, rewind_mode::required, nothing, normal>(in)) in.bump(1);
+      } else if (c == '#') {
+        std::size_t n = 1;
+        while (n < in.size(n + 1) && (in.peek_char(n) == ' ' || in.peek_char(n) == '\t')) ++n;
+        std::size_t w = n;
+        while (w < in.size(w + 1) && (std::isalnum(static_cast<unsigned char>(in.peek_char(w))) || in.peek_char(w) == '_')) ++w;
+        const std::string_view word(in.current() + n, w - n);
+        if (word == "end") {
+          if (depth == 0) return true;
+          --depth;
+        } else if (word == "if" || word == "ifdef" || word == "ifndef" || word == "while" ||
+                   word == "for" || word == "switch" || word == "macro") {
+          ++depth;
+        }
+        in.bump(w);
+      } else {
+        in.bump(1);
+      }
+    }
+    return true;  // at the end of input; `#end` is then reported missing
+  }
+};
+struct macro_parameters : seq<paren_open, opt<list<declared_name, comma>>, must<paren_close>> {};
+struct d_macro : seq<directive_word<kw_macro>, must<declared_name>, must<macro_parameters>, macro_body, must<directive_end>> {};
+
+struct d_debug : seq<directive_word<kw_debug>, must<expr_any>> {};
+struct d_warning : seq<directive_word<kw_warning>, must<expr_any>> {};
+struct d_error : seq<directive_word<kw_error>, must<expr_any>> {};
+/// `#default { finish { ... } }`; records "#default" as the open block.
+struct default_word {
+  using rule_t = default_word;
+  using subs_t = empty_list;
+  template <apply_mode A, rewind_mode M, template <class...> class Action, template <class...> class Control,
+            class Input, class... States>
+  static bool match(Input& in, States&&... st) {
+    const std::size_t line = in.line(), column = in.column() - 1;
+    if (!pegtl::match<kw_default, A, M, Action, Control>(in, st...)) return false;
+    ParseContext& ctx = find_context(st...);
+    ctx.last_word = "#default";
+    ctx.last_line = line;
+    ctx.last_column = column;  // the '#', one column before the word
+    return true;
+  }
+};
+struct d_default : seq<directive_word<default_word>, must<brace_open>, block_body> {};
+
+struct directive_body : sor<d_declare, d_local, d_undef, d_include, d_version, d_ifdef, d_ifndef, d_if,
+                            d_switch, d_break, d_while, d_for, d_macro, d_debug, d_warning, d_error,
+                            d_default> {};
+/// Guarded by the nesting limit: `#if` inside `#if` recurses.
+struct directive : seq<hash, directive_body> {};
+
+struct item : sor<directive, block, keyword_item, bracket_group, value_item, comma, semicolon> {};
+
+struct file_end : eof {};
+/// A whole file, an included file, or a macro body used as statements.
+struct file : seq<sp, items, must<file_end>> {};
+
+}  // namespace vermeer::lang::grammar
+
+namespace tao::pegtl {
+// The custom rules, described to analyze<>(): each consumes input when it
+// succeeds.
+template <class Name>
+struct analyze_traits<Name, vermeer::lang::grammar::block_comment> : analyze_any_traits<> {};
+template <class Name, vermeer::lang::WordKind K>
+struct analyze_traits<Name, vermeer::lang::grammar::word_of<K>> : analyze_any_traits<> {};
+template <class Name>
+struct analyze_traits<Name, vermeer::lang::grammar::macro_body> : analyze_opt_traits<> {};
+template <class Name>
+struct analyze_traits<Name, vermeer::lang::grammar::default_word> : analyze_any_traits<> {};
+}  // namespace tao::pegtl

@@ -1,0 +1,653 @@
+#include "scene_builder.hpp"
+
+#include "transforms.hpp"
+
+#include <cmath>
+
+namespace vermeer::lang {
+namespace {
+
+bool is_csg(const std::string& k) { return k == "union" || k == "merge"; }
+
+// Whole statements of real POV-Ray syntax that are not rendered yet: a
+// warning, and the scene goes on.
+bool ignored_statement(const std::string& k) {
+  return k == "fog" || k == "media" || k == "sky_sphere" || k == "rainbow" || k == "photons" ||
+         k == "radiosity" || k == "light_group" || k == "material" || k == "interior" ||
+         k == "normal" || k == "interior_texture";
+}
+
+std::string kind_word(vm_plugin_kind k) { return to_string(k); }
+
+}  // namespace
+
+SceneBuilder::SceneBuilder(Reporter& reporter, const PluginCatalog* plugins)
+    : reporter_(reporter), plugins_(plugins) {
+  // POV-Ray's default camera is a perspective camera with its defaults.
+  scene_.camera.projection.keyword = "perspective";
+}
+
+bool SceneBuilder::makes_value(const std::string& k) const {
+  return k == "pigment" || k == "finish" || k == "texture" || k == "transform" || k == "object" ||
+         is_csg(k) || k == "camera" || k == "light_source" ||
+         (plugins_ && plugins_->find(VM_PLUGIN_PRIMITIVE, k));
+}
+
+const Value& SceneBuilder::one_value(const EItem& item) {
+  if (item.args.empty()) reporter_.fail(item.after, "expected a value after '" + item.keyword + "', found " + item.found);
+  if (item.args.size() > 1) reporter_.fail(item.arg_where[1], "too many values after '" + item.keyword + "'");
+  return item.args.front();
+}
+
+double SceneBuilder::one_float(const EItem& item) {
+  if (item.args.empty()) reporter_.fail(item.after, "expected a float after '" + item.keyword + "', found " + item.found);
+  if (item.args.size() > 1) reporter_.fail(item.arg_where[1], "too many values after '" + item.keyword + "'");
+  double f;
+  if (!to_float(item.args.front(), f))
+    reporter_.fail(item.arg_where[0], "expected a float after '" + item.keyword + "', found " + type_name(item.args.front()));
+  return f;
+}
+
+Color5 SceneBuilder::one_color(const EItem& item) {
+  if (item.args.empty()) reporter_.fail(item.after, "expected a colour after '" + item.keyword + "', found " + item.found);
+  if (item.args.size() > 1) reporter_.fail(item.arg_where[1], "too many values after '" + item.keyword + "'");
+  Color5 c;
+  if (!to_color(item.args.front(), c))
+    reporter_.fail(item.arg_where[0], "expected a colour after '" + item.keyword + "', found " + type_name(item.args.front()));
+  return c;
+}
+
+// ---------------------------------------------------------------- transforms
+
+std::optional<Mat4> SceneBuilder::transform_item(const EItem& item) {
+  const std::string& k = item.keyword;
+  if (item.kind == EItem::Kind::Block) {
+    if (k == "transform") return transform_block(item);
+    return std::nullopt;
+  }
+  if (item.kind != EItem::Kind::Keyword) return std::nullopt;
+  auto vector_arg = [&](Vec3& out) {
+    const Value& v = one_value(item);
+    if (!to_vec3(v, out)) reporter_.fail(item.arg_where[0], "expected a vector after '" + k + "', found " + type_name(v));
+  };
+  if (k == "translate") { Vec3 t; vector_arg(t); return translate_matrix(t); }
+  if (k == "rotate") { Vec3 r; vector_arg(r); return rotate_matrix(r); }
+  if (k == "scale") {
+    Vec3 s;
+    vector_arg(s);
+    // POV-Ray changes a zero scale factor to 1, with a warning.
+    for (int i = 0; i < 3; ++i)
+      if (s[i] == 0.0) {
+        reporter_.warn(item.arg_where[0], std::string("scale by 0 in ") + "xyz"[i] + " changed to 1");
+        s[i] = 1.0;
+      }
+    return scale_matrix(s);
+  }
+  if (k == "matrix") {
+    // The evaluator turns `matrix <12 values>` into a transform.
+    const Value& v = one_value(item);
+    if (const auto* t = std::get_if<TransformValue>(&v)) return t->matrix;
+    reporter_.fail(item.arg_where[0], "'matrix' needs 12 values <m00, m01, ..., m32>");
+  }
+  if (k == "transform") {
+    const Value& v = one_value(item);
+    if (const auto* t = std::get_if<TransformValue>(&v)) return t->matrix;
+    reporter_.fail(item.arg_where[0], "expected a transform after 'transform', found " + type_name(v));
+  }
+  return std::nullopt;
+}
+
+Mat4 SceneBuilder::transform_block(const EItem& block) {
+  // transform { Name, rotate..., inverse }: composed in order; `inverse`
+  // inverts what came before it.
+  Mat4 m(1.0);
+  for (const auto& item : block.children) {
+    if (item.kind == EItem::Kind::Value) {
+      if (const auto* t = std::get_if<TransformValue>(&item.args[0])) { m = t->matrix * m; continue; }
+      reporter_.fail(item.where, "expected a transform in 'transform', found " + type_name(item.args[0]));
+    }
+    if (item.kind == EItem::Kind::Keyword && item.keyword == "inverse") { m = glm::inverse(m); continue; }
+    if (auto t = transform_item(item)) { m = *t * m; continue; }
+    reporter_.fail(item.where, "'" + item.keyword + "' is not a transformation");
+  }
+  return m;
+}
+
+// ---------------------------------------------------------------- textures
+
+description::Pigment SceneBuilder::pigment(const EItem& block, description::Pigment base) {
+  base.where = block.where;
+  for (const auto& item : block.children) {
+    if (item.kind == EItem::Kind::Value) {
+      const Value& v = item.args[0];
+      if (const auto* p = std::get_if<PigmentValue>(&v)) { base = p->pigment; base.where = block.where; continue; }
+      Color5 c;
+      if (!to_color(v, c)) reporter_.fail(item.where, "expected a colour in 'pigment', found " + type_name(v));
+      base.color = c;
+      continue;
+    }
+    if (transform_item(item)) continue;  // a uniform colour does not move
+    if (item.keyword == "quick_color" || item.keyword == "quick_colour") continue;
+    // Patterns: the first colour given stands in for the pattern.
+    reporter_.unsupported("pigment pattern '" + item.keyword + "'", item.where);
+    if (item.kind == EItem::Kind::Keyword && !item.args.empty()) {
+      Color5 c;
+      if (to_color(item.args[0], c)) base.color = c;
+    }
+  }
+  return base;
+}
+
+description::Finish SceneBuilder::finish_block(const EItem& block, description::Finish base) {
+  base.where = block.where;
+  auto rgb = [](const Color5& c) { return Rgb(c.red, c.green, c.blue); };
+  auto float_or_color = [&](const EItem& item) -> Rgb {
+    const Value& v = one_value(item);
+    if (const double* f = std::get_if<double>(&v)) return Rgb(*f);
+    Color5 c;
+    if (!to_color(v, c)) reporter_.fail(item.arg_where[0], "expected a float or colour after '" + item.keyword + "', found " + type_name(v));
+    return rgb(c);
+  };
+  for (const auto& item : block.children) {
+    const std::string& k = item.keyword;
+    if (item.kind == EItem::Kind::Value) {
+      if (const auto* f = std::get_if<FinishValue>(&item.args[0])) { base = f->finish; base.where = block.where; continue; }
+      reporter_.fail(item.where, "expected a finish keyword in 'finish', found " + type_name(item.args[0]));
+    }
+    if (item.kind == EItem::Kind::Block) {
+      if (k == "reflection") {
+        // reflection { [colour_min,] colour_max ... }: the first value for now.
+        for (const auto& r : item.children)
+          if (r.kind == EItem::Kind::Value) {
+            Color5 c;
+            if (to_color(r.args[0], c)) base.reflection = rgb(c);
+            break;
+          }
+        continue;
+      }
+      reporter_.unsupported("finish block '" + k + "'", item.where);
+      continue;
+    }
+    if (k == "ambient") base.ambient = float_or_color(item);
+    else if (k == "emission") base.emission = float_or_color(item);
+    else if (k == "reflection") base.reflection = float_or_color(item);
+    else if (k == "diffuse") base.diffuse = one_float(item);
+    else if (k == "brilliance") base.brilliance = one_float(item);
+    else if (k == "phong") base.phong = one_float(item);
+    else if (k == "phong_size") base.phong_size = one_float(item);
+    else if (k == "specular") base.specular = one_float(item);
+    else if (k == "roughness") base.roughness = one_float(item);
+    else if (k == "metallic" || k == "conserve_energy" || k == "fresnel" || k == "irid" || k == "crand" ||
+             k == "subsurface")
+      reporter_.unsupported("finish '" + k + "'", item.where);
+    else
+      reporter_.fail(item.where, "'" + k + "' is not a finish keyword");
+  }
+  return base;
+}
+
+description::Texture SceneBuilder::texture(const EItem& block, description::Texture base) {
+  for (const auto& item : block.children) {
+    if (item.kind == EItem::Kind::Value) {
+      if (const auto* t = std::get_if<TextureValue>(&item.args[0])) { base = t->texture; continue; }
+      reporter_.fail(item.where, "expected a texture in 'texture', found " + type_name(item.args[0]));
+    }
+    if (item.kind == EItem::Kind::Block && item.keyword == "pigment") base.pigment = pigment(item, base.pigment);
+    else if (item.kind == EItem::Kind::Block && item.keyword == "finish") base.finish = finish_block(item, base.finish);
+    else if (transform_item(item)) continue;  // a texture transform; uniform textures do not move
+    else if (ignored_statement(item.keyword)) reporter_.unsupported("'" + item.keyword + "'", item.where);
+    else reporter_.fail(item.where, "'" + item.keyword + "' is not allowed in 'texture'");
+  }
+  return base;
+}
+
+void SceneBuilder::set_default(const EItem& block) {
+  for (const auto& item : block.children) {
+    if (item.kind == EItem::Kind::Block && item.keyword == "texture") default_texture_ = texture(item, default_texture_);
+    else if (item.kind == EItem::Kind::Block && item.keyword == "pigment") default_texture_.pigment = pigment(item, default_texture_.pigment);
+    else if (item.kind == EItem::Kind::Block && item.keyword == "finish") default_texture_.finish = finish_block(item, default_texture_.finish);
+    else if (ignored_statement(item.keyword)) reporter_.unsupported("'" + item.keyword + "' in #default", item.where);
+    else reporter_.fail(item.where, "'" + item.keyword + "' is not allowed in '#default'");
+  }
+}
+
+// ---------------------------------------------------------------- plugin parameters
+
+std::string SceneBuilder::accepted(const PluginDeclaration& decl, bool modifiers) const {
+  std::string named;
+  for (const auto& p : decl.parameters)
+    if (!p.positional) named += (named.empty() ? "" : ", ") + p.name;
+  std::string out = named.empty() ? "no named parameters" : named;
+  if (modifiers) out += ", and the object modifiers";
+  return out;
+}
+
+Parameter SceneBuilder::positional(const ParameterDeclaration& decl, const std::string& owner, const Value& v,
+                                   const SourceLocation& where) {
+  Parameter p;
+  p.name = decl.name;
+  p.where = where;
+  p.given = true;
+  auto wrong = [&](const char* what) {
+    reporter_.fail(where, "expected " + std::string(what) + " for '" + decl.name + "' of '" + owner + "', found " + type_name(v));
+  };
+  switch (decl.type) {
+    case VM_PARAM_FLOAT:
+    case VM_PARAM_INT: {
+      double f;
+      if (!to_float(v, f)) wrong(decl.type == VM_PARAM_INT ? "an integer" : "a float");
+      if (decl.type == VM_PARAM_INT && f != std::floor(f))
+        reporter_.fail(where, "expected an integer for '" + decl.name + "' of '" + owner + "', found " + std::to_string(f));
+      p.value = f;
+      break;
+    }
+    case VM_PARAM_VECTOR: {
+      Vec3 x;
+      if (!to_vec3(v, x)) wrong("a vector");
+      p.value = x;
+      break;
+    }
+    case VM_PARAM_COLOR: {
+      Color5 c;
+      if (!to_color(v, c)) wrong("a colour");
+      p.value = c;
+      break;
+    }
+    case VM_PARAM_STRING: {
+      const auto* s = std::get_if<std::string>(&v);
+      if (!s) wrong("a string");
+      p.value = *s;
+      break;
+    }
+    case VM_PARAM_BOOL: {
+      double f;
+      if (!to_float(v, f)) wrong("a boolean");
+      p.value = f != 0.0;
+      break;
+    }
+  }
+  return p;
+}
+
+Parameter SceneBuilder::parameter(const ParameterDeclaration& decl, const std::string& owner, const EItem& item) {
+  if (decl.type == VM_PARAM_BOOL && item.args.empty()) {
+    // A flag alone means on.
+    return Parameter{decl.name, true, item.where, true};
+  }
+  if (item.args.empty())
+    reporter_.fail(item.after, "expected " + std::string(decl.type == VM_PARAM_FLOAT ? "a float"
+                                                        : decl.type == VM_PARAM_INT  ? "an integer"
+                                                        : decl.type == VM_PARAM_VECTOR ? "a vector"
+                                                        : decl.type == VM_PARAM_COLOR  ? "a colour"
+                                                        : decl.type == VM_PARAM_STRING ? "a string"
+                                                                                       : "a boolean") +
+                                   " after '" + item.keyword + "', found " + item.found);
+  if (item.args.size() > 1) reporter_.fail(item.arg_where[1], "too many values after '" + item.keyword + "'");
+  Parameter p = positional(decl, owner, item.args[0], item.arg_where[0]);
+  p.where = item.where;
+  return p;
+}
+
+void SceneBuilder::add_parameter(description::PluginCall& call, Parameter p) {
+  // Written twice: the later value wins, in the place of the first.
+  for (auto& existing : call.parameters)
+    if (existing.name == p.name) { existing = std::move(p); return; }
+  call.parameters.push_back(std::move(p));
+}
+
+/// A value in a plugin block whose declaration we do not have: typed by
+/// what it is.
+static ParameterValue untyped(const Value& v) {
+  if (const double* f = std::get_if<double>(&v)) return *f;
+  if (const Color5* c = std::get_if<Color5>(&v)) return *c;
+  if (const std::string* s = std::get_if<std::string>(&v)) return *s;
+  Vec3 x;
+  if (to_vec3(v, x)) return x;
+  return 0.0;
+}
+
+// ---------------------------------------------------------------- objects
+
+bool SceneBuilder::object_modifier(ObjectValue& object, const EItem& item) {
+  const std::string& k = item.keyword;
+  if (auto m = transform_item(item)) {
+    // Transforms after a texture move it too; the description's textures
+    // are uniform for now, so only the object transform is kept.
+    for (auto& part : object.parts) part.object.transform = *m * part.object.transform;
+    return true;
+  }
+  if (item.kind == EItem::Kind::Block && (k == "pigment" || k == "finish" || k == "texture")) {
+    for (auto& part : object.parts) {
+      description::Texture& t = part.object.texture;
+      if (!part.textured) t = default_texture_;
+      if (k == "pigment") t.pigment = pigment(item, t.pigment);
+      else if (k == "finish") t.finish = finish_block(item, t.finish);
+      else t = texture(item, t);
+      part.textured = true;
+    }
+    return true;
+  }
+  if (item.kind == EItem::Kind::Keyword) {
+    auto flag = [&] {
+      if (item.args.empty()) return true;
+      double f;
+      if (!to_float(item.args[0], f)) reporter_.fail(item.arg_where[0], "expected a boolean after '" + k + "'");
+      return f != 0.0;
+    };
+    if (k == "no_shadow") { const bool on = flag(); for (auto& p : object.parts) p.object.no_shadow = on; return true; }
+    if (k == "inverse") { for (auto& p : object.parts) p.object.inverse = !p.object.inverse; return true; }
+    if (k == "hollow" || k == "no_image" || k == "no_reflection" || k == "no_radiosity" || k == "double_illuminate") {
+      if (k != "hollow") reporter_.unsupported("'" + k + "'", item.where);
+      return true;
+    }
+  }
+  if (k == "bounded_by" || k == "clipped_by" || ignored_statement(k)) {
+    reporter_.unsupported("'" + k + "'", item.where);
+    return true;
+  }
+  return false;
+}
+
+ObjectValue SceneBuilder::primitive(const PluginDeclaration& decl, const EItem& block) {
+  ObjectPart part;
+  part.object.shape.keyword = decl.keyword;
+  part.object.shape.where = block.where;
+  part.object.texture = default_texture_;
+  std::vector<const ParameterDeclaration*> positionals;
+  for (const auto& p : decl.parameters)
+    if (p.positional) positionals.push_back(&p);
+  ObjectValue out;
+  out.parts.push_back(std::move(part));
+  std::size_t next = 0;
+  for (const auto& item : block.children) {
+    if (item.kind == EItem::Kind::Value) {
+      if (next >= positionals.size()) {
+        std::string names;
+        for (const auto* p : positionals) names += (names.empty() ? "" : ", ") + p->name;
+        reporter_.fail(item.where, "too many values in '" + decl.keyword + "': it takes " +
+                                       std::to_string(positionals.size()) + (names.empty() ? "" : " (" + names + ")"));
+      }
+      add_parameter(out.parts[0].object.shape, positional(*positionals[next], decl.keyword, item.args[0], item.where));
+      ++next;
+      continue;
+    }
+    if (const ParameterDeclaration* p = decl.find(item.keyword); p && !p->positional && item.kind == EItem::Kind::Keyword) {
+      add_parameter(out.parts[0].object.shape, parameter(*p, decl.keyword, item));
+      continue;
+    }
+    if (object_modifier(out, item)) continue;
+    reporter_.fail(item.where, "'" + decl.keyword + "' does not accept '" + item.keyword + "'; it accepts " +
+                                   accepted(decl, true));
+  }
+  return out;
+}
+
+ObjectValue SceneBuilder::object(const EItem& block) {
+  ObjectValue out;
+  bool have = false;
+  for (const auto& item : block.children) {
+    if (item.kind == EItem::Kind::Value && !have) {
+      const auto* o = std::get_if<ObjectValue>(&item.args[0]);
+      if (!o) reporter_.fail(item.where, "expected a declared object in 'object', found " + type_name(item.args[0]));
+      out = *o;
+      have = true;
+      continue;
+    }
+    if (item.kind == EItem::Kind::Block && !have && makes_value(item.keyword)) {
+      auto v = value_of(item);
+      if (v && std::holds_alternative<ObjectValue>(*v)) { out = std::get<ObjectValue>(*v); have = true; continue; }
+    }
+    if (!have) reporter_.fail(item.where, "expected an object first in 'object'");
+    if (object_modifier(out, item)) continue;
+    reporter_.fail(item.where, "'" + item.keyword + "' is not an object modifier");
+  }
+  if (!have) reporter_.fail(block.where, "'object' needs a declared object or a shape");
+  return out;
+}
+
+ObjectValue SceneBuilder::csg(const EItem& block) {
+  // A union is flattened into its children for now: its transforms and
+  // texture go to them (a texture only to children that have none).
+  if (block.keyword == "merge") reporter_.unsupported("'merge' (rendered as union)", block.where);
+  ObjectValue out;
+  std::vector<const EItem*> modifiers;
+  for (const auto& item : block.children) {
+    if (item.kind == EItem::Kind::Value) {
+      if (const auto* o = std::get_if<ObjectValue>(&item.args[0])) {
+        out.parts.insert(out.parts.end(), o->parts.begin(), o->parts.end());
+        continue;
+      }
+      reporter_.fail(item.where, "expected an object in '" + block.keyword + "', found " + type_name(item.args[0]));
+    }
+    if (item.kind == EItem::Kind::Block && makes_value(item.keyword) && item.keyword != "pigment" &&
+        item.keyword != "finish" && item.keyword != "texture" && item.keyword != "transform") {
+      auto v = value_of(item);
+      if (v) {
+        if (const auto* o = std::get_if<ObjectValue>(&*v)) {
+          out.parts.insert(out.parts.end(), o->parts.begin(), o->parts.end());
+          continue;
+        }
+        reporter_.fail(item.where, "'" + item.keyword + "' is not an object");
+      }
+      continue;
+    }
+    modifiers.push_back(&item);
+  }
+  for (const EItem* m : modifiers) {
+    if (!object_modifier(out, *m)) reporter_.fail(m->where, "'" + m->keyword + "' is not allowed in '" + block.keyword + "'");
+  }
+  return out;
+}
+
+// ---------------------------------------------------------------- camera, lights
+
+description::Camera SceneBuilder::camera(const EItem& block) {
+  description::Camera cam;
+  cam.projection.keyword = "perspective";
+  cam.projection.where = block.where;
+  const PluginDeclaration* decl = plugins_ ? plugins_->find(VM_PLUGIN_CAMERA, "perspective") : nullptr;
+  for (const auto& item : block.children) {
+    if (item.kind == EItem::Kind::Value) {
+      if (const auto* c = std::get_if<CameraValue>(&item.args[0])) {
+        cam = c->camera;
+        decl = plugins_ ? plugins_->find(VM_PLUGIN_CAMERA, cam.projection.keyword) : nullptr;
+        continue;
+      }
+      reporter_.fail(item.where, "expected a camera keyword in 'camera', found " + type_name(item.args[0]));
+    }
+    const std::string& k = item.keyword;
+    if (item.kind == EItem::Kind::Keyword && item.args.empty()) {
+      const PluginDeclaration* type = plugins_ ? plugins_->find(VM_PLUGIN_CAMERA, k) : nullptr;
+      if (type || k == "perspective") {
+        cam.projection.keyword = k;
+        decl = type;
+        continue;
+      }
+      if (k == "orthographic" || k == "fisheye" || k == "ultra_wide_angle" || k == "omnimax" ||
+          k == "panoramic" || k == "spherical" || k == "cylinder")
+        reporter_.fail(item.where, "camera type '" + k + "' is not available (no camera plugin provides it)");
+    }
+    if (auto m = transform_item(item)) { cam.transform = *m * cam.transform; continue; }
+    if (decl) {
+      if (const ParameterDeclaration* p = decl->find(k); p && !p->positional && item.kind == EItem::Kind::Keyword) {
+        add_parameter(cam.projection, parameter(*p, cam.projection.keyword, item));
+        continue;
+      }
+      reporter_.fail(item.where, "camera '" + cam.projection.keyword + "' does not accept '" + k + "'; it accepts " +
+                                     accepted(*decl, false) + ", and transformations");
+    }
+    if (item.kind == EItem::Kind::Keyword && !item.args.empty()) {
+      add_parameter(cam.projection, Parameter{k, untyped(item.args[0]), item.where, true});
+      continue;
+    }
+    reporter_.fail(item.where, "'" + k + "' is not allowed in 'camera'");
+  }
+  return cam;
+}
+
+description::Light SceneBuilder::light(const EItem& block) {
+  description::Light light;
+  light.emitter.keyword = "point";
+  light.emitter.where = block.where;
+  const PluginDeclaration* decl = plugins_ ? plugins_->find(VM_PLUGIN_LIGHT, "point") : nullptr;
+  std::vector<std::pair<Value, SourceLocation>> values;
+  for (const auto& item : block.children) {
+    if (item.kind == EItem::Kind::Value) {
+      if (const auto* l = std::get_if<LightValue>(&item.args[0]); l && values.empty()) {
+        light = l->light;
+        decl = plugins_ ? plugins_->find(VM_PLUGIN_LIGHT, light.emitter.keyword) : nullptr;
+        continue;
+      }
+      values.emplace_back(item.args[0], item.where);
+      continue;
+    }
+    const std::string& k = item.keyword;
+    if (item.kind == EItem::Kind::Keyword && item.args.empty() && plugins_ && plugins_->find(VM_PLUGIN_LIGHT, k)) {
+      light.emitter.keyword = k;
+      decl = plugins_->find(VM_PLUGIN_LIGHT, k);
+      continue;
+    }
+    if (auto m = transform_item(item)) { light.transform = *m * light.transform; continue; }
+    if (decl) {
+      if (const ParameterDeclaration* p = decl->find(k); p && !p->positional && item.kind == EItem::Kind::Keyword) {
+        add_parameter(light.emitter, parameter(*p, light.emitter.keyword, item));
+        continue;
+      }
+      reporter_.fail(item.where, "light '" + light.emitter.keyword + "' does not accept '" + k + "'; it accepts " +
+                                     accepted(*decl, false) + ", and transformations");
+    }
+    if (item.kind == EItem::Kind::Keyword) {
+      add_parameter(light.emitter, Parameter{k, item.args.empty() ? ParameterValue{true} : untyped(item.args[0]), item.where, true});
+      continue;
+    }
+    reporter_.fail(item.where, "'" + k + "' is not allowed in 'light_source'");
+  }
+  // Positional values: the light's location and colour.
+  std::vector<const ParameterDeclaration*> positionals;
+  if (decl)
+    for (const auto& p : decl->parameters)
+      if (p.positional) positionals.push_back(&p);
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    if (decl) {
+      if (i >= positionals.size())
+        reporter_.fail(values[i].second, "too many values in 'light_source': '" + light.emitter.keyword + "' takes " +
+                                             std::to_string(positionals.size()));
+      add_parameter(light.emitter, positional(*positionals[i], light.emitter.keyword, values[i].first, values[i].second));
+    } else {
+      add_parameter(light.emitter, Parameter{i == 0 ? "location" : i == 1 ? "color" : "value" + std::to_string(i),
+                                             untyped(values[i].first), values[i].second, true});
+    }
+  }
+  return light;
+}
+
+void SceneBuilder::global_settings(const EItem& block) {
+  for (const auto& item : block.children) {
+    const std::string& k = item.keyword;
+    if (k == "assumed_gamma") {
+      scene_.globals.assumed_gamma = one_float(item);
+      gamma_given_ = true;
+    } else if (k == "max_trace_level") {
+      const double f = one_float(item);
+      if (f < 1 || f != std::floor(f)) reporter_.fail(item.arg_where[0], "max_trace_level must be a whole number of at least 1");
+      scene_.globals.max_trace_level = static_cast<int>(f);
+    } else if (k == "adc_bailout") {
+      scene_.globals.adc_bailout = one_float(item);
+    } else if (k == "ambient_light") {
+      const Color5 c = one_color(item);
+      scene_.globals.ambient_light = Rgb(c.red, c.green, c.blue);
+    } else if (item.kind == EItem::Kind::Value) {
+      reporter_.fail(item.where, "unexpected value in 'global_settings'");
+    } else {
+      reporter_.unsupported("global setting '" + k + "'", item.where);
+    }
+  }
+}
+
+// ---------------------------------------------------------------- values and scene
+
+std::optional<Value> SceneBuilder::value_of(const EItem& block) {
+  const std::string& k = block.keyword;
+  if (k == "pigment") return Value{PigmentValue{pigment(block, default_texture_.pigment)}};
+  if (k == "finish") return Value{FinishValue{finish_block(block, default_texture_.finish)}};
+  if (k == "texture") return Value{TextureValue{texture(block, default_texture_)}};
+  if (k == "transform") return Value{TransformValue{transform_block(block)}};
+  if (k == "object") return Value{object(block)};
+  if (is_csg(k)) return Value{csg(block)};
+  if (k == "camera") return Value{CameraValue{camera(block)}};
+  if (k == "light_source") return Value{LightValue{light(block)}};
+  if (k == "color" || k == "colour") reporter_.fail(block.where, "'" + k + "' takes no braces");
+  if (plugins_)
+    if (const PluginDeclaration* decl = plugins_->find(VM_PLUGIN_PRIMITIVE, k)) return Value{primitive(*decl, block)};
+  if (ignored_statement(k)) {
+    reporter_.unsupported("'" + k + "'", block.where);
+    return std::nullopt;
+  }
+  if (k == "intersection" || k == "difference")
+    reporter_.fail(block.where, "'" + k + "' (CSG) is not supported yet");
+  if (plugins_) {
+    for (const auto& p : plugins_->plugins)
+      if (p.keyword == k)
+        reporter_.fail(block.where, "'" + k + "' is a " + kind_word(p.kind) + " plugin; it cannot be used here");
+  }
+  reporter_.fail(block.where, "'" + k + "' is not available: no plugin provides it");
+}
+
+void SceneBuilder::add(const EItem& item) {
+  if (item.kind == EItem::Kind::Value) {
+    if (std::holds_alternative<ObjectValue>(item.args[0]))
+      reporter_.fail(item.where, "a declared object is placed with 'object { Name }'");
+    reporter_.fail(item.where, "unexpected " + type_name(item.args[0]) + " at the top level of the scene");
+  }
+  if (item.kind == EItem::Kind::Keyword && item.children.empty() && item.args.empty()) {
+    reporter_.fail(item.where, "'" + item.keyword + "' is not a scene statement");
+  }
+  const std::string& k = item.keyword;
+  if (item.kind == EItem::Kind::Keyword) reporter_.fail(item.where, "'" + k + "' is not a scene statement");
+  if (k == "camera") {
+    if (camera_given_) reporter_.warn(item.where, "more than one camera; the last one is used");
+    scene_.camera = camera(item);
+    camera_given_ = true;
+    return;
+  }
+  if (k == "light_source") { scene_.lights.push_back(light(item)); return; }
+  if (k == "background") {
+    for (const auto& c : item.children) {
+      if (c.kind != EItem::Kind::Value) reporter_.fail(c.where, "expected a colour in 'background'");
+      Color5 color;
+      if (!to_color(c.args[0], color)) reporter_.fail(c.where, "expected a colour in 'background', found " + type_name(c.args[0]));
+      scene_.background = color;
+    }
+    return;
+  }
+  if (k == "global_settings") { global_settings(item); return; }
+  if (k == "pigment" || k == "finish" || k == "texture" || k == "transform")
+    reporter_.fail(item.where, "'" + k + "' must be inside an object (or declared)");
+  auto v = value_of(item);
+  if (!v) return;
+  if (auto* o = std::get_if<ObjectValue>(&*v)) {
+    for (auto& part : o->parts) scene_.objects.push_back(std::move(part.object));
+    return;
+  }
+  reporter_.fail(item.where, "'" + k + "' is not a scene statement");
+}
+
+description::Scene SceneBuilder::finish(double version, bool version_given, const SourceLocation& version_where) {
+  // POV-Ray 3.7 ("assumed_gamma", 3.4.1.1.3): without assumed_gamma a scene
+  // whose #version is 3.7 or later (or that has none) is linear, 1.0; an
+  // older scene keeps the legacy behaviour, gamma 2.2, with a warning.
+  if (!gamma_given_) {
+    if (version_given && version < 3.7 - 1e-9) {
+      scene_.globals.assumed_gamma = 2.2;
+      reporter_.warn(version_where,
+                     "assumed_gamma not specified in this pre-3.7 scene (#version " + std::to_string(version).substr(0, 4) +
+                         "); using the legacy assumed_gamma 2.2. Add 'global_settings { assumed_gamma 1.0 }' "
+                         "and '#version 3.7;' for linear colour");
+    } else {
+      scene_.globals.assumed_gamma = 1.0;
+    }
+  }
+  return std::move(scene_);
+}
+
+}  // namespace vermeer::lang

@@ -1,0 +1,66 @@
+#pragma once
+// Evaluated blocks to scene description data, by keyword: the language's
+// own statements (camera, light_source, object, union, pigment, finish,
+// texture, background, global_settings) and the plugins' keywords, typed by
+// their declarations (DESIGN-NOTES 4).
+
+#include "evaluated.hpp"
+#include "reporter.hpp"
+
+#include <vermeer/description/scene.hpp>
+#include <vermeer/plugin_declaration.hpp>
+
+#include <optional>
+
+namespace vermeer::lang {
+
+class SceneBuilder {
+ public:
+  SceneBuilder(Reporter& reporter, const PluginCatalog* plugins);
+
+  /// A top-level item: placed in the scene.
+  void add(const EItem& item);
+  /// A block as a value (`#declare X = sphere {...}`, a macro's result);
+  /// nullopt for statements that are not rendered yet (warned).
+  std::optional<Value> value_of(const EItem& block);
+  /// `#default { ... }`.
+  void set_default(const EItem& block);
+
+  /// The scene, with POV-Ray 3.7's assumed_gamma rule applied.
+  description::Scene finish(double version, bool version_given, const SourceLocation& version_where);
+
+  /// Whether `keyword` names a block this builder can turn into a value.
+  bool makes_value(const std::string& keyword) const;
+
+ private:
+  ObjectValue primitive(const PluginDeclaration& decl, const EItem& block);
+  ObjectValue object(const EItem& block);
+  ObjectValue csg(const EItem& block);
+  bool object_modifier(ObjectValue& object, const EItem& item);
+  description::Pigment pigment(const EItem& block, description::Pigment base);
+  description::Finish finish_block(const EItem& block, description::Finish base);
+  description::Texture texture(const EItem& block, description::Texture base);
+  description::Camera camera(const EItem& block);
+  description::Light light(const EItem& block);
+  void global_settings(const EItem& block);
+  std::optional<Mat4> transform_item(const EItem& item);
+  Mat4 transform_block(const EItem& block);
+  Parameter parameter(const ParameterDeclaration& decl, const std::string& owner, const EItem& item);
+  Parameter positional(const ParameterDeclaration& decl, const std::string& owner, const Value& value,
+                       const SourceLocation& where);
+  void add_parameter(description::PluginCall& call, Parameter p);
+  std::string accepted(const PluginDeclaration& decl, bool modifiers) const;
+
+  double one_float(const EItem& item);
+  Color5 one_color(const EItem& item);
+  const Value& one_value(const EItem& item);
+
+  Reporter& reporter_;
+  const PluginCatalog* plugins_;
+  description::Scene scene_;
+  description::Texture default_texture_;
+  bool camera_given_ = false;
+  bool gamma_given_ = false;
+};
+
+}  // namespace vermeer::lang

@@ -1,0 +1,63 @@
+#include "source_files.hpp"
+
+#include <fstream>
+#include <sstream>
+
+namespace vermeer::lang {
+
+int SourceFiles::add(std::string name, std::filesystem::path path, std::string text) {
+  files_.push_back({std::move(name), std::move(path), std::move(text)});
+  return static_cast<int>(files_.size()) - 1;
+}
+
+int SourceFiles::find(const std::string& name) const {
+  for (std::size_t i = 0; i < files_.size(); ++i)
+    if (files_[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
+std::string SourceFiles::line_text(const std::string& name, int line) const {
+  const int index = find(name);
+  if (index < 0 || line < 1) return {};
+  const std::string& text = files_[static_cast<std::size_t>(index)].text;
+  std::size_t start = 0;
+  for (int l = 1; l < line; ++l) {
+    start = text.find('\n', start);
+    if (start == std::string::npos) return {};
+    ++start;
+  }
+  std::size_t end = text.find('\n', start);
+  if (end == std::string::npos) end = text.size();
+  if (end > start && text[end - 1] == '\r') --end;
+  return text.substr(start, end - start);
+}
+
+std::optional<std::string> SourceFiles::read(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) return std::nullopt;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return std::nullopt;
+  std::ostringstream out;
+  out << in.rdbuf();
+  return out.str();
+}
+
+std::optional<std::filesystem::path> SourceFiles::find_include(
+    const std::string& name, const std::filesystem::path& including_folder,
+    const std::filesystem::path& scene_folder, const std::vector<std::filesystem::path>& library) {
+  const std::filesystem::path wanted(name);
+  std::error_code ec;
+  if (wanted.is_absolute()) {
+    if (std::filesystem::is_regular_file(wanted, ec)) return wanted;
+    return std::nullopt;
+  }
+  std::vector<std::filesystem::path> folders{including_folder, scene_folder};
+  folders.insert(folders.end(), library.begin(), library.end());
+  for (const auto& folder : folders) {
+    const auto candidate = folder.empty() ? wanted : folder / wanted;
+    if (std::filesystem::is_regular_file(candidate, ec)) return candidate;
+  }
+  return std::nullopt;
+}
+
+}  // namespace vermeer::lang
