@@ -135,6 +135,7 @@ Film RenderedScene::render(const RenderOptions& options, RenderStatistics& stats
     const AntialiasDecision decide(centres, width, height, options.antialias_threshold,
                                    built_.globals.assumed_gamma);
     const int depth = std::clamp(options.antialias_depth, 1, 9);
+    const double jitter = std::clamp(options.antialias_jitter, 0.0, 1.0);
     for_each_tile([&](int x, int y, RayCounters& local) {
       if (!decide.supersample(x, y)) return;
       const double step = 1.0 / depth;
@@ -144,8 +145,8 @@ Film RenderedScene::render(const RenderOptions& options, RenderStatistics& stats
           // default jitter 1.0), from the deterministic sampler.
           const uint32_t index = static_cast<uint32_t>(j * depth + i + 1);
           const Vec2 u = sampler.get_2d(static_cast<uint32_t>(x), static_cast<uint32_t>(y), index, 0);
-          const double fx = x + (i + u.x) * step;
-          const double fy = y + (j + u.y) * step;
+          const double fx = x + (i + 0.5 + jitter * (u.x - 0.5)) * step;
+          const double fy = y + (j + 0.5 + jitter * (u.y - 0.5)) * step;
           deposit(film, x, y, sample(fx, fy, width, height, local), local);
         }
     });

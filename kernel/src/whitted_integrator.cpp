@@ -8,6 +8,7 @@
 //   diffuse   C * Lc * diffuse * a * |N.L|^brilliance          (N.L > 0)
 //   phong     Lc * phong * (R.L)^phong_size, R the mirrored view ray
 //   specular  Lc * specular * (N.H)^(1/roughness), H halfway view/light
+//             (neither highlight for shadowless lights: POV-Ray's fill lights)
 //   reflect   reflection * traced colour of the mirrored ray
 //   transmit  (C f + t) * traced colour of the ray continued straight on
 // The normal is turned to face the incoming ray. A secondary ray whose
@@ -185,6 +186,9 @@ class Whitted final : public Integrator {
           f.diffuse * opacity;
       out += intensity * pigment * color;
     }
+    // A shadowless light is POV-Ray's "fill light": it gives diffuse light
+    // but no highlights (trace.cpp, ComputeOneDiffuseLight).
+    if (!light.casts_shadows) return out;
     if (f.phong > 0.0) {
       const Vec3 reflected = view - 2.0 * glm::dot(view, N) * N;
       const double c = glm::dot(reflected, L);

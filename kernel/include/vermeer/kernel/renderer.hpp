@@ -22,6 +22,9 @@ struct RenderOptions {
   bool antialias = false;    ///< POV-Ray +A
   double antialias_threshold = 0.3;
   int antialias_depth = 3;   ///< POV-Ray +R
+  /// POV-Ray +J: how far (in cells, 0..1) supersamples are jittered from
+  /// their grid cell's centre; 0 is POV-Ray's -J.
+  double antialias_jitter = 1.0;
   uint64_t seed = 0;
   /// Called now and then from render threads with the finished fraction.
   std::function<void(double)> progress;
