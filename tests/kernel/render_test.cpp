@@ -187,6 +187,51 @@ TEST(Render, MaxTraceLevelLimitsDepth) {
   EXPECT_GT(stats.rays.depth_limited, 0u);
 }
 
+TEST(Render, ShadowlessLightGivesDiffuseButNoHighlight) {
+  // POV-Ray's shadowless lights are fill lights: no phong, no specular.
+  description::Scene s = head_on_scene();
+  s.lights[0] = point_light({0, 0, -5}, rgb(1, 1, 1), true);
+  s.objects[0].texture.finish.phong = 0.5;
+  s.objects[0].texture.finish.specular = 0.25;
+  RenderOptions o;
+  o.width = 33;
+  o.height = 33;
+  const Film f = render(s, o);
+  EXPECT_NEAR(f.mean(16, 16).x, 0.7, 1e-6);
+}
+
+// The same scene scaled about a far-away point must give the same image:
+// shading has no distance falloff, and precision is spent near the camera
+// (float bounds relative to it, double everywhere else).
+description::Scene scaled(double k, Vec3 shift) {
+  description::Scene s;
+  s.camera = camera(shift + k * Vec3{0, 2, -6}, shift + k * Vec3{0, 0.5, 0});
+  s.lights.push_back(point_light(shift + k * Vec3{5, 8, -6}, rgb(1, 1, 1)));
+  s.objects.push_back(sphere(shift + k * Vec3{0, 1, 0}, k * 1.0, rgb(1, 0.4, 0.2)));
+  s.objects.push_back(sphere(shift + k * Vec3{-0.8, 0.4, -1.5}, k * 0.4, rgb(0.9, 0.9, 0.9)));
+  s.objects[1].texture.finish.reflection = Rgb{0.5};
+  description::Object floor;
+  floor.shape = test::call("plane", {test::param("normal", Vec3{0, 1, 0}), test::param("distance", shift.y)});
+  floor.texture.pigment.color = rgb(0.8, 0.8, 0.8);
+  s.objects.push_back(floor);
+  return s;
+}
+
+TEST(Render, ImageIsTheSameFromMicroToLandscapeScale) {
+  RenderOptions o;
+  o.width = 64;
+  o.height = 48;
+  const Film reference = render(scaled(1.0, Vec3{0}), o);
+  for (const auto& [k, shift] : {std::pair{1e-4, Vec3{0.3, 0.1, -0.2}}, std::pair{1e5, Vec3{3e6, 0, 2e6}}}) {
+    const Film f = render(scaled(k, shift), o);
+    int differing = 0;
+    for (int y = 0; y < o.height; ++y)
+      for (int x = 0; x < o.width; ++x) differing += glm::length(f.mean(x, y) - reference.mean(x, y)) > 1e-6;
+    // Silhouette pixels may flip; the interior must agree.
+    EXPECT_LE(differing, 3) << "scale " << k;
+  }
+}
+
 TEST(Render, CancelledRenderReportsIt) {
   std::atomic<bool> cancel{true};
   RenderOptions o;
