@@ -179,7 +179,11 @@ template <>
 struct compare_operator<true> : pad<sor<string<'<', '='>, string<'!', '='>, one<'<'>, one<'='>>> {};
 // Comparisons may backtrack: `<0,0,0> <1,1,1>` (two vectors, comma left
 // out) must not commit to a comparison.
-template <bool InVector> struct comparison : seq<sum, star<compare_operator<InVector>, sum>> {};
+/// `<` starts a comparison only where it does not start a vector literal
+/// (a lookahead without commit points).
+struct vector_ahead : seq<vector_open, expression<true>, star<comma, expression<true>>, vector_close> {};
+template <bool InVector> struct comparison_step : seq<not_at<vector_ahead>, compare_operator<InVector>, sum> {};
+template <bool InVector> struct comparison : seq<sum, star<comparison_step<InVector>>> {};
 
 struct and_operator : sym<'&'> {};
 template <bool InVector> struct and_operand : seq<comparison<InVector>> {};

@@ -30,11 +30,28 @@ struct selector
               g::d_version, g::d_if, g::d_ifdef, g::d_ifndef, g::d_switch, g::d_break, g::d_while,
               g::d_for, g::d_macro, g::d_debug, g::d_warning, g::d_error, g::d_default,
               g::elseif_clause, g::else_clause, g::case_clause, g::range_clause, g::switch_else,
-              g::macro_body>,
+              g::macro_body, g::block_body, g::bracket_body, g::directive>,
           pt::fold_one::on<g::unary, g::product, g::sum, g::comparison<false>, g::comparison<true>,
                            g::conjunction<false>, g::conjunction<true>, g::disjunction<false>,
                            g::disjunction<true>, g::conditional<false>, g::conditional<true>,
                            g::postfix>> {};
+
+/// The nesting-guarded rules are selected only so that the control sees
+/// them (PEGTL's parse tree calls the control's hooks for selected rules);
+/// their nodes are transparent: their children move up into the parent.
+/// Recursion here is bounded by the nesting limit the parse enforced.
+void splice(Node& n) {
+  std::vector<std::unique_ptr<Node>> out;
+  for (auto& c : n.children) {
+    splice(*c);
+    if (c->is_type<g::block_body>() || c->is_type<g::bracket_body>() || c->is_type<g::directive>()) {
+      for (auto& cc : c->children) out.push_back(std::move(cc));
+    } else {
+      out.push_back(std::move(c));
+    }
+  }
+  n.children = std::move(out);
+}
 
 class Converter {
  public:
@@ -346,6 +363,7 @@ std::shared_ptr<const ast::ItemList> parse_items(const ParseInput& input, const 
   try {
     auto root = pt::parse<grammar::file, selector, tao::pegtl::nothing, grammar::control>(in, ctx);
     if (!root) throw ParseFailure{"syntax error", {input.name, 1, 1}};
+    splice(*root);
     return std::make_shared<const ast::ItemList>(Converter(input).items(*root));
   } catch (const tao::pegtl::parse_error& e) {
     const auto& p = e.positions().front();

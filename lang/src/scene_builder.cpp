@@ -308,7 +308,7 @@ static ParameterValue untyped(const Value& v) {
 
 // ---------------------------------------------------------------- objects
 
-bool SceneBuilder::object_modifier(ObjectValue& object, const EItem& item) {
+bool SceneBuilder::object_modifier(ObjectValue& object, const EItem& item, bool csg_texture) {
   const std::string& k = item.keyword;
   if (auto m = transform_item(item)) {
     // Transforms after a texture move it too; the description's textures
@@ -318,6 +318,8 @@ bool SceneBuilder::object_modifier(ObjectValue& object, const EItem& item) {
   }
   if (item.kind == EItem::Kind::Block && (k == "pigment" || k == "finish" || k == "texture")) {
     for (auto& part : object.parts) {
+      // A CSG's texture goes only to children that have none.
+      if (csg_texture && part.textured) continue;
       description::Texture& t = part.object.texture;
       if (!part.textured) t = default_texture_;
       if (k == "pigment") t.pigment = pigment(item, t.pigment);
@@ -434,7 +436,7 @@ ObjectValue SceneBuilder::csg(const EItem& block) {
     modifiers.push_back(&item);
   }
   for (const EItem* m : modifiers) {
-    if (!object_modifier(out, *m)) reporter_.fail(m->where, "'" + m->keyword + "' is not allowed in '" + block.keyword + "'");
+    if (!object_modifier(out, *m, true)) reporter_.fail(m->where, "'" + m->keyword + "' is not allowed in '" + block.keyword + "'");
   }
   return out;
 }

@@ -36,7 +36,7 @@ class SceneBuilder {
   ObjectValue primitive(const PluginDeclaration& decl, const EItem& block);
   ObjectValue object(const EItem& block);
   ObjectValue csg(const EItem& block);
-  bool object_modifier(ObjectValue& object, const EItem& item);
+  bool object_modifier(ObjectValue& object, const EItem& item, bool csg_texture = false);
   description::Pigment pigment(const EItem& block, description::Pigment base);
   description::Finish finish_block(const EItem& block, description::Finish base);
   description::Texture texture(const EItem& block, description::Texture base);

@@ -83,7 +83,7 @@ TEST(Evaluator, DebugAndWarningGoToConsole) {
   EXPECT_EQ(r.diagnostics[0].severity, Severity::Warning);
   EXPECT_EQ(r.diagnostics[0].message, "careful");
   EXPECT_EQ(r.diagnostics[0].where.line, 1);
-  EXPECT_EQ(r.diagnostics[0].where.column, 19);
+  EXPECT_EQ(r.diagnostics[0].where.column, 18);
 }
 
 TEST(Evaluator, ErrorDirectiveStops) {

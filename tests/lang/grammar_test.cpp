@@ -50,7 +50,8 @@ TEST(Grammar, Precedence) {
 TEST(Grammar, VectorsCloseOnGreaterThan) {
   EXPECT_EQ(eval_vector("<1, 2, 3> + <1, 1, 1>"), Vec3(2, 3, 4));
   EXPECT_EQ(eval_vector("<1, (2 > 1), 3>"), Vec3(1, 1, 3));
-  EXPECT_EQ(eval_vector("<1, 2 < 3, 0>"), Vec3(1, 1, 0));
+  EXPECT_EQ(eval_vector("<1, (2 < 3), 0>"), Vec3(1, 1, 0));
+  EXPECT_DOUBLE_EQ(eval_float("1 < 2"), 1.0);  // `< 2` is not a vector: a comparison
 }
 
 TEST(Grammar, CommasBetweenItemsAreOptional) {

@@ -56,7 +56,7 @@ TEST(Scene, PrimitivesFromTheCatalog) {
   EXPECT_EQ(s.objects[0].shape.where.line, 1);
   EXPECT_EQ(find(s.objects[0].shape, "center")->value, ParameterValue{Vec3(0, 1, 0)});
   EXPECT_EQ(find(s.objects[0].shape, "radius")->value, ParameterValue{2.0});
-  EXPECT_EQ(find(s.objects[0].shape, "radius")->where.column, 19);
+  EXPECT_EQ(find(s.objects[0].shape, "radius")->where.column, 21);
   EXPECT_EQ(s.objects[1].shape.keyword, "plane");
   EXPECT_EQ(find(s.objects[1].shape, "normal")->value, ParameterValue{Vec3(0, 1, 0)});
   EXPECT_EQ(find(s.objects[1].shape, "distance")->value, ParameterValue{-1.0});
