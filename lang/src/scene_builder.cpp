@@ -14,7 +14,9 @@ bool is_csg(const std::string& k) { return k == "union" || k == "merge"; }
 bool ignored_statement(const std::string& k) {
   return k == "fog" || k == "media" || k == "sky_sphere" || k == "rainbow" || k == "photons" ||
          k == "radiosity" || k == "light_group" || k == "material" || k == "interior" ||
-         k == "normal" || k == "interior_texture";
+         k == "normal" || k == "interior_texture" || k == "color_map" || k == "colour_map" ||
+         k == "pigment_map" || k == "normal_map" || k == "texture_map" || k == "slope_map" ||
+         k == "material_map" || k == "density";
 }
 
 std::string kind_word(vm_plugin_kind k) { return to_string(k); }
