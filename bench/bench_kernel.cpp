@@ -9,17 +9,19 @@
 
 #include <benchmark/benchmark.h>
 
+#include <memory>
+
 namespace {
 
 using namespace vermeer;
 
 const PluginRegistry& registry() {
-  static PluginRegistry plugins = [] {
-    PluginRegistry r;
-    r.load_directory(VERMEER_PLUGIN_BUILD_DIR);
+  static const auto plugins = [] {
+    auto r = std::make_unique<PluginRegistry>();
+    r->load_directory(VERMEER_PLUGIN_BUILD_DIR);
     return r;
   }();
-  return plugins;
+  return *plugins;
 }
 
 Parameter given(const std::string& name, ParameterValue value) {

@@ -164,6 +164,7 @@ int run_pipeline(const RenderRequest& request, PipelineMode mode, const Pipeline
     stats.output = output_path(request);
     OutputOptions output;
     output.assumed_gamma = loaded.scene->globals.assumed_gamma;
+    output.gamma_correction = loaded.scene->globals.gamma_correction;
     output.file_gamma = request.file_gamma;
     output.alpha = request.alpha;
     output.bits_per_channel = request.bits_per_channel;

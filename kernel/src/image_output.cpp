@@ -42,11 +42,17 @@ void remove_quietly(const std::filesystem::path& path) {
   std::filesystem::remove(path, ignored);
 }
 
+/// A film value as the file's channel value before quantisation.
+double file_value(double value, bool float_file, const OutputOptions& options) {
+  if (!options.gamma_correction) return value;
+  const double linear = gamma::decode_working(value, options.assumed_gamma);
+  return float_file ? linear : gamma::encode_file(linear, options.file_gamma);
+}
+
 }  // namespace
 
 double encode_channel(double value, const OutputOptions& options) {
-  const double linear = gamma::decode_working(value, options.assumed_gamma);
-  return static_cast<double>(gamma::quantize(gamma::encode_file(linear, options.file_gamma), 255));
+  return static_cast<double>(gamma::quantize(file_value(value, false, options), 255));
 }
 
 void write_image(const Film& film, const std::filesystem::path& path, const OutputOptions& options) {
@@ -66,7 +72,7 @@ void write_image(const Film& film, const std::filesystem::path& path, const Outp
                                                                : OIIO::TypeDesc::UINT8;
   OIIO::ImageSpec spec(w, h, channels, type);
   if (options.alpha) spec.alpha_channel = 3;
-  if (!linear_file && options.file_gamma <= 0.0) spec.attribute("oiio:ColorSpace", "sRGB");
+  if (!linear_file && options.gamma_correction && options.file_gamma <= 0.0) spec.attribute("oiio:ColorSpace", "sRGB");
 
   const unsigned max_value = options.bits_per_channel == 16 ? 65535u : 255u;
   std::vector<float> fpixels;
@@ -80,12 +86,11 @@ void write_image(const Film& film, const std::filesystem::path& path, const Outp
       const size_t base = (static_cast<size_t>(y) * static_cast<size_t>(w) + static_cast<size_t>(x)) *
                           static_cast<size_t>(channels);
       for (int k = 0; k < 3; ++k) {
-        const double linear = gamma::decode_working(c[k], options.assumed_gamma);
+        const double v = file_value(c[k], linear_file, options);
         if (linear_file)
-          fpixels[base + k] = static_cast<float>(linear);
+          fpixels[base + k] = static_cast<float>(v);
         else
-          ipixels[base + k] =
-              static_cast<uint16_t>(gamma::quantize(gamma::encode_file(linear, options.file_gamma), max_value));
+          ipixels[base + k] = static_cast<uint16_t>(gamma::quantize(v, max_value));
       }
       if (options.alpha) {
         const double a = std::clamp(film.alpha(x, y), 0.0, 1.0);

@@ -393,16 +393,26 @@ std::vector<fs::path> PluginRegistry::default_search_path(const fs::path& execut
     fs::path self = fs::read_symlink("/proc/self/exe", ec);
     if (!ec) binary = self;
   }
+  std::vector<fs::path> builtin_candidates;
   if (binary.has_parent_path()) {
     std::error_code ec;
     fs::path absolute = fs::absolute(binary, ec);
     const fs::path dir = (ec ? binary : absolute).parent_path();
-    add(dir / "plugins");
-    add(dir / ".." / "lib" / "vermeer" / "plugins");
+    builtin_candidates.push_back(dir / "plugins");
+    builtin_candidates.push_back(dir / ".." / "lib" / "vermeer" / "plugins");
   }
 #ifdef VERMEER_INSTALL_PLUGIN_DIR
-  add(VERMEER_INSTALL_PLUGIN_DIR);
+  builtin_candidates.emplace_back(VERMEER_INSTALL_PLUGIN_DIR);
 #endif
+  // One built-in folder only: see the header.
+  for (const auto& candidate : builtin_candidates) {
+    std::error_code ec;
+    if (fs::is_directory(candidate, ec)) {
+      add(candidate);
+      break;
+    }
+  }
+  if (out.empty() && !builtin_candidates.empty()) add(builtin_candidates.front());
   if (const char* env = std::getenv("VERMEER_PLUGIN_PATH")) {
     std::string_view rest = env;
     while (!rest.empty()) {

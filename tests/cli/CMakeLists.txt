@@ -3,3 +3,6 @@ vermeer_add_test(image_metrics_test SOURCES test_image_metrics.cpp LIBS vermeer_
 vermeer_add_test(command_line_test SOURCES test_command_line.cpp LIBS vermeer_cli_lib vermeer_test_support)
 target_compile_definitions(command_line_test PRIVATE VERMEER_EXECUTABLE="$<TARGET_FILE:vermeer>")
 add_dependencies(command_line_test vermeer)
+vermeer_add_test(scene_errors_test SOURCES test_scene_errors.cpp LIBS vermeer_test_support)
+target_compile_definitions(scene_errors_test PRIVATE VERMEER_EXECUTABLE="$<TARGET_FILE:vermeer>")
+add_dependencies(scene_errors_test vermeer)

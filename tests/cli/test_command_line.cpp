@@ -125,8 +125,8 @@ TEST_F(CommandLine, SceneErrorWritesNoOutputAndLeavesAnExistingFileAlone) {
   write("keep.png", "not really a png, but it must survive");
   const auto r = vermeer({"+Ibad.pov", "+Okeep.png", "+W8", "+H8"});
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_NE(r.err.find("bad.pov:1:"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find(": error: "), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.substr(0, r.err.find('\n')),
+            "bad.pov:2:1: error: expected '}' to close 'sphere' opened at 1:1, found end of file");
   EXPECT_EQ(read(dir_ / "keep.png"), "not really a png, but it must survive");
   for (const auto& entry : fs::directory_iterator(dir_))
     EXPECT_TRUE(entry.path().filename() == "bad.pov" || entry.path().filename() == "keep.png")

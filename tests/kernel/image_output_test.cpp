@@ -55,6 +55,14 @@ TEST(EncodeChannel, AssumedGammaDecodesFirst) {
   EXPECT_EQ(encode_channel(0.5, o), 55);
 }
 
+TEST(EncodeChannel, GammaCorrectionOffWritesValuesAsGiven) {
+  OutputOptions o;  // sRGB file, but a pre-3.7 scene turned correction off
+  o.gamma_correction = false;
+  EXPECT_EQ(encode_channel(0.5, o), 128);
+  EXPECT_EQ(encode_channel(0.2, o), 51);
+  EXPECT_EQ(encode_channel(1.5, o), 255);  // still clipped
+}
+
 TEST(WriteImage, RoundTripThroughOpenImageIO) {
   Film film(3, 2);
   film.add_sample(0, 0, Rgb{1, 0, 0});

@@ -171,11 +171,14 @@ TEST(Evaluator, IncludeColorsInc) {
 
 TEST(Evaluator, VersionAndAssumedGamma) {
   EXPECT_DOUBLE_EQ(scene("").globals.assumed_gamma, 1.0);
+  EXPECT_TRUE(scene("").globals.gamma_correction);
   EXPECT_DOUBLE_EQ(scene("#version 3.7;").globals.assumed_gamma, 1.0);
   EXPECT_DOUBLE_EQ(scene("#version 3.5; global_settings { assumed_gamma 1.8 }").globals.assumed_gamma, 1.8);
+  EXPECT_TRUE(scene("#version 3.5; global_settings { assumed_gamma 1.8 }").globals.gamma_correction);
+  // A pre-3.7 scene without assumed_gamma: POV-Ray 3.7 turns gamma correction off.
   LoadResult r = load("#version 3.6;");
   ASSERT_TRUE(r.ok());
-  EXPECT_DOUBLE_EQ(r.scene->globals.assumed_gamma, 2.2);
+  EXPECT_FALSE(r.scene->globals.gamma_correction);
   ASSERT_EQ(r.diagnostics.size(), 1u);
   EXPECT_EQ(r.diagnostics[0].severity, Severity::Warning);
   EXPECT_NE(r.diagnostics[0].message.find("assumed_gamma"), std::string::npos);

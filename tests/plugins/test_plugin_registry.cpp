@@ -289,20 +289,52 @@ class ScopedEnvironment {
   bool had_ = false;
 };
 
-TEST(DefaultSearchPath, BesideTheExecutableThenTheInstallPrefix) {
+/// A fake prefix: <root>/bin/vermeer with the given plugin folders made.
+struct FakePrefix {
+  explicit FakePrefix(bool build_tree, bool install) {
+    root = fs::temp_directory_path() / ("vermeer-prefix-" + std::to_string(getpid()) + "-" +
+                                        std::to_string(build_tree) + std::to_string(install));
+    fs::remove_all(root);
+    fs::create_directories(root / "bin");
+    if (build_tree) fs::create_directories(root / "bin" / "plugins");
+    if (install) fs::create_directories(root / "lib" / "vermeer" / "plugins");
+  }
+  ~FakePrefix() { fs::remove_all(root); }
+  fs::path executable() const { return root / "bin" / "vermeer"; }
+  fs::path root;
+};
+
+TEST(DefaultSearchPath, PrefersTheFolderBesideTheExecutable) {
   ScopedEnvironment env("VERMEER_PLUGIN_PATH", nullptr);
-  const auto path = PluginRegistry::default_search_path("/opt/vermeer/bin/vermeer");
-  const std::vector<fs::path> expected{"/opt/vermeer/bin/plugins", "/opt/vermeer/lib/vermeer/plugins",
-                                       fs::path(VERMEER_TEST_INSTALL_PLUGIN_DIR).lexically_normal()};
+  FakePrefix prefix(true, true);
+  const auto path = PluginRegistry::default_search_path(prefix.executable());
+  const std::vector<fs::path> expected{(prefix.root / "bin" / "plugins").lexically_normal()};
+  EXPECT_EQ(path, expected);
+}
+
+TEST(DefaultSearchPath, ThenTheInstallLayoutBesideTheExecutable) {
+  ScopedEnvironment env("VERMEER_PLUGIN_PATH", nullptr);
+  FakePrefix prefix(false, true);
+  const auto path = PluginRegistry::default_search_path(prefix.executable());
+  const std::vector<fs::path> expected{(prefix.root / "lib" / "vermeer" / "plugins").lexically_normal()};
+  EXPECT_EQ(path, expected);
+}
+
+TEST(DefaultSearchPath, WhenNoBuiltInFolderExistsTheFirstCandidateIsListed) {
+  ScopedEnvironment env("VERMEER_PLUGIN_PATH", nullptr);
+  if (fs::is_directory(VERMEER_TEST_INSTALL_PLUGIN_DIR)) GTEST_SKIP() << "an install exists at " << VERMEER_TEST_INSTALL_PLUGIN_DIR;
+  FakePrefix prefix(false, false);
+  const auto path = PluginRegistry::default_search_path(prefix.executable());
+  const std::vector<fs::path> expected{(prefix.root / "bin" / "plugins").lexically_normal()};
   EXPECT_EQ(path, expected);
 }
 
 TEST(DefaultSearchPath, AppendsEachEntryOfTheEnvironmentWithoutDuplicates) {
-  ScopedEnvironment env("VERMEER_PLUGIN_PATH", "/a/plugins::/b/more/:/a/plugins:/opt/vermeer/bin/plugins");
-  const auto path = PluginRegistry::default_search_path("/opt/vermeer/bin/vermeer");
-  const std::vector<fs::path> expected{"/opt/vermeer/bin/plugins", "/opt/vermeer/lib/vermeer/plugins",
-                                       fs::path(VERMEER_TEST_INSTALL_PLUGIN_DIR).lexically_normal(), "/a/plugins",
-                                       "/b/more"};
+  FakePrefix prefix(true, false);
+  const std::string beside = (prefix.root / "bin" / "plugins").string();
+  ScopedEnvironment env("VERMEER_PLUGIN_PATH", ("/a/plugins::/b/more/:/a/plugins:" + beside).c_str());
+  const auto path = PluginRegistry::default_search_path(prefix.executable());
+  const std::vector<fs::path> expected{fs::path(beside).lexically_normal(), "/a/plugins", "/b/more"};
   EXPECT_EQ(path, expected);
 }
 

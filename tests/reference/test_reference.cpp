@@ -75,6 +75,8 @@ std::string tail(const std::string& text, size_t n = 2000) {
   return text.size() > n ? text.substr(text.size() - n) : text;
 }
 
+void PrintTo(const ReferenceScene& scene, std::ostream* os) { *os << scene.name; }
+
 class Reference : public ::testing::TestWithParam<ReferenceScene> {};
 
 TEST_P(Reference, MatchesPovray) {

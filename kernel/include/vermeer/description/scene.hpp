@@ -68,6 +68,9 @@ struct Light {
 
 struct GlobalSettings {
   double assumed_gamma = 1.0;  ///< final value after POV-Ray 3.7's #version rule
+  /// False for a pre-3.7 scene without assumed_gamma: POV-Ray 3.7 then turns
+  /// gamma correction off, and colour values go to the file as they are.
+  bool gamma_correction = true;
   int max_trace_level = 5;
   double adc_bailout = 1.0 / 255.0;
   Rgb ambient_light{1.0};

@@ -12,6 +12,9 @@ namespace vermeer {
 
 struct OutputOptions {
   double assumed_gamma = 1.0;  ///< from the scene description's globals
+  /// False: write values as they are, with no gamma decoding or encoding
+  /// (POV-Ray 3.7 on a pre-3.7 scene without assumed_gamma).
+  bool gamma_correction = true;
   /// The file's gamma; <= 0 means the sRGB transfer curve (POV-Ray's
   /// default File_Gamma). Float formats (EXR, HDR) are always linear.
   double file_gamma = 0.0;

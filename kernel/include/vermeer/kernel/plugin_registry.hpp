@@ -28,9 +28,13 @@ class PluginRegistry {
   PluginRegistry(const PluginRegistry&) = delete;
   PluginRegistry& operator=(const PluginRegistry&) = delete;
 
-  /// The folders searched by default, in order: the `plugins` folder beside
-  /// the executable, the install prefix's plugin folder, then each entry
-  /// of VERMEER_PLUGIN_PATH (colon-separated).
+  /// The folders searched by default, in order: the built-in plugins'
+  /// folder, then each entry of VERMEER_PLUGIN_PATH (colon-separated).
+  /// The built-in folder is the first that exists of: `plugins` beside the
+  /// executable (a build tree), `../lib/vermeer/plugins` beside it (an
+  /// install), the configured install prefix's. Only one is taken: a build
+  /// tree and an install hold the same built-ins, which would otherwise
+  /// clash as duplicate keywords. When none exists, the first is listed.
   static std::vector<std::filesystem::path> default_search_path(const std::filesystem::path& executable);
 
   /// Loads every `.so` in a folder (a missing folder is skipped). Throws
