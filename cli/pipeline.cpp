@@ -120,6 +120,7 @@ int run_pipeline(const RenderRequest& request, PipelineMode mode, const Pipeline
   options.antialias = request.antialias;
   options.antialias_threshold = request.antialias_threshold;
   options.antialias_depth = request.antialias_depth;
+  options.antialias_jitter = request.antialias_jitter;
 
   std::unique_ptr<KernelScene> scene;
   const auto build_start = Clock::now();

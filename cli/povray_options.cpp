@@ -169,7 +169,9 @@ void apply_switch(const std::string& argument, RenderRequest& request) {
       request.antialias_depth = parse_positive_int(body.substr(1), "+R");
       return;
     case 'J':
-      if (on) unsupported(request, "antialias jitter (+J)");
+      request.antialias_jitter = on ? (body.size() > 1 ? parse_number(body.substr(1), "+J amount") : 1.0) : 0.0;
+      if (request.antialias_jitter < 0 || request.antialias_jitter > 1)
+        throw OptionError("+J amount must be between 0 and 1");
       return;
     case 'F':
       request.write_output = on;
@@ -212,7 +214,8 @@ void apply_ini_setting(const std::string& raw_name, const std::string& raw_value
   else if (name == "antialias_threshold") request.antialias_threshold = parse_number(value, "Antialias_Threshold");
   else if (name == "antialias_depth") request.antialias_depth = parse_positive_int(value, "Antialias_Depth");
   else if (name == "sampling_method") apply_switch("+AM" + value, request);
-  else if (name == "jitter") { if (parse_bool(value, "Jitter")) unsupported(request, "Jitter"); }
+  else if (name == "jitter") request.antialias_jitter = parse_bool(value, "Jitter") ? 1.0 : 0.0;
+  else if (name == "jitter_amount") request.antialias_jitter = parse_number(value, "Jitter_Amount");
   else if (name == "library_path") request.library_paths.emplace_back(value);
   else if (name == "output_file_type") apply_output_type(value, request);
   else if (name == "output_to_file") request.write_output = parse_bool(value, "Output_To_File");

@@ -21,6 +21,7 @@ struct RenderRequest {
   bool antialias = false;
   double antialias_threshold = 0.3;
   int antialias_depth = 3;
+  double antialias_jitter = 1.0;  ///< POV-Ray's default: jitter on, amount 1 (+J / -J)
   int threads = 0;  ///< 0: all cores
   std::vector<std::filesystem::path> library_paths;
   std::vector<std::filesystem::path> plugin_paths;

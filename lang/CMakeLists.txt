@@ -10,6 +10,8 @@ add_library(vermeer_lang STATIC
   src/load.cpp
   src/parser.cpp
   src/scene_builder.cpp
+  src/scene_builder_camera_light.cpp
+  src/scene_builder_textures.cpp
   src/source_files.cpp
   src/transforms.cpp
   src/values.cpp)

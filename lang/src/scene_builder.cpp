@@ -1,5 +1,6 @@
 #include "scene_builder.hpp"
 
+#include "scene_builder_internal.hpp"
 #include "transforms.hpp"
 
 #include <cmath>
@@ -9,8 +10,10 @@ namespace {
 
 bool is_csg(const std::string& k) { return k == "union" || k == "merge"; }
 
-// Whole statements of real POV-Ray syntax that are not rendered yet: a
-// warning, and the scene goes on.
+std::string kind_word(vm_plugin_kind k) { return to_string(k); }
+
+}  // namespace
+
 bool ignored_statement(const std::string& k) {
   return k == "fog" || k == "media" || k == "sky_sphere" || k == "rainbow" || k == "photons" ||
          k == "radiosity" || k == "light_group" || k == "material" || k == "interior" ||
@@ -19,9 +22,14 @@ bool ignored_statement(const std::string& k) {
          k == "material_map" || k == "density";
 }
 
-std::string kind_word(vm_plugin_kind k) { return to_string(k); }
-
-}  // namespace
+ParameterValue untyped(const Value& v) {
+  if (const double* f = std::get_if<double>(&v)) return *f;
+  if (const Color5* c = std::get_if<Color5>(&v)) return *c;
+  if (const std::string* s = std::get_if<std::string>(&v)) return *s;
+  Vec3 x;
+  if (to_vec3(v, x)) return x;
+  return 0.0;
+}
 
 SceneBuilder::SceneBuilder(Reporter& reporter, const PluginCatalog* plugins)
     : reporter_(reporter), plugins_(plugins) {
@@ -115,104 +123,6 @@ Mat4 SceneBuilder::transform_block(const EItem& block) {
   return m;
 }
 
-// ---------------------------------------------------------------- textures
-
-description::Pigment SceneBuilder::pigment(const EItem& block, description::Pigment base) {
-  base.where = block.where;
-  for (const auto& item : block.children) {
-    if (item.kind == EItem::Kind::Value) {
-      const Value& v = item.args[0];
-      if (const auto* p = std::get_if<PigmentValue>(&v)) { base = p->pigment; base.where = block.where; continue; }
-      Color5 c;
-      if (!to_color(v, c)) reporter_.fail(item.where, "expected a colour in 'pigment', found " + type_name(v));
-      base.color = c;
-      continue;
-    }
-    if (transform_item(item)) continue;  // a uniform colour does not move
-    if (item.keyword == "quick_color" || item.keyword == "quick_colour") continue;
-    // Patterns: the first colour given stands in for the pattern.
-    reporter_.unsupported("pigment pattern '" + item.keyword + "'", item.where);
-    if (item.kind == EItem::Kind::Keyword && !item.args.empty()) {
-      Color5 c;
-      if (to_color(item.args[0], c)) base.color = c;
-    }
-  }
-  return base;
-}
-
-description::Finish SceneBuilder::finish_block(const EItem& block, description::Finish base) {
-  base.where = block.where;
-  auto rgb = [](const Color5& c) { return Rgb(c.red, c.green, c.blue); };
-  auto float_or_color = [&](const EItem& item) -> Rgb {
-    const Value& v = one_value(item);
-    if (const double* f = std::get_if<double>(&v)) return Rgb(*f);
-    Color5 c;
-    if (!to_color(v, c)) reporter_.fail(item.arg_where[0], "expected a float or colour after '" + item.keyword + "', found " + type_name(v));
-    return rgb(c);
-  };
-  for (const auto& item : block.children) {
-    const std::string& k = item.keyword;
-    if (item.kind == EItem::Kind::Value) {
-      if (const auto* f = std::get_if<FinishValue>(&item.args[0])) { base = f->finish; base.where = block.where; continue; }
-      reporter_.fail(item.where, "expected a finish keyword in 'finish', found " + type_name(item.args[0]));
-    }
-    if (item.kind == EItem::Kind::Block) {
-      if (k == "reflection") {
-        // reflection { [colour_min,] colour_max ... }: the first value for now.
-        for (const auto& r : item.children)
-          if (r.kind == EItem::Kind::Value) {
-            Color5 c;
-            if (to_color(r.args[0], c)) base.reflection = rgb(c);
-            break;
-          }
-        continue;
-      }
-      reporter_.unsupported("finish block '" + k + "'", item.where);
-      continue;
-    }
-    if (k == "ambient") base.ambient = float_or_color(item);
-    else if (k == "emission") base.emission = float_or_color(item);
-    else if (k == "reflection") base.reflection = float_or_color(item);
-    else if (k == "diffuse") base.diffuse = one_float(item);
-    else if (k == "brilliance") base.brilliance = one_float(item);
-    else if (k == "phong") base.phong = one_float(item);
-    else if (k == "phong_size") base.phong_size = one_float(item);
-    else if (k == "specular") base.specular = one_float(item);
-    else if (k == "roughness") base.roughness = one_float(item);
-    else if (k == "metallic" || k == "conserve_energy" || k == "fresnel" || k == "irid" || k == "crand" ||
-             k == "subsurface")
-      reporter_.unsupported("finish '" + k + "'", item.where);
-    else
-      reporter_.fail(item.where, "'" + k + "' is not a finish keyword");
-  }
-  return base;
-}
-
-description::Texture SceneBuilder::texture(const EItem& block, description::Texture base) {
-  for (const auto& item : block.children) {
-    if (item.kind == EItem::Kind::Value) {
-      if (const auto* t = std::get_if<TextureValue>(&item.args[0])) { base = t->texture; continue; }
-      reporter_.fail(item.where, "expected a texture in 'texture', found " + type_name(item.args[0]));
-    }
-    if (item.kind == EItem::Kind::Block && item.keyword == "pigment") base.pigment = pigment(item, base.pigment);
-    else if (item.kind == EItem::Kind::Block && item.keyword == "finish") base.finish = finish_block(item, base.finish);
-    else if (transform_item(item)) continue;  // a texture transform; uniform textures do not move
-    else if (ignored_statement(item.keyword)) reporter_.unsupported("'" + item.keyword + "'", item.where);
-    else reporter_.fail(item.where, "'" + item.keyword + "' is not allowed in 'texture'");
-  }
-  return base;
-}
-
-void SceneBuilder::set_default(const EItem& block) {
-  for (const auto& item : block.children) {
-    if (item.kind == EItem::Kind::Block && item.keyword == "texture") default_texture_ = texture(item, default_texture_);
-    else if (item.kind == EItem::Kind::Block && item.keyword == "pigment") default_texture_.pigment = pigment(item, default_texture_.pigment);
-    else if (item.kind == EItem::Kind::Block && item.keyword == "finish") default_texture_.finish = finish_block(item, default_texture_.finish);
-    else if (ignored_statement(item.keyword)) reporter_.unsupported("'" + item.keyword + "' in #default", item.where);
-    else reporter_.fail(item.where, "'" + item.keyword + "' is not allowed in '#default'");
-  }
-}
-
 // ---------------------------------------------------------------- plugin parameters
 
 std::string SceneBuilder::accepted(const PluginDeclaration& decl, bool modifiers) const {
@@ -297,16 +207,6 @@ void SceneBuilder::add_parameter(description::PluginCall& call, Parameter p) {
   call.parameters.push_back(std::move(p));
 }
 
-/// A value in a plugin block whose declaration we do not have: typed by
-/// what it is.
-static ParameterValue untyped(const Value& v) {
-  if (const double* f = std::get_if<double>(&v)) return *f;
-  if (const Color5* c = std::get_if<Color5>(&v)) return *c;
-  if (const std::string* s = std::get_if<std::string>(&v)) return *s;
-  Vec3 x;
-  if (to_vec3(v, x)) return x;
-  return 0.0;
-}
 
 // ---------------------------------------------------------------- objects
 
@@ -441,108 +341,6 @@ ObjectValue SceneBuilder::csg(const EItem& block) {
     if (!object_modifier(out, *m, true)) reporter_.fail(m->where, "'" + m->keyword + "' is not allowed in '" + block.keyword + "'");
   }
   return out;
-}
-
-// ---------------------------------------------------------------- camera, lights
-
-description::Camera SceneBuilder::camera(const EItem& block) {
-  description::Camera cam;
-  cam.projection.keyword = "perspective";
-  cam.projection.where = block.where;
-  const PluginDeclaration* decl = plugins_ ? plugins_->find(VM_PLUGIN_CAMERA, "perspective") : nullptr;
-  for (const auto& item : block.children) {
-    if (item.kind == EItem::Kind::Value) {
-      if (const auto* c = std::get_if<CameraValue>(&item.args[0])) {
-        cam = c->camera;
-        decl = plugins_ ? plugins_->find(VM_PLUGIN_CAMERA, cam.projection.keyword) : nullptr;
-        continue;
-      }
-      reporter_.fail(item.where, "expected a camera keyword in 'camera', found " + type_name(item.args[0]));
-    }
-    const std::string& k = item.keyword;
-    if (item.kind == EItem::Kind::Keyword && item.args.empty()) {
-      const PluginDeclaration* type = plugins_ ? plugins_->find(VM_PLUGIN_CAMERA, k) : nullptr;
-      if (type || k == "perspective") {
-        cam.projection.keyword = k;
-        decl = type;
-        continue;
-      }
-      if (k == "orthographic" || k == "fisheye" || k == "ultra_wide_angle" || k == "omnimax" ||
-          k == "panoramic" || k == "spherical" || k == "cylinder")
-        reporter_.fail(item.where, "camera type '" + k + "' is not available (no camera plugin provides it)");
-    }
-    if (auto m = transform_item(item)) { cam.transform = *m * cam.transform; continue; }
-    if (decl) {
-      if (const ParameterDeclaration* p = decl->find(k); p && !p->positional && item.kind == EItem::Kind::Keyword) {
-        add_parameter(cam.projection, parameter(*p, cam.projection.keyword, item));
-        continue;
-      }
-      reporter_.fail(item.where, "camera '" + cam.projection.keyword + "' does not accept '" + k + "'; it accepts " +
-                                     accepted(*decl, false) + ", and transformations");
-    }
-    if (item.kind == EItem::Kind::Keyword && !item.args.empty()) {
-      add_parameter(cam.projection, Parameter{k, untyped(item.args[0]), item.where, true});
-      continue;
-    }
-    reporter_.fail(item.where, "'" + k + "' is not allowed in 'camera'");
-  }
-  return cam;
-}
-
-description::Light SceneBuilder::light(const EItem& block) {
-  description::Light light;
-  light.emitter.keyword = "point";
-  light.emitter.where = block.where;
-  const PluginDeclaration* decl = plugins_ ? plugins_->find(VM_PLUGIN_LIGHT, "point") : nullptr;
-  std::vector<std::pair<Value, SourceLocation>> values;
-  for (const auto& item : block.children) {
-    if (item.kind == EItem::Kind::Value) {
-      if (const auto* l = std::get_if<LightValue>(&item.args[0]); l && values.empty()) {
-        light = l->light;
-        decl = plugins_ ? plugins_->find(VM_PLUGIN_LIGHT, light.emitter.keyword) : nullptr;
-        continue;
-      }
-      values.emplace_back(item.args[0], item.where);
-      continue;
-    }
-    const std::string& k = item.keyword;
-    if (item.kind == EItem::Kind::Keyword && item.args.empty() && plugins_ && plugins_->find(VM_PLUGIN_LIGHT, k)) {
-      light.emitter.keyword = k;
-      decl = plugins_->find(VM_PLUGIN_LIGHT, k);
-      continue;
-    }
-    if (auto m = transform_item(item)) { light.transform = *m * light.transform; continue; }
-    if (decl) {
-      if (const ParameterDeclaration* p = decl->find(k); p && !p->positional && item.kind == EItem::Kind::Keyword) {
-        add_parameter(light.emitter, parameter(*p, light.emitter.keyword, item));
-        continue;
-      }
-      reporter_.fail(item.where, "light '" + light.emitter.keyword + "' does not accept '" + k + "'; it accepts " +
-                                     accepted(*decl, false) + ", and transformations");
-    }
-    if (item.kind == EItem::Kind::Keyword) {
-      add_parameter(light.emitter, Parameter{k, item.args.empty() ? ParameterValue{true} : untyped(item.args[0]), item.where, true});
-      continue;
-    }
-    reporter_.fail(item.where, "'" + k + "' is not allowed in 'light_source'");
-  }
-  // Positional values: the light's location and colour.
-  std::vector<const ParameterDeclaration*> positionals;
-  if (decl)
-    for (const auto& p : decl->parameters)
-      if (p.positional) positionals.push_back(&p);
-  for (std::size_t i = 0; i < values.size(); ++i) {
-    if (decl) {
-      if (i >= positionals.size())
-        reporter_.fail(values[i].second, "too many values in 'light_source': '" + light.emitter.keyword + "' takes " +
-                                             std::to_string(positionals.size()));
-      add_parameter(light.emitter, positional(*positionals[i], light.emitter.keyword, values[i].first, values[i].second));
-    } else {
-      add_parameter(light.emitter, Parameter{i == 0 ? "location" : i == 1 ? "color" : "value" + std::to_string(i),
-                                             untyped(values[i].first), values[i].second, true});
-    }
-  }
-  return light;
 }
 
 void SceneBuilder::global_settings(const EItem& block) {

@@ -67,6 +67,14 @@ TEST(PovrayOptions, AntialiasWithAndWithoutThreshold) {
   EXPECT_FALSE(r.antialias);
 }
 
+TEST(PovrayOptions, JitterIsOnByDefaultAsInPovray) {
+  EXPECT_DOUBLE_EQ(parse({"s.pov"}).antialias_jitter, 1.0);
+  EXPECT_DOUBLE_EQ(parse({"-J", "s.pov"}).antialias_jitter, 0.0);
+  EXPECT_DOUBLE_EQ(parse({"+J0.5", "s.pov"}).antialias_jitter, 0.5);
+  EXPECT_DOUBLE_EQ(parse({"Jitter=off", "s.pov"}).antialias_jitter, 0.0);
+  EXPECT_THROW(parse({"+J2", "s.pov"}), OptionError);
+}
+
 TEST(PovrayOptions, WorkThreadsIsNotWidth) {
   const auto r = parse({"+WT3", "+W200", "s.pov"});
   EXPECT_EQ(r.threads, 3);

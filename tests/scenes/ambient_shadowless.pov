@@ -1,4 +1,4 @@
-// reference: psnr 30 ssim 0.95
+// reference: psnr 50 ssim 0.999
 // Shadowless and coloured lights, ambient (float and colour),
 // global ambient_light, background.
 #version 3.7;

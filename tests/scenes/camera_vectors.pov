@@ -1,4 +1,4 @@
-// reference: psnr 30 ssim 0.95
+// reference: psnr 50 ssim 0.999
 // The perspective camera's angle, right, up and sky vectors.
 #version 3.7;
 #include "colors.inc"

@@ -1,4 +1,4 @@
-// reference: psnr 30 ssim 0.95
+// reference: psnr 50 ssim 0.999
 // Diffuse spheres on a plane under one point light: ambient, diffuse,
 // shadows, named colours from colors.inc.
 #version 3.7;

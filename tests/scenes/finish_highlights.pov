@@ -1,4 +1,4 @@
-// reference: psnr 30 ssim 0.95
+// reference: psnr 50 ssim 0.999
 // Phong and specular highlights, brilliance, roughness.
 #version 3.7;
 #include "colors.inc"

@@ -1,4 +1,4 @@
-// reference: psnr 30 ssim 0.95
+// reference: psnr 50 ssim 0.999
 // A pre-3.7 scene: no assumed_gamma, so POV-Ray 3.7 keeps the old
 // behaviour and colours are written as given.
 #version 3.6;

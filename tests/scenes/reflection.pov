@@ -1,4 +1,4 @@
-// reference: psnr 28 ssim 0.93
+// reference: psnr 50 ssim 0.999
 // Mirror reflection (float and colour forms) with max_trace_level.
 #version 3.7;
 #include "colors.inc"

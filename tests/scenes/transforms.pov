@@ -1,4 +1,4 @@
-// reference: psnr 30 ssim 0.95
+// reference: psnr 50 ssim 0.999
 // Boxes moved by translate, rotate and scale; #declare of floats and vectors.
 #version 3.7;
 #include "colors.inc"

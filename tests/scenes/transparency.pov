@@ -1,4 +1,4 @@
-// reference: psnr 28 ssim 0.93
+// reference: psnr 50 ssim 0.999
 // Filtered and transmitted light through rgbf/rgbt pigments (ior 1).
 #version 3.7;
 #include "colors.inc"

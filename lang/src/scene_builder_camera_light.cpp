@@ -1,0 +1,110 @@
+// SceneBuilder: camera and light_source blocks.
+#include "scene_builder.hpp"
+
+#include "scene_builder_internal.hpp"
+
+namespace vermeer::lang {
+
+// ---------------------------------------------------------------- camera, lights
+
+description::Camera SceneBuilder::camera(const EItem& block) {
+  description::Camera cam;
+  cam.projection.keyword = "perspective";
+  cam.projection.where = block.where;
+  const PluginDeclaration* decl = plugins_ ? plugins_->find(VM_PLUGIN_CAMERA, "perspective") : nullptr;
+  for (const auto& item : block.children) {
+    if (item.kind == EItem::Kind::Value) {
+      if (const auto* c = std::get_if<CameraValue>(&item.args[0])) {
+        cam = c->camera;
+        decl = plugins_ ? plugins_->find(VM_PLUGIN_CAMERA, cam.projection.keyword) : nullptr;
+        continue;
+      }
+      reporter_.fail(item.where, "expected a camera keyword in 'camera', found " + type_name(item.args[0]));
+    }
+    const std::string& k = item.keyword;
+    if (item.kind == EItem::Kind::Keyword && item.args.empty()) {
+      const PluginDeclaration* type = plugins_ ? plugins_->find(VM_PLUGIN_CAMERA, k) : nullptr;
+      if (type || k == "perspective") {
+        cam.projection.keyword = k;
+        decl = type;
+        continue;
+      }
+      if (k == "orthographic" || k == "fisheye" || k == "ultra_wide_angle" || k == "omnimax" ||
+          k == "panoramic" || k == "spherical" || k == "cylinder")
+        reporter_.fail(item.where, "camera type '" + k + "' is not available (no camera plugin provides it)");
+    }
+    if (auto m = transform_item(item)) { cam.transform = *m * cam.transform; continue; }
+    if (decl) {
+      if (const ParameterDeclaration* p = decl->find(k); p && !p->positional && item.kind == EItem::Kind::Keyword) {
+        add_parameter(cam.projection, parameter(*p, cam.projection.keyword, item));
+        continue;
+      }
+      reporter_.fail(item.where, "camera '" + cam.projection.keyword + "' does not accept '" + k + "'; it accepts " +
+                                     accepted(*decl, false) + ", and transformations");
+    }
+    if (item.kind == EItem::Kind::Keyword && !item.args.empty()) {
+      add_parameter(cam.projection, Parameter{k, untyped(item.args[0]), item.where, true});
+      continue;
+    }
+    reporter_.fail(item.where, "'" + k + "' is not allowed in 'camera'");
+  }
+  return cam;
+}
+
+description::Light SceneBuilder::light(const EItem& block) {
+  description::Light light;
+  light.emitter.keyword = "point";
+  light.emitter.where = block.where;
+  const PluginDeclaration* decl = plugins_ ? plugins_->find(VM_PLUGIN_LIGHT, "point") : nullptr;
+  std::vector<std::pair<Value, SourceLocation>> values;
+  for (const auto& item : block.children) {
+    if (item.kind == EItem::Kind::Value) {
+      if (const auto* l = std::get_if<LightValue>(&item.args[0]); l && values.empty()) {
+        light = l->light;
+        decl = plugins_ ? plugins_->find(VM_PLUGIN_LIGHT, light.emitter.keyword) : nullptr;
+        continue;
+      }
+      values.emplace_back(item.args[0], item.where);
+      continue;
+    }
+    const std::string& k = item.keyword;
+    if (item.kind == EItem::Kind::Keyword && item.args.empty() && plugins_ && plugins_->find(VM_PLUGIN_LIGHT, k)) {
+      light.emitter.keyword = k;
+      decl = plugins_->find(VM_PLUGIN_LIGHT, k);
+      continue;
+    }
+    if (auto m = transform_item(item)) { light.transform = *m * light.transform; continue; }
+    if (decl) {
+      if (const ParameterDeclaration* p = decl->find(k); p && !p->positional && item.kind == EItem::Kind::Keyword) {
+        add_parameter(light.emitter, parameter(*p, light.emitter.keyword, item));
+        continue;
+      }
+      reporter_.fail(item.where, "light '" + light.emitter.keyword + "' does not accept '" + k + "'; it accepts " +
+                                     accepted(*decl, false) + ", and transformations");
+    }
+    if (item.kind == EItem::Kind::Keyword) {
+      add_parameter(light.emitter, Parameter{k, item.args.empty() ? ParameterValue{true} : untyped(item.args[0]), item.where, true});
+      continue;
+    }
+    reporter_.fail(item.where, "'" + k + "' is not allowed in 'light_source'");
+  }
+  // Positional values: the light's location and colour.
+  std::vector<const ParameterDeclaration*> positionals;
+  if (decl)
+    for (const auto& p : decl->parameters)
+      if (p.positional) positionals.push_back(&p);
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    if (decl) {
+      if (i >= positionals.size())
+        reporter_.fail(values[i].second, "too many values in 'light_source': '" + light.emitter.keyword + "' takes " +
+                                             std::to_string(positionals.size()));
+      add_parameter(light.emitter, positional(*positionals[i], light.emitter.keyword, values[i].first, values[i].second));
+    } else {
+      add_parameter(light.emitter, Parameter{i == 0 ? "location" : i == 1 ? "color" : "value" + std::to_string(i),
+                                             untyped(values[i].first), values[i].second, true});
+    }
+  }
+  return light;
+}
+
+}  // namespace vermeer::lang

@@ -1,0 +1,20 @@
+#pragma once
+// Helpers shared by the SceneBuilder's translation units.
+
+#include "evaluated.hpp"
+
+#include <vermeer/parameters.hpp>
+
+#include <string>
+
+namespace vermeer::lang {
+
+/// Whole statements of real POV-Ray syntax that are not rendered yet: a
+/// warning, and the scene goes on.
+bool ignored_statement(const std::string& keyword);
+
+/// A value in a plugin block whose declaration we do not have: typed by
+/// what it is.
+ParameterValue untyped(const Value& v);
+
+}  // namespace vermeer::lang
