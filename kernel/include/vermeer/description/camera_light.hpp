@@ -1,0 +1,25 @@
+#pragma once
+// The camera and the lights in the scene description.
+
+#include <vermeer/color.hpp>
+#include <vermeer/math.hpp>
+#include <vermeer/parameters.hpp>
+#include <vermeer/source_location.hpp>
+#include <vermeer/description/plugin_call.hpp>
+
+#include <string>
+#include <vector>
+
+namespace vermeer::description {
+
+struct Camera {
+  PluginCall projection;  ///< keyword "perspective" unless the scene names another
+  Mat4 transform{1.0};    ///< applied to the rays the projection makes
+};
+
+struct Light {
+  PluginCall emitter;    ///< keyword "point" for a plain light_source
+  Mat4 transform{1.0};   ///< light space to world space
+};
+
+}  // namespace vermeer::description
