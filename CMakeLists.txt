@@ -25,6 +25,7 @@ include(VermeerWarnings)
 # default search path, so a build runs without installing.
 set(VERMEER_PLUGIN_OUTPUT_DIR "${CMAKE_BINARY_DIR}/plugins")
 set(VERMEER_PLUGIN_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/vermeer/plugins")
+file(RELATIVE_PATH VERMEER_PLUGIN_DIR_FROM_BIN "/prefix/${CMAKE_INSTALL_BINDIR}" "/prefix/${VERMEER_PLUGIN_INSTALL_DIR}")
 include(VermeerPlugin)
 
 add_subdirectory(kernel)

@@ -18,7 +18,7 @@ add_library(vermeer_test_support STATIC support/run_process.cpp)
 target_include_directories(vermeer_test_support PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/support")
 vermeer_warnings(vermeer_test_support)
 
-foreach(part lang kernel plugins cli reference)
+foreach(part lang kernel plugins cli reference sdk)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt")
     add_subdirectory(${part})
   endif()

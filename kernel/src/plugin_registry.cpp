@@ -399,7 +399,7 @@ std::vector<fs::path> PluginRegistry::default_search_path(const fs::path& execut
     fs::path absolute = fs::absolute(binary, ec);
     const fs::path dir = (ec ? binary : absolute).parent_path();
     builtin_candidates.push_back(dir / "plugins");
-    builtin_candidates.push_back(dir / ".." / "lib" / "vermeer" / "plugins");
+    builtin_candidates.push_back(dir / VERMEER_PLUGIN_DIR_FROM_BIN);
   }
 #ifdef VERMEER_INSTALL_PLUGIN_DIR
   builtin_candidates.emplace_back(VERMEER_INSTALL_PLUGIN_DIR);

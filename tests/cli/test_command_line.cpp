@@ -184,3 +184,14 @@ TEST_F(CommandLine, SameImageForAnyThreadCount) {
   ASSERT_EQ(vermeer({"render", "s.pov", "-o", "two.png", "--threads", "2", "--width", "64", "--height", "48", "+A0.1"}).exit_code, 0);
   EXPECT_EQ(read(dir_ / "one.png"), read(dir_ / "two.png"));
 }
+
+TEST_F(CommandLine, PluginReferenceInDocsIsCurrent) {
+  // docs/plugins/README.md is generated from the built-in plugins'
+  // declarations; this fails when a plugin changes and the docs do not.
+  unsetenv("VERMEER_PLUGIN_PATH");
+  const auto r = vermeer({"plugins", "--markdown"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const fs::path docs = fs::path(VERMEER_SOURCE_DIR) / "docs" / "plugins" / "README.md";
+  EXPECT_EQ(read(docs), r.out) << "docs/plugins/README.md is out of date; regenerate it with\n"
+                                  "  build/vermeer plugins --markdown > docs/plugins/README.md";
+}

@@ -55,5 +55,6 @@ foreach(test test_plugin_registry test_plugin_docs)
     VERMEER_TEST_PLUGIN_DIR="${VERMEER_TEST_PLUGIN_ROOT}/good"
     VERMEER_TEST_BAD_PLUGIN_DIR="${VERMEER_TEST_PLUGIN_ROOT}/bad"
     VERMEER_TEST_DUPLICATE_PLUGIN_DIR="${VERMEER_TEST_PLUGIN_ROOT}/duplicate"
-    VERMEER_TEST_INSTALL_PLUGIN_DIR="${installed_plugin_dir}")
+    VERMEER_TEST_INSTALL_PLUGIN_DIR="${installed_plugin_dir}"
+    VERMEER_TEST_PLUGIN_DIR_FROM_BIN="${VERMEER_PLUGIN_DIR_FROM_BIN}")
 endforeach()

@@ -297,10 +297,12 @@ struct FakePrefix {
     fs::remove_all(root);
     fs::create_directories(root / "bin");
     if (build_tree) fs::create_directories(root / "bin" / "plugins");
-    if (install) fs::create_directories(root / "lib" / "vermeer" / "plugins");
+    if (install) fs::create_directories(installed());
   }
   ~FakePrefix() { fs::remove_all(root); }
   fs::path executable() const { return root / "bin" / "vermeer"; }
+  /// The install layout's plugin folder (the libdir as configured).
+  fs::path installed() const { return (root / "bin" / VERMEER_TEST_PLUGIN_DIR_FROM_BIN).lexically_normal(); }
   fs::path root;
 };
 
@@ -316,7 +318,7 @@ TEST(DefaultSearchPath, ThenTheInstallLayoutBesideTheExecutable) {
   ScopedEnvironment env("VERMEER_PLUGIN_PATH", nullptr);
   FakePrefix prefix(false, true);
   const auto path = PluginRegistry::default_search_path(prefix.executable());
-  const std::vector<fs::path> expected{(prefix.root / "lib" / "vermeer" / "plugins").lexically_normal()};
+  const std::vector<fs::path> expected{prefix.installed()};
   EXPECT_EQ(path, expected);
 }
 

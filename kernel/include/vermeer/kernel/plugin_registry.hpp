@@ -32,7 +32,7 @@ class PluginRegistry {
   /// folder, then each entry of VERMEER_PLUGIN_PATH (colon-separated).
   /// The built-in folder is the first that exists of: `plugins` beside the
   /// executable (a build tree), `../lib/vermeer/plugins` beside it (an
-  /// install), the configured install prefix's. Only one is taken: a build
+  /// install; the libdir as configured), the configured install prefix's. Only one is taken: a build
   /// tree and an install hold the same built-ins, which would otherwise
   /// clash as duplicate keywords. When none exists, the first is listed.
   static std::vector<std::filesystem::path> default_search_path(const std::filesystem::path& executable);
