@@ -1,6 +1,7 @@
 // The `vermeer` command: POV-Ray's command line (switches, INI files,
 // Name=Value settings), or Vermeer's own subcommands.
 
+#include "compare/compare_command.hpp"
 #include "pipeline.hpp"
 #include "povray_options.hpp"
 
@@ -62,6 +63,20 @@ int run_subcommands(int argc, char** argv, const PipelineContext& context) {
   plugins->add_option("--plugin-path", request.plugin_paths, "folder searched for plugins (repeatable)");
   plugins->add_flag("--markdown", markdown, "print Markdown (as in docs/plugins/)");
 
+
+  CompareRequest compare_request;
+  std::vector<std::string> compare_arguments;
+  std::string compare_dir;
+  double min_psnr = 0, min_ssim = 0;
+  CLI::App* compare = app.add_subcommand("compare", "render a scene with POV-Ray and with vermeer and compare the images");
+  compare->add_option("arguments", compare_arguments, "the scene file, and POV-Ray switches given to both renderers");
+  compare->add_option("-o,--output", compare_dir, "report folder (default: <scene>-compare)");
+  compare->add_option("--povray", compare_request.povray, "POV-Ray's executable (default: povray on PATH)");
+  compare->add_option("--min-psnr", min_psnr, "fail (exit 1) below this PSNR in dB");
+  compare->add_option("--min-ssim", min_ssim, "fail (exit 1) below this SSIM");
+  compare->add_option("--timeout", compare_request.timeout_seconds, "seconds each renderer may take")->check(CLI::PositiveNumber);
+  compare->allow_extras();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -70,6 +85,21 @@ int run_subcommands(int argc, char** argv, const PipelineContext& context) {
   }
 
   if (plugins->parsed()) return list_plugins(request, context, markdown);
+  if (compare->parsed()) {
+    // The scene is the one argument that is not a switch or a setting.
+    for (const std::string& a : compare->remaining()) compare_arguments.push_back(a);
+    for (const std::string& a : compare_arguments) {
+      const bool is_switch = (a.size() > 1 && (a[0] == '+' || a[0] == '-')) || a.find('=') != std::string::npos ||
+                             std::filesystem::path(a).extension() == ".ini";
+      if (is_switch) compare_request.switches.push_back(a);
+      else if (compare_request.scene.empty()) compare_request.scene = a;
+      else return usage_error("more than one scene file: '" + compare_request.scene.string() + "' and '" + a + "'");
+    }
+    compare_request.output_dir = compare_dir;
+    if (min_psnr > 0) compare_request.min_psnr = min_psnr;
+    if (min_ssim > 0) compare_request.min_ssim = min_ssim;
+    return run_compare(compare_request, context);
+  }
 
   CLI::App* command = render->parsed() ? render : check;
   // Options this form does not know are taken as POV-Ray switches.
@@ -103,7 +133,7 @@ int run_povray_form(int argc, char** argv, const PipelineContext& context) {
 
 int main(int argc, char** argv) {
   const PipelineContext context{executable_path(argv[0])};
-  static const std::set<std::string> kSubcommands = {"render", "check", "plugins", "--help", "-h", "--version"};
+  static const std::set<std::string> kSubcommands = {"render", "check", "plugins", "compare", "--help", "-h", "--version"};
   if (argc < 2) return usage_error("no scene file given");
   if (kSubcommands.count(argv[1])) return run_subcommands(argc, argv, context);
   return run_povray_form(argc, argv, context);

@@ -13,11 +13,6 @@ function(vermeer_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
-# Running child processes (the vermeer and povray binaries) from tests.
-add_library(vermeer_test_support STATIC support/run_process.cpp)
-target_include_directories(vermeer_test_support PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/support")
-vermeer_warnings(vermeer_test_support)
-
 foreach(part lang kernel plugins cli reference sdk)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt")
     add_subdirectory(${part})

@@ -131,4 +131,23 @@ RgbImage difference_image(const RgbImage& a, const RgbImage& b, double gain) {
   return d;
 }
 
+RgbImage difference_heat_map(const RgbImage& a, const RgbImage& b, double full_scale) {
+  require_same_size(a, b);
+  RgbImage map = a;
+  // Piecewise-linear ramp black -> blue -> red -> yellow: monotone in
+  // brightness, so small differences stay dark and large ones stand out.
+  static constexpr float kStops[4][3] = {{0, 0, 0}, {0.1f, 0.2f, 1}, {1, 0.1f, 0.1f}, {1, 1, 0.2f}};
+  const size_t pixels = static_cast<size_t>(a.width) * a.height;
+  for (size_t p = 0; p < pixels; ++p) {
+    double worst = 0;
+    for (int c = 0; c < 3; ++c)
+      worst = std::max(worst, std::abs(static_cast<double>(a.values[p * 3 + c]) - b.values[p * 3 + c]));
+    const double s = std::clamp(worst / full_scale, 0.0, 1.0) * 3.0;
+    const int i = std::min(static_cast<int>(s), 2);
+    const float f = static_cast<float>(s - i);
+    for (int c = 0; c < 3; ++c) map.values[p * 3 + c] = kStops[i][c] + f * (kStops[i + 1][c] - kStops[i][c]);
+  }
+  return map;
+}
+
 }  // namespace vermeer::compare

@@ -35,5 +35,8 @@ double ssim(const RgbImage& a, const RgbImage& b);
 double share_of_pixels_off(const RgbImage& a, const RgbImage& b, double threshold);
 /// |a - b| per channel, multiplied by `gain` and clamped, for looking at.
 RgbImage difference_image(const RgbImage& a, const RgbImage& b, double gain = 4.0);
+/// The largest channel difference per pixel as a heat map: black where the
+/// images agree, through blue and red to yellow at `full_scale` or more.
+RgbImage difference_heat_map(const RgbImage& a, const RgbImage& b, double full_scale = 0.25);
 
 }  // namespace vermeer::compare

@@ -1,7 +1,7 @@
 // The `vermeer` command end to end: exit codes, output files, messages.
 
 #include "compare/image_metrics.hpp"
-#include "run_process.hpp"
+#include "process.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -11,8 +11,8 @@
 #include <sstream>
 
 namespace fs = std::filesystem;
-using vermeer::test_support::ProcessResult;
-using vermeer::test_support::run_process;
+using vermeer::cli::ProcessResult;
+using vermeer::cli::run_process;
 
 namespace {
 
@@ -194,4 +194,39 @@ TEST_F(CommandLine, PluginReferenceInDocsIsCurrent) {
   const fs::path docs = fs::path(VERMEER_SOURCE_DIR) / "docs" / "plugins" / "README.md";
   EXPECT_EQ(read(docs), r.out) << "docs/plugins/README.md is out of date; regenerate it with\n"
                                   "  build/vermeer plugins --markdown > docs/plugins/README.md";
+}
+
+TEST_F(CommandLine, CompareWritesAReportAndHonoursBounds) {
+  write("s.pov", kValidScene);
+  // Jitter on (POV-Ray's default): the two renderers' samples differ, so
+  // the images are close but not identical.
+  auto r = vermeer({"compare", "s.pov", "+W32", "+H24", "+A0.3", "-o", "report", "--min-psnr", "25", "--min-ssim", "0.8"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* f : {"povray.png", "vermeer.png", "difference.png", "index.html", "report.json"})
+    EXPECT_TRUE(fs::exists(dir_ / "report" / f)) << f;
+  const auto report = nlohmann::json::parse(read(dir_ / "report" / "report.json"));
+  EXPECT_TRUE(report["compared"].get<bool>());
+  EXPECT_EQ(report["width"], 32);
+  EXPECT_TRUE(report["povray"]["ok"].get<bool>());
+  EXPECT_TRUE(report["vermeer"]["ok"].get<bool>());
+  EXPECT_GT(report["povray"]["peak_memory_kib"].get<long>(), 0);
+  EXPECT_GE(report["psnr"].get<double>(), 25.0);
+  EXPECT_TRUE(report["within_bounds"].get<bool>());
+  EXPECT_NE(read(dir_ / "report" / "index.html").find("<img src=\"difference.png\""), std::string::npos);
+
+  // A bound no two different renders meet: exit 1, and the report says so.
+  r = vermeer({"compare", "s.pov", "+W32", "+H24", "+A0.3", "-o", "strict", "--min-psnr", "500"});
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_FALSE(nlohmann::json::parse(read(dir_ / "strict" / "report.json"))["within_bounds"].get<bool>());
+}
+
+TEST_F(CommandLine, CompareReportsAFailingPovray) {
+  write("s.pov", kValidScene);
+  const auto r = vermeer({"compare", "s.pov", "+W8", "+H8", "--povray", "false", "-o", "report"});
+  EXPECT_EQ(r.exit_code, 1);
+  const auto report = nlohmann::json::parse(read(dir_ / "report" / "report.json"));
+  EXPECT_FALSE(report["povray"]["ok"].get<bool>());
+  EXPECT_TRUE(report["vermeer"]["ok"].get<bool>());
+  EXPECT_FALSE(report["compared"].get<bool>());
+  EXPECT_NE(read(dir_ / "report" / "index.html").find("POV-Ray failed"), std::string::npos);
 }

@@ -1,7 +1,7 @@
 // Malformed scenes through the `vermeer` command: the exact message and
 // position, the source line with a caret, exit code 1, and no output file.
 
-#include "run_process.hpp"
+#include "process.hpp"
 
 #include <gtest/gtest.h>
 
@@ -67,7 +67,7 @@ TEST_P(SceneErrors, ReportedAtTheirPositionWithNoOutput) {
   const std::string file = std::string(scene.name) + ".pov";
   std::ofstream(dir / file, std::ios::binary) << scene.text;
 
-  const auto r = vermeer::test_support::run_process({VERMEER_EXECUTABLE, "+I" + file, "+W8", "+H8", "-D"}, dir,
+  const auto r = vermeer::cli::run_process({VERMEER_EXECUTABLE, "+I" + file, "+W8", "+H8", "-D"}, dir,
                                                     std::chrono::seconds(30));
   EXPECT_FALSE(r.timed_out);
   EXPECT_EQ(r.exit_code, 1) << r.err;

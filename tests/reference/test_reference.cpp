@@ -9,7 +9,7 @@
 // POV-Ray's images are rendered here, at test time: none is committed.
 
 #include "compare/image_metrics.hpp"
-#include "run_process.hpp"
+#include "process.hpp"
 
 #include <gtest/gtest.h>
 
@@ -98,13 +98,13 @@ TEST_P(Reference, MatchesPovray) {
   std::vector<std::string> povray = {"povray"};
   povray.insert(povray.end(), common.begin(), common.end());
   povray.push_back("+Opovray.png");
-  const auto pov = test_support::run_process(povray, work);
+  const auto pov = cli::run_process(povray, work);
   ASSERT_EQ(pov.exit_code, 0) << "POV-Ray failed on " << scene.name << ":\n" << tail(pov.err);
 
   std::vector<std::string> ours = {VERMEER_EXECUTABLE};
   ours.insert(ours.end(), common.begin(), common.end());
   ours.push_back("+Overmeer.png");
-  const auto mine = test_support::run_process(ours, work);
+  const auto mine = cli::run_process(ours, work);
   ASSERT_EQ(mine.exit_code, 0) << "vermeer failed on " << scene.name << ":\n" << tail(mine.err);
 
   const auto a = compare::read_rgb_image(work / "povray.png");

@@ -1,0 +1,151 @@
+#include "compare_command.hpp"
+
+#include "compare/compare_report.hpp"
+#include "compare/image_metrics.hpp"
+#include "povray_options.hpp"
+#include "process.hpp"
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace vermeer::cli {
+namespace {
+
+std::string tail(const std::string& text, size_t n = 3000) {
+  return text.size() > n ? text.substr(text.size() - n) : text;
+}
+
+/// Runs one renderer on the scene from the scene's own folder (so relative
+/// #includes resolve the same for both) with its image going to `image`.
+RendererRun render_with(const std::string& name, const std::string& executable, const CompareRequest& request,
+                        const fs::path& scene, const fs::path& image) {
+  std::vector<std::string> argv = {executable, "+I" + scene.filename().string()};
+  argv.insert(argv.end(), request.switches.begin(), request.switches.end());
+  argv.push_back("-D");
+  argv.push_back("+O" + image.string());
+  const ProcessResult p = run_process(argv, scene.parent_path(), std::chrono::seconds(request.timeout_seconds));
+  RendererRun run;
+  run.name = name;
+  run.exit_code = p.exit_code;
+  run.timed_out = p.timed_out;
+  run.wall_seconds = p.wall_seconds;
+  run.peak_memory_kib = p.peak_memory_kib;
+  run.ok = p.exit_code == 0 && !p.timed_out && fs::exists(image);
+  if (!run.ok) run.log_tail = tail(p.err + p.out);
+  // What vermeer parsed but does not draw yet: its "not rendered yet" warnings.
+  if (name == "vermeer") {
+    std::istringstream lines(p.err);
+    std::string line;
+    while (std::getline(lines, line))
+      if (line.find("not rendered yet") != std::string::npos) run.log_tail += line + "\n";
+  }
+  return run;
+}
+
+bool write_text(const fs::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  return static_cast<bool>(out);
+}
+
+}  // namespace
+
+int run_compare(const CompareRequest& request, const PipelineContext& context) {
+  if (request.scene.empty()) {
+    std::fputs("vermeer: error: compare needs a scene file\n", stderr);
+    return kExitUsage;
+  }
+  const fs::path scene = fs::absolute(request.scene);
+  if (!fs::is_regular_file(scene)) {
+    std::fprintf(stderr, "vermeer: error: cannot open scene file '%s'\n", request.scene.string().c_str());
+    return kExitSceneError;
+  }
+  RenderRequest settings;
+  try {
+    apply_povray_arguments(request.switches, settings);
+  } catch (const OptionError& e) {
+    std::fprintf(stderr, "vermeer: error: %s\n", e.what());
+    return kExitUsage;
+  }
+
+  const fs::path dir = request.output_dir.empty() ? fs::path(scene.stem().string() + "-compare") : request.output_dir;
+  std::error_code error;
+  fs::create_directories(dir, error);
+  if (error) {
+    std::fprintf(stderr, "vermeer: error: cannot create '%s': %s\n", dir.string().c_str(), error.message().c_str());
+    return kExitSceneError;
+  }
+
+  // POV-Ray's I/O restrictions (Debian's povray.conf) let it write only
+  // below its working folder and /tmp, so both render into a fresh /tmp
+  // folder and the images are moved into the report afterwards.
+  char work_template[] = "/tmp/vermeer-compare-XXXXXX";
+  if (!mkdtemp(work_template)) {
+    std::fputs("vermeer: error: cannot create a temporary folder\n", stderr);
+    return kExitSceneError;
+  }
+  const fs::path work = work_template;
+
+  CompareReport report;
+  report.scene = request.scene.string();
+  report.switches = request.switches;
+  report.width = settings.width;
+  report.height = settings.height;
+  report.povray = render_with("POV-Ray", request.povray, request, scene, work / "povray.png");
+  report.vermeer = render_with("vermeer", context.executable.string(), request, scene, work / "vermeer.png");
+  {
+    std::istringstream lines(report.vermeer.log_tail);
+    std::string line;
+    while (std::getline(lines, line))
+      if (line.find("not rendered yet") != std::string::npos) report.not_rendered.push_back(line);
+    if (report.vermeer.ok) report.vermeer.log_tail.clear();
+  }
+
+  for (RendererRun* run : {&report.povray, &report.vermeer}) {
+    const std::string name = run == &report.povray ? "povray.png" : "vermeer.png";
+    if (!run->ok) continue;
+    fs::copy_file(work / name, dir / name, fs::copy_options::overwrite_existing, error);
+    if (error) run->ok = false;
+    else run->image = name;
+  }
+  fs::remove_all(work, error);
+
+  if (report.povray.ok && report.vermeer.ok) {
+    try {
+      const auto a = compare::read_rgb_image(dir / "povray.png");
+      const auto b = compare::read_rgb_image(dir / "vermeer.png");
+      report.psnr = compare::psnr(a, b);
+      report.ssim = compare::ssim(a, b);
+      report.share_off = compare::share_of_pixels_off(a, b, report.off_threshold);
+      compare::write_rgb_image(compare::difference_heat_map(a, b), dir / "difference.png");
+      report.compared = true;
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "vermeer: warning: cannot compare the images: %s\n", e.what());
+    }
+  }
+
+  report.min_psnr = request.min_psnr.value_or(0.0);
+  report.min_ssim = request.min_ssim.value_or(0.0);
+  report.within_bounds = report.compared && report.psnr >= report.min_psnr && report.ssim >= report.min_ssim;
+
+  if (!write_text(dir / "report.json", to_json(report).dump(2) + "\n") || !write_text(dir / "index.html", to_html(report))) {
+    std::fprintf(stderr, "vermeer: error: cannot write the report into '%s'\n", dir.string().c_str());
+    return kExitSceneError;
+  }
+
+  std::fprintf(stderr, "%s: ", report.scene.c_str());
+  if (report.compared)
+    std::fprintf(stderr, "PSNR %.2f dB, SSIM %.4f, %.2f%% of pixels off by more than %.2g; ", report.psnr, report.ssim,
+                 100 * report.share_off, report.off_threshold);
+  std::fprintf(stderr, "POV-Ray %s %.3f s, vermeer %s %.3f s\n", report.povray.ok ? "rendered in" : "FAILED after",
+               report.povray.wall_seconds, report.vermeer.ok ? "rendered in" : "FAILED after", report.vermeer.wall_seconds);
+  for (const auto& w : report.not_rendered) std::fprintf(stderr, "  %s\n", w.c_str());
+  std::fprintf(stderr, "Report: %s\n", (dir / "index.html").string().c_str());
+  return report.within_bounds ? kExitOk : kExitSceneError;
+}
+
+}  // namespace vermeer::cli

@@ -1,0 +1,30 @@
+#pragma once
+// `vermeer compare scene.pov [POV-Ray switches] [-o DIR]`: render a scene
+// with POV-Ray 3.7 and with vermeer at the same settings, measure how close
+// the images are and what each cost, and write a report a person can look
+// at (DIR/index.html) and one a script can read (DIR/report.json).
+
+#include "pipeline.hpp"
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace vermeer::cli {
+
+struct CompareRequest {
+  std::filesystem::path scene;
+  std::vector<std::string> switches;  ///< given to both renderers as they are
+  std::filesystem::path output_dir;   ///< default: <scene name>-compare beside the current folder
+  std::string povray = "povray";      ///< POV-Ray's executable (PATH is searched)
+  std::optional<double> min_psnr;     ///< bounds; the exit code says whether they held
+  std::optional<double> min_ssim;
+  int timeout_seconds = 600;          ///< per renderer
+};
+
+/// Exit codes: 0 compared and within the bounds given, 1 outside them or a
+/// renderer failed, 2 usage error.
+int run_compare(const CompareRequest& request, const PipelineContext& context);
+
+}  // namespace vermeer::cli
