@@ -49,7 +49,7 @@ description::Scene sphere_grid(int n, double reflection) {
       sphere.shape.parameters = {given("center", Vec3{i - n / 2.0, 0.4, j - n / 2.0}), given("radius", 0.4)};
       sphere.texture.pigment.color = Color5{0.8, 0.3, 0.2, 0, 0};
       sphere.texture.finish.phong = 0.5;
-      sphere.texture.finish.reflection = Rgb(reflection);
+      sphere.texture.finish.reflection_min = sphere.texture.finish.reflection_max = Rgb(reflection);
       scene.objects.push_back(sphere);
     }
   description::Object floor;

@@ -4,9 +4,9 @@
 //    (POV-Ray 3.7 documentation "shadowless", "no_shadow").
 //  - Reflection: some finish has a reflection colour above zero
 //    ("Reflection").
-//  - Refraction: some pigment has filter or transmit above zero; without
-//    an interior the index of refraction is 1, so the transmitted ray
-//    continues straight on ("Filter and Transmit", "Interior").
+//  - Refraction: some pigment has filter or transmit above zero; the
+//    transmitted ray refracts by the interiors' ior ratio, or continues
+//    straight on where that is 1 ("Filter and Transmit", "Interior").
 //  - Antialiasing: the options ask for it (+A).
 #include "effect_planner.hpp"
 
@@ -46,8 +46,7 @@ EffectDecision shadows(const description::Scene& scene, const BuiltScene& built)
 EffectDecision reflection(const description::Scene& scene) {
   EffectDecision d{Effect::Reflection};
   for (const auto& object : scene.objects) {
-    const Rgb& r = object.texture.finish.reflection;
-    if (r.x > 0 || r.y > 0 || r.z > 0) d.cause.push_back(object.texture.finish.where);
+    if (object.texture.finish.reflects()) d.cause.push_back(object.texture.finish.where);
   }
   d.enabled = !d.cause.empty();
   d.reason = d.enabled ? std::to_string(d.cause.size()) + " finish(es) reflect"
@@ -63,7 +62,7 @@ EffectDecision refraction(const description::Scene& scene) {
   }
   d.enabled = !d.cause.empty();
   d.reason = d.enabled ? std::to_string(d.cause.size()) +
-                             " pigment(s) filter or transmit (index of refraction 1: rays pass straight through)"
+                             " pigment(s) filter or transmit"
                        : "no pigment has filter or transmit above 0";
   return d;
 }

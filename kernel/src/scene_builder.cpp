@@ -23,10 +23,11 @@ Bounds3 transform_bounds(const Bounds3& bounds, const Transform& transform) {
 
 namespace {
 
-Material make_material(const description::Texture& texture) {
+Material make_material(const description::Texture& texture, const description::Interior& interior) {
   Material m;
   m.pigment = texture.pigment.color;
   m.finish = texture.finish;
+  m.interior = interior;
   m.opaque = texture.pigment.color.filter == 0.0 && texture.pigment.color.transmit == 0.0;
   return m;
 }
@@ -65,7 +66,7 @@ BuiltScene build_kernel_scene(const description::Scene& scene, const PluginRegis
     o.primitive = plugins.create_primitive(object.shape);
     if (!o.primitive) throw KernelError("the primitive plugin created no object", object.shape.where);
     o.transform = Transform(object.transform);
-    o.material = make_material(object.texture);
+    o.material = make_material(object.texture, object.interior);
     o.no_shadow = object.no_shadow;
     o.inverse = object.inverse;
     o.where = object.shape.where;

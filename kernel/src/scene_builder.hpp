@@ -15,6 +15,7 @@ namespace vermeer {
 struct Material {
   Color5 pigment;
   description::Finish finish;
+  description::Interior interior;
   /// Neither filter nor transmit: a shadow ray that hits it is blocked.
   bool opaque = true;
 };

@@ -19,6 +19,7 @@ constexpr const char* kStatementWords[] = {
     "pigment", "finish", "texture", "normal", "ambient", "diffuse", "brilliance", "phong",
     "phong_size", "specular", "roughness", "reflection", "emission", "metallic", "irid",
     "crand", "conserve_energy", "fresnel", "falloff", "exponent", "subsurface", "thickness",
+    "albedo", "reflection_exponent", "refraction",
     "turbulence", "octaves", "omega", "lambda", "frequency", "phase", "warp", "quick_color",
     "quick_colour", "color_map", "colour_map", "pigment_map", "normal_map", "texture_map",
     "slope_map", "material_map", "image_map", "bump_map", "uv_mapping", "noise_generator",

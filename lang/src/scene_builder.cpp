@@ -16,7 +16,7 @@ std::string kind_word(vm_plugin_kind k) { return to_string(k); }
 
 bool ignored_statement(const std::string& k) {
   return k == "fog" || k == "media" || k == "sky_sphere" || k == "rainbow" || k == "photons" ||
-         k == "radiosity" || k == "light_group" || k == "material" || k == "interior" ||
+         k == "radiosity" || k == "light_group" || k == "material" ||
          k == "normal" || k == "interior_texture" || k == "color_map" || k == "colour_map" ||
          k == "pigment_map" || k == "normal_map" || k == "texture_map" || k == "slope_map" ||
          k == "material_map" || k == "density";
@@ -38,7 +38,7 @@ SceneBuilder::SceneBuilder(Reporter& reporter, const PluginCatalog* plugins)
 }
 
 bool SceneBuilder::makes_value(const std::string& k) const {
-  return k == "pigment" || k == "finish" || k == "texture" || k == "transform" || k == "object" ||
+  return k == "pigment" || k == "finish" || k == "texture" || k == "interior" || k == "transform" || k == "object" ||
          is_csg(k) || k == "camera" || k == "light_source" ||
          (plugins_ && plugins_->find(VM_PLUGIN_PRIMITIVE, k));
 }
@@ -231,6 +231,13 @@ bool SceneBuilder::object_modifier(ObjectValue& object, const EItem& item, bool 
     }
     return true;
   }
+  if (item.kind == EItem::Kind::Block && k == "interior") {
+    // A CSG's interior goes only to children that have none (POV-Ray's
+    // Post_Process); an interior written in the scene has a position.
+    for (auto& part : object.parts)
+      if (!csg_texture || !part.object.interior.where.known()) part.object.interior = interior(item, part.object.interior);
+    return true;
+  }
   if (item.kind == EItem::Kind::Keyword) {
     auto flag = [&] {
       if (item.args.empty()) return true;
@@ -324,7 +331,8 @@ ObjectValue SceneBuilder::csg(const EItem& block) {
       reporter_.fail(item.where, "expected an object in '" + block.keyword + "', found " + type_name(item.args[0]));
     }
     if (item.kind == EItem::Kind::Block && makes_value(item.keyword) && item.keyword != "pigment" &&
-        item.keyword != "finish" && item.keyword != "texture" && item.keyword != "transform") {
+        item.keyword != "finish" && item.keyword != "texture" && item.keyword != "interior" &&
+        item.keyword != "transform") {
       auto v = value_of(item);
       if (v) {
         if (const auto* o = std::get_if<ObjectValue>(&*v)) {
@@ -373,6 +381,7 @@ std::optional<Value> SceneBuilder::value_of(const EItem& block) {
   if (k == "pigment") return Value{PigmentValue{pigment(block, default_texture_.pigment)}};
   if (k == "finish") return Value{FinishValue{finish_block(block, default_texture_.finish)}};
   if (k == "texture") return Value{TextureValue{texture(block, default_texture_)}};
+  if (k == "interior") return Value{InteriorValue{interior(block, description::Interior{})}};
   if (k == "transform") return Value{TransformValue{transform_block(block)}};
   if (k == "object") return Value{object(block)};
   if (is_csg(k)) return Value{csg(block)};
@@ -423,7 +432,7 @@ void SceneBuilder::add(const EItem& item) {
     return;
   }
   if (k == "global_settings") { global_settings(item); return; }
-  if (k == "pigment" || k == "finish" || k == "texture" || k == "transform")
+  if (k == "pigment" || k == "finish" || k == "texture" || k == "interior" || k == "transform")
     reporter_.fail(item.where, "'" + k + "' must be inside an object (or declared)");
   auto v = value_of(item);
   if (!v) return;

@@ -39,6 +39,9 @@ class SceneBuilder {
   bool object_modifier(ObjectValue& object, const EItem& item, bool csg_texture = false);
   description::Pigment pigment(const EItem& block, description::Pigment base);
   description::Finish finish_block(const EItem& block, description::Finish base);
+  void reflection_block(const EItem& block, description::Finish& finish);
+  void irid_block(const EItem& block, description::Finish& finish);
+  description::Interior interior(const EItem& block, description::Interior base);
   description::Texture texture(const EItem& block, description::Texture base);
   description::Camera camera(const EItem& block);
   description::Light light(const EItem& block);

@@ -15,6 +15,7 @@ std::string type_name(const Value& v) {
     std::string operator()(const TransformValue&) const { return "a transform"; }
     std::string operator()(const CameraValue&) const { return "a camera"; }
     std::string operator()(const LightValue&) const { return "a light"; }
+    std::string operator()(const InteriorValue&) const { return "an interior"; }
   };
   return std::visit(Namer{}, v);
 }

@@ -50,7 +50,7 @@ TEST(EffectPlan, NoReflectiveFinishMeansNoReflectionRays) {
 
 TEST(EffectPlan, ReflectiveFinishTurnsReflectionOnWithItsPosition) {
   description::Scene s = base();
-  s.objects[1].texture.finish.reflection = Rgb{0.3};
+  s.objects[1].texture.finish.reflection_min = s.objects[1].texture.finish.reflection_max = Rgb{0.3};
   s.objects[1].texture.finish.where = SourceLocation{"mirror.pov", 7, 3};
   EffectPlan plan;
   const RenderStatistics stats = render(s, &plan);

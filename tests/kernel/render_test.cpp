@@ -125,7 +125,7 @@ TEST(Render, ReflectionAddsTracedColour) {
   // A mirror-ish sphere reflecting the background straight back:
   // the centre ray reflects into -z where the background is.
   description::Scene s = head_on_scene();
-  s.objects[0].texture.finish.reflection = Rgb{0.5};
+  s.objects[0].texture.finish.reflection_min = s.objects[0].texture.finish.reflection_max = Rgb{0.5};
   RenderOptions o;
   o.width = 33;
   o.height = 33;
@@ -160,7 +160,7 @@ TEST(Render, TransmitShowsBackgroundThrough) {
 TEST(Render, AdcBailoutCutsWeakRays) {
   // With adc_bailout above the reflection weight no reflection is traced.
   description::Scene s = head_on_scene();
-  s.objects[0].texture.finish.reflection = Rgb{0.1};
+  s.objects[0].texture.finish.reflection_min = s.objects[0].texture.finish.reflection_max = Rgb{0.1};
   s.globals.adc_bailout = 0.2;
   RenderOptions o;
   o.width = 9;
@@ -175,9 +175,9 @@ TEST(Render, AdcBailoutCutsWeakRays) {
 TEST(Render, MaxTraceLevelLimitsDepth) {
   // Two facing mirrors would bounce forever: max_trace_level stops it.
   description::Scene s = head_on_scene();
-  s.objects[0].texture.finish.reflection = Rgb{1.0};
+  s.objects[0].texture.finish.reflection_min = s.objects[0].texture.finish.reflection_max = Rgb{1.0};
   s.objects.push_back(sphere({0, 0, -8}, 2, rgb(1, 1, 1)));
-  s.objects[1].texture.finish.reflection = Rgb{1.0};
+  s.objects[1].texture.finish.reflection_min = s.objects[1].texture.finish.reflection_max = Rgb{1.0};
   s.globals.max_trace_level = 3;
   RenderOptions o;
   o.width = 9;
@@ -209,7 +209,7 @@ description::Scene scaled(double k, Vec3 shift) {
   s.lights.push_back(point_light(shift + k * Vec3{5, 8, -6}, rgb(1, 1, 1)));
   s.objects.push_back(sphere(shift + k * Vec3{0, 1, 0}, k * 1.0, rgb(1, 0.4, 0.2)));
   s.objects.push_back(sphere(shift + k * Vec3{-0.8, 0.4, -1.5}, k * 0.4, rgb(0.9, 0.9, 0.9)));
-  s.objects[1].texture.finish.reflection = Rgb{0.5};
+  s.objects[1].texture.finish.reflection_min = s.objects[1].texture.finish.reflection_max = Rgb{0.5};
   description::Object floor;
   floor.shape = test::call("plane", {test::param("normal", Vec3{0, 1, 0}), test::param("distance", shift.y)});
   floor.texture.pigment.color = rgb(0.8, 0.8, 0.8);

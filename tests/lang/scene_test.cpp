@@ -91,10 +91,11 @@ TEST(Scene, FinishValues) {
   EXPECT_DOUBLE_EQ(f.phong_size, 60);
   EXPECT_DOUBLE_EQ(f.specular, 0.3);
   EXPECT_DOUBLE_EQ(f.roughness, 0.01);
-  EXPECT_EQ(f.reflection, Rgb(0.25));
+  EXPECT_EQ(f.reflection_max, Rgb(0.25));
+  EXPECT_EQ(f.reflection_min, Rgb(0.25));
   EXPECT_EQ(f.emission, Rgb(0.5));
   EXPECT_EQ(s.objects[1].texture.finish.ambient, Rgb(0.2));
-  EXPECT_EQ(s.objects[1].texture.finish.reflection, Rgb(0.1, 0.2, 0.3));
+  EXPECT_EQ(s.objects[1].texture.finish.reflection_max, Rgb(0.1, 0.2, 0.3));
   // POV-Ray's documented defaults where nothing was given.
   EXPECT_DOUBLE_EQ(s.objects[1].texture.finish.diffuse, 0.6);
   EXPECT_DOUBLE_EQ(s.objects[1].texture.finish.phong_size, 40.0);

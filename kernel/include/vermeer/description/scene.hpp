@@ -23,6 +23,7 @@ struct GlobalSettings {
   int max_trace_level = 5;
   double adc_bailout = 1.0 / 255.0;
   Rgb ambient_light{1.0};
+  Rgb irid_wavelength{0.70, 0.52, 0.48};  ///< POV-Ray 3.7's defaults (scene.cpp), in micrometres
 };
 
 struct Scene {

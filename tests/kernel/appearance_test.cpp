@@ -1,0 +1,273 @@
+// Whole renders checking POV-Ray 3.7's interior and finish model
+// (trace.cpp, ComputeLightedTexture / ComputeRefraction /
+// ComputeShadowTexture) against values worked out by hand.
+#include "kernel_test_support.hpp"
+
+#include <vermeer/kernel/renderer.hpp>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace vermeer {
+namespace {
+
+using test::camera;
+using test::plugins;
+using test::point_light;
+using test::rgb;
+using test::sphere;
+
+constexpr int kSize = 33;  // odd: the centre pixel's ray goes straight at look_at
+const Rgb kBackground{0.2, 0.4, 0.6};
+
+Rgb centre(const description::Scene& s) {
+  RenderOptions o;
+  o.width = kSize;
+  o.height = kSize;
+  auto scene = build_scene(s, plugins(), o);
+  RenderStatistics stats;
+  return scene->render(o, stats).mean(kSize / 2, kSize / 2);
+}
+
+description::Object plane(Vec3 normal, double distance, Color5 color) {
+  description::Object o;
+  o.shape = test::call("plane", {test::param("normal", normal), test::param("distance", distance)});
+  o.texture.pigment.color = color;
+  return o;
+}
+
+/// No light of its own: only what comes through or is reflected shows.
+void dark(description::Finish& f) {
+  f.ambient = Rgb(0);
+  f.diffuse = 0;
+}
+
+description::Scene through_sphere(double ior, double fade_distance, double fade_power, Rgb fade_color) {
+  description::Scene s;
+  s.camera = camera({0, 0, -5}, {0, 0, 0});
+  s.background = Color5{kBackground.x, kBackground.y, kBackground.z, 0, 0};
+  description::Object glass = sphere({0, 0, 0}, 1, Color5{1, 1, 1, 0, 1});
+  dark(glass.texture.finish);
+  glass.interior.ior = ior;
+  glass.interior.fade_distance = fade_distance;
+  glass.interior.fade_power = fade_power;
+  glass.interior.fade_color = fade_color;
+  s.objects.push_back(glass);
+  return s;
+}
+
+void expect_rgb(const Rgb& got, const Rgb& want, double tolerance = 1e-9) {
+  EXPECT_NEAR(got.x, want.x, tolerance);
+  EXPECT_NEAR(got.y, want.y, tolerance);
+  EXPECT_NEAR(got.z, want.z, tolerance);
+}
+
+TEST(Interior, ClearGlassHeadOnShowsTheBackgroundUnchanged) {
+  // Normal incidence: refraction does not bend the ray, whatever the ior.
+  expect_rgb(centre(through_sphere(1.5, 0, 0, Rgb(0))), kBackground);
+}
+
+TEST(Interior, FadePowerDimsByOneOverOnePlusDistanceRatioToThePower) {
+  // The ray travels 2 inside: 1 / (1 + (2 / 1)^1) of the light is left,
+  // fading towards black.
+  expect_rgb(centre(through_sphere(1.5, 1.0, 1.0, Rgb(0))), kBackground / 3.0);
+  // Towards a fade colour: fc + (1 - fc) / (1 + (2 / 4)^2).
+  const Rgb fc{0.5, 1.0, 0.0};
+  const Rgb k = fc + (Rgb(1.0) - fc) / 1.25;
+  expect_rgb(centre(through_sphere(1.5, 4.0, 2.0, fc)), kBackground * k);
+}
+
+TEST(Interior, FadePowerOf1000OrMoreIsExponential) {
+  const Rgb fc{0.25, 0.5, 1.0};
+  const Rgb k = glm::exp(-(Rgb(1.0) - fc) * (2.0 / 1.5));
+  expect_rgb(centre(through_sphere(1.5, 1.5, 1000, fc)), kBackground * k);
+}
+
+/// Camera below the plane y = 0 (inside its solid), looking up at
+/// `angle` from the normal through a filtering "glass" of ior 1.5.
+description::Scene under_glass(double angle_degrees) {
+  description::Scene s;
+  const double a = angle_degrees * kPi / 180;
+  s.camera = camera({0, -1, 0}, {std::tan(a), 0, 0});
+  s.background = Color5{kBackground.x, kBackground.y, kBackground.z, 0, 0};
+  description::Object glass = plane({0, 1, 0}, 0, Color5{0.5, 0.5, 0.5, 1, 0});
+  dark(glass.texture.finish);
+  glass.interior.ior = 1.5;
+  s.objects.push_back(glass);
+  return s;
+}
+
+TEST(Interior, BelowTheCriticalAngleLightIsRefractedAndFiltered) {
+  // asin(1/1.5) = 41.8 degrees. At 30 the ray leaves, filtered by the
+  // pigment colour (filter 1: colour times filter).
+  expect_rgb(centre(under_glass(30)), kBackground * 0.5);
+}
+
+TEST(Interior, PastTheCriticalAngleTotalInternalReflectionIsNotFiltered) {
+  // At 60 degrees all light is reflected back down, to the background
+  // below, and POV-Ray does not filter it by the pigment.
+  expect_rgb(centre(under_glass(60)), kBackground);
+}
+
+/// Camera looking at a sphere head on; what it reflects is the background
+/// behind the camera.
+description::Scene mirror_sphere(const description::Finish& finish, Color5 color = rgb(1, 1, 1)) {
+  description::Scene s;
+  s.camera = camera({0, 0, -5}, {0, 0, 0});
+  s.background = Color5{kBackground.x, kBackground.y, kBackground.z, 0, 0};
+  description::Object o = sphere({0, 0, 0}, 1, color);
+  o.texture.finish = finish;
+  o.interior.ior = 1.5;
+  s.objects.push_back(o);
+  return s;
+}
+
+TEST(Finish, FresnelReflectionHeadOnIsFourPercentForGlass) {
+  description::Finish f;
+  dark(f);
+  f.reflection_max = Rgb(1.0);
+  f.reflection_fresnel = true;
+  expect_rgb(centre(mirror_sphere(f)), kBackground * 0.04);
+}
+
+TEST(Finish, ReflectionFacingIsTheMinimum) {
+  description::Finish f;
+  dark(f);
+  f.reflection_min = Rgb(0.2);
+  f.reflection_max = Rgb(0.9);
+  f.reflection_falloff = 3;
+  expect_rgb(centre(mirror_sphere(f)), kBackground * 0.2);
+}
+
+TEST(Finish, ReflectionExponentRaisesTheReflectedColour) {
+  description::Finish f;
+  dark(f);
+  f.reflection_min = f.reflection_max = Rgb(0.5);
+  f.reflection_exponent = 2;
+  const Rgb want = 0.5 * Rgb(std::sqrt(kBackground.x), std::sqrt(kBackground.y), std::sqrt(kBackground.z));
+  expect_rgb(centre(mirror_sphere(f)), want);
+}
+
+TEST(Finish, MetallicReflectionTakesTheSurfaceColourFacing) {
+  description::Finish f;
+  dark(f);
+  f.reflection_min = f.reflection_max = Rgb(0.5);
+  f.reflection_metallic = 1;
+  const Rgb c{0.9, 0.6, 0.2};
+  // Facing, POV-Ray's empirical curve is (almost exactly) 0: full tint.
+  expect_rgb(centre(mirror_sphere(f, rgb(c.x, c.y, c.z))), 0.5 * c * kBackground, 1e-6);
+}
+
+TEST(Finish, ConserveEnergyTakesTheReflectedShareFromTheTransmitted) {
+  // Looking down through a transmitting plane that also reflects 0.5: the
+  // background comes through and is reflected. Without conserve_energy
+  // the two add to 1.5 times it; with it, to exactly 1.
+  description::Scene s;
+  s.camera = camera({0, 3, 0}, {0, 0, 0.001});
+  s.background = Color5{kBackground.x, kBackground.y, kBackground.z, 0, 0};
+  description::Object glass = plane({0, 1, 0}, 0, Color5{1, 1, 1, 0, 1});
+  dark(glass.texture.finish);
+  glass.texture.finish.reflection_min = glass.texture.finish.reflection_max = Rgb(0.5);
+  s.objects.push_back(glass);
+  expect_rgb(centre(s), kBackground * 1.5);
+  s.objects[0].texture.finish.conserve_energy = true;
+  expect_rgb(centre(s), kBackground);
+}
+
+description::Scene lit_plane(Vec3 light) {
+  description::Scene s;
+  s.camera = camera({0, 5, 0}, {0, 0, 0.001});
+  s.lights.push_back(point_light(light, rgb(1, 1, 1)));
+  s.objects.push_back(plane({0, 1, 0}, 0, rgb(0.8, 0.4, 0.2)));
+  return s;
+}
+
+TEST(Finish, DiffuseBackLightsASurfaceFromBehind) {
+  description::Scene s = lit_plane({0, -5, 0});
+  // Without diffuse_back: ambient only.
+  expect_rgb(centre(s), 0.1 * Rgb(0.8, 0.4, 0.2), 1e-9);
+  s.objects[0].texture.finish.diffuse_back = 0.5;
+  // |N.L| = 1: ambient 0.1 plus backside diffuse 0.5.
+  expect_rgb(centre(s), 0.6 * Rgb(0.8, 0.4, 0.2), 1e-6);
+}
+
+TEST(Finish, MetallicHighlightsTakeThePigmentColour) {
+  description::Scene s = lit_plane({0, 5, 0});
+  description::Finish& f = s.objects[0].texture.finish;
+  f.ambient = Rgb(0);
+  f.diffuse = 0;
+  f.phong = 1;
+  // (Not quite head on: the camera looks a hair off the axis.)
+  expect_rgb(centre(s), Rgb(1.0), 1e-5);  // head on: the light's colour
+  f.metallic = 1;
+  expect_rgb(centre(s), Rgb(0.8, 0.4, 0.2), 1e-5);  // facing: the pigment's
+}
+
+TEST(Finish, IridescenceModulatesEachChannelByFilmInterference) {
+  description::Scene s = lit_plane({0, 5, 0});
+  description::Finish& f = s.objects[0].texture.finish;
+  f.ambient = Rgb(0);
+  f.irid = 0.4;
+  f.irid_thickness = 0.3;
+  // Head on with the light at the eye: phase 2 pi t (1 + 1), and each
+  // channel is scaled by 1 + irid cos(phase / wavelength).
+  const double phase = 2 * kPi * 0.3 * 2;
+  const Rgb wl{0.70, 0.52, 0.48};
+  const Rgb factor{1 + 0.4 * std::cos(phase / wl.x), 1 + 0.4 * std::cos(phase / wl.y), 1 + 0.4 * std::cos(phase / wl.z)};
+  expect_rgb(centre(s), 0.6 * Rgb(0.8, 0.4, 0.2) * factor, 1e-6);
+}
+
+TEST(Finish, CrandDimsByHalfItsAmountOnAverage) {
+  description::Scene s = lit_plane({0, 5, 0});
+  s.objects[0].texture.finish.ambient = Rgb(0);
+  s.objects[0].texture.finish.crand = 0.2;
+  RenderOptions o;
+  o.width = 64;
+  o.height = 64;
+  auto scene = build_scene(s, plugins(), o);
+  RenderStatistics stats;
+  const Film film = scene->render(o, stats);
+  RenderOptions plain = o;
+  description::Scene s0 = lit_plane({0, 5, 0});
+  s0.objects[0].texture.finish.ambient = Rgb(0);
+  auto scene0 = build_scene(s0, plugins(), plain);
+  const Film film0 = scene0->render(plain, stats);
+  double lost = 0, spread = 0;
+  for (int y = 0; y < 64; ++y)
+    for (int x = 0; x < 64; ++x) {
+      const double d = (film0.mean(x, y).x - film.mean(x, y).x) / 0.8;  // in units of intensity
+      lost += d;
+      spread += d * d;
+    }
+  const double n = 64.0 * 64.0;
+  const double mean = lost / n;
+  const double variance = spread / n - mean * mean;
+  // Uniform on [0, 0.2]: mean 0.1, variance 0.04 / 12.
+  EXPECT_NEAR(mean, 0.1, 0.005);
+  EXPECT_NEAR(variance, 0.04 / 12, 0.0005);
+}
+
+TEST(Shadows, LightFadesInsideTheObjectItCrosses) {
+  // Camera and light straight above a clear unit sphere with fading glass
+  // over a white floor. The camera's centre ray crosses 2 of glass to
+  // reach the floor (1/(1 + 2/1) = 1/3 is left), and the floor point's
+  // shadow ray crosses the same 2 back to the light: it enters at the
+  // first surface and leaves at the second, fading by 1/3 again.
+  description::Scene s;
+  s.camera = camera({0, 10, 0}, {0, 0, 0.001});
+  s.lights.push_back(point_light({0, 20, 0}, rgb(1, 1, 1)));
+  description::Object floor = plane({0, 1, 0}, -2, rgb(1, 1, 1));
+  floor.texture.finish.ambient = Rgb(0);
+  floor.texture.finish.diffuse = 1;
+  s.objects.push_back(floor);
+  description::Object glass = sphere({0, 0, 0}, 1, Color5{1, 1, 1, 0, 1});
+  dark(glass.texture.finish);
+  glass.interior.fade_distance = 1;
+  glass.interior.fade_power = 1;
+  s.objects.push_back(glass);
+  expect_rgb(centre(s), Rgb(1.0 / 9.0), 1e-6);
+}
+
+}  // namespace
+}  // namespace vermeer
