@@ -366,6 +366,9 @@ void SceneBuilder::global_settings(const EItem& block) {
     } else if (k == "ambient_light") {
       const Color5 c = one_color(item);
       scene_.globals.ambient_light = Rgb(c.red, c.green, c.blue);
+    } else if (k == "irid_wavelength") {
+      const Color5 c = one_color(item);
+      scene_.globals.irid_wavelength = Rgb(c.red, c.green, c.blue);
     } else if (item.kind == EItem::Kind::Value) {
       reporter_.fail(item.where, "unexpected value in 'global_settings'");
     } else {

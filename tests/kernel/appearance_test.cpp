@@ -271,3 +271,67 @@ TEST(Shadows, LightFadesInsideTheObjectItCrosses) {
 
 }  // namespace
 }  // namespace vermeer
+
+namespace vermeer {
+namespace {
+
+PluginObject<Light> make_light(const std::string& keyword, std::vector<Parameter> extra) {
+  std::vector<Parameter> ps{test::param("location", Vec3{0, 10, 0}), test::param("color", rgb(1, 0.5, 0.25))};
+  for (auto& p : extra) ps.push_back(std::move(p));
+  return plugins().create_light(test::call(keyword, std::move(ps)));
+}
+
+/// A point on the floor at `degrees` from straight below the light.
+Vec3 at_angle(double degrees) { return {10 * std::tan(degrees * kPi / 180), 0, 0}; }
+
+TEST(Lights, SpotlightIsFullInsideRadiusSmoothToFalloffAndDarkBeyond) {
+  auto spot = make_light("spotlight", {test::param("point_at", Vec3{0, 0, 0}), test::param("radius", 10.0),
+                                       test::param("falloff", 30.0)});
+  LightSample s;
+  ASSERT_TRUE(spot->sample(at_angle(5), Vec2{0.5}, s));
+  EXPECT_NEAR(s.radiance.x, 1.0, 1e-12);
+  EXPECT_NEAR(s.radiance.y, 0.5, 1e-12);
+  EXPECT_EQ(s.position, Vec3(0, 10, 0));
+  // Between: POV-Ray's cubic spline of the cosine between the two cones.
+  const double lo = std::cos(30 * kPi / 180), hi = std::cos(10 * kPi / 180), c = std::cos(20 * kPi / 180);
+  const double t = (c - lo) / (hi - lo);
+  ASSERT_TRUE(spot->sample(at_angle(20), Vec2{0.5}, s));
+  EXPECT_NEAR(s.radiance.x, (3 - 2 * t) * t * t, 1e-12);
+  EXPECT_FALSE(spot->sample(at_angle(40), Vec2{0.5}, s));
+}
+
+TEST(Lights, SpotlightTightnessRaisesTheCosine) {
+  auto spot = make_light("spotlight", {test::param("point_at", Vec3{0, 0, 0}), test::param("radius", 60.0),
+                                       test::param("falloff", 70.0), test::param("tightness", 10.0)});
+  LightSample s;
+  ASSERT_TRUE(spot->sample(at_angle(25), Vec2{0.5}, s));
+  EXPECT_NEAR(s.radiance.x, std::pow(std::cos(25 * kPi / 180), 10.0), 1e-12);
+}
+
+TEST(Lights, FadeIsTwoOverOnePlusDistanceRatioToThePower) {
+  auto light = make_light("point", {test::param("fade_distance", 5.0), test::param("fade_power", 2.0)});
+  LightSample s;
+  ASSERT_TRUE(light->sample(Vec3{0, 0, 0}, Vec2{0.5}, s));  // 10 away: 2 / (1 + 4)
+  EXPECT_NEAR(s.radiance.x, 0.4, 1e-12);
+  ASSERT_TRUE(light->sample(Vec3{0, 5, 0}, Vec2{0.5}, s));  // at fade_distance: its own colour
+  EXPECT_NEAR(s.radiance.x, 1.0, 1e-12);
+  // fade_power 0 turns fading off.
+  auto plain = make_light("point", {test::param("fade_distance", 5.0)});
+  ASSERT_TRUE(plain->sample(Vec3{0, 0, 0}, Vec2{0.5}, s));
+  EXPECT_NEAR(s.radiance.x, 1.0, 1e-12);
+}
+
+TEST(Lights, ParallelRaysAllRunAlongTheLightsDirection) {
+  auto light = make_light("point", {test::param("parallel", true), test::param("point_at", Vec3{0, 0, 0})});
+  LightSample s;
+  for (Vec3 p : {Vec3{0, 0, 0}, Vec3{7, 1, -3}, Vec3{-20, 2, 40}}) {
+    ASSERT_TRUE(light->sample(p, Vec2{0.5}, s));
+    // Straight up from the point, to the plane through the light.
+    EXPECT_NEAR(s.position.x, p.x, 1e-12);
+    EXPECT_NEAR(s.position.z, p.z, 1e-12);
+    EXPECT_NEAR(s.position.y, 10, 1e-12);
+  }
+}
+
+}  // namespace
+}  // namespace vermeer

@@ -109,6 +109,12 @@ TEST(AppearanceScene, InteriorOfInteriorAsGlassIncWritesIt) {
   EXPECT_DOUBLE_EQ(s.objects[0].interior.fade_power, 2);
 }
 
+TEST(AppearanceScene, IridWavelengthIsAGlobalSetting) {
+  auto s = scene("global_settings { irid_wavelength rgb <0.25, 0.18, 0.14> }");
+  EXPECT_EQ(s.globals.irid_wavelength, Rgb(0.25, 0.18, 0.14));
+  EXPECT_EQ(scene("").globals.irid_wavelength, Rgb(0.70, 0.52, 0.48));
+}
+
 TEST(AppearanceScene, Errors) {
   EXPECT_NE(all_diagnostics(load("sphere { 0, 1 finish { reflection { 0.5 fresnel 2 } } }"))
                 .find("fresnel must be true or false"), std::string::npos);
