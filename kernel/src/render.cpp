@@ -61,9 +61,10 @@ class RenderedScene final : public KernelScene {
     cs.film = Vec2{fx / width, fy / height};
     Ray ray;
     if (!built_.camera.camera->generate_ray(cs, ray)) {
-      // No ray for this position: the background, fully transparent.
+      // No ray for this position (outside a fisheye's circle): black and
+      // fully transparent, as POV-Ray's TracePixel leaves such a pixel.
       TraceResult r;
-      r.color = Rgb{built_.background.red, built_.background.green, built_.background.blue};
+      r.color = Rgb{0.0};
       r.transmit = 1.0;
       return r;
     }

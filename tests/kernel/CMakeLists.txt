@@ -7,12 +7,13 @@ set(VERMEER_KERNEL_TESTS
   spawn_test
   primitive_test
   camera_test
+  camera_projection_test
   effect_plan_test
   render_test
   determinism_test
   reflectance_test
   appearance_test)
-set(VERMEER_KERNEL_TESTS_WITH_PLUGINS primitive_test camera_test effect_plan_test render_test determinism_test
+set(VERMEER_KERNEL_TESTS_WITH_PLUGINS primitive_test camera_test camera_projection_test effect_plan_test render_test determinism_test
     appearance_test)
 
 foreach(test IN LISTS VERMEER_KERNEL_TESTS)

@@ -15,7 +15,8 @@ class Camera {
  public:
   virtual ~Camera() = default;
   /// A world-space ray for the sample; false where the projection has no
-  /// ray (outside a fisheye's circle, say): the pixel gets the background.
+  /// ray (outside a fisheye's circle, say): the sample is black and fully
+  /// transparent, as in POV-Ray.
   virtual bool generate_ray(const CameraSample& sample, Ray& ray) const noexcept = 0;
   /// True when the camera draws lens samples (depth of field).
   virtual bool uses_lens() const noexcept { return false; }
