@@ -57,6 +57,8 @@ int run_subcommands(int argc, char** argv, const PipelineContext& context) {
 
   CLI::App* check = app.add_subcommand("check", "parse, evaluate and build a scene without rendering (exit 0 when valid)");
   add_common(check);
+  CLI::App* plan = app.add_subcommand("plan", "print which effects the scene calls for, why, and where");
+  add_common(plan);
 
   bool markdown = false;
   CLI::App* plugins = app.add_subcommand("plugins", "list the plugins that loaded, with their parameters");
@@ -101,7 +103,7 @@ int run_subcommands(int argc, char** argv, const PipelineContext& context) {
     return run_compare(compare_request, context);
   }
 
-  CLI::App* command = render->parsed() ? render : check;
+  CLI::App* command = render->parsed() ? render : plan->parsed() ? plan : check;
   // Options this form does not know are taken as POV-Ray switches.
   std::vector<std::string> rest = command->remaining();
   povray_arguments.insert(povray_arguments.end(), rest.begin(), rest.end());
@@ -116,7 +118,8 @@ int run_subcommands(int argc, char** argv, const PipelineContext& context) {
   if (command->count("--height")) request.height = height;
   if (!output.empty()) request.output = output;
   if (!stats.empty()) request.stats_json = stats;
-  return run_pipeline(request, render->parsed() ? PipelineMode::Render : PipelineMode::Check, context);
+  const PipelineMode mode = render->parsed() ? PipelineMode::Render : plan->parsed() ? PipelineMode::Plan : PipelineMode::Check;
+  return run_pipeline(request, mode, context);
 }
 
 int run_povray_form(int argc, char** argv, const PipelineContext& context) {
@@ -133,7 +136,7 @@ int run_povray_form(int argc, char** argv, const PipelineContext& context) {
 
 int main(int argc, char** argv) {
   const PipelineContext context{executable_path(argv[0])};
-  static const std::set<std::string> kSubcommands = {"render", "check", "plugins", "compare", "--help", "-h", "--version"};
+  static const std::set<std::string> kSubcommands = {"render", "check", "plan", "plugins", "compare", "--help", "-h", "--version"};
   if (argc < 2) return usage_error("no scene file given");
   if (kSubcommands.count(argv[1])) return run_subcommands(argc, argv, context);
   return run_povray_form(argc, argv, context);

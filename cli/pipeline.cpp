@@ -134,6 +134,10 @@ int run_pipeline(const RenderRequest& request, PipelineMode mode, const Pipeline
   stats.build = scene->build_statistics();
   stats.plan = scene->plan();
 
+  if (mode == PipelineMode::Plan) {
+    std::fputs(to_text(stats.plan).c_str(), stdout);
+    return kExitOk;
+  }
   if (mode == PipelineMode::Check) {
     std::fprintf(stdout, "%s: valid (%zu objects, %zu lights)\n", request.input.string().c_str(),
                  stats.build.objects, stats.build.lights);
@@ -155,6 +159,7 @@ int run_pipeline(const RenderRequest& request, PipelineMode mode, const Pipeline
     return kExitSceneError;
   }
   stats.render_seconds = seconds_since(render_start);
+  stats.error = estimate_error(film);
   progress.finish();
   if (stats.render.cancelled || g_interrupted.load()) {
     std::fputs("vermeer: interrupted; no image written\n", stderr);

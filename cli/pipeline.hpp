@@ -14,6 +14,7 @@ enum ExitCode : int { kExitOk = 0, kExitSceneError = 1, kExitUsage = 2, kExitInt
 enum class PipelineMode {
   Render,  ///< everything, and write the image
   Check,   ///< parse, evaluate and build; no render
+  Plan,    ///< as Check, then print the effect plan
 };
 
 struct PipelineContext {

@@ -1,8 +1,46 @@
 #include "statistics.hpp"
 
+#include <cmath>
 #include <cstdio>
+#include <utility>
+#include <vector>
 
 namespace vermeer::cli {
+
+ErrorEstimate estimate_error(const Film& film) {
+  ErrorEstimate e;
+  double sum = 0;
+  for (int y = 0; y < film.height(); ++y)
+    for (int x = 0; x < film.width(); ++x) {
+      ++e.pixels;
+      if (film.sample_count(x, y) < 2) continue;
+      const Rgb v = film.variance_of_mean(x, y);
+      sum += (v.x + v.y + v.z) / 3.0;
+      ++e.pixels_estimated;
+    }
+  e.rmse = e.pixels_estimated ? std::sqrt(sum / static_cast<double>(e.pixels_estimated)) : 0.0;
+  return e;
+}
+
+std::string to_text(const EffectPlan& plan) {
+  std::string out = "Effect plan\n";
+  char buffer[512];
+  for (const auto& d : plan.decisions) {
+    std::snprintf(buffer, sizeof buffer, "  %-14s %-4s %s\n", to_string(d.effect), d.enabled ? "on" : "off", d.reason.c_str());
+    out += buffer;
+    // One line per place, with a count: a #while loop calls for an effect
+    // from one line many times.
+    std::vector<std::pair<std::string, int>> places;
+    for (const auto& where : d.cause) {
+      const std::string w = to_string(where);
+      if (!places.empty() && places.back().first == w) ++places.back().second;
+      else places.emplace_back(w, 1);
+    }
+    for (const auto& [w, n] : places)
+      out += "                      " + w + (n > 1 ? " (" + std::to_string(n) + " uses)" : std::string()) + "\n";
+  }
+  return out;
+}
 
 nlohmann::json to_json(const RunStatistics& s) {
   const RayCounters& r = s.render.rays;
@@ -36,6 +74,8 @@ nlohmann::json to_json(const RunStatistics& s) {
         {"bailed_out", r.bailed_out},
         {"depth_limited", r.depth_limited}}},
       {"samples", r.samples},
+      {"estimated_error",
+       {{"rmse", s.error.rmse}, {"pixels_estimated", s.error.pixels_estimated}, {"pixels", s.error.pixels}}},
       {"non_finite_samples", r.non_finite},
       {"effects", effects},
   };
@@ -61,6 +101,9 @@ std::string to_text(const RunStatistics& s) {
        static_cast<unsigned long long>(r.reflection), static_cast<unsigned long long>(r.refraction));
   line("  Not traced   %llu below adc_bailout, %llu at max_trace_level\n",
        static_cast<unsigned long long>(r.bailed_out), static_cast<unsigned long long>(r.depth_limited));
+  if (s.error.pixels_estimated > 0)
+    line("  Est. error   RMSE %.5f over the %zu of %zu pixels with 2+ samples\n", s.error.rmse,
+         s.error.pixels_estimated, s.error.pixels);
   if (r.non_finite > 0)
     line("  Dropped      %llu non-finite samples\n", static_cast<unsigned long long>(r.non_finite));
   std::string enabled;

@@ -230,3 +230,30 @@ TEST_F(CommandLine, CompareReportsAFailingPovray) {
   EXPECT_FALSE(report["compared"].get<bool>());
   EXPECT_NE(read(dir_ / "report" / "index.html").find("POV-Ray failed"), std::string::npos);
 }
+
+TEST_F(CommandLine, PlanSaysWhichEffectsAndWhere) {
+  write("s.pov", R"(camera { location <0, 0, -3> look_at 0 }
+light_source { <2, 3, -4> color rgb 1 }
+sphere { 0, 1 pigment { color rgb <1, 0, 0> }
+  finish { reflection 0.5 } }
+)");
+  const auto r = vermeer({"plan", "s.pov"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("shadows        on   1 light(s) cast shadows\n                      s.pov:2:1"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("reflection     on   1 finish(es) reflect\n                      s.pov:4:3"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("refraction     off"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(dir_ / "s.png"));
+}
+
+TEST_F(CommandLine, StatisticsEstimateTheirOwnError) {
+  write("s.pov", kValidScene);
+  ASSERT_EQ(vermeer({"render", "s.pov", "--width", "32", "--height", "24", "+A0.01", "--stats", "a.json", "-o", "a.png"}).exit_code, 0);
+  ASSERT_EQ(vermeer({"render", "s.pov", "--width", "32", "--height", "24", "--stats", "b.json", "-o", "b.png"}).exit_code, 0);
+  const auto aa = nlohmann::json::parse(read(dir_ / "a.json"))["estimated_error"];
+  const auto one = nlohmann::json::parse(read(dir_ / "b.json"))["estimated_error"];
+  // Supersampled edge pixels carry a variance; one sample per pixel carries none.
+  EXPECT_GT(aa["pixels_estimated"].get<int>(), 0);
+  EXPECT_GT(aa["rmse"].get<double>(), 0.0);
+  EXPECT_EQ(one["pixels_estimated"].get<int>(), 0);
+  EXPECT_EQ(one["pixels"].get<int>(), 32 * 24);
+}
