@@ -26,6 +26,8 @@ include(VermeerWarnings)
 set(VERMEER_PLUGIN_OUTPUT_DIR "${CMAKE_BINARY_DIR}/plugins")
 set(VERMEER_PLUGIN_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/vermeer/plugins")
 file(RELATIVE_PATH VERMEER_PLUGIN_DIR_FROM_BIN "/prefix/${CMAKE_INSTALL_BINDIR}" "/prefix/${VERMEER_PLUGIN_INSTALL_DIR}")
+set(VERMEER_IMAGE_IO_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/vermeer")
+file(RELATIVE_PATH VERMEER_IMAGE_IO_FROM_BIN "/prefix/${CMAKE_INSTALL_BINDIR}" "/prefix/${VERMEER_IMAGE_IO_INSTALL_DIR}/vermeer_image_io.so")
 include(VermeerPlugin)
 
 add_subdirectory(kernel)

@@ -10,8 +10,7 @@ add_library(vermeer_cli_lib STATIC
   compare/compare_command.cpp
   compare/compare_report.cpp)
 target_include_directories(vermeer_cli_lib PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(vermeer_cli_lib PUBLIC vermeer::kernel vermeer::lang nlohmann_json::nlohmann_json
-                                      PRIVATE OpenImageIO::OpenImageIO)
+target_link_libraries(vermeer_cli_lib PUBLIC vermeer::kernel vermeer::lang nlohmann_json::nlohmann_json)
 vermeer_warnings(vermeer_cli_lib)
 
 add_executable(vermeer main.cpp)

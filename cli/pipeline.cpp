@@ -5,6 +5,7 @@
 #include "statistics.hpp"
 
 #include <vermeer/kernel/error.hpp>
+#include <vermeer/kernel/image_io.hpp>
 #include <vermeer/kernel/image_output.hpp>
 #include <vermeer/kernel/plugin_docs.hpp>
 #include <vermeer/kernel/plugin_registry.hpp>
@@ -106,6 +107,11 @@ int run_pipeline(const RenderRequest& request, PipelineMode mode, const Pipeline
     std::fputs(format_error(e.what(), e.where()).c_str(), stderr);
     return kExitSceneError;
   }
+
+  // OpenImageIO's start-up costs about 0.4 s of CPU: when an image will be
+  // written, pay it on another thread while the scene is read and rendered
+  // (after the plugins are loaded: both need the dynamic loader's lock).
+  if (mode == PipelineMode::Render && request.write_output) preload_image_io();
 
   const auto parse_start = Clock::now();
   lang::LoadResult loaded = lang::load_scene(request.input, load_options(request, registry.catalog()));

@@ -11,6 +11,15 @@ target_compile_features(vermeer_sdk INTERFACE cxx_std_20)
 # The scene description headers (include/vermeer/description/) are part of
 # the SDK target: the language produces that data, the kernel consumes it.
 
+# The image-file module: the only code that links OpenImageIO, loaded at
+# run time (see image_io/image_io_abi.h for why).
+add_library(vermeer_image_io MODULE image_io/oiio_image_io.cpp)
+target_link_libraries(vermeer_image_io PRIVATE OpenImageIO::OpenImageIO)
+set_target_properties(vermeer_image_io PROPERTIES PREFIX "" CXX_VISIBILITY_PRESET hidden
+  LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
+vermeer_warnings(vermeer_image_io)
+install(TARGETS vermeer_image_io LIBRARY DESTINATION "${VERMEER_IMAGE_IO_INSTALL_DIR}")
+
 # The kernel library: plugin loading, scene building, Embree, rendering,
 # image output. Sources are listed in kernel/src/CMakeLists.txt.
 add_subdirectory(src)

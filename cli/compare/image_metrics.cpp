@@ -1,6 +1,7 @@
 #include "image_metrics.hpp"
 
-#include <OpenImageIO/imageio.h>
+#include <vermeer/kernel/error.hpp>
+#include <vermeer/kernel/image_io.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -69,29 +70,28 @@ double ssim_channel(const RgbImage& a, const RgbImage& b, int c) {
 }  // namespace
 
 RgbImage read_rgb_image(const std::filesystem::path& path) {
-  auto input = OIIO::ImageInput::open(path.string());
-  if (!input) throw std::runtime_error("cannot read image '" + path.string() + "': " + OIIO::geterror());
-  const OIIO::ImageSpec& spec = input->spec();
-  std::vector<float> all(static_cast<size_t>(spec.width) * spec.height * spec.nchannels);
-  if (!input->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, all.data()))
-    throw std::runtime_error("cannot read image '" + path.string() + "': " + input->geterror());
+  FloatImage file;
+  try {
+    file = read_image_file(path);
+  } catch (const KernelError& e) {
+    throw std::runtime_error(e.what());
+  }
   RgbImage image;
-  image.width = spec.width;
-  image.height = spec.height;
-  image.values.resize(static_cast<size_t>(spec.width) * spec.height * 3);
-  for (size_t p = 0; p < static_cast<size_t>(spec.width) * spec.height; ++p)
-    for (int c = 0; c < 3; ++c)
-      image.values[p * 3 + c] = all[p * spec.nchannels + std::min(c, spec.nchannels - 1)];
+  image.width = file.width;
+  image.height = file.height;
+  image.values.resize(static_cast<size_t>(file.width) * file.height * 3);
+  const int nc = file.channels;
+  for (size_t p = 0; p < static_cast<size_t>(file.width) * file.height; ++p)
+    for (int c = 0; c < 3; ++c) image.values[p * 3 + c] = file.pixels[p * nc + std::min(c, nc - 1)];
   return image;
 }
 
 void write_rgb_image(const RgbImage& image, const std::filesystem::path& path) {
-  auto output = OIIO::ImageOutput::create(path.string());
-  if (!output) throw std::runtime_error("cannot write image '" + path.string() + "': " + OIIO::geterror());
-  OIIO::ImageSpec spec(image.width, image.height, 3, OIIO::TypeDesc::UINT8);
-  if (!output->open(path.string(), spec) || !output->write_image(OIIO::TypeDesc::FLOAT, image.values.data()) ||
-      !output->close())
-    throw std::runtime_error("cannot write image '" + path.string() + "': " + output->geterror());
+  try {
+    write_image_file(path, FloatImage{image.width, image.height, 3, image.values});
+  } catch (const KernelError& e) {
+    throw std::runtime_error(e.what());
+  }
 }
 
 double psnr(const RgbImage& a, const RgbImage& b) {

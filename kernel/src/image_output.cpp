@@ -1,4 +1,5 @@
-// Image output through OpenImageIO with POV-Ray 3.7's gamma rule
+// Image output through the image-file module (OpenImageIO; image_io.cpp)
+// with POV-Ray 3.7's gamma rule
 // (gamma.hpp). The file is written beside its destination under a
 // temporary name and renamed over it only when complete, so an existing
 // image survives any failure (DESIGN-NOTES 8).
@@ -6,8 +7,7 @@
 #include <vermeer/kernel/image_output.hpp>
 
 #include "gamma.hpp"
-
-#include <OpenImageIO/imageio.h>
+#include "image_io_module.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -60,19 +60,12 @@ void write_image(const Film& film, const std::filesystem::path& path, const Outp
   if (options.bits_per_channel != 8 && options.bits_per_channel != 16)
     throw KernelError("bits per channel must be 8 or 16, not " + std::to_string(options.bits_per_channel));
 
-  // The format follows the destination's extension, not the temporary name.
-  auto out = OIIO::ImageOutput::create(path.string());
-  if (!out) throw KernelError("cannot write " + path.string() + ": " + OIIO::geterror());
+  const ImageIoModule& io = image_io_module();
 
   const bool linear_file = is_float_format(path);
   const int channels = options.alpha ? 4 : 3;
   const int w = film.width(), h = film.height();
-  const OIIO::TypeDesc type = linear_file ? OIIO::TypeDesc::FLOAT
-                              : options.bits_per_channel == 16 ? OIIO::TypeDesc::UINT16
-                                                               : OIIO::TypeDesc::UINT8;
-  OIIO::ImageSpec spec(w, h, channels, type);
-  if (options.alpha) spec.alpha_channel = 3;
-  if (!linear_file && options.gamma_correction && options.file_gamma <= 0.0) spec.attribute("oiio:ColorSpace", "sRGB");
+  const bool srgb = !linear_file && options.gamma_correction && options.file_gamma <= 0.0;
 
   const unsigned max_value = options.bits_per_channel == 16 ? 65535u : 255u;
   std::vector<float> fpixels;
@@ -101,32 +94,26 @@ void write_image(const Film& film, const std::filesystem::path& path, const Outp
 
   std::vector<uint8_t> bytes;
   const void* data = nullptr;
-  OIIO::TypeDesc data_type;
+  int data_type = VM_IMAGE_UINT8;
   if (linear_file) {
     data = fpixels.data();
-    data_type = OIIO::TypeDesc::FLOAT;
+    data_type = VM_IMAGE_FLOAT;
   } else if (max_value == 255u) {
     bytes.assign(ipixels.begin(), ipixels.end());
     data = bytes.data();
-    data_type = OIIO::TypeDesc::UINT8;
   } else {
     data = ipixels.data();
-    data_type = OIIO::TypeDesc::UINT16;
+    data_type = VM_IMAGE_UINT16;
   }
 
+  // The format follows the destination's extension, not the temporary name.
   const std::filesystem::path tmp = temporary_beside(path);
-  if (!out->open(tmp.string(), spec)) {
-    const std::string why = out->geterror();
+  const vm_image_write_request request{tmp.c_str(), path.c_str(), w, h, channels, options.alpha ? 3 : -1,
+                                       data_type, data, srgb ? 1 : 0};
+  char error[1024] = "";
+  if (!io.write(&request, error, sizeof error)) {
     remove_quietly(tmp);
-    throw KernelError("cannot write " + path.string() + ": " + why);
-  }
-  const bool wrote = out->write_image(data_type, data);
-  const std::string write_error = wrote ? std::string() : out->geterror();
-  const bool closed = out->close();
-  if (!wrote || !closed) {
-    const std::string why = wrote ? out->geterror() : write_error;
-    remove_quietly(tmp);
-    throw KernelError("cannot write " + path.string() + ": " + why);
+    throw KernelError("cannot write " + path.string() + ": " + error);
   }
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);

@@ -1,0 +1,45 @@
+#ifndef VERMEER_IMAGE_IO_ABI_H
+#define VERMEER_IMAGE_IO_ABI_H
+/*
+ * The boundary between the kernel and its image-file module, the one piece
+ * of Vermeer that links OpenImageIO. OpenImageIO brings some 260 shared
+ * libraries whose symbol binding costs about 0.4 s of CPU before main();
+ * kept in a module, it is loaded in the background while the scene is read
+ * and rendered (kernel/src/image_io.cpp). Internal: same build, same ABI.
+ */
+#include <stddef.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+enum { VM_IMAGE_UINT8 = 0, VM_IMAGE_UINT16 = 1, VM_IMAGE_FLOAT = 2 };
+
+typedef struct vm_image_write_request {
+  const char* path;         /* where to write */
+  const char* format_path;  /* whose extension chooses the format */
+  int width, height, channels, alpha_channel; /* alpha_channel -1: none */
+  int type;                 /* VM_IMAGE_* of pixels */
+  const void* pixels;       /* row-major from the top row, interleaved channels */
+  int srgb;                 /* mark the file as sRGB-encoded */
+} vm_image_write_request;
+
+typedef struct vm_image_read_result {
+  int width, height, channels;
+  float* pixels;            /* malloc'd; free with vermeer_image_io_free */
+} vm_image_read_result;
+
+#define VERMEER_IMAGE_IO_WRITE "vermeer_image_io_write"
+#define VERMEER_IMAGE_IO_READ "vermeer_image_io_read"
+#define VERMEER_IMAGE_IO_FREE "vermeer_image_io_free"
+
+/* Each returns 1 on success, 0 with a message in error[0..error_size). */
+typedef int (*vm_image_write_fn)(const vm_image_write_request* request, char* error, size_t error_size);
+typedef int (*vm_image_read_fn)(const char* path, vm_image_read_result* result, char* error, size_t error_size);
+typedef void (*vm_image_free_fn)(float* pixels);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

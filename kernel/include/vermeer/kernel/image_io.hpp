@@ -1,0 +1,30 @@
+#pragma once
+// Image files in and out, through the image-file module that holds
+// OpenImageIO. Call preload_image_io() early (the command line does, first
+// thing): the module then loads on a background thread while the scene is
+// parsed and rendered, instead of costing its start-up before main().
+
+#include <filesystem>
+#include <vector>
+
+namespace vermeer {
+
+/// Starts loading the module in the background; returns at once. Safe to
+/// call more than once and from any thread.
+void preload_image_io();
+
+struct FloatImage {
+  int width = 0, height = 0, channels = 0;
+  std::vector<float> pixels;  ///< row-major from the top row, channels interleaved
+};
+
+/// Any image OpenImageIO reads, as floats (8-bit values scaled to [0,1]).
+/// Throws KernelError naming the file.
+FloatImage read_image_file(const std::filesystem::path& path);
+
+/// Writes values in [0,1] as 8 bits per channel, the format chosen by the
+/// extension. Throws KernelError naming the file. (Renders go through
+/// write_image in image_output.hpp, which adds gamma and the safe rename.)
+void write_image_file(const std::filesystem::path& path, const FloatImage& image);
+
+}  // namespace vermeer
