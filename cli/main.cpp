@@ -77,6 +77,8 @@ int run_subcommands(int argc, char** argv, const PipelineContext& context) {
   compare->add_option("--min-psnr", min_psnr, "fail (exit 1) below this PSNR in dB");
   compare->add_option("--min-ssim", min_ssim, "fail (exit 1) below this SSIM");
   compare->add_option("--timeout", compare_request.timeout_seconds, "seconds each renderer may take")->check(CLI::PositiveNumber);
+  std::string corpus;
+  compare->add_option("--corpus", corpus, "compare every .pov scene below this folder, with an index page");
   compare->allow_extras();
 
   try {
@@ -100,6 +102,10 @@ int run_subcommands(int argc, char** argv, const PipelineContext& context) {
     compare_request.output_dir = compare_dir;
     if (min_psnr > 0) compare_request.min_psnr = min_psnr;
     if (min_ssim > 0) compare_request.min_ssim = min_ssim;
+    if (!corpus.empty()) {
+      if (!compare_request.scene.empty()) return usage_error("give either a scene or --corpus, not both");
+      return run_compare_corpus(corpus, compare_request, context);
+    }
     return run_compare(compare_request, context);
   }
 

@@ -54,30 +54,17 @@ bool write_text(const fs::path& path, const std::string& text) {
 
 }  // namespace
 
-int run_compare(const CompareRequest& request, const PipelineContext& context) {
-  if (request.scene.empty()) {
-    std::fputs("vermeer: error: compare needs a scene file\n", stderr);
-    return kExitUsage;
-  }
+bool compare_scene(const CompareRequest& request, const PipelineContext& context, CompareReport& report) {
   const fs::path scene = fs::absolute(request.scene);
-  if (!fs::is_regular_file(scene)) {
-    std::fprintf(stderr, "vermeer: error: cannot open scene file '%s'\n", request.scene.string().c_str());
-    return kExitSceneError;
-  }
   RenderRequest settings;
-  try {
-    apply_povray_arguments(request.switches, settings);
-  } catch (const OptionError& e) {
-    std::fprintf(stderr, "vermeer: error: %s\n", e.what());
-    return kExitUsage;
-  }
+  apply_povray_arguments(request.switches, settings);
 
   const fs::path dir = request.output_dir.empty() ? fs::path(scene.stem().string() + "-compare") : request.output_dir;
   std::error_code error;
   fs::create_directories(dir, error);
   if (error) {
     std::fprintf(stderr, "vermeer: error: cannot create '%s': %s\n", dir.string().c_str(), error.message().c_str());
-    return kExitSceneError;
+    return false;
   }
 
   // POV-Ray's I/O restrictions (Debian's povray.conf) let it write only
@@ -86,11 +73,11 @@ int run_compare(const CompareRequest& request, const PipelineContext& context) {
   char work_template[] = "/tmp/vermeer-compare-XXXXXX";
   if (!mkdtemp(work_template)) {
     std::fputs("vermeer: error: cannot create a temporary folder\n", stderr);
-    return kExitSceneError;
+    return false;
   }
   const fs::path work = work_template;
 
-  CompareReport report;
+  report = CompareReport{};
   report.scene = request.scene.string();
   report.switches = request.switches;
   report.width = settings.width;
@@ -134,8 +121,30 @@ int run_compare(const CompareRequest& request, const PipelineContext& context) {
 
   if (!write_text(dir / "report.json", to_json(report).dump(2) + "\n") || !write_text(dir / "index.html", to_html(report))) {
     std::fprintf(stderr, "vermeer: error: cannot write the report into '%s'\n", dir.string().c_str());
+    return false;
+  }
+  return true;
+}
+
+int run_compare(const CompareRequest& request, const PipelineContext& context) {
+  if (request.scene.empty()) {
+    std::fputs("vermeer: error: compare needs a scene file\n", stderr);
+    return kExitUsage;
+  }
+  if (!fs::is_regular_file(request.scene)) {
+    std::fprintf(stderr, "vermeer: error: cannot open scene file '%s'\n", request.scene.string().c_str());
     return kExitSceneError;
   }
+  try {
+    RenderRequest settings;
+    apply_povray_arguments(request.switches, settings);
+  } catch (const OptionError& e) {
+    std::fprintf(stderr, "vermeer: error: %s\n", e.what());
+    return kExitUsage;
+  }
+  CompareReport report;
+  if (!compare_scene(request, context, report)) return kExitSceneError;
+  const fs::path dir = request.output_dir.empty() ? fs::path(fs::absolute(request.scene).stem().string() + "-compare") : request.output_dir;
 
   std::fprintf(stderr, "%s: ", report.scene.c_str());
   if (report.compared)

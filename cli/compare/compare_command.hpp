@@ -23,8 +23,22 @@ struct CompareRequest {
   int timeout_seconds = 600;          ///< per renderer
 };
 
+struct CompareReport;
+
+/// Renders one scene with both renderers and writes its report folder.
+/// Returns false (with a message on stderr) when the report could not be
+/// written at all.
+bool compare_scene(const CompareRequest& request, const PipelineContext& context, CompareReport& report);
+
 /// Exit codes: 0 compared and within the bounds given, 1 outside them or a
 /// renderer failed, 2 usage error.
 int run_compare(const CompareRequest& request, const PipelineContext& context);
+
+/// `vermeer compare --corpus DIR`: every .pov file below DIR, each into its
+/// own report folder below the output folder, and an index page with one
+/// row per scene and the totals per folder. Exit code 0 when every scene
+/// that both renderers rendered was within the bounds given.
+int run_compare_corpus(const std::filesystem::path& corpus, const CompareRequest& settings,
+                       const PipelineContext& context);
 
 }  // namespace vermeer::cli

@@ -257,3 +257,21 @@ TEST_F(CommandLine, StatisticsEstimateTheirOwnError) {
   EXPECT_EQ(one["pixels_estimated"].get<int>(), 0);
   EXPECT_EQ(one["pixels"].get<int>(), 32 * 24);
 }
+
+TEST_F(CommandLine, CompareCorpusIndexesEveryScene) {
+  fs::create_directories(dir_ / "corpus" / "sub");
+  write("corpus/good.pov", kValidScene);
+  write("corpus/sub/broken.pov", "sphere { 0, 1\n");  // both renderers reject it
+  const auto r = vermeer({"compare", "--corpus", "corpus", "+W16", "+H12", "-o", "out"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;  // nothing that rendered differed
+  const auto all = nlohmann::json::parse(read(dir_ / "out" / "corpus.json"));
+  ASSERT_EQ(all.size(), 2u);
+  EXPECT_EQ(all[0]["scene"], "good.pov");
+  EXPECT_EQ(all[0]["status"], "matches");
+  EXPECT_EQ(all[1]["scene"], "sub/broken.pov");
+  EXPECT_EQ(all[1]["status"], "POV-Ray failed");
+  const std::string index = read(dir_ / "out" / "index.html");
+  EXPECT_NE(index.find("<a href=\"good/index.html\">good.pov</a>"), std::string::npos);
+  EXPECT_NE(index.find("<a href=\"sub/broken/index.html\">sub/broken.pov</a>"), std::string::npos);
+  EXPECT_TRUE(fs::exists(dir_ / "out" / "good" / "difference.png"));
+}

@@ -1,0 +1,195 @@
+// `vermeer compare --corpus DIR`: the comparison over a whole folder of
+// scenes, with an index page a person can sort and filter.
+#include "compare/compare_command.hpp"
+#include "compare/compare_report.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+
+namespace fs = std::filesystem;
+
+namespace vermeer::cli {
+namespace {
+
+/// What a scene's comparison came to, worst last.
+enum class Status { Matches, Differs, Unsupported, PovrayFailed, VermeerFailed };
+
+const char* to_string(Status s) {
+  switch (s) {
+    case Status::Matches: return "matches";
+    case Status::Differs: return "differs";
+    case Status::Unsupported: return "unsupported features";
+    case Status::PovrayFailed: return "POV-Ray failed";
+    case Status::VermeerFailed: return "vermeer failed";
+  }
+  return "?";
+}
+
+struct Row {
+  std::string scene;   ///< relative to the corpus
+  std::string folder;  ///< its first folder, for the totals
+  std::string report;  ///< the scene's report folder, relative to the index
+  Status status = Status::Matches;
+  CompareReport result;
+};
+
+Status classify(const CompareReport& r) {
+  if (!r.povray.ok) return Status::PovrayFailed;
+  if (!r.vermeer.ok) return Status::VermeerFailed;
+  if (r.compared && r.within_bounds) return Status::Matches;
+  return r.not_rendered.empty() ? Status::Differs : Status::Unsupported;
+}
+
+std::string escape(const std::string& text) {
+  std::string out;
+  for (char c : text) out += c == '<' ? "&lt;" : c == '>' ? "&gt;" : c == '&' ? "&amp;" : c == '"' ? "&quot;" : std::string(1, c);
+  return out;
+}
+
+std::string fixed(double v, int digits) {
+  if (std::isinf(v)) return "inf";
+  char b[64];
+  std::snprintf(b, sizeof b, "%.*f", digits, v);
+  return b;
+}
+
+std::string index_html(const std::vector<Row>& rows, const std::map<std::string, std::map<Status, int>>& totals) {
+  std::string out = R"(<!DOCTYPE html>
+<html lang="en"><head><meta charset="utf-8"><title>vermeer compare: corpus</title>
+<style>
+body { font-family: sans-serif; margin: 2em; } table { border-collapse: collapse; }
+th, td { padding: 0.2em 0.6em; border-bottom: 1px solid #ddd; text-align: left; vertical-align: middle; }
+th.sort { cursor: pointer; text-decoration: underline; } img { height: 48px; image-rendering: pixelated; }
+.matches { color: #060; } .differs { color: #a00; } .failed { color: #a0a; }
+</style></head><body>
+<h1>vermeer against POV-Ray</h1>
+<h2>Totals per folder</h2>
+<table id="totals"><thead><tr><th>folder</th>)";
+  for (int s = 0; s <= static_cast<int>(Status::VermeerFailed); ++s) out += "<th>" + std::string(to_string(static_cast<Status>(s))) + "</th>";
+  out += "<th>scenes</th></tr></thead><tbody>\n";
+  for (const auto& [folder, counts] : totals) {
+    int all = 0;
+    out += "<tr><td>" + escape(folder) + "</td>";
+    for (int s = 0; s <= static_cast<int>(Status::VermeerFailed); ++s) {
+      const auto it = counts.find(static_cast<Status>(s));
+      const int n = it == counts.end() ? 0 : it->second;
+      all += n;
+      out += "<td>" + std::to_string(n) + "</td>";
+    }
+    out += "<td>" + std::to_string(all) + "</td></tr>\n";
+  }
+  out += R"(</tbody></table>
+<h2>Scenes</h2>
+<p><label>Show <select id="filter"><option value="">all</option>)";
+  for (int s = 0; s <= static_cast<int>(Status::VermeerFailed); ++s)
+    out += "<option>" + std::string(to_string(static_cast<Status>(s))) + "</option>";
+  out += R"(</select></label></p>
+<table id="scenes"><thead><tr><th class="sort" data-type="text">scene</th><th>POV-Ray</th><th>vermeer</th><th>difference</th>
+<th class="sort" data-type="text">status</th><th class="sort" data-type="number">PSNR</th><th class="sort" data-type="number">SSIM</th>
+<th class="sort" data-type="number">POV-Ray s</th><th class="sort" data-type="number">vermeer s</th><th class="sort" data-type="number">ratio</th></tr></thead><tbody>
+)";
+  for (const Row& row : rows) {
+    const CompareReport& r = row.result;
+    const std::string cls = row.status == Status::Matches ? "matches"
+                            : row.status == Status::PovrayFailed || row.status == Status::VermeerFailed ? "failed"
+                                                                                                          : "differs";
+    auto image = [&](const char* name, bool present) {
+      return present ? "<td><img src=\"" + escape(row.report + "/" + name) + "\" alt=\"" + name + "\"></td>" : std::string("<td></td>");
+    };
+    const double ratio = r.povray.ok && r.vermeer.ok && r.vermeer.wall_seconds > 0 ? r.povray.wall_seconds / r.vermeer.wall_seconds : 0;
+    out += "<tr data-status=\"" + std::string(to_string(row.status)) + "\"><td><a href=\"" + escape(row.report + "/index.html") +
+           "\">" + escape(row.scene) + "</a></td>" + image("povray.png", r.povray.ok) + image("vermeer.png", r.vermeer.ok) +
+           image("difference.png", r.compared) + "<td class=\"" + cls + "\">" + to_string(row.status) + "</td><td>" +
+           (r.compared ? fixed(r.psnr, 2) : "") + "</td><td>" + (r.compared ? fixed(r.ssim, 4) : "") + "</td><td>" +
+           (r.povray.ok ? fixed(r.povray.wall_seconds, 3) : "") + "</td><td>" + (r.vermeer.ok ? fixed(r.vermeer.wall_seconds, 3) : "") +
+           "</td><td>" + (ratio > 0 ? fixed(ratio, 2) : "") + "</td></tr>\n";
+  }
+  out += R"(</tbody></table>
+<script>
+const table = document.getElementById('scenes');
+const body = table.tBodies[0];
+document.querySelectorAll('#scenes th.sort').forEach((th) => {
+  let ascending = true;
+  th.addEventListener('click', () => {
+    const column = th.cellIndex;
+    const numeric = th.dataset.type === 'number';
+    const value = (row) => row.cells[column].textContent;
+    const rows = Array.from(body.rows);
+    rows.sort((a, b) => {
+      const x = value(a), y = value(b);
+      const order = numeric ? (parseFloat(x === 'inf' ? 'Infinity' : x || '-Infinity') - parseFloat(y === 'inf' ? 'Infinity' : y || '-Infinity')) : x.localeCompare(y);
+      return ascending ? order : -order;
+    });
+    ascending = !ascending;
+    rows.forEach((row) => body.appendChild(row));
+  });
+});
+document.getElementById('filter').addEventListener('change', (event) => {
+  const wanted = event.target.value;
+  Array.from(body.rows).forEach((row) => { row.hidden = wanted !== '' && row.dataset.status !== wanted; });
+});
+</script>
+</body></html>
+)";
+  return out;
+}
+
+}  // namespace
+
+int run_compare_corpus(const fs::path& corpus, const CompareRequest& settings, const PipelineContext& context) {
+  if (!fs::is_directory(corpus)) {
+    std::fprintf(stderr, "vermeer: error: '%s' is not a folder\n", corpus.string().c_str());
+    return kExitUsage;
+  }
+  std::vector<fs::path> scenes;
+  for (const auto& entry : fs::recursive_directory_iterator(corpus))
+    if (entry.is_regular_file() && entry.path().extension() == ".pov") scenes.push_back(entry.path());
+  std::sort(scenes.begin(), scenes.end());
+  const fs::path out = settings.output_dir.empty() ? fs::path("corpus-compare") : settings.output_dir;
+  fs::create_directories(out);
+
+  std::vector<Row> rows;
+  std::map<std::string, std::map<Status, int>> totals;
+  nlohmann::json all = nlohmann::json::array();
+  bool all_within = true;
+  for (size_t i = 0; i < scenes.size(); ++i) {
+    Row row;
+    const fs::path relative = fs::relative(scenes[i], corpus);
+    row.scene = relative.string();
+    row.folder = relative.has_parent_path() ? relative.begin()->string() : std::string(".");
+    row.report = fs::path(relative).replace_extension("").string();
+    CompareRequest request = settings;
+    request.scene = scenes[i];
+    request.output_dir = out / row.report;
+    // A corpus needs a notion of "matches" even when no bound is given.
+    if (!request.min_psnr) request.min_psnr = 30.0;
+    if (!request.min_ssim) request.min_ssim = 0.95;
+    std::fprintf(stderr, "[%zu/%zu] ", i + 1, scenes.size());
+    if (!compare_scene(request, context, row.result)) return kExitSceneError;
+    row.status = classify(row.result);
+    std::fprintf(stderr, "%s: %s\n", row.scene.c_str(), to_string(row.status));
+    if (row.status == Status::Differs || row.status == Status::Unsupported) all_within = false;
+    ++totals[row.folder][row.status];
+    nlohmann::json j = to_json(row.result);
+    j["scene"] = row.scene;
+    j["status"] = to_string(row.status);
+    all.push_back(j);
+    rows.push_back(std::move(row));
+  }
+  std::ofstream(out / "corpus.json") << all.dump(2) << "\n";
+  std::ofstream(out / "index.html") << index_html(rows, totals);
+  std::map<Status, int> sum;
+  for (const auto& [folder, counts] : totals)
+    for (const auto& [status, n] : counts) sum[status] += n;
+  std::fprintf(stderr, "%zu scenes:", scenes.size());
+  for (const auto& [status, n] : sum) std::fprintf(stderr, " %d %s;", n, to_string(status));
+  std::fprintf(stderr, "\nIndex: %s\n", (out / "index.html").string().c_str());
+  return all_within ? kExitOk : kExitSceneError;
+}
+
+}  // namespace vermeer::cli
