@@ -19,7 +19,7 @@ extern "C" {
 
 /* Bump on any change to this file or to the C++ interfaces the created
  * objects implement (primitive.hpp, camera.hpp, light.hpp, parameters.hpp). */
-#define VERMEER_PLUGIN_ABI_VERSION 1u
+#define VERMEER_PLUGIN_ABI_VERSION 2u  /* 2: Primitive::all_hits */
 
 #define VERMEER_PLUGIN_ENTRY_SYMBOL "vermeer_plugin_descriptor"
 

@@ -16,8 +16,25 @@ struct SurfaceHit {
   Vec2 uv{0};
 };
 
+/// Receives the crossings of a ray with a primitive's surface, one at a
+/// time (Primitive::all_hits). CSG keeps or drops each crossing by the other
+/// children's inside tests, as POV-Ray 3.7 does ("CSG", and its
+/// All_*_Intersections), so the sink sees hits in increasing t and may stop
+/// the search early.
+class HitSink {
+ public:
+  /// One crossing at hit.t; `entering` when the ray passes from outside the
+  /// solid to inside there. Return false to stop the search.
+  virtual bool add(const SurfaceHit& hit, bool entering) noexcept = 0;
+
+ protected:
+  ~HitSink() = default;
+};
+
 class Primitive {
  public:
+  static constexpr int kMaxWalkedHits = 256;
+
   virtual ~Primitive() = default;
 
   /// Object-space bounds; Bounds3::infinite() for unbounded primitives.
@@ -30,6 +47,26 @@ class Primitive {
   virtual bool occluded(const Ray& ray, double t_min, double t_max) const noexcept {
     SurfaceHit hit;
     return intersect(ray, t_min, t_max, hit);
+  }
+
+  /// Every crossing of the surface with t in (t_min, t_max), in increasing
+  /// t, handed to `sink` until it returns false. The default walks the
+  /// crossings with intersect(), each search starting at the previous hit
+  /// (a primitive accepts a root only beyond its own rounding error, so the
+  /// walk advances), and takes "entering" from the outward normal. A
+  /// primitive with a closed-form root list (quadrics, quartics) should
+  /// override it to solve once.
+  virtual void all_hits(const Ray& ray, double t_min, double t_max, HitSink& sink) const noexcept {
+    double from = t_min;
+    // A bound on the walk: no primitive has this many crossings on one ray
+    // in practice, and it guarantees termination if a hit fails to advance.
+    for (int i = 0; i < kMaxWalkedHits; ++i) {
+      SurfaceHit hit;
+      if (!intersect(ray, from, t_max, hit) || !(hit.t > from)) return;
+      const bool entering = glm::dot(hit.normal, ray.direction) < 0;
+      if (!sink.add(hit, entering)) return;
+      from = hit.t;
+    }
   }
 
   /// Whether an object-space point is inside the solid (POV-Ray's
