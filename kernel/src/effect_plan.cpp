@@ -45,10 +45,11 @@ EffectDecision shadows(const description::Scene& scene, const BuiltScene& built)
 
 EffectDecision reflection(const description::Scene& scene) {
   EffectDecision d{Effect::Reflection};
-  for (const auto& object : scene.objects) {
-    const Rgb& r = object.texture.finish.reflection;
-    if (r.x > 0 || r.y > 0 || r.z > 0) d.cause.push_back(object.texture.finish.where);
-  }
+  for (const auto& top : scene.objects)
+    description::for_each_object(top, [&](const description::Object& object) {
+      const Rgb& r = object.texture.finish.reflection;
+      if (r.x > 0 || r.y > 0 || r.z > 0) d.cause.push_back(object.texture.finish.where);
+    });
   d.enabled = !d.cause.empty();
   d.reason = d.enabled ? std::to_string(d.cause.size()) + " finish(es) reflect"
                        : "no finish has reflection above 0";
@@ -57,10 +58,11 @@ EffectDecision reflection(const description::Scene& scene) {
 
 EffectDecision refraction(const description::Scene& scene) {
   EffectDecision d{Effect::Refraction};
-  for (const auto& object : scene.objects) {
-    const Color5& c = object.texture.pigment.color;
-    if (c.filter > 0 || c.transmit > 0) d.cause.push_back(object.texture.pigment.where);
-  }
+  for (const auto& top : scene.objects)
+    description::for_each_object(top, [&](const description::Object& object) {
+      const Color5& c = object.texture.pigment.color;
+      if (c.filter > 0 || c.transmit > 0) d.cause.push_back(object.texture.pigment.where);
+    });
   d.enabled = !d.cause.empty();
   d.reason = d.enabled ? std::to_string(d.cause.size()) +
                              " pigment(s) filter or transmit (index of refraction 1: rays pass straight through)"

@@ -3,6 +3,8 @@
 // no allocation.
 #include "embree_scene.hpp"
 
+#include "csg.hpp"
+
 #include <vermeer/kernel/error.hpp>
 
 #include <cmath>
@@ -16,7 +18,7 @@ namespace {
 /// the double-precision ray and the exact closest hit.
 struct QueryContext {
   RTCIntersectContext embree;  // must be first
-  const std::vector<SceneObject>* objects;
+  const BuiltScene* scene;
   const Ray* ray;
   double t_min;
   HitRecord* best;       ///< null for occlusion queries
@@ -35,21 +37,78 @@ float round_up(double v) {
   return f;
 }
 
-bool hit_object(const QueryContext& q, int index, double t_max, HitRecord& out) {
-  const SceneObject& object = (*q.objects)[static_cast<size_t>(index)];
+/// The closest CSG crossing, skipping no_shadow leaves for shadow rays.
+class ClosestCsgHit final : public CsgSink {
+ public:
+  ClosestCsgHit(const BuiltScene& scene, double t_max, bool shadow_casters_only)
+      : scene_(scene), best_(t_max), shadow_casters_only_(shadow_casters_only) {}
+  bool add(const CsgHit& h) noexcept override {
+    if (shadow_casters_only_ && scene_.objects[static_cast<size_t>(h.object)].no_shadow) return true;
+    if (h.hit.t < best_) {
+      best_ = h.hit.t;
+      hit = h;
+      found = true;
+    }
+    return true;
+  }
+  double limit() const noexcept override { return best_; }
+  CsgHit hit;
+  bool found = false;
+
+ private:
+  const BuiltScene& scene_;
+  double best_;
+  bool shadow_casters_only_;
+};
+
+/// Any shadow-casting CSG crossing.
+class AnyCsgHit final : public CsgSink {
+ public:
+  AnyCsgHit(const BuiltScene& scene, double t_max) : scene_(scene), t_max_(t_max) {}
+  bool add(const CsgHit& h) noexcept override {
+    if (scene_.objects[static_cast<size_t>(h.object)].no_shadow) return true;
+    found = true;
+    return false;
+  }
+  double limit() const noexcept override { return t_max_; }
+  bool found = false;
+
+ private:
+  const BuiltScene& scene_;
+  double t_max_;
+};
+
+bool hit_object(const QueryContext& q, int node_index, double t_max, HitRecord& out) {
+  const CsgNode& node = q.scene->nodes[static_cast<size_t>(node_index)];
+  if (!node.simple()) {
+    ClosestCsgHit closest(*q.scene, t_max, q.shadow_casters_only);
+    csg_hits(*q.scene, node_index, *q.ray, q.t_min, t_max, closest);
+    if (!closest.found) return false;
+    out.t = closest.hit.hit.t;
+    out.object = closest.hit.object;
+    out.hit = closest.hit.hit;
+    return true;
+  }
+  const SceneObject& object = q.scene->objects[static_cast<size_t>(node.object)];
   if (q.shadow_casters_only && object.no_shadow) return false;
   const Ray local = object.transform.ray_to_object(*q.ray);
   SurfaceHit hit;
   if (!object.primitive->intersect(local, q.t_min, t_max, hit)) return false;
   if (!(hit.t > q.t_min && hit.t < t_max)) return false;
   out.t = hit.t;
-  out.object = index;
+  out.object = node.object;
   out.hit = hit;
   return true;
 }
 
-bool occludes(const QueryContext& q, int index, double t_max) {
-  const SceneObject& object = (*q.objects)[static_cast<size_t>(index)];
+bool occludes(const QueryContext& q, int node_index, double t_max) {
+  const CsgNode& node = q.scene->nodes[static_cast<size_t>(node_index)];
+  if (!node.simple()) {
+    AnyCsgHit any(*q.scene, t_max);
+    csg_hits(*q.scene, node_index, *q.ray, q.t_min, t_max, any);
+    return any.found;
+  }
+  const SceneObject& object = q.scene->objects[static_cast<size_t>(node.object)];
   if (object.no_shadow) return false;
   return object.primitive->occluded(object.transform.ray_to_object(*q.ray), q.t_min, t_max);
 }
@@ -62,7 +121,7 @@ void intersect_callback(const RTCIntersectFunctionNArguments* args) {
   if (args->N != 1 || !args->valid[0]) return;
   auto* q = reinterpret_cast<QueryContext*>(args->context);
   auto* rayhit = reinterpret_cast<RTCRayHit*>(args->rayhit);
-  const int index = static_cast<const EmbreeGeometryRecord*>(args->geometryUserPtr)->object;
+  const int index = static_cast<const EmbreeGeometryRecord*>(args->geometryUserPtr)->node;
   HitRecord candidate;
   if (!hit_object(*q, index, q->best->t, candidate)) return;
   *q->best = candidate;
@@ -77,7 +136,7 @@ void occluded_callback(const RTCOccludedFunctionNArguments* args) {
   if (args->N != 1 || !args->valid[0]) return;
   auto* q = reinterpret_cast<QueryContext*>(args->context);
   auto* ray = reinterpret_cast<RTCRay*>(args->ray);
-  const int index = static_cast<const EmbreeGeometryRecord*>(args->geometryUserPtr)->object;
+  const int index = static_cast<const EmbreeGeometryRecord*>(args->geometryUserPtr)->node;
   if (occludes(*q, index, q->best ? q->best->t : kInfinity)) {
     q->occluded = true;
     ray->tfar = -std::numeric_limits<float>::infinity();  // Embree's "occluded" mark
@@ -88,8 +147,7 @@ void error_callback(void*, RTCError, const char*) {}
 
 }  // namespace
 
-EmbreeScene::EmbreeScene(const std::vector<SceneObject>& objects, const Vec3& reference)
-    : objects_(objects), reference_(reference) {
+EmbreeScene::EmbreeScene(const BuiltScene& scene, const Vec3& reference) : built_(scene), reference_(reference) {
   device_ = rtcNewDevice(nullptr);
   if (!device_) throw KernelError("cannot create the Embree device");
   rtcSetDeviceErrorFunction(device_, error_callback, nullptr);
@@ -97,11 +155,11 @@ EmbreeScene::EmbreeScene(const std::vector<SceneObject>& objects, const Vec3& re
   // Robust traversal: no culling shortcuts that could miss a padded box.
   rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_ROBUST);
 
-  geometries_.reserve(objects.size());
-  for (size_t i = 0; i < objects.size(); ++i) {
-    const SceneObject& o = objects[i];
+  geometries_.reserve(scene.solids.size());
+  for (int i : scene.solids) {
+    const CsgNode& o = scene.nodes[static_cast<size_t>(i)];
     if (!o.bounded) {
-      unbounded_.push_back(static_cast<int>(i));
+      unbounded_.push_back(i);
       continue;
     }
     if (o.world_bounds.empty()) continue;
@@ -114,7 +172,7 @@ EmbreeScene::EmbreeScene(const std::vector<SceneObject>& objects, const Vec3& re
                                    std::abs(hi.y), std::abs(hi.z)});
     const double pad = scale * 0x1.0p-18;
     EmbreeGeometryRecord g;
-    g.object = static_cast<int>(i);
+    g.node = i;
     g.bounds.lower_x = round_down(lo.x - pad);
     g.bounds.lower_y = round_down(lo.y - pad);
     g.bounds.lower_z = round_down(lo.z - pad);
@@ -168,7 +226,7 @@ bool EmbreeScene::intersect(const Ray& ray, double t_min, double t_max, HitRecor
   record.t = t_max;
   QueryContext q;
   rtcInitIntersectContext(&q.embree);
-  q.objects = &objects_;
+  q.scene = &built_;
   q.ray = &ray;
   q.t_min = t_min;
   q.best = &record;
@@ -195,7 +253,7 @@ bool EmbreeScene::occluded(const Ray& ray, double t_min, double t_max) const noe
   rtcInitIntersectContext(&q.embree);
   HitRecord limit;
   limit.t = t_max;
-  q.objects = &objects_;
+  q.scene = &built_;
   q.ray = &ray;
   q.t_min = t_min;
   q.best = &limit;

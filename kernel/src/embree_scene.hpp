@@ -1,10 +1,12 @@
 #pragma once
-// One Embree scene over the bounded objects. Each object is Embree user
+// One Embree scene over the bounded solids (BuiltScene::solids: primitives,
+// CSG objects, and the parts of split unions). Each solid is Embree user
 // geometry whose float bounds are relative to the camera position, so the
 // float BVH spends its precision near the viewer (DESIGN-NOTES 2); the
 // callbacks intersect the double-precision ray with the plugin in object
-// space and keep the exact closest double hit. Unbounded objects (planes)
-// are never given to Embree: a short list is tested directly.
+// space (or walk the CSG tree, csg.hpp) and keep the exact closest double
+// hit. Unbounded solids (planes) are never given to Embree: a short list is
+// tested directly.
 
 #include "scene_builder.hpp"
 
@@ -15,24 +17,24 @@
 
 namespace vermeer {
 
-/// The closest hit: which object and its object-space surface hit.
+/// The closest hit: which object (primitive) and its object-space surface hit.
 struct HitRecord {
   double t = kInfinity;
   int object = -1;
   SurfaceHit hit;
 };
 
-/// The user data of one Embree geometry: the object index and its box.
+/// The user data of one Embree geometry: the solid's node index and its box.
 struct EmbreeGeometryRecord {
-  int object;
+  int node;
   RTCBounds bounds;
 };
 
 class EmbreeScene {
  public:
-  /// `objects` must outlive the EmbreeScene; `reference` is the world point
+  /// `scene` must outlive the EmbreeScene; `reference` is the world point
   /// float coordinates are taken relative to.
-  EmbreeScene(const std::vector<SceneObject>& objects, const Vec3& reference);
+  EmbreeScene(const BuiltScene& scene, const Vec3& reference);
   ~EmbreeScene();
   EmbreeScene(const EmbreeScene&) = delete;
   EmbreeScene& operator=(const EmbreeScene&) = delete;
@@ -49,7 +51,7 @@ class EmbreeScene {
  private:
   void set_ray(const Ray& ray, double t_min, double t_max, RTCRay& out) const noexcept;
 
-  const std::vector<SceneObject>& objects_;
+  const BuiltScene& built_;
   Vec3 reference_;
   std::vector<EmbreeGeometryRecord> geometries_;  ///< user data of the Embree geometries (stable addresses)
   std::vector<int> unbounded_;

@@ -41,7 +41,7 @@ class RenderedScene final : public KernelScene {
   RenderedScene(const description::Scene& scene, const PluginRegistry& plugins, const RenderOptions& options) {
     const auto start = std::chrono::steady_clock::now();
     built_ = build_kernel_scene(scene, plugins);
-    accel_ = std::make_unique<EmbreeScene>(built_.objects, built_.camera.position);
+    accel_ = std::make_unique<EmbreeScene>(built_, built_.camera.position);
     plan_ = plan_effects(scene, built_, options.antialias);
     integrator_ = make_whitted_integrator(built_, *accel_, plan_);
     stats_.objects = built_.objects.size();

@@ -31,6 +31,136 @@ Material make_material(const description::Texture& texture) {
   return m;
 }
 
+Bounds3 intersect_bounds(const Bounds3& a, const Bounds3& b) {
+  return {glm::max(a.lower, b.lower), glm::min(a.upper, b.upper)};
+}
+Bounds3 union_bounds(const Bounds3& a, const Bounds3& b) {
+  return {glm::min(a.lower, b.lower), glm::max(a.upper, b.upper)};
+}
+
+/// Flattens the description's object tree into leaves (SceneObjects) and
+/// nodes, composing transforms, inheriting textures and no_shadow.
+class TreeBuilder {
+ public:
+  TreeBuilder(const PluginRegistry& plugins, BuiltScene& built) : plugins_(plugins), built_(built) {}
+
+  /// `inherited`: the nearest textured ancestor's texture, or null;
+  /// `flipped`: the orientation parity of the ancestors.
+  int build(const description::Object& object, const Mat4& parent, const description::Texture* inherited,
+            bool no_shadow, bool flipped) {
+    const Mat4 world = parent * object.transform;
+    const description::Texture* texture = object.textured ? &object.texture : inherited;
+    no_shadow = no_shadow || object.no_shadow;
+    flipped = flipped != object.inverse;
+    CsgNode node;
+    node.inverse = object.inverse;
+    switch (object.kind) {
+      case description::ObjectKind::Primitive: node.op = CsgNode::Op::Leaf; break;
+      case description::ObjectKind::Union: node.op = CsgNode::Op::Union; break;
+      case description::ObjectKind::Merge: node.op = CsgNode::Op::Merge; break;
+      case description::ObjectKind::Intersection: node.op = CsgNode::Op::Intersection; break;
+      case description::ObjectKind::Difference: node.op = CsgNode::Op::Difference; break;
+    }
+    if (node.op == CsgNode::Op::Leaf) {
+      SceneObject o;
+      o.primitive = plugins_.create_primitive(object.shape);
+      if (!o.primitive) throw KernelError("the primitive plugin created no object", object.shape.where);
+      o.transform = Transform(world);
+      o.material = make_material(texture ? *texture : object.texture);
+      o.no_shadow = no_shadow;
+      o.inverse = flipped;
+      o.where = object.shape.where;
+      const Bounds3 local = o.primitive->bounds();
+      o.bounded = local.finite() || local.empty();
+      if (o.bounded) o.world_bounds = transform_bounds(local, o.transform);
+      node.object = static_cast<int>(built_.objects.size());
+      node.bounded = o.bounded && !object.inverse;
+      node.world_bounds = o.world_bounds;
+      built_.objects.push_back(std::move(o));
+    } else {
+      if (object.children.empty()) throw KernelError("a CSG object needs at least one child");
+      for (size_t k = 0; k < object.children.size(); ++k) {
+        const bool subtracted = object.kind == description::ObjectKind::Difference && k > 0;
+        node.children.push_back(build(object.children[k], world, texture, no_shadow, flipped != subtracted));
+      }
+      combine_bounds(node);
+    }
+    for (const auto& clip : object.clipped_by) node.clips.push_back(build(clip, world, texture, no_shadow, false));
+    for (const auto& bound : object.bounded_by) node.bounded_by.push_back(build(bound, world, texture, no_shadow, false));
+    for (int c : node.clips) restrict_bounds(node, c);
+    if (!node.bounded_by.empty()) {
+      // The user's bounds replace the computed ones where they are finite.
+      bool all_bounded = true;
+      Bounds3 b;
+      for (int n : node.bounded_by) {
+        const CsgNode& bn = built_.nodes[static_cast<size_t>(n)];
+        all_bounded = all_bounded && bn.bounded;
+        if (bn.bounded) b = union_bounds(b, bn.world_bounds);
+      }
+      if (all_bounded) {
+        node.world_bounds = node.bounded ? intersect_bounds(node.world_bounds, b) : b;
+        node.bounded = true;
+      }
+    }
+    built_.nodes.push_back(std::move(node));
+    return static_cast<int>(built_.nodes.size()) - 1;
+  }
+
+  /// POV-Ray's split_union: a plain union's parts go to the accelerator one by one.
+  void add_solid(int index) {
+    const CsgNode& node = built_.nodes[static_cast<size_t>(index)];
+    if (node.op == CsgNode::Op::Union && node.clips.empty() && node.bounded_by.empty() && !node.inverse) {
+      const std::vector<int> children = node.children;
+      for (int c : children) add_solid(c);
+      return;
+    }
+    built_.solids.push_back(index);
+  }
+
+ private:
+  void combine_bounds(CsgNode& node) const {
+    const auto& nodes = built_.nodes;
+    auto child = [&](size_t k) -> const CsgNode& { return nodes[static_cast<size_t>(node.children[k])]; };
+    switch (node.op) {
+      case CsgNode::Op::Union:
+      case CsgNode::Op::Merge:
+        node.bounded = true;
+        node.world_bounds = Bounds3{};
+        for (size_t k = 0; k < node.children.size(); ++k) {
+          node.bounded = node.bounded && child(k).bounded;
+          node.world_bounds = union_bounds(node.world_bounds, child(k).world_bounds);
+        }
+        break;
+      case CsgNode::Op::Intersection:
+        node.bounded = false;
+        for (size_t k = 0; k < node.children.size(); ++k) {
+          if (!child(k).bounded) continue;
+          node.world_bounds = node.bounded ? intersect_bounds(node.world_bounds, child(k).world_bounds)
+                                           : child(k).world_bounds;
+          node.bounded = true;
+        }
+        break;
+      case CsgNode::Op::Difference:
+        node.bounded = child(0).bounded;
+        node.world_bounds = child(0).world_bounds;
+        break;
+      case CsgNode::Op::Leaf: break;
+    }
+    // The complement of a bounded solid is unbounded.
+    if (node.inverse) node.bounded = false;
+  }
+
+  void restrict_bounds(CsgNode& node, int clip) const {
+    const CsgNode& c = built_.nodes[static_cast<size_t>(clip)];
+    if (!c.bounded) return;
+    node.world_bounds = node.bounded ? intersect_bounds(node.world_bounds, c.world_bounds) : c.world_bounds;
+    node.bounded = true;
+  }
+
+  const PluginRegistry& plugins_;
+  BuiltScene& built_;
+};
+
 }  // namespace
 
 BuiltScene build_kernel_scene(const description::Scene& scene, const PluginRegistry& plugins) {
@@ -60,20 +190,8 @@ BuiltScene build_kernel_scene(const description::Scene& scene, const PluginRegis
   }
 
   built.objects.reserve(scene.objects.size());
-  for (const auto& object : scene.objects) {
-    SceneObject o;
-    o.primitive = plugins.create_primitive(object.shape);
-    if (!o.primitive) throw KernelError("the primitive plugin created no object", object.shape.where);
-    o.transform = Transform(object.transform);
-    o.material = make_material(object.texture);
-    o.no_shadow = object.no_shadow;
-    o.inverse = object.inverse;
-    o.where = object.shape.where;
-    const Bounds3 local = o.primitive->bounds();
-    o.bounded = local.finite();
-    if (o.bounded) o.world_bounds = transform_bounds(local, o.transform);
-    built.objects.push_back(std::move(o));
-  }
+  TreeBuilder tree(plugins, built);
+  for (const auto& object : scene.objects) tree.add_solid(tree.build(object, Mat4(1.0), nullptr, false, false));
   return built;
 }
 

@@ -19,15 +19,35 @@ struct Material {
   bool opaque = true;
 };
 
+/// One primitive: a leaf of the object tree, with its world placement and
+/// the material it shades with (its own texture or the one it inherits).
 struct SceneObject {
   PluginObject<Primitive> primitive;
   Transform transform;
   Material material;
-  bool no_shadow = false;
+  bool no_shadow = false;  ///< its own or an ancestor's
+  /// The surface's outward normal points into the solid it bounds: an odd
+  /// number of inverses and subtracted (difference) positions above it.
   bool inverse = false;
   bool bounded = true;     ///< false for planes and the like: kept out of the BVH
   Bounds3 world_bounds;    ///< meaningful when bounded
   SourceLocation where;
+};
+
+/// A node of the object tree (csg.hpp): a leaf names a SceneObject, a CSG
+/// node its children; both may carry clip and bounding nodes and inverse.
+struct CsgNode {
+  enum class Op { Leaf, Union, Merge, Intersection, Difference };
+  Op op = Op::Leaf;
+  int object = -1;             ///< Leaf: index into BuiltScene::objects
+  std::vector<int> children;   ///< indices into BuiltScene::nodes
+  std::vector<int> clips;      ///< clipped_by nodes
+  std::vector<int> bounded_by; ///< bounded_by nodes
+  bool inverse = false;        ///< this node's own `inverse`
+  bool bounded = true;         ///< false when some part is unbounded: kept out of the BVH
+  Bounds3 world_bounds;        ///< meaningful when bounded; empty: never hit
+  /// A leaf without clip or bounding objects: intersected directly, no CSG walk.
+  bool simple() const { return op == Op::Leaf && clips.empty() && bounded_by.empty(); }
 };
 
 struct SceneLight {
@@ -44,7 +64,12 @@ struct SceneCamera {
 };
 
 struct BuiltScene {
-  std::vector<SceneObject> objects;
+  std::vector<SceneObject> objects;  ///< every primitive, clip and bounding objects included
+  std::vector<CsgNode> nodes;
+  /// The nodes the accelerator holds: every top-level object, with unions
+  /// (not clipped, bounded or inverted) split into their parts, as POV-Ray's
+  /// split_union does.
+  std::vector<int> solids;
   std::vector<SceneLight> lights;
   SceneCamera camera;
   Color5 background;

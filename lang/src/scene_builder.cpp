@@ -8,7 +8,16 @@
 namespace vermeer::lang {
 namespace {
 
-bool is_csg(const std::string& k) { return k == "union" || k == "merge"; }
+bool is_csg(const std::string& k) {
+  return k == "union" || k == "merge" || k == "intersection" || k == "difference";
+}
+
+description::ObjectKind csg_kind(const std::string& k) {
+  if (k == "merge") return description::ObjectKind::Merge;
+  if (k == "intersection") return description::ObjectKind::Intersection;
+  if (k == "difference") return description::ObjectKind::Difference;
+  return description::ObjectKind::Union;
+}
 
 std::string kind_word(vm_plugin_kind k) { return to_string(k); }
 
@@ -210,7 +219,10 @@ void SceneBuilder::add_parameter(description::PluginCall& call, Parameter p) {
 
 // ---------------------------------------------------------------- objects
 
-bool SceneBuilder::object_modifier(ObjectValue& object, const EItem& item, bool csg_texture) {
+bool SceneBuilder::object_modifier(ObjectValue& object, const EItem& item, bool /*csg_texture*/) {
+  // A CSG object is one part whose object has children; its texture goes to
+  // the children that have none when the kernel builds the tree
+  // (description::Object::textured), so no texture is pushed down here.
   const std::string& k = item.keyword;
   if (auto m = transform_item(item)) {
     // Transforms after a texture move it too; the description's textures
@@ -220,14 +232,13 @@ bool SceneBuilder::object_modifier(ObjectValue& object, const EItem& item, bool 
   }
   if (item.kind == EItem::Kind::Block && (k == "pigment" || k == "finish" || k == "texture")) {
     for (auto& part : object.parts) {
-      // A CSG's texture goes only to children that have none.
-      if (csg_texture && part.textured) continue;
       description::Texture& t = part.object.texture;
       if (!part.textured) t = default_texture_;
       if (k == "pigment") t.pigment = pigment(item, t.pigment);
       else if (k == "finish") t.finish = finish_block(item, t.finish);
       else t = texture(item, t);
       part.textured = true;
+      part.object.textured = true;
     }
     return true;
   }
@@ -240,16 +251,57 @@ bool SceneBuilder::object_modifier(ObjectValue& object, const EItem& item, bool 
     };
     if (k == "no_shadow") { const bool on = flag(); for (auto& p : object.parts) p.object.no_shadow = on; return true; }
     if (k == "inverse") { for (auto& p : object.parts) p.object.inverse = !p.object.inverse; return true; }
-    if (k == "hollow" || k == "no_image" || k == "no_reflection" || k == "no_radiosity" || k == "double_illuminate") {
-      if (k != "hollow") reporter_.unsupported("'" + k + "'", item.where);
+    if (k == "hollow") { const bool on = flag(); for (auto& p : object.parts) p.object.hollow = on; return true; }
+    if (k == "no_image" || k == "no_reflection" || k == "no_radiosity" || k == "double_illuminate") {
+      reporter_.unsupported("'" + k + "'", item.where);
       return true;
     }
   }
-  if (k == "bounded_by" || k == "clipped_by" || ignored_statement(k)) {
+  if (item.kind == EItem::Kind::Block && (k == "clipped_by" || k == "bounded_by")) {
+    clip_or_bound(object, item);
+    return true;
+  }
+  if (ignored_statement(k)) {
     reporter_.unsupported("'" + k + "'", item.where);
     return true;
   }
   return false;
+}
+
+void SceneBuilder::clip_or_bound(ObjectValue& object, const EItem& block) {
+  // POV-Ray 3.7 "Clipped_By", "Bounded_By": a list of objects, or the
+  // other list by its keyword (`clipped_by { bounded_by }`), which must
+  // have been given already.
+  const bool clip = block.keyword == "clipped_by";
+  const char* other = clip ? "bounded_by" : "clipped_by";
+  for (auto& part : object.parts) {
+    std::vector<description::Object>& list = clip ? part.object.clipped_by : part.object.bounded_by;
+    for (const auto& item : block.children) {
+      if (item.kind == EItem::Kind::Keyword && item.keyword == other && item.args.empty()) {
+        const auto& from = clip ? part.object.bounded_by : part.object.clipped_by;
+        if (from.empty())
+          reporter_.fail(item.where, "'" + block.keyword + " { " + other + " }' needs a " + other + " before it");
+        list.insert(list.end(), from.begin(), from.end());
+        continue;
+      }
+      ObjectValue value = child_object(item, block.keyword);
+      for (auto& p : value.parts) list.push_back(std::move(p.object));
+    }
+  }
+  if (block.children.empty()) reporter_.fail(block.where, "'" + block.keyword + "' needs at least one object");
+}
+
+ObjectValue SceneBuilder::child_object(const EItem& item, const std::string& owner) {
+  if (item.kind == EItem::Kind::Value) {
+    if (const auto* o = std::get_if<ObjectValue>(&item.args[0])) return *o;
+    reporter_.fail(item.where, "expected an object in '" + owner + "', found " + type_name(item.args[0]));
+  }
+  if (item.kind == EItem::Kind::Block && makes_value(item.keyword)) {
+    auto v = value_of(item);
+    if (v)
+      if (auto* o = std::get_if<ObjectValue>(&*v)) return std::move(*o);
+  }
+  reporter_.fail(item.where, "expected an object in '" + owner + "', found '" + item.keyword + "'");
 }
 
 ObjectValue SceneBuilder::primitive(const PluginDeclaration& decl, const EItem& block) {
@@ -310,33 +362,31 @@ ObjectValue SceneBuilder::object(const EItem& block) {
 }
 
 ObjectValue SceneBuilder::csg(const EItem& block) {
-  // A union is flattened into its children for now: its transforms and
-  // texture go to them (a texture only to children that have none).
-  if (block.keyword == "merge") reporter_.unsupported("'merge' (rendered as union)", block.where);
-  ObjectValue out;
+  // One CSG node (POV-Ray 3.7 "Constructive Solid Geometry"): the objects
+  // in it are its children, in order; the rest are its modifiers, applied
+  // after all children are known (a texture anywhere in the block is the
+  // CSG's own). The kernel splits a plain union into its parts.
+  ObjectPart node;
+  node.object.kind = csg_kind(block.keyword);
+  node.object.shape.keyword = block.keyword;
+  node.object.shape.where = block.where;
+  node.object.texture = default_texture_;
   std::vector<const EItem*> modifiers;
   for (const auto& item : block.children) {
-    if (item.kind == EItem::Kind::Value) {
-      if (const auto* o = std::get_if<ObjectValue>(&item.args[0])) {
-        out.parts.insert(out.parts.end(), o->parts.begin(), o->parts.end());
-        continue;
-      }
-      reporter_.fail(item.where, "expected an object in '" + block.keyword + "', found " + type_name(item.args[0]));
-    }
-    if (item.kind == EItem::Kind::Block && makes_value(item.keyword) && item.keyword != "pigment" &&
-        item.keyword != "finish" && item.keyword != "texture" && item.keyword != "transform") {
-      auto v = value_of(item);
-      if (v) {
-        if (const auto* o = std::get_if<ObjectValue>(&*v)) {
-          out.parts.insert(out.parts.end(), o->parts.begin(), o->parts.end());
-          continue;
-        }
-        reporter_.fail(item.where, "'" + item.keyword + "' is not an object");
-      }
+    const bool is_object =
+        item.kind == EItem::Kind::Value ||
+        (item.kind == EItem::Kind::Block && makes_value(item.keyword) && item.keyword != "pigment" &&
+         item.keyword != "finish" && item.keyword != "texture" && item.keyword != "transform");
+    if (!is_object) {
+      modifiers.push_back(&item);
       continue;
     }
-    modifiers.push_back(&item);
+    ObjectValue child = child_object(item, block.keyword);
+    for (auto& p : child.parts) node.object.children.push_back(std::move(p.object));
   }
+  if (node.object.children.empty()) reporter_.fail(block.where, "'" + block.keyword + "' needs at least one object");
+  ObjectValue out;
+  out.parts.push_back(std::move(node));
   for (const EItem* m : modifiers) {
     if (!object_modifier(out, *m, true)) reporter_.fail(m->where, "'" + m->keyword + "' is not allowed in '" + block.keyword + "'");
   }
@@ -385,8 +435,6 @@ std::optional<Value> SceneBuilder::value_of(const EItem& block) {
     reporter_.unsupported("'" + k + "'", block.where);
     return std::nullopt;
   }
-  if (k == "intersection" || k == "difference")
-    reporter_.fail(block.where, "'" + k + "' (CSG) is not supported yet");
   if (plugins_) {
     for (const auto& p : plugins_->plugins)
       if (p.keyword == k)

@@ -37,6 +37,9 @@ class SceneBuilder {
   ObjectValue object(const EItem& block);
   ObjectValue csg(const EItem& block);
   bool object_modifier(ObjectValue& object, const EItem& item, bool csg_texture = false);
+  void clip_or_bound(ObjectValue& object, const EItem& block);
+  /// An object inside a CSG, clipped_by or bounded_by block.
+  ObjectValue child_object(const EItem& item, const std::string& owner);
   description::Pigment pigment(const EItem& block, description::Pigment base);
   description::Finish finish_block(const EItem& block, description::Finish base);
   description::Texture texture(const EItem& block, description::Texture base);

@@ -118,18 +118,26 @@ TEST(Scene, DeclaredTexturesAndObjects) {
   EXPECT_FALSE(s.objects[0].no_shadow);
 }
 
-TEST(Scene, UnionIsFlattenedWithItsTransformAndTexture) {
+TEST(Scene, UnionIsOneNodeWithItsTransformAndTexture) {
+  // The union keeps its children; their transforms are relative to it, and
+  // its texture is its own (the kernel gives it to the untextured child).
   auto s = scene(R"(union {
       sphere { 0, 1 translate x }
       sphere { 0, 1 pigment { rgb <0, 0, 1> } }
       pigment { rgb <1, 0, 0> }
       translate <0, 5, 0>
     })");
-  ASSERT_EQ(s.objects.size(), 2u);
-  EXPECT_EQ(apply(s.objects[0].transform, Vec3(0)), Vec3(1, 5, 0));
-  EXPECT_EQ(apply(s.objects[1].transform, Vec3(0)), Vec3(0, 5, 0));
-  EXPECT_EQ(s.objects[0].texture.pigment.color, (Color5{1, 0, 0, 0, 0}));
-  EXPECT_EQ(s.objects[1].texture.pigment.color, (Color5{0, 0, 1, 0, 0}));
+  ASSERT_EQ(s.objects.size(), 1u);
+  const auto& u = s.objects[0];
+  EXPECT_EQ(u.kind, description::ObjectKind::Union);
+  ASSERT_EQ(u.children.size(), 2u);
+  EXPECT_EQ(apply(u.transform * u.children[0].transform, Vec3(0)), Vec3(1, 5, 0));
+  EXPECT_EQ(apply(u.transform * u.children[1].transform, Vec3(0)), Vec3(0, 5, 0));
+  EXPECT_TRUE(u.textured);
+  EXPECT_EQ(u.texture.pigment.color, (Color5{1, 0, 0, 0, 0}));
+  EXPECT_FALSE(u.children[0].textured);
+  EXPECT_TRUE(u.children[1].textured);
+  EXPECT_EQ(u.children[1].texture.pigment.color, (Color5{0, 0, 1, 0, 0}));
 }
 
 TEST(Scene, BackgroundAndGlobalSettings) {

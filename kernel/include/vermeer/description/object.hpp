@@ -1,5 +1,7 @@
 #pragma once
-// Objects in the scene description.
+// Objects in the scene description: a primitive (a plugin call) or a CSG
+// node with children (POV-Ray 3.7 documentation, "Constructive Solid
+// Geometry"), each with its placement, texture and modifiers.
 
 #include <vermeer/color.hpp>
 #include <vermeer/math.hpp>
@@ -13,12 +15,43 @@
 
 namespace vermeer::description {
 
-struct Object {
-  PluginCall shape;
-  Mat4 transform{1.0};  ///< object space to world space
-  Texture texture;
-  bool no_shadow = false;
-  bool inverse = false;
+enum class ObjectKind {
+  Primitive,     ///< `shape` names the plugin
+  Union,         ///< every child's surface; split into its parts for acceleration unless clipped/bounded/inverted
+  Merge,         ///< the union's outer surface only: no surface inside another child
+  Intersection,  ///< the points inside every child
+  Difference,    ///< the points inside the first child and no other
 };
+
+struct Object {
+  ObjectKind kind = ObjectKind::Primitive;
+  PluginCall shape;              ///< ObjectKind::Primitive
+  std::vector<Object> children;  ///< CSG kinds, in the order written
+  /// This object's space to its parent's (the world for a top-level
+  /// object): a child's world transform is its ancestors' times its own.
+  Mat4 transform{1.0};
+  /// Meaningful when `textured`; otherwise the object takes the texture of
+  /// its nearest textured CSG ancestor, or this one (the #default texture)
+  /// if none is (POV-Ray 3.7, "CSG": children without a texture inherit).
+  Texture texture;
+  bool textured = false;         ///< the scene gave this object a texture
+  bool no_shadow = false;        ///< applies to the whole subtree
+  bool inverse = false;          ///< inside and outside swapped
+  bool hollow = false;           ///< for media: the inside is not solid (stored, passed on)
+  /// clipped_by: only the surface inside every one of these is kept; the
+  /// clip objects are in this object's space.
+  std::vector<Object> clipped_by;
+  /// bounded_by: a ray that misses all of these skips the object (POV-Ray's
+  /// manual bounding; may cut the object off if too small, as in POV-Ray).
+  std::vector<Object> bounded_by;
+};
+
+/// Calls f on `object` and on each of its descendants (CSG children; not the
+/// clip or bounding objects, whose surfaces are never seen).
+template <class F>
+void for_each_object(const Object& object, F&& f) {
+  f(object);
+  for (const Object& child : object.children) for_each_object(child, f);
+}
 
 }  // namespace vermeer::description

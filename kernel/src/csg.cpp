@@ -1,0 +1,165 @@
+// The CSG walk described in csg.hpp.
+#include "csg.hpp"
+
+namespace vermeer {
+namespace {
+
+Vec3 world_point(const BuiltScene& scene, const CsgHit& h) {
+  return scene.objects[static_cast<size_t>(h.object)].transform.point_to_world(h.hit.point);
+}
+
+bool inside_all(const BuiltScene& scene, const std::vector<int>& nodes, const Vec3& p) {
+  for (int n : nodes)
+    if (!csg_inside(scene, n, p)) return false;
+  return true;
+}
+
+/// A node's own processing of a crossing that its child (or, for a leaf,
+/// its primitive) reports: the combination rule, then inverse and clip.
+class NodeFilter final : public CsgSink {
+ public:
+  NodeFilter(const BuiltScene& scene, const CsgNode& node, int child, CsgSink& out)
+      : scene_(scene), node_(node), child_(child), out_(out) {}
+
+  bool add(const CsgHit& in) noexcept override {
+    if (!(in.hit.t < out_.limit())) return true;
+    CsgHit h = in;
+    const bool needs_point = node_.op != CsgNode::Op::Union && node_.op != CsgNode::Op::Leaf;
+    Vec3 p{0};
+    if (needs_point || !node_.clips.empty()) p = world_point(scene_, h);
+    if (needs_point && !keep(p, h)) return true;
+    if (!inside_all(scene_, node_.clips, p)) return true;
+    if (node_.inverse) h.entering = !h.entering;
+    if (!out_.add(h)) {
+      stopped = true;
+      return false;
+    }
+    return true;
+  }
+  double limit() const noexcept override { return out_.limit(); }
+
+  bool stopped = false;
+
+ private:
+  bool keep(const Vec3& p, CsgHit& h) const noexcept {
+    const auto& children = node_.children;
+    const int n = static_cast<int>(children.size());
+    switch (node_.op) {
+      case CsgNode::Op::Merge:
+        for (int j = 0; j < n; ++j)
+          if (j != child_ && csg_inside(scene_, children[static_cast<size_t>(j)], p)) return false;
+        return true;
+      case CsgNode::Op::Intersection:
+        for (int j = 0; j < n; ++j)
+          if (j != child_ && !csg_inside(scene_, children[static_cast<size_t>(j)], p)) return false;
+        return true;
+      case CsgNode::Op::Difference:
+        if (child_ != 0) {
+          if (!csg_inside(scene_, children[0], p)) return false;
+          h.entering = !h.entering;
+        }
+        for (int j = 1; j < n; ++j)
+          if (j != child_ && csg_inside(scene_, children[static_cast<size_t>(j)], p)) return false;
+        return true;
+      default: return true;
+    }
+  }
+
+  const BuiltScene& scene_;
+  const CsgNode& node_;
+  int child_;
+  CsgSink& out_;
+};
+
+/// Turns a primitive's crossings into a leaf node's CsgHits.
+class LeafAdapter final : public HitSink {
+ public:
+  LeafAdapter(int object, NodeFilter& filter) : object_(object), filter_(filter) {}
+  bool add(const SurfaceHit& hit, bool entering) noexcept override {
+    CsgHit h;
+    h.object = object_;
+    h.hit = hit;
+    h.entering = entering;
+    return filter_.add(h);
+  }
+
+ private:
+  int object_;
+  NodeFilter& filter_;
+};
+
+/// Stops at the first crossing: does the ray meet the node at all?
+class AnyHit final : public CsgSink {
+ public:
+  explicit AnyHit(double t_max) : t_max_(t_max) {}
+  bool add(const CsgHit&) noexcept override {
+    found = true;
+    return false;
+  }
+  double limit() const noexcept override { return t_max_; }
+  bool found = false;
+
+ private:
+  double t_max_;
+};
+
+bool ray_in_bounds(const BuiltScene& scene, const CsgNode& node, const Ray& ray, double t_min, double t_max) {
+  for (int b : node.bounded_by) {
+    if (csg_inside(scene, b, ray.origin + t_min * ray.direction)) return true;
+    AnyHit any(t_max);
+    csg_hits(scene, b, ray, t_min, t_max, any);
+    if (any.found) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+void csg_hits(const BuiltScene& scene, int index, const Ray& ray, double t_min, double t_max, CsgSink& sink) noexcept {
+  const CsgNode& node = scene.nodes[static_cast<size_t>(index)];
+  if (!node.bounded_by.empty() && !ray_in_bounds(scene, node, ray, t_min, t_max)) return;
+  if (node.op == CsgNode::Op::Leaf) {
+    const SceneObject& object = scene.objects[static_cast<size_t>(node.object)];
+    NodeFilter filter(scene, node, 0, sink);
+    LeafAdapter adapter(node.object, filter);
+    object.primitive->all_hits(object.transform.ray_to_object(ray), t_min, std::min(t_max, sink.limit()), adapter);
+    return;
+  }
+  for (size_t k = 0; k < node.children.size(); ++k) {
+    NodeFilter filter(scene, node, static_cast<int>(k), sink);
+    csg_hits(scene, node.children[k], ray, t_min, std::min(t_max, sink.limit()), filter);
+    if (filter.stopped) return;
+  }
+}
+
+bool csg_inside(const BuiltScene& scene, int index, const Vec3& p) noexcept {
+  const CsgNode& node = scene.nodes[static_cast<size_t>(index)];
+  // POV-Ray's Inside_Object: outside the clip is outside, inverse or not.
+  if (!inside_all(scene, node.clips, p)) return false;
+  bool in = false;
+  switch (node.op) {
+    case CsgNode::Op::Leaf: {
+      const SceneObject& object = scene.objects[static_cast<size_t>(node.object)];
+      in = object.primitive->inside(object.transform.point_to_object(p));
+      break;
+    }
+    case CsgNode::Op::Union:
+    case CsgNode::Op::Merge:
+      for (int c : node.children)
+        if (csg_inside(scene, c, p)) { in = true; break; }
+      break;
+    case CsgNode::Op::Intersection:
+      in = true;
+      for (int c : node.children)
+        if (!csg_inside(scene, c, p)) { in = false; break; }
+      break;
+    case CsgNode::Op::Difference:
+      in = !node.children.empty() && csg_inside(scene, node.children[0], p);
+      for (size_t k = 1; in && k < node.children.size(); ++k)
+        if (csg_inside(scene, node.children[k], p)) in = false;
+      break;
+  }
+  return in != node.inverse;
+}
+
+}  // namespace vermeer

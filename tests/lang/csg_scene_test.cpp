@@ -1,0 +1,78 @@
+// CSG in the scene description: union, merge, intersection, difference as
+// object trees, and the modifiers inverse, hollow, clipped_by, bounded_by.
+#include "test_support.hpp"
+
+namespace vermeer::lang::test {
+namespace {
+
+using description::ObjectKind;
+
+TEST(Csg, EachKindIsANodeWithItsChildrenInOrder) {
+  const std::pair<const char*, ObjectKind> kinds[] = {{"union", ObjectKind::Union},
+                                                      {"merge", ObjectKind::Merge},
+                                                      {"intersection", ObjectKind::Intersection},
+                                                      {"difference", ObjectKind::Difference}};
+  for (const auto& [word, kind] : kinds) {
+    auto s = scene(std::string(word) + " { sphere { 0, 1 } box { -1, 1 } sphere { x, 2 } }");
+    ASSERT_EQ(s.objects.size(), 1u) << word;
+    const auto& o = s.objects[0];
+    EXPECT_EQ(o.kind, kind) << word;
+    ASSERT_EQ(o.children.size(), 3u) << word;
+    EXPECT_EQ(o.children[0].shape.keyword, "sphere");
+    EXPECT_EQ(o.children[1].shape.keyword, "box");
+    EXPECT_EQ(o.children[2].shape.keyword, "sphere");
+  }
+}
+
+TEST(Csg, NestedAndDeclaredObjects) {
+  auto s = scene(R"(#declare Hole = box { <-0.5, -0.5, -2>, <0.5, 0.5, 2> }
+    difference { box { -1, 1 } object { Hole } intersection { sphere { 0, 1 } Hole } })");
+  ASSERT_EQ(s.objects.size(), 1u);
+  const auto& d = s.objects[0];
+  ASSERT_EQ(d.children.size(), 3u);
+  EXPECT_EQ(d.children[1].shape.keyword, "box");
+  EXPECT_EQ(d.children[2].kind, ObjectKind::Intersection);
+  ASSERT_EQ(d.children[2].children.size(), 2u);
+}
+
+TEST(Csg, InverseHollowAndNoShadowAreFlagsOfTheNode) {
+  auto s = scene("intersection { sphere { 0, 1 } sphere { x, 1 inverse } inverse hollow no_shadow }");
+  const auto& o = s.objects[0];
+  EXPECT_TRUE(o.inverse);
+  EXPECT_TRUE(o.hollow);
+  EXPECT_TRUE(o.no_shadow);
+  EXPECT_FALSE(o.children[0].inverse);
+  EXPECT_TRUE(o.children[1].inverse);
+  auto twice = scene("sphere { 0, 1 inverse inverse }");
+  EXPECT_FALSE(twice.objects[0].inverse);
+}
+
+TEST(Csg, ClippedByAndBoundedByHoldObjects) {
+  auto s = scene(R"(sphere { 0, 1 clipped_by { plane { y, 0 } box { -1, 1 } } bounded_by { box { -2, 2 } } })");
+  const auto& o = s.objects[0];
+  ASSERT_EQ(o.clipped_by.size(), 2u);
+  EXPECT_EQ(o.clipped_by[0].shape.keyword, "plane");
+  ASSERT_EQ(o.bounded_by.size(), 1u);
+  EXPECT_EQ(o.bounded_by[0].shape.keyword, "box");
+}
+
+TEST(Csg, ClippedByBoundedByReusesTheBounds) {
+  auto s = scene("sphere { 0, 1 bounded_by { box { -0.5, 0.5 } } clipped_by { bounded_by } }");
+  const auto& o = s.objects[0];
+  ASSERT_EQ(o.clipped_by.size(), 1u);
+  EXPECT_EQ(o.clipped_by[0].shape.keyword, "box");
+  const auto r = load("sphere { 0, 1 clipped_by { bounded_by } }");
+  EXPECT_NE(error_of(r).message.find("needs a bounded_by"), std::string::npos);
+}
+
+TEST(Csg, EmptyCsgAndNonObjectsAreErrorsAtTheirPosition) {
+  auto r = load("union {\n  pigment { rgb 1 }\n}");
+  const Diagnostic e = error_of(r);
+  EXPECT_EQ(e.where.line, 1);
+  EXPECT_NE(e.message.find("needs at least one object"), std::string::npos);
+  auto r2 = load("difference { sphere { 0, 1 }\n  3 }");
+  EXPECT_EQ(error_of(r2).where.line, 2);
+}
+
+}  // namespace
+}  // namespace vermeer::lang::test
