@@ -7,6 +7,7 @@ find_package(TBB CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json 3 CONFIG REQUIRED)
 find_package(OpenImageIO CONFIG REQUIRED)
+find_package(OpenMesh CONFIG REQUIRED)
 
 # Debian 12's OpenImageIO package names OpenCV's include folder on its
 # target although OpenImageIO's headers never include OpenCV; configuring

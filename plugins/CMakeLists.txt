@@ -11,3 +11,5 @@ foreach(source IN LISTS VERMEER_PLUGIN_SOURCES)
 endforeach()
 # Everything that renders depends on the plugins being built.
 add_custom_target(vermeer_plugins DEPENDS ${VERMEER_PLUGIN_TARGETS})
+# Meshes are built through OpenMesh (Debian libopenmesh-dev).
+target_link_libraries(mesh2 PRIVATE OpenMeshCore)

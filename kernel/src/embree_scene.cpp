@@ -21,8 +21,9 @@ struct QueryContext {
   const BuiltScene* scene;
   const Ray* ray;
   double t_min;
-  HitRecord* best;       ///< null for occlusion queries
+  HitRecord* best;       ///< for occlusion queries: only its t (the limit) is meaningful
   bool shadow_casters_only;
+  bool any_hit;          ///< an occlusion query
   bool occluded;
 };
 
@@ -143,6 +144,34 @@ void occluded_callback(const RTCOccludedFunctionNArguments* args) {
   }
 }
 
+/// Native triangles: each candidate Embree's float test finds is redone in
+/// double by the primitive; a spawned ray's re-hit of its own surface and
+/// no_shadow meshes (for shadow rays) are rejected here.
+void triangle_filter(const RTCFilterFunctionNArguments* args) {
+  if (args->N != 1 || !args->valid[0]) return;
+  auto* q = reinterpret_cast<QueryContext*>(args->context);
+  const int index = static_cast<const EmbreeGeometryRecord*>(args->geometryUserPtr)->node;
+  const CsgNode& node = q->scene->nodes[static_cast<size_t>(index)];
+  const SceneObject& object = q->scene->objects[static_cast<size_t>(node.object)];
+  if ((q->shadow_casters_only || q->any_hit) && object.no_shadow) {
+    args->valid[0] = 0;
+    return;
+  }
+  const unsigned prim = RTCHitN_primID(args->hit, 1, 0);
+  SurfaceHit hit;
+  if (!object.primitive->intersect_triangle(object.transform.ray_to_object(*q->ray), prim, q->t_min, q->best->t, hit)) {
+    args->valid[0] = 0;
+    return;
+  }
+  if (q->any_hit) {
+    q->occluded = true;
+    return;
+  }
+  q->best->t = hit.t;
+  q->best->object = node.object;
+  q->best->hit = hit;
+}
+
 void error_callback(void*, RTCError, const char*) {}
 
 }  // namespace
@@ -163,6 +192,14 @@ EmbreeScene::EmbreeScene(const BuiltScene& scene, const Vec3& reference) : built
       continue;
     }
     if (o.world_bounds.empty()) continue;
+    TriangleArrays mesh;
+    if (o.simple() && scene.objects[static_cast<size_t>(o.object)].primitive->triangles(mesh)) {
+      EmbreeGeometryRecord g;
+      g.node = i;
+      g.triangles = true;
+      geometries_.push_back(g);
+      continue;
+    }
     // Bounds relative to the reference point, rounded outwards and padded
     // for the float ray's own rounding (origin and direction are float
     // copies of the double ray) with a relative margin.
@@ -183,6 +220,10 @@ EmbreeScene::EmbreeScene(const BuiltScene& scene, const Vec3& reference) : built
     geometries_.push_back(g);
   }
   for (EmbreeGeometryRecord& g : geometries_) {
+    if (g.triangles) {
+      add_triangles(g);
+      continue;
+    }
     RTCGeometry geometry = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_USER);
     rtcSetGeometryUserPrimitiveCount(geometry, 1);
     // The same record is the geometry's user data and the bounds callback's
@@ -197,6 +238,39 @@ EmbreeScene::EmbreeScene(const BuiltScene& scene, const Vec3& reference) : built
   }
   rtcCommitScene(scene_);
   if (rtcGetDeviceError(device_) != RTC_ERROR_NONE) throw KernelError("Embree failed to build the scene");
+}
+
+void EmbreeScene::add_triangles(EmbreeGeometryRecord& g) {
+  const CsgNode& node = built_.nodes[static_cast<size_t>(g.node)];
+  const SceneObject& object = built_.objects[static_cast<size_t>(node.object)];
+  TriangleArrays mesh;
+  object.primitive->triangles(mesh);
+  RTCGeometry geometry = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
+  auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                                               3 * sizeof(float), mesh.vertex_count));
+  auto* indices = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                                                 3 * sizeof(unsigned), mesh.triangle_count));
+  if (!vertices || !indices) {
+    rtcReleaseGeometry(geometry);
+    throw KernelError("Embree cannot allocate a mesh of " + std::to_string(mesh.triangle_count) + " triangles",
+                      object.where);
+  }
+  // World space relative to the reference point, then float (DESIGN-NOTES 2).
+  for (size_t v = 0; v < mesh.vertex_count; ++v) {
+    const Vec3 p{mesh.positions[3 * v], mesh.positions[3 * v + 1], mesh.positions[3 * v + 2]};
+    const Vec3 w = object.transform.point_to_world(p) - reference_;
+    vertices[3 * v] = static_cast<float>(w.x);
+    vertices[3 * v + 1] = static_cast<float>(w.y);
+    vertices[3 * v + 2] = static_cast<float>(w.z);
+  }
+  for (size_t k = 0; k < 3 * mesh.triangle_count; ++k) indices[k] = mesh.indices[k];
+  rtcSetGeometryUserData(geometry, &g);
+  rtcSetGeometryIntersectFilterFunction(geometry, triangle_filter);
+  rtcSetGeometryOccludedFilterFunction(geometry, triangle_filter);
+  rtcCommitGeometry(geometry);
+  rtcAttachGeometry(scene_, geometry);
+  rtcReleaseGeometry(geometry);
+  ++triangle_geometries_;
 }
 
 EmbreeScene::~EmbreeScene() {
@@ -231,6 +305,7 @@ bool EmbreeScene::intersect(const Ray& ray, double t_min, double t_max, HitRecor
   q.t_min = t_min;
   q.best = &record;
   q.shadow_casters_only = shadow_casters_only;
+  q.any_hit = false;
   q.occluded = false;
   // Unbounded objects first: their hit (if any) tightens Embree's range.
   for (int index : unbounded_) {
@@ -258,6 +333,7 @@ bool EmbreeScene::occluded(const Ray& ray, double t_min, double t_max) const noe
   q.t_min = t_min;
   q.best = &limit;
   q.shadow_casters_only = true;
+  q.any_hit = true;
   q.occluded = false;
   for (int index : unbounded_)
     if (occludes(q, index, t_max)) return true;

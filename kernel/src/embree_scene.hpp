@@ -5,7 +5,10 @@
 // float BVH spends its precision near the viewer (DESIGN-NOTES 2); the
 // callbacks intersect the double-precision ray with the plugin in object
 // space (or walk the CSG tree, csg.hpp) and keep the exact closest double
-// hit. Unbounded solids (planes) are never given to Embree: a short list is
+// hit. A primitive that hands over triangles (meshes) becomes a native
+// Embree triangle geometry instead, with camera-relative float vertices;
+// a filter function refines each candidate in double through the
+// primitive and rejects a spawned ray's re-hit of its own surface. Unbounded solids (planes) are never given to Embree: a short list is
 // tested directly.
 
 #include "scene_builder.hpp"
@@ -27,7 +30,8 @@ struct HitRecord {
 /// The user data of one Embree geometry: the solid's node index and its box.
 struct EmbreeGeometryRecord {
   int node;
-  RTCBounds bounds;
+  RTCBounds bounds;         ///< user geometry only
+  bool triangles = false;   ///< native Embree triangles (a primitive's triangles())
 };
 
 class EmbreeScene {
@@ -47,9 +51,12 @@ class EmbreeScene {
   bool occluded(const Ray& ray, double t_min, double t_max) const noexcept;
 
   size_t unbounded_count() const { return unbounded_.size(); }
+  /// How many solids are native triangle geometries.
+  size_t triangle_geometry_count() const { return triangle_geometries_; }
 
  private:
   void set_ray(const Ray& ray, double t_min, double t_max, RTCRay& out) const noexcept;
+  void add_triangles(EmbreeGeometryRecord& record);
 
   const BuiltScene& built_;
   Vec3 reference_;
@@ -57,6 +64,7 @@ class EmbreeScene {
   std::vector<int> unbounded_;
   RTCDevice device_ = nullptr;
   RTCScene scene_ = nullptr;
+  size_t triangle_geometries_ = 0;
 };
 
 }  // namespace vermeer

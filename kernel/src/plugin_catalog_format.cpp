@@ -90,6 +90,7 @@ std::string placeholder(vm_param_type type) {
     case VM_PARAM_COLOR: return "COLOR";
     case VM_PARAM_STRING: return "\"STRING\"";
     case VM_PARAM_BOOL: return "";
+    case VM_PARAM_VECTOR_LIST: return "{ COUNT, <VECTOR>, ... }";
   }
   return "VALUE";
 }
@@ -129,6 +130,7 @@ std::string format_parameter_value(const ParameterValue& value) {
     }
     std::string operator()(const std::string& s) const { return cat({"\"", s, "\""}); }
     std::string operator()(bool b) const { return b ? "on" : "off"; }
+    std::string operator()(const VectorList& l) const { return cat({"{ ", std::to_string(l.size()), " vectors }"}); }
   };
   return std::visit(Visitor{}, value);
 }

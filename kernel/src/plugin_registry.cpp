@@ -58,7 +58,7 @@ bool known_kind(vm_plugin_kind kind) {
   return kind == VM_PLUGIN_PRIMITIVE || kind == VM_PLUGIN_CAMERA || kind == VM_PLUGIN_LIGHT;
 }
 
-bool known_type(vm_param_type type) { return type >= VM_PARAM_FLOAT && type <= VM_PARAM_BOOL; }
+bool known_type(vm_param_type type) { return type >= VM_PARAM_FLOAT && type <= VM_PARAM_VECTOR_LIST; }
 
 bool is_whole(double value) {
   // The range check keeps the later cast to int (ParameterMap::get_int) defined.
@@ -82,6 +82,7 @@ ParameterValue default_of(const vm_param_decl& decl) {
     case VM_PARAM_COLOR: return Color5{v[0], v[1], v[2], v[3], v[4]};
     case VM_PARAM_STRING: return text_or_empty(decl.default_string);
     case VM_PARAM_BOOL: return v[0] != 0.0;
+    case VM_PARAM_VECTOR_LIST: return VectorList{};
   }
   return 0.0;
 }
@@ -121,6 +122,8 @@ PluginDeclaration declaration_from(const vm_plugin_descriptor& d, const fs::path
     if (p.positional && !first_named.empty())
       fail(what + " positional parameter " + in_quotes(name) + " comes after named parameter " +
            in_quotes(first_named) + "; positional parameters must come first");
+    if (p.positional && p.type == VM_PARAM_VECTOR_LIST)
+      fail(what + " parameter " + in_quotes(name) + " is a vector list, which must be named");
     // `k { a, b }` with a optional and b required cannot be parsed: a lone
     // value would be both.
     if (p.positional && p.required && !optional_positional.empty())
@@ -151,6 +154,7 @@ const char* value_kind(const ParameterValue& value) {
     const char* operator()(const Color5&) const { return "a colour"; }
     const char* operator()(const std::string&) const { return "a string"; }
     const char* operator()(bool) const { return "a boolean"; }
+    const char* operator()(const VectorList&) const { return "a vector list"; }
   };
   return std::visit(Visitor{}, value);
 }
@@ -163,6 +167,7 @@ const char* expected_kind(vm_param_type type) {
     case VM_PARAM_COLOR: return "a colour";
     case VM_PARAM_STRING: return "a string";
     case VM_PARAM_BOOL: return "a boolean";
+    case VM_PARAM_VECTOR_LIST: return "a vector list";
   }
   return "a value";
 }
@@ -210,6 +215,9 @@ ParameterValue checked_value(const std::string& keyword, const ParameterDeclarat
     case VM_PARAM_BOOL:
       if (std::holds_alternative<bool>(v)) return v;
       if (const double* d = std::get_if<double>(&v)) return *d != 0.0;
+      throw mistyped();
+    case VM_PARAM_VECTOR_LIST:
+      if (std::holds_alternative<VectorList>(v)) return v;
       throw mistyped();
   }
   throw mistyped();

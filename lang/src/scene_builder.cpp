@@ -186,7 +186,39 @@ Parameter SceneBuilder::positional(const ParameterDeclaration& decl, const std::
       p.value = f != 0.0;
       break;
     }
+    case VM_PARAM_VECTOR_LIST:
+      reporter_.fail(where, "'" + decl.name + "' of '" + owner + "' is a list: write '" + decl.name + " { count, <...>, ... }'");
   }
+  return p;
+}
+
+Parameter SceneBuilder::list_parameter(const ParameterDeclaration& decl, const std::string& owner, const EItem& block) {
+  // POV-Ray's list blocks (mesh2's vertex_vectors etc.): the count first,
+  // then exactly that many vectors.
+  if (block.children.empty() || block.children[0].kind != EItem::Kind::Value)
+    reporter_.fail(block.where, "'" + decl.name + "' needs the number of items first");
+  double count;
+  if (!to_float(block.children[0].args[0], count) || count < 0 || count != std::floor(count))
+    reporter_.fail(block.children[0].where, "expected the number of items in '" + decl.name + "', found " +
+                                                type_name(block.children[0].args[0]));
+  VectorList list;
+  list.reserve(static_cast<std::size_t>(count));
+  for (std::size_t i = 1; i < block.children.size(); ++i) {
+    const EItem& item = block.children[i];
+    if (item.kind != EItem::Kind::Value) reporter_.fail(item.where, "'" + item.keyword + "' is not allowed in '" + decl.name + "'");
+    const Value& v = item.args[0];
+    const auto* vec = std::get_if<Vector>(&v);
+    if (!vec) reporter_.fail(item.where, "expected a vector in '" + decl.name + "' of '" + owner + "', found " + type_name(v));
+    list.push_back(vec->vec3());
+  }
+  if (list.size() != static_cast<std::size_t>(count))
+    reporter_.fail(block.where, "'" + decl.name + "' says " + std::to_string(static_cast<long long>(count)) +
+                                    " items but has " + std::to_string(list.size()));
+  Parameter p;
+  p.name = decl.name;
+  p.value = std::move(list);
+  p.where = block.where;
+  p.given = true;
   return p;
 }
 
@@ -329,6 +361,11 @@ ObjectValue SceneBuilder::primitive(const PluginDeclaration& decl, const EItem& 
     }
     if (const ParameterDeclaration* p = decl.find(item.keyword); p && !p->positional && item.kind == EItem::Kind::Keyword) {
       add_parameter(out.parts[0].object.shape, parameter(*p, decl.keyword, item));
+      continue;
+    }
+    if (const ParameterDeclaration* p = decl.find(item.keyword);
+        p && p->type == VM_PARAM_VECTOR_LIST && item.kind == EItem::Kind::Block) {
+      add_parameter(out.parts[0].object.shape, list_parameter(*p, decl.keyword, item));
       continue;
     }
     if (object_modifier(out, item)) continue;

@@ -51,6 +51,7 @@ class SceneBuilder {
   Parameter parameter(const ParameterDeclaration& decl, const std::string& owner, const EItem& item);
   Parameter positional(const ParameterDeclaration& decl, const std::string& owner, const Value& value,
                        const SourceLocation& where);
+  Parameter list_parameter(const ParameterDeclaration& decl, const std::string& owner, const EItem& block);
   void add_parameter(description::PluginCall& call, Parameter p);
   std::string accepted(const PluginDeclaration& decl, bool modifiers) const;
 

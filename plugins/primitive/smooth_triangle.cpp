@@ -42,7 +42,7 @@ class SmoothTriangle final : public Primitive {
   Bounds3 bounds() const override { return triangle_bounds(p0_, p1_, p2_); }
   bool intersect(const Ray& ray, double t_min, double t_max, SurfaceHit& hit) const noexcept override {
     TriangleHit h;
-    if (!intersect_triangle(ray, t_min, t_max, p0_, p1_, p2_, h)) return false;
+    if (!watertight_triangle_hit(ray, t_min, t_max, p0_, p1_, p2_, h)) return false;
     hit.t = h.t;
     hit.point = triangle_point(h, p0_, p1_, p2_, hit.point_error);
     Vec3 n = h.b0 * n0_ + h.b1 * n1_ + h.b2 * n2_;
@@ -53,7 +53,7 @@ class SmoothTriangle final : public Primitive {
   }
   bool occluded(const Ray& ray, double t_min, double t_max) const noexcept override {
     TriangleHit h;
-    return intersect_triangle(ray, t_min, t_max, p0_, p1_, p2_, h);
+    return watertight_triangle_hit(ray, t_min, t_max, p0_, p1_, p2_, h);
   }
   bool inside(const Vec3&) const noexcept override { return false; }
 

@@ -8,11 +8,12 @@ set(VERMEER_KERNEL_TESTS
   primitive_test
   shapes_test
   csg_test
+  mesh_test
   camera_test
   effect_plan_test
   render_test
   determinism_test)
-set(VERMEER_KERNEL_TESTS_WITH_PLUGINS primitive_test shapes_test csg_test camera_test effect_plan_test render_test determinism_test)
+set(VERMEER_KERNEL_TESTS_WITH_PLUGINS primitive_test shapes_test csg_test mesh_test camera_test effect_plan_test render_test determinism_test)
 
 foreach(test IN LISTS VERMEER_KERNEL_TESTS)
   vermeer_add_test(${test} SOURCES ${test}.cpp LIBS vermeer::kernel)

@@ -76,3 +76,50 @@ TEST(Csg, EmptyCsgAndNonObjectsAreErrorsAtTheirPosition) {
 
 }  // namespace
 }  // namespace vermeer::lang::test
+
+namespace vermeer::lang::test {
+namespace {
+
+// Vector-list parameters (VM_PARAM_VECTOR_LIST): POV-Ray's `name { count, <...>, ... }`.
+LoadOptions mesh_options() {
+  static const PluginCatalog c = [] {
+    PluginCatalog c = catalog();
+    PluginDeclaration d;
+    d.kind = VM_PLUGIN_PRIMITIVE;
+    d.keyword = "mesh2";
+    d.parameters = {param("vertex_vectors", VM_PARAM_VECTOR_LIST, false, true),
+                    param("face_indices", VM_PARAM_VECTOR_LIST, false, true),
+                    param("inside_vector", VM_PARAM_VECTOR, false)};
+    c.plugins.push_back(d);
+    return c;
+  }();
+  LoadOptions o = options();
+  o.plugins = &c;
+  return o;
+}
+
+TEST(VectorList, CountThenVectors) {
+  auto s = scene("#declare N = 3;\nmesh2 { vertex_vectors { N, <0,0,0>, <1,0,0>, <0,1,0> } face_indices { 1, <0,1,2> } }",
+                 mesh_options());
+  ASSERT_EQ(s.objects.size(), 1u);
+  const Parameter* v = find(s.objects[0].shape, "vertex_vectors");
+  ASSERT_NE(v, nullptr);
+  const auto& list = std::get<VectorList>(v->value);
+  ASSERT_EQ(list.size(), 3u);
+  EXPECT_EQ(list[1], Vec3(1, 0, 0));
+  EXPECT_EQ(std::get<VectorList>(find(s.objects[0].shape, "face_indices")->value)[0], Vec3(0, 1, 2));
+}
+
+TEST(VectorList, WrongCountAndNonVectorsAreErrors) {
+  auto r = load("mesh2 {\n vertex_vectors { 4, <0,0,0>, <1,0,0>, <0,1,0> }\n face_indices { 1, <0,1,2> } }", mesh_options());
+  const Diagnostic e = error_of(r);
+  EXPECT_EQ(e.where.line, 2);
+  EXPECT_NE(e.message.find("says 4 items but has 3"), std::string::npos);
+  auto r2 = load("mesh2 { vertex_vectors { 2, <0,0,0>,\n 7 } face_indices { 1, <0,1,2> } }", mesh_options());
+  EXPECT_EQ(error_of(r2).where.line, 2);
+  auto r3 = load("mesh2 { vertex_vectors 3 face_indices { 1, <0,1,2> } }", mesh_options());
+  EXPECT_NE(error_of(r3).message.find("is a list"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace vermeer::lang::test

@@ -17,8 +17,9 @@ namespace vermeer {
 
 /// A parameter's value; the alternative follows the declared vm_param_type:
 /// FLOAT and INT -> double, VECTOR -> Vec3, COLOR -> Color5, STRING ->
-/// std::string, BOOL -> bool.
-using ParameterValue = std::variant<double, Vec3, Color5, std::string, bool>;
+/// std::string, BOOL -> bool, VECTOR_LIST -> VectorList.
+using VectorList = std::vector<Vec3>;
+using ParameterValue = std::variant<double, Vec3, Color5, std::string, bool, VectorList>;
 
 struct Parameter {
   std::string name;
@@ -72,6 +73,7 @@ class ParameterMap {
   Color5 get_color(const std::string& name) const { return get<Color5>(name, "a colour"); }
   std::string get_string(const std::string& name) const { return get<std::string>(name, "a string"); }
   bool get_bool(const std::string& name) const { return get<bool>(name, "a boolean"); }
+  const VectorList& get_vector_list(const std::string& name) const { return get<VectorList>(name, "a vector list"); }
 
   /// Where a parameter was written (or the owning block, if it was defaulted).
   SourceLocation where(const std::string& name) const {

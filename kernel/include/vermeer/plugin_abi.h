@@ -19,7 +19,7 @@ extern "C" {
 
 /* Bump on any change to this file or to the C++ interfaces the created
  * objects implement (primitive.hpp, camera.hpp, light.hpp, parameters.hpp). */
-#define VERMEER_PLUGIN_ABI_VERSION 2u  /* 2: Primitive::all_hits */
+#define VERMEER_PLUGIN_ABI_VERSION 3u  /* 2: Primitive::all_hits; 3: triangles, VM_PARAM_VECTOR_LIST */
 
 #define VERMEER_PLUGIN_ENTRY_SYMBOL "vermeer_plugin_descriptor"
 
@@ -35,7 +35,11 @@ typedef enum vm_param_type {
   VM_PARAM_VECTOR = 3,  /* a 3-vector; a float f is promoted to <f,f,f> */
   VM_PARAM_COLOR = 4,   /* a colour (rgbft); a vector promotes to rgb */
   VM_PARAM_STRING = 5,
-  VM_PARAM_BOOL = 6     /* a flag: the keyword alone means on; may take a boolean */
+  VM_PARAM_BOOL = 6,    /* a flag: the keyword alone means on; may take a boolean */
+  /* A list in POV-Ray's block form, `name { count, v1, v2, ... }` (mesh2's
+   * vertex_vectors, face_indices, ...): named only, never positional; each
+   * item a vector (2-vectors get z = 0); the count must match. Default: empty. */
+  VM_PARAM_VECTOR_LIST = 7
 } vm_param_type;
 
 typedef struct vm_param_decl {

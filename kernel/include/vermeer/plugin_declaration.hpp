@@ -53,6 +53,7 @@ inline const char* to_string(vm_param_type type) {
     case VM_PARAM_COLOR: return "color";
     case VM_PARAM_STRING: return "string";
     case VM_PARAM_BOOL: return "bool";
+    case VM_PARAM_VECTOR_LIST: return "vector list";
   }
   return "?";
 }

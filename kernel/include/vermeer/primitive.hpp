@@ -6,6 +6,9 @@
 #include <vermeer/math.hpp>
 #include <vermeer/ray.hpp>
 
+#include <cstddef>
+#include <cstdint>
+
 namespace vermeer {
 
 struct SurfaceHit {
@@ -29,6 +32,17 @@ class HitSink {
 
  protected:
   ~HitSink() = default;
+};
+
+/// Triangles a primitive hands to the kernel for native intersection (one
+/// Embree triangle geometry, watertight in robust mode): object-space
+/// vertex positions and three indices per triangle. The arrays belong to
+/// the primitive and live as long as it does.
+struct TriangleArrays {
+  const double* positions = nullptr;  ///< x, y, z per vertex
+  std::size_t vertex_count = 0;
+  const std::uint32_t* indices = nullptr;  ///< three vertex indices per triangle
+  std::size_t triangle_count = 0;
 };
 
 class Primitive {
@@ -67,6 +81,22 @@ class Primitive {
       if (!sink.add(hit, entering)) return;
       from = hit.t;
     }
+  }
+
+  /// A primitive made of triangles (meshes) may hand them to the kernel,
+  /// which then intersects them natively and asks intersect_triangle() only
+  /// to refine the hit in double. Default: not a mesh.
+  virtual bool triangles(TriangleArrays&) const noexcept { return false; }
+
+  /// The hit on triangle `index` of triangles(), recomputed in double: false
+  /// when the ray crosses the triangle's plane outside (t_min, t_max) beyond
+  /// its error bound (a spawned ray re-finding the surface it left). A ray
+  /// the float test found but that crosses just outside the triangle in
+  /// double (the two tests may disagree at an edge) still hits, at the
+  /// nearest point of the triangle, so no crack opens between neighbours.
+  virtual bool intersect_triangle(const Ray&, std::size_t /*index*/, double /*t_min*/, double /*t_max*/,
+                                  SurfaceHit&) const noexcept {
+    return false;
   }
 
   /// Whether an object-space point is inside the solid (POV-Ray's

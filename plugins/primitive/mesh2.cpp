@@ -1,0 +1,256 @@
+/// @plugin mesh2
+/// A triangle mesh in POV-Ray's mesh2 form (POV-Ray 3.7 documentation,
+/// "Mesh2"), built through OpenMesh and intersected natively by the
+/// kernel's Embree scene.
+///
+/// | parameter      | type        | placement | default  | meaning                                           |
+/// |----------------|-------------|-----------|----------|---------------------------------------------------|
+/// | vertex_vectors | vector list | named     | required | the vertices                                      |
+/// | face_indices   | vector list | named     | required | three vertex indices per triangle                 |
+/// | normal_vectors | vector list | named     | empty    | normals; with them the mesh is smooth             |
+/// | normal_indices | vector list | named     | empty    | normal indices per triangle (default: face_indices) |
+/// | uv_vectors     | vector list | named     | empty    | uv coordinates                                    |
+/// | uv_indices     | vector list | named     | empty    | uv indices per triangle (default: face_indices)   |
+/// | inside_vector  | vector      | named     | <0,0,0>  | direction of the inside test; zero: no inside     |
+/// | smooth         | bool        | named     | off      | (extension) vertex normals computed by OpenMesh   |
+///
+/// Faces that repeat a vertex or have zero area, and faces that repeat
+/// another face's vertices, are dropped (POV-Ray drops degenerate
+/// triangles with a warning; the plugin interface has no warning channel
+/// yet, so they are dropped silently). OpenMesh refuses a face that would make an
+/// edge non-manifold; such a face keeps its own copies of its vertices, so
+/// every valid triangle is kept. Per-face texture indices and texture_list
+/// are not supported yet.
+///
+/// Inside (POV-Ray "inside_vector"): a point is inside when a ray from it
+/// along inside_vector crosses the surface an odd number of times; without
+/// inside_vector nothing is inside. Intersection outside the kernel's
+/// native path (in CSG, or the inside test) tests every triangle: fine for
+/// small meshes, slow for large ones.
+#include "support/triangle_math.hpp"
+
+#include <vermeer/plugin.hpp>
+
+#include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace vermeer;
+using namespace vermeer::plugin_support;
+
+struct DoubleTraits : public OpenMesh::DefaultTraits {
+  typedef OpenMesh::Vec3d Point;
+  typedef OpenMesh::Vec3d Normal;
+  VertexAttributes(OpenMesh::Attributes::Normal);
+  FaceAttributes(OpenMesh::Attributes::Normal);
+};
+using OMesh = OpenMesh::TriMesh_ArrayKernelT<DoubleTraits>;
+
+std::array<int, 3> indices_of(const Vec3& v) {
+  return {static_cast<int>(v.x), static_cast<int>(v.y), static_cast<int>(v.z)};
+}
+
+class Mesh2 final : public Primitive {
+ public:
+  explicit Mesh2(const ParameterMap& p) {
+    const VectorList& vertices = p.get_vector_list("vertex_vectors");
+    const VectorList& faces = p.get_vector_list("face_indices");
+    const VectorList& normals = p.get_vector_list("normal_vectors");
+    const VectorList& normal_indices = p.get_vector_list("normal_indices");
+    const VectorList& uvs = p.get_vector_list("uv_vectors");
+    const VectorList& uv_indices = p.get_vector_list("uv_indices");
+    inside_vector_ = p.get_vector("inside_vector");
+    const bool smooth = p.get_bool("smooth");
+    if (!normal_indices.empty() && normal_indices.size() != faces.size())
+      throw ParameterError("normal_indices must have one entry per face (" + std::to_string(faces.size()) + ")",
+                           p.where("normal_indices"));
+    if (!uv_indices.empty() && uv_indices.size() != faces.size())
+      throw ParameterError("uv_indices must have one entry per face (" + std::to_string(faces.size()) + ")",
+                           p.where("uv_indices"));
+
+    auto check_index = [&](double value, std::size_t size, const char* list, const char* of) {
+      if (value < 0 || value != std::floor(value) || value >= static_cast<double>(size))
+        throw ParameterError(std::string(list) + " refers to " + of + " " + std::to_string(static_cast<long long>(value)) +
+                                 ", but there are " + std::to_string(size),
+                             p.where(list));
+    };
+    OMesh mesh;
+    std::vector<OMesh::VertexHandle> handles;
+    handles.reserve(vertices.size());
+    for (const Vec3& v : vertices) handles.push_back(mesh.add_vertex(OMesh::Point(v.x, v.y, v.z)));
+    std::set<std::array<int, 3>> seen;
+    // Corner attributes per kept face, in OpenMesh face order.
+    std::vector<std::array<int, 3>> face_normals, face_uvs;
+    for (std::size_t f = 0; f < faces.size(); ++f) {
+      const Vec3& face = faces[f];
+      for (int k = 0; k < 3; ++k) check_index(face[k], vertices.size(), "face_indices", "vertex");
+      std::array<int, 3> idx = indices_of(face);
+      if (idx[0] == idx[1] || idx[1] == idx[2] || idx[0] == idx[2] ||
+          glm::length(glm::cross(vertices[static_cast<std::size_t>(idx[1])] - vertices[static_cast<std::size_t>(idx[0])],
+                                 vertices[static_cast<std::size_t>(idx[2])] - vertices[static_cast<std::size_t>(idx[0])])) == 0) {
+        continue;
+      }
+      std::array<int, 3> key = idx;
+      std::sort(key.begin(), key.end());
+      if (!seen.insert(key).second) continue;
+      OMesh::FaceHandle fh = mesh.add_face(handles[static_cast<std::size_t>(idx[0])], handles[static_cast<std::size_t>(idx[1])],
+                                           handles[static_cast<std::size_t>(idx[2])]);
+      if (!fh.is_valid()) {
+        // A complex edge: the face gets its own vertices.
+        std::vector<OMesh::VertexHandle> own;
+        for (int k = 0; k < 3; ++k) own.push_back(mesh.add_vertex(mesh.point(handles[static_cast<std::size_t>(idx[k])])));
+        fh = mesh.add_face(own);
+        if (!fh.is_valid()) continue;
+      }
+      std::array<int, 3> n{-1, -1, -1}, uv{-1, -1, -1};
+      if (!normals.empty()) {
+        const Vec3& ni = normal_indices.empty() ? face : normal_indices[f];
+        for (int k = 0; k < 3; ++k) check_index(ni[k], normals.size(), normal_indices.empty() ? "face_indices" : "normal_indices", "normal");
+        n = indices_of(ni);
+      }
+      if (!uvs.empty()) {
+        const Vec3& ui = uv_indices.empty() ? face : uv_indices[f];
+        for (int k = 0; k < 3; ++k) check_index(ui[k], uvs.size(), uv_indices.empty() ? "face_indices" : "uv_indices", "uv");
+        uv = indices_of(ui);
+      }
+      face_normals.push_back(n);
+      face_uvs.push_back(uv);
+    }
+    if (mesh.n_faces() == 0) throw ParameterError("mesh2 has no triangle that is not degenerate", p.where("face_indices"));
+    if (smooth && normals.empty()) {
+      mesh.update_face_normals();
+      mesh.update_vertex_normals();
+    }
+
+    // Flat arrays for the kernel, in OpenMesh's face order.
+    positions_.reserve(3 * mesh.n_vertices());
+    for (auto vh : mesh.vertices()) {
+      const OMesh::Point& q = mesh.point(vh);
+      positions_.insert(positions_.end(), {q[0], q[1], q[2]});
+    }
+    indices_.reserve(3 * mesh.n_faces());
+    const bool smooth_normals = !normals.empty() || smooth;
+    if (smooth_normals) corner_normals_.reserve(3 * mesh.n_faces());
+    if (!uvs.empty()) corner_uvs_.reserve(3 * mesh.n_faces());
+    std::size_t f = 0;
+    for (auto fh : mesh.faces()) {
+      int k = 0;
+      for (auto vh : mesh.fv_range(fh)) {
+        indices_.push_back(static_cast<std::uint32_t>(vh.idx()));
+        if (!normals.empty()) corner_normals_.push_back(normals[static_cast<std::size_t>(face_normals[f][k])]);
+        else if (smooth) {
+          const OMesh::Normal& nn = mesh.normal(vh);
+          corner_normals_.push_back(Vec3{nn[0], nn[1], nn[2]});
+        }
+        if (!uvs.empty()) {
+          const Vec3& t = uvs[static_cast<std::size_t>(face_uvs[f][k])];
+          corner_uvs_.push_back(Vec2{t.x, t.y});
+        }
+        ++k;
+      }
+      ++f;
+    }
+    for (std::size_t i = 0; i + 2 < positions_.size(); i += 3) bounds_.extend(Vec3{positions_[i], positions_[i + 1], positions_[i + 2]});
+  }
+
+  Bounds3 bounds() const override { return bounds_; }
+
+  bool triangles(TriangleArrays& out) const noexcept override {
+    out.positions = positions_.data();
+    out.vertex_count = positions_.size() / 3;
+    out.indices = indices_.data();
+    out.triangle_count = indices_.size() / 3;
+    return true;
+  }
+
+  bool intersect_triangle(const Ray& ray, std::size_t index, double t_min, double t_max,
+                          SurfaceHit& hit) const noexcept override {
+    if (index >= indices_.size() / 3) return false;
+    Vec3 p0, p1, p2;
+    corners(index, p0, p1, p2);
+    TriangleHit h;
+    if (!refine_triangle(ray, t_min, t_max, p0, p1, p2, h)) return false;
+    fill(index, h, p0, p1, p2, hit);
+    return true;
+  }
+
+  bool intersect(const Ray& ray, double t_min, double t_max, SurfaceHit& hit) const noexcept override {
+    bool found = false;
+    for (std::size_t i = 0; i < indices_.size() / 3; ++i) {
+      Vec3 p0, p1, p2;
+      corners(i, p0, p1, p2);
+      TriangleHit h;
+      if (!intersect_triangle_test(ray, t_min, t_max, p0, p1, p2, h)) continue;
+      t_max = h.t;
+      fill(i, h, p0, p1, p2, hit);
+      found = true;
+    }
+    return found;
+  }
+
+  bool inside(const Vec3& p) const noexcept override {
+    if (inside_vector_ == Vec3{0}) return false;
+    int crossings = 0;
+    const Ray ray{p, inside_vector_};
+    for (std::size_t i = 0; i < indices_.size() / 3; ++i) {
+      Vec3 p0, p1, p2;
+      corners(i, p0, p1, p2);
+      TriangleHit h;
+      if (intersect_triangle_test(ray, 0, kInfinity, p0, p1, p2, h)) ++crossings;
+    }
+    return crossings % 2 == 1;
+  }
+
+ private:
+  static bool intersect_triangle_test(const Ray& ray, double t_min, double t_max, const Vec3& p0, const Vec3& p1,
+                                      const Vec3& p2, TriangleHit& h) noexcept {
+    return watertight_triangle_hit(ray, t_min, t_max, p0, p1, p2, h);
+  }
+  void corners(std::size_t i, Vec3& p0, Vec3& p1, Vec3& p2) const noexcept {
+    auto at = [&](std::uint32_t v) { return Vec3{positions_[3 * v], positions_[3 * v + 1], positions_[3 * v + 2]}; };
+    p0 = at(indices_[3 * i]);
+    p1 = at(indices_[3 * i + 1]);
+    p2 = at(indices_[3 * i + 2]);
+  }
+  void fill(std::size_t i, const TriangleHit& h, const Vec3& p0, const Vec3& p1, const Vec3& p2, SurfaceHit& hit) const noexcept {
+    hit.t = h.t;
+    hit.point = triangle_point(h, p0, p1, p2, hit.point_error);
+    Vec3 n{0};
+    if (!corner_normals_.empty())
+      n = h.b0 * corner_normals_[3 * i] + h.b1 * corner_normals_[3 * i + 1] + h.b2 * corner_normals_[3 * i + 2];
+    if (!(glm::length(n) > 0)) n = glm::cross(p1 - p0, p2 - p0);
+    hit.normal = n;
+    hit.uv = corner_uvs_.empty()
+                 ? Vec2{h.b1, h.b2}
+                 : h.b0 * corner_uvs_[3 * i] + h.b1 * corner_uvs_[3 * i + 1] + h.b2 * corner_uvs_[3 * i + 2];
+  }
+
+  std::vector<double> positions_;
+  std::vector<std::uint32_t> indices_;
+  std::vector<Vec3> corner_normals_;
+  std::vector<Vec2> corner_uvs_;
+  Vec3 inside_vector_{0};
+  Bounds3 bounds_;
+};
+
+const vm_param_decl kParams[] = {
+    required("vertex_vectors", VM_PARAM_VECTOR_LIST, "the vertices: vertex_vectors { count, <x,y,z>, ... }"),
+    required("face_indices", VM_PARAM_VECTOR_LIST, "three vertex indices per triangle"),
+    vm_param_decl{"normal_vectors", VM_PARAM_VECTOR_LIST, 0, 0, {0, 0, 0, 0, 0}, nullptr, "normals (the mesh is smooth with them)"},
+    vm_param_decl{"normal_indices", VM_PARAM_VECTOR_LIST, 0, 0, {0, 0, 0, 0, 0}, nullptr, "normal indices per triangle; default face_indices"},
+    vm_param_decl{"uv_vectors", VM_PARAM_VECTOR_LIST, 0, 0, {0, 0, 0, 0, 0}, nullptr, "uv coordinates"},
+    vm_param_decl{"uv_indices", VM_PARAM_VECTOR_LIST, 0, 0, {0, 0, 0, 0, 0}, nullptr, "uv indices per triangle; default face_indices"},
+    with_default("inside_vector", Vec3{0}, "direction of the ray the inside test casts; zero: nothing is inside"),
+    flag("smooth", "(extension) interpolate vertex normals computed from the faces"),
+};
+
+}  // namespace
+
+VERMEER_PRIMITIVE_PLUGIN(Mesh2, "mesh2", "a triangle mesh (POV-Ray's mesh2)", kParams)

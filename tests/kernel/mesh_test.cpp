@@ -1,0 +1,143 @@
+// Meshes: the mesh2 plugin (built through OpenMesh) and the kernel's
+// native Embree triangle path with its double-precision refinement.
+#include "embree_scene.hpp"
+#include "kernel_test_support.hpp"
+#include "scene_builder.hpp"
+#include "spawn.hpp"
+
+#include <vermeer/kernel/error.hpp>
+
+#include <gtest/gtest.h>
+
+#include <memory>
+
+namespace vermeer {
+namespace {
+
+using test::call;
+using test::param;
+
+/// A unit square in z = 0 from two triangles, plus what the test adds.
+std::vector<Parameter> square(VectorList extra_faces = {}) {
+  VectorList faces{{0, 1, 2}, {0, 2, 3}};
+  faces.insert(faces.end(), extra_faces.begin(), extra_faces.end());
+  return {param("vertex_vectors", VectorList{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}}),
+          param("face_indices", faces)};
+}
+
+PluginObject<Primitive> mesh2(std::vector<Parameter> ps) { return test::plugins().create_primitive(call("mesh2", std::move(ps))); }
+
+TEST(Mesh2, HandsItsTrianglesToTheKernel) {
+  auto m = mesh2(square());
+  TriangleArrays t;
+  ASSERT_TRUE(m->triangles(t));
+  EXPECT_EQ(t.vertex_count, 4u);
+  EXPECT_EQ(t.triangle_count, 2u);
+  SurfaceHit h;
+  ASSERT_TRUE(m->intersect(Ray{{0.7, 0.2, -1}, {0, 0, 1}}, 0, kInfinity, h));
+  EXPECT_DOUBLE_EQ(h.t, 1.0);
+  EXPECT_FALSE(m->intersect(Ray{{1.5, 0.2, -1}, {0, 0, 1}}, 0, kInfinity, h));
+}
+
+TEST(Mesh2, DropsDegenerateAndDuplicateFaces) {
+  auto m = mesh2(square({{0, 0, 1}, {0, 1, 2}, {2, 0, 1}, {0, 1, 1}}));
+  TriangleArrays t;
+  ASSERT_TRUE(m->triangles(t));
+  EXPECT_EQ(t.triangle_count, 2u);
+  EXPECT_THROW(mesh2({param("vertex_vectors", VectorList{{0, 0, 0}, {1, 0, 0}, {2, 0, 0}}),
+                      param("face_indices", VectorList{{0, 1, 2}})}),
+               KernelError);  // only a collinear face
+  EXPECT_THROW(mesh2({param("vertex_vectors", VectorList{{0, 0, 0}, {1, 0, 0}, {2, 0, 0}}),
+                      param("face_indices", VectorList{{0, 1, 3}})}),
+               KernelError);  // index out of range
+}
+
+TEST(Mesh2, KeepsFacesOpenMeshCallsComplex) {
+  // Three triangles on one edge make it non-manifold; all three are kept.
+  auto m = mesh2({param("vertex_vectors", VectorList{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}}),
+                  param("face_indices", VectorList{{0, 1, 2}, {0, 1, 3}, {0, 1, 4}})});
+  TriangleArrays t;
+  ASSERT_TRUE(m->triangles(t));
+  EXPECT_EQ(t.triangle_count, 3u);
+}
+
+TEST(Mesh2, NormalsInterpolateAndRefineClampsAtEdges) {
+  std::vector<Parameter> ps = square();
+  ps.push_back(param("normal_vectors", VectorList{{0, 0, -1}, {1, 0, -1}, {1, 0, -1}, {0, 0, -1}}));
+  auto m = mesh2(ps);
+  SurfaceHit h;
+  ASSERT_TRUE(m->intersect(Ray{{0.5, 0.5, -1}, {0, 0, 1}}, 0, kInfinity, h));
+  const Vec3 n = glm::normalize(h.normal);
+  EXPECT_GT(n.x, 0.2);
+  EXPECT_LT(n.z, 0);
+  // A ray crossing the plane just outside triangle 0: refined onto its edge.
+  ASSERT_TRUE(m->intersect_triangle(Ray{{1.0 + 1e-12, 0.5, -1}, {0, 0, 1}}, 0, 0, kInfinity, h));
+  EXPECT_NEAR(h.point.x, 1.0, 1e-12);
+  // A ray leaving the surface does not find it again.
+  EXPECT_FALSE(m->intersect_triangle(Ray{{0.7, 0.2, 1e-300}, {0, 0, 1}}, 0, 0, kInfinity, h));
+}
+
+TEST(Mesh2, InsideVectorMakesAClosedMeshSolid) {
+  // A tetrahedron.
+  VectorList v{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  VectorList f{{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
+  auto solid = mesh2({param("vertex_vectors", v), param("face_indices", f), param("inside_vector", Vec3{0.3, 0.2, 1})});
+  EXPECT_TRUE(solid->inside({0.1, 0.1, 0.1}));
+  EXPECT_FALSE(solid->inside({0.5, 0.5, 0.5}));
+  auto shell = mesh2({param("vertex_vectors", v), param("face_indices", f)});
+  EXPECT_FALSE(shell->inside({0.1, 0.1, 0.1}));
+}
+
+TEST(MeshInEmbree, NativeTrianglesRefinedInDouble) {
+  description::Scene d;
+  d.camera = test::camera({0, 0, -10}, {0, 0, 0});
+  description::Object mesh;
+  mesh.shape = call("mesh2", square());
+  mesh.transform = Mat4(2.0);  // scale 2
+  mesh.transform[3][3] = 1.0;
+  d.objects.push_back(mesh);
+  d.objects.push_back(test::sphere({0, 0, 5}, 1, test::rgb(1, 1, 1)));
+  BuiltScene built = build_kernel_scene(d, test::plugins());
+  EmbreeScene accel(built, {0, 0, -10});
+  EXPECT_EQ(accel.triangle_geometry_count(), 1u);
+  HitRecord h;
+  ASSERT_TRUE(accel.intersect(Ray{{1.5, 1.5, -3}, {0, 0, 1}}, 0, kInfinity, h));
+  EXPECT_DOUBLE_EQ(h.t, 3.0);
+  EXPECT_EQ(h.object, 0);
+  EXPECT_DOUBLE_EQ(h.hit.point.x, 0.75);  // object space
+  // Beside the mesh: the sphere behind it.
+  ASSERT_TRUE(accel.intersect(Ray{{0, 0, -3}, {0, 0, 1}}, 0, kInfinity, h) );
+  EXPECT_EQ(h.object, 0);  // the corner (0,0) belongs to the mesh
+  ASSERT_TRUE(accel.intersect(Ray{{-0.5, 0, -3}, {0, 0, 1}}, 0, kInfinity, h));
+  EXPECT_EQ(h.object, 1);
+  EXPECT_NEAR(h.t, 8.0 - std::sqrt(0.75), 1e-12);
+  // Shadow rays spawned from the mesh never re-hit it.
+  ASSERT_TRUE(accel.intersect(Ray{{1.2, 0.7, -3}, {0, 0, 1}}, 0, kInfinity, h));
+  const Vec3 p = built.objects[0].transform.point_to_world(h.hit.point);
+  const Vec3 e = built.objects[0].transform.error_to_world(h.hit.point, h.hit.point_error);
+  const Vec3 n = built.objects[0].transform.normal_to_world(h.hit.normal);
+  for (const Vec3 w : {Vec3{0.3, 0.1, -1}, Vec3{-0.2, 0.4, -1}, Vec3{0, 0, -1}}) {
+    const Vec3 o = offset_ray_origin(p, e, n, w);
+    EXPECT_FALSE(accel.occluded(Ray{o, w}, 0, kInfinity));
+  }
+  EXPECT_TRUE(accel.occluded(Ray{{1.2, 0.7, -3}, {0, 0, 1}}, 0, kInfinity));
+  EXPECT_FALSE(accel.occluded(Ray{{1.2, 0.7, -3}, {0, 0, 1}}, 0, 2.5));
+}
+
+TEST(MeshInEmbree, NoShadowMeshDoesNotOcclude) {
+  description::Scene d;
+  d.camera = test::camera({0, 0, -10}, {0, 0, 0});
+  description::Object mesh;
+  mesh.shape = call("mesh2", square());
+  mesh.no_shadow = true;
+  d.objects.push_back(mesh);
+  BuiltScene built = build_kernel_scene(d, test::plugins());
+  EmbreeScene accel(built, {0, 0, -10});
+  HitRecord h;
+  EXPECT_TRUE(accel.intersect(Ray{{0.5, 0.5, -3}, {0, 0, 1}}, 0, kInfinity, h));
+  EXPECT_FALSE(accel.occluded(Ray{{0.5, 0.5, -3}, {0, 0, 1}}, 0, kInfinity));
+  EXPECT_FALSE(accel.intersect(Ray{{0.5, 0.5, -3}, {0, 0, 1}}, 0, kInfinity, h, true));
+}
+
+}  // namespace
+}  // namespace vermeer
