@@ -24,6 +24,7 @@ struct QueryContext {
   HitRecord* best;       ///< for occlusion queries: only its t (the limit) is meaningful
   bool shadow_casters_only;
   bool any_hit;          ///< an occlusion query
+  const std::vector<int>* instance_nodes;  ///< node of each instance geometry, by Embree geometry ID
   bool occluded;
 };
 
@@ -150,7 +151,16 @@ void occluded_callback(const RTCOccludedFunctionNArguments* args) {
 void triangle_filter(const RTCFilterFunctionNArguments* args) {
   if (args->N != 1 || !args->valid[0]) return;
   auto* q = reinterpret_cast<QueryContext*>(args->context);
-  const int index = static_cast<const EmbreeGeometryRecord*>(args->geometryUserPtr)->node;
+  int index = static_cast<const EmbreeGeometryRecord*>(args->geometryUserPtr)->node;
+  if (index < 0) {
+    // A shared mesh: the instance says which copy was hit.
+    const unsigned instance = RTCHitN_instID(args->hit, 1, 0, 0);
+    if (instance >= q->instance_nodes->size()) {
+      args->valid[0] = 0;
+      return;
+    }
+    index = (*q->instance_nodes)[instance];
+  }
   const CsgNode& node = q->scene->nodes[static_cast<size_t>(index)];
   const SceneObject& object = q->scene->objects[static_cast<size_t>(node.object)];
   if ((q->shadow_casters_only || q->any_hit) && object.no_shadow) {
@@ -185,6 +195,14 @@ EmbreeScene::EmbreeScene(const BuiltScene& scene, const Vec3& reference) : built
   rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_ROBUST);
 
   geometries_.reserve(scene.solids.size());
+  // How many solids use each mesh: a mesh used more than once is one Embree
+  // scene instanced per copy.
+  for (int i : scene.solids) {
+    const CsgNode& o = scene.nodes[static_cast<size_t>(i)];
+    TriangleArrays mesh;
+    if (o.simple() && o.bounded && scene.objects[static_cast<size_t>(o.object)].primitive->triangles(mesh))
+      ++mesh_users_[scene.objects[static_cast<size_t>(o.object)].primitive.get()];
+  }
   for (int i : scene.solids) {
     const CsgNode& o = scene.nodes[static_cast<size_t>(i)];
     if (!o.bounded) {
@@ -221,7 +239,9 @@ EmbreeScene::EmbreeScene(const BuiltScene& scene, const Vec3& reference) : built
   }
   for (EmbreeGeometryRecord& g : geometries_) {
     if (g.triangles) {
-      add_triangles(g);
+      const Primitive* mesh = built_.objects[static_cast<size_t>(built_.nodes[static_cast<size_t>(g.node)].object)].primitive.get();
+      if (mesh_users_[mesh] > 1) add_instance(g);
+      else add_triangles(g);
       continue;
     }
     RTCGeometry geometry = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_USER);
@@ -240,11 +260,10 @@ EmbreeScene::EmbreeScene(const BuiltScene& scene, const Vec3& reference) : built
   if (rtcGetDeviceError(device_) != RTC_ERROR_NONE) throw KernelError("Embree failed to build the scene");
 }
 
-void EmbreeScene::add_triangles(EmbreeGeometryRecord& g) {
-  const CsgNode& node = built_.nodes[static_cast<size_t>(g.node)];
-  const SceneObject& object = built_.objects[static_cast<size_t>(node.object)];
+RTCGeometry EmbreeScene::triangle_geometry(const Primitive& primitive, const Transform* to_world,
+                                           EmbreeGeometryRecord* record, const SourceLocation& where) {
   TriangleArrays mesh;
-  object.primitive->triangles(mesh);
+  primitive.triangles(mesh);
   RTCGeometry geometry = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
   auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
                                                                3 * sizeof(float), mesh.vertex_count));
@@ -252,29 +271,68 @@ void EmbreeScene::add_triangles(EmbreeGeometryRecord& g) {
                                                                  3 * sizeof(unsigned), mesh.triangle_count));
   if (!vertices || !indices) {
     rtcReleaseGeometry(geometry);
-    throw KernelError("Embree cannot allocate a mesh of " + std::to_string(mesh.triangle_count) + " triangles",
-                      object.where);
+    throw KernelError("Embree cannot allocate a mesh of " + std::to_string(mesh.triangle_count) + " triangles", where);
   }
-  // World space relative to the reference point, then float (DESIGN-NOTES 2).
+  // World space relative to the reference point (DESIGN-NOTES 2), or the
+  // mesh's own space for a shared mesh (its instances carry the placement).
   for (size_t v = 0; v < mesh.vertex_count; ++v) {
-    const Vec3 p{mesh.positions[3 * v], mesh.positions[3 * v + 1], mesh.positions[3 * v + 2]};
-    const Vec3 w = object.transform.point_to_world(p) - reference_;
-    vertices[3 * v] = static_cast<float>(w.x);
-    vertices[3 * v + 1] = static_cast<float>(w.y);
-    vertices[3 * v + 2] = static_cast<float>(w.z);
+    Vec3 p{mesh.positions[3 * v], mesh.positions[3 * v + 1], mesh.positions[3 * v + 2]};
+    if (to_world) p = to_world->point_to_world(p) - reference_;
+    vertices[3 * v] = static_cast<float>(p.x);
+    vertices[3 * v + 1] = static_cast<float>(p.y);
+    vertices[3 * v + 2] = static_cast<float>(p.z);
   }
   for (size_t k = 0; k < 3 * mesh.triangle_count; ++k) indices[k] = mesh.indices[k];
-  rtcSetGeometryUserData(geometry, &g);
+  rtcSetGeometryUserData(geometry, record);
   rtcSetGeometryIntersectFilterFunction(geometry, triangle_filter);
   rtcSetGeometryOccludedFilterFunction(geometry, triangle_filter);
   rtcCommitGeometry(geometry);
+  return geometry;
+}
+
+void EmbreeScene::add_triangles(EmbreeGeometryRecord& g) {
+  const CsgNode& node = built_.nodes[static_cast<size_t>(g.node)];
+  const SceneObject& object = built_.objects[static_cast<size_t>(node.object)];
+  RTCGeometry geometry = triangle_geometry(*object.primitive, &object.transform, &g, object.where);
   rtcAttachGeometry(scene_, geometry);
   rtcReleaseGeometry(geometry);
   ++triangle_geometries_;
 }
 
+void EmbreeScene::add_instance(EmbreeGeometryRecord& g) {
+  const CsgNode& node = built_.nodes[static_cast<size_t>(g.node)];
+  const SceneObject& object = built_.objects[static_cast<size_t>(node.object)];
+  RTCScene& prototype = prototypes_[object.primitive.get()];
+  if (!prototype) {
+    prototype = rtcNewScene(device_);
+    rtcSetSceneFlags(prototype, RTC_SCENE_FLAG_ROBUST);
+    prototype_records_.push_back(std::make_unique<EmbreeGeometryRecord>(EmbreeGeometryRecord{-1, {}, true}));
+    RTCGeometry geometry = triangle_geometry(*object.primitive, nullptr, prototype_records_.back().get(), object.where);
+    rtcAttachGeometry(prototype, geometry);
+    rtcReleaseGeometry(geometry);
+    rtcCommitScene(prototype);
+    ++triangle_geometries_;
+  }
+  RTCGeometry instance = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_INSTANCE);
+  rtcSetGeometryInstancedScene(instance, prototype);
+  // The placement relative to the reference point, column-major 3x4.
+  const Mat4& m = object.transform.to_world();
+  float xfm[12];
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 3; ++r) xfm[3 * c + r] = static_cast<float>(c == 3 ? m[3][r] - reference_[r] : m[c][r]);
+  rtcSetGeometryTransform(instance, 0, RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR, xfm);
+  rtcCommitGeometry(instance);
+  const unsigned id = rtcAttachGeometry(scene_, instance);
+  rtcReleaseGeometry(instance);
+  if (instance_nodes_.size() <= id) instance_nodes_.resize(id + 1, -1);
+  instance_nodes_[id] = g.node;
+  ++instances_;
+}
+
 EmbreeScene::~EmbreeScene() {
   if (scene_) rtcReleaseScene(scene_);
+  for (auto& [mesh, prototype] : prototypes_)
+    if (prototype) rtcReleaseScene(prototype);
   if (device_) rtcReleaseDevice(device_);
 }
 
@@ -306,6 +364,7 @@ bool EmbreeScene::intersect(const Ray& ray, double t_min, double t_max, HitRecor
   q.best = &record;
   q.shadow_casters_only = shadow_casters_only;
   q.any_hit = false;
+  q.instance_nodes = &instance_nodes_;
   q.occluded = false;
   // Unbounded objects first: their hit (if any) tightens Embree's range.
   for (int index : unbounded_) {
@@ -334,6 +393,7 @@ bool EmbreeScene::occluded(const Ray& ray, double t_min, double t_max) const noe
   q.best = &limit;
   q.shadow_casters_only = true;
   q.any_hit = true;
+  q.instance_nodes = &instance_nodes_;
   q.occluded = false;
   for (int index : unbounded_)
     if (occludes(q, index, t_max)) return true;

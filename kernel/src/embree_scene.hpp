@@ -15,6 +15,8 @@
 
 #include <embree3/rtcore.h>
 
+#include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -53,10 +55,15 @@ class EmbreeScene {
   size_t unbounded_count() const { return unbounded_.size(); }
   /// How many solids are native triangle geometries.
   size_t triangle_geometry_count() const { return triangle_geometries_; }
+  /// How many solids are Embree instances of a shared mesh.
+  size_t instance_count() const { return instances_; }
 
  private:
   void set_ray(const Ray& ray, double t_min, double t_max, RTCRay& out) const noexcept;
   void add_triangles(EmbreeGeometryRecord& record);
+  void add_instance(EmbreeGeometryRecord& record);
+  RTCGeometry triangle_geometry(const Primitive& primitive, const Transform* to_world, EmbreeGeometryRecord* record,
+                                const SourceLocation& where);
 
   const BuiltScene& built_;
   Vec3 reference_;
@@ -65,6 +72,11 @@ class EmbreeScene {
   RTCDevice device_ = nullptr;
   RTCScene scene_ = nullptr;
   size_t triangle_geometries_ = 0;
+  size_t instances_ = 0;
+  std::map<const Primitive*, int> mesh_users_;
+  std::map<const Primitive*, RTCScene> prototypes_;  ///< one Embree scene per shared mesh
+  std::vector<std::unique_ptr<EmbreeGeometryRecord>> prototype_records_;
+  std::vector<int> instance_nodes_;  ///< node of each instance, by its geometry ID (-1: not an instance)
 };
 
 }  // namespace vermeer

@@ -5,6 +5,9 @@
 
 #include <vermeer/kernel/error.hpp>
 
+#include <map>
+#include <tuple>
+
 namespace vermeer {
 
 Bounds3 transform_bounds(const Bounds3& bounds, const Transform& transform) {
@@ -63,8 +66,7 @@ class TreeBuilder {
     }
     if (node.op == CsgNode::Op::Leaf) {
       SceneObject o;
-      o.primitive = plugins_.create_primitive(object.shape);
-      if (!o.primitive) throw KernelError("the primitive plugin created no object", object.shape.where);
+      o.primitive = primitive_for(object.shape);
       o.transform = Transform(world);
       o.material = make_material(texture ? *texture : object.texture);
       o.no_shadow = no_shadow;
@@ -118,6 +120,31 @@ class TreeBuilder {
   }
 
  private:
+  /// One plugin object per distinct plugin call. The copies of a declared
+  /// object carry equal calls (same keyword, position and values), so they
+  /// share it; equality is checked in full, since a macro can write
+  /// different values at one position.
+  std::shared_ptr<const Primitive> primitive_for(const description::PluginCall& call) {
+    auto& candidates = cache_[std::make_tuple(call.keyword, call.where.file, call.where.line, call.where.column)];
+    for (const auto& [known, primitive] : candidates)
+      if (same_values(*known, call)) return primitive;
+    PluginObject<Primitive> created = plugins_.create_primitive(call);
+    if (!created) throw KernelError("the primitive plugin created no object", call.where);
+    std::shared_ptr<const Primitive> shared(std::move(created));
+    candidates.emplace_back(&call, shared);
+    return shared;
+  }
+  static bool same_values(const description::PluginCall& a, const description::PluginCall& b) {
+    if (a.parameters.size() != b.parameters.size()) return false;
+    for (size_t i = 0; i < a.parameters.size(); ++i)
+      if (a.parameters[i].name != b.parameters[i].name || !(a.parameters[i].value == b.parameters[i].value)) return false;
+    return true;
+  }
+
+  std::map<std::tuple<std::string, std::string, int, int>,
+           std::vector<std::pair<const description::PluginCall*, std::shared_ptr<const Primitive>>>>
+      cache_;
+
   void combine_bounds(CsgNode& node) const {
     const auto& nodes = built_.nodes;
     auto child = [&](size_t k) -> const CsgNode& { return nodes[static_cast<size_t>(node.children[k])]; };

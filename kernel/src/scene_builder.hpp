@@ -7,6 +7,7 @@
 #include <vermeer/description/scene.hpp>
 #include <vermeer/kernel/plugin_registry.hpp>
 
+#include <memory>
 #include <vector>
 
 namespace vermeer {
@@ -22,7 +23,10 @@ struct Material {
 /// One primitive: a leaf of the object tree, with its world placement and
 /// the material it shades with (its own texture or the one it inherits).
 struct SceneObject {
-  PluginObject<Primitive> primitive;
+  /// Shared by every SceneObject made from the same plugin call: the copies
+  /// of a declared object (`object { Name }`) share one plugin object, and
+  /// a shared mesh is one Embree geometry instanced per copy.
+  std::shared_ptr<const Primitive> primitive;
   Transform transform;
   Material material;
   bool no_shadow = false;  ///< its own or an ancestor's

@@ -139,5 +139,45 @@ TEST(MeshInEmbree, NoShadowMeshDoesNotOcclude) {
   EXPECT_FALSE(accel.intersect(Ray{{0.5, 0.5, -3}, {0, 0, 1}}, 0, kInfinity, h, true));
 }
 
+TEST(MeshInEmbree, CopiesOfADeclaredMeshAreInstancesOfOneGeometry) {
+  // What `#declare M = mesh2 {...}` and a thousand `object { M translate ... }`
+  // produce: equal plugin calls with different transforms.
+  description::Scene d;
+  d.camera = test::camera({0, 0, -10}, {0, 0, 0});
+  description::Object mesh;
+  mesh.shape = call("mesh2", square());
+  for (int i = 0; i < 1000; ++i) {
+    description::Object copy = mesh;
+    copy.transform[3] = Vec4{2.0 * (i % 40), 2.0 * (i / 40), 0, 1};
+    d.objects.push_back(copy);
+  }
+  // Same position, different values (a macro): not shared.
+  description::Object other = mesh;
+  other.shape.parameters[0].value = VectorList{{0, 0, 0}, {1, 0, 0}, {1, 2, 0}, {0, 2, 0}};
+  other.transform[3] = Vec4{-5, 0, 0, 1};
+  d.objects.push_back(other);
+  BuiltScene built = build_kernel_scene(d, test::plugins());
+  ASSERT_EQ(built.objects.size(), 1001u);
+  EXPECT_EQ(built.objects[0].primitive.get(), built.objects[999].primitive.get());
+  EXPECT_NE(built.objects[0].primitive.get(), built.objects[1000].primitive.get());
+  EmbreeScene accel(built, {0, 0, -10});
+  EXPECT_EQ(accel.instance_count(), 1000u);
+  EXPECT_EQ(accel.triangle_geometry_count(), 2u);  // the shared mesh once, and the other
+  for (int i : {0, 1, 41, 517, 999}) {
+    HitRecord h;
+    const Vec3 target{2.0 * (i % 40) + 0.3, 2.0 * (i / 40) + 0.6, 0};
+    ASSERT_TRUE(accel.intersect(Ray{target - Vec3{0, 0, 4}, {0, 0, 1}}, 0, kInfinity, h)) << i;
+    EXPECT_EQ(h.object, i);
+    EXPECT_DOUBLE_EQ(h.t, 4.0);
+    EXPECT_NEAR(h.hit.point.x, 0.3, 1e-12);
+    EXPECT_TRUE(accel.occluded(Ray{target - Vec3{0, 0, 4}, {0, 0, 1}}, 0, kInfinity));
+    // Between the copies: nothing.
+    EXPECT_FALSE(accel.intersect(Ray{target + Vec3{1.0, 0, -4}, {0, 0, 1}}, 0, kInfinity, h)) << i;
+  }
+  HitRecord h;
+  ASSERT_TRUE(accel.intersect(Ray{{-4.5, 1.5, -4}, {0, 0, 1}}, 0, kInfinity, h));
+  EXPECT_EQ(h.object, 1000);
+}
+
 }  // namespace
 }  // namespace vermeer
