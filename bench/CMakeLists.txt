@@ -9,3 +9,11 @@ vermeer_warnings(bench_kernel)
 add_executable(bench_parse bench_parse.cpp)
 target_link_libraries(bench_parse PRIVATE vermeer::lang benchmark::benchmark)
 vermeer_warnings(bench_parse)
+
+# Meshes against bare Embree, and sphere-count scaling (kernel internals).
+add_executable(bench_geometry bench_geometry.cpp)
+target_link_libraries(bench_geometry PRIVATE vermeer::kernel embree)
+target_include_directories(bench_geometry PRIVATE "${PROJECT_SOURCE_DIR}/kernel/src")
+target_compile_definitions(bench_geometry PRIVATE VERMEER_PLUGIN_BUILD_DIR="${VERMEER_PLUGIN_OUTPUT_DIR}")
+add_dependencies(bench_geometry vermeer_plugins)
+vermeer_warnings(bench_geometry)

@@ -5,6 +5,7 @@
 
 #include <vermeer/kernel/error.hpp>
 
+#include <functional>
 #include <map>
 #include <tuple>
 
@@ -125,7 +126,8 @@ class TreeBuilder {
   /// share it; equality is checked in full, since a macro can write
   /// different values at one position.
   std::shared_ptr<const Primitive> primitive_for(const description::PluginCall& call) {
-    auto& candidates = cache_[std::make_tuple(call.keyword, call.where.file, call.where.line, call.where.column)];
+    auto& candidates = cache_[std::make_tuple(call.keyword, call.where.file, call.where.line, call.where.column,
+                                              fingerprint(call))];
     for (const auto& [known, primitive] : candidates)
       if (same_values(*known, call)) return primitive;
     PluginObject<Primitive> created = plugins_.create_primitive(call);
@@ -134,6 +136,27 @@ class TreeBuilder {
     candidates.emplace_back(&call, shared);
     return shared;
   }
+  /// A cheap hash of the values (a loop writes many calls at one position):
+  /// lists contribute their size and a few elements; equal fingerprints are
+  /// then compared in full.
+  static size_t fingerprint(const description::PluginCall& call) {
+    size_t h = call.parameters.size();
+    auto mix = [&h](double v) { h = h * 1000003u ^ std::hash<double>{}(v); };
+    auto mix_vec = [&mix](const Vec3& v) { mix(v.x); mix(v.y); mix(v.z); };
+    for (const auto& p : call.parameters) {
+      h = h * 31u ^ std::hash<std::string>{}(p.name);
+      if (const double* d = std::get_if<double>(&p.value)) mix(*d);
+      else if (const Vec3* v = std::get_if<Vec3>(&p.value)) mix_vec(*v);
+      else if (const Color5* c = std::get_if<Color5>(&p.value)) { mix(c->red); mix(c->green); mix(c->blue); mix(c->filter); mix(c->transmit); }
+      else if (const std::string* s = std::get_if<std::string>(&p.value)) h = h * 31u ^ std::hash<std::string>{}(*s);
+      else if (const bool* b = std::get_if<bool>(&p.value)) mix(*b ? 1.0 : 0.0);
+      else if (const VectorList* l = std::get_if<VectorList>(&p.value)) {
+        mix(static_cast<double>(l->size()));
+        if (!l->empty()) { mix_vec(l->front()); mix_vec((*l)[l->size() / 2]); mix_vec(l->back()); }
+      }
+    }
+    return h;
+  }
   static bool same_values(const description::PluginCall& a, const description::PluginCall& b) {
     if (a.parameters.size() != b.parameters.size()) return false;
     for (size_t i = 0; i < a.parameters.size(); ++i)
@@ -141,7 +164,7 @@ class TreeBuilder {
     return true;
   }
 
-  std::map<std::tuple<std::string, std::string, int, int>,
+  std::map<std::tuple<std::string, std::string, int, int, size_t>,
            std::vector<std::pair<const description::PluginCall*, std::shared_ptr<const Primitive>>>>
       cache_;
 
