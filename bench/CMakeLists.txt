@@ -15,3 +15,11 @@ target_link_libraries(bench_plugin_call PRIVATE vermeer::kernel benchmark::bench
 target_compile_definitions(bench_plugin_call PRIVATE VERMEER_PLUGIN_BUILD_DIR="${VERMEER_PLUGIN_OUTPUT_DIR}")
 add_dependencies(bench_plugin_call vermeer_plugins)
 vermeer_warnings(bench_plugin_call)
+
+# Meshes against bare Embree, and sphere-count scaling (kernel internals).
+add_executable(bench_geometry bench_geometry.cpp)
+target_link_libraries(bench_geometry PRIVATE vermeer::kernel embree)
+target_include_directories(bench_geometry PRIVATE "${PROJECT_SOURCE_DIR}/kernel/src")
+target_compile_definitions(bench_geometry PRIVATE VERMEER_PLUGIN_BUILD_DIR="${VERMEER_PLUGIN_OUTPUT_DIR}")
+add_dependencies(bench_geometry vermeer_plugins)
+vermeer_warnings(bench_geometry)

@@ -3,6 +3,8 @@
 // no allocation.
 #include "embree_scene.hpp"
 
+#include "csg.hpp"
+
 #include <vermeer/kernel/error.hpp>
 
 #include <cmath>
@@ -16,11 +18,13 @@ namespace {
 /// the double-precision ray and the exact closest hit.
 struct QueryContext {
   RTCIntersectContext embree;  // must be first
-  const std::vector<SceneObject>* objects;
+  const BuiltScene* scene;
   const Ray* ray;
   double t_min;
-  HitRecord* best;       ///< null for occlusion queries
+  HitRecord* best;       ///< for occlusion queries: only its t (the limit) is meaningful
   bool shadow_casters_only;
+  bool any_hit;          ///< an occlusion query
+  const std::vector<int>* instance_nodes;  ///< node of each instance geometry, by Embree geometry ID
   bool occluded;
 };
 
@@ -35,21 +39,78 @@ float round_up(double v) {
   return f;
 }
 
-bool hit_object(const QueryContext& q, int index, double t_max, HitRecord& out) {
-  const SceneObject& object = (*q.objects)[static_cast<size_t>(index)];
+/// The closest CSG crossing, skipping no_shadow leaves for shadow rays.
+class ClosestCsgHit final : public CsgSink {
+ public:
+  ClosestCsgHit(const BuiltScene& scene, double t_max, bool shadow_casters_only)
+      : scene_(scene), best_(t_max), shadow_casters_only_(shadow_casters_only) {}
+  bool add(const CsgHit& h) noexcept override {
+    if (shadow_casters_only_ && scene_.objects[static_cast<size_t>(h.object)].no_shadow) return true;
+    if (h.hit.t < best_) {
+      best_ = h.hit.t;
+      hit = h;
+      found = true;
+    }
+    return true;
+  }
+  double limit() const noexcept override { return best_; }
+  CsgHit hit;
+  bool found = false;
+
+ private:
+  const BuiltScene& scene_;
+  double best_;
+  bool shadow_casters_only_;
+};
+
+/// Any shadow-casting CSG crossing.
+class AnyCsgHit final : public CsgSink {
+ public:
+  AnyCsgHit(const BuiltScene& scene, double t_max) : scene_(scene), t_max_(t_max) {}
+  bool add(const CsgHit& h) noexcept override {
+    if (scene_.objects[static_cast<size_t>(h.object)].no_shadow) return true;
+    found = true;
+    return false;
+  }
+  double limit() const noexcept override { return t_max_; }
+  bool found = false;
+
+ private:
+  const BuiltScene& scene_;
+  double t_max_;
+};
+
+bool hit_object(const QueryContext& q, int node_index, double t_max, HitRecord& out) {
+  const CsgNode& node = q.scene->nodes[static_cast<size_t>(node_index)];
+  if (!node.simple()) {
+    ClosestCsgHit closest(*q.scene, t_max, q.shadow_casters_only);
+    csg_hits(*q.scene, node_index, *q.ray, q.t_min, t_max, closest);
+    if (!closest.found) return false;
+    out.t = closest.hit.hit.t;
+    out.object = closest.hit.object;
+    out.hit = closest.hit.hit;
+    return true;
+  }
+  const SceneObject& object = q.scene->objects[static_cast<size_t>(node.object)];
   if (q.shadow_casters_only && object.no_shadow) return false;
   const Ray local = object.transform.ray_to_object(*q.ray);
   SurfaceHit hit;
   if (!object.primitive->intersect(local, q.t_min, t_max, hit)) return false;
   if (!(hit.t > q.t_min && hit.t < t_max)) return false;
   out.t = hit.t;
-  out.object = index;
+  out.object = node.object;
   out.hit = hit;
   return true;
 }
 
-bool occludes(const QueryContext& q, int index, double t_max) {
-  const SceneObject& object = (*q.objects)[static_cast<size_t>(index)];
+bool occludes(const QueryContext& q, int node_index, double t_max) {
+  const CsgNode& node = q.scene->nodes[static_cast<size_t>(node_index)];
+  if (!node.simple()) {
+    AnyCsgHit any(*q.scene, t_max);
+    csg_hits(*q.scene, node_index, *q.ray, q.t_min, t_max, any);
+    return any.found;
+  }
+  const SceneObject& object = q.scene->objects[static_cast<size_t>(node.object)];
   if (object.no_shadow) return false;
   return object.primitive->occluded(object.transform.ray_to_object(*q.ray), q.t_min, t_max);
 }
@@ -62,7 +123,7 @@ void intersect_callback(const RTCIntersectFunctionNArguments* args) {
   if (args->N != 1 || !args->valid[0]) return;
   auto* q = reinterpret_cast<QueryContext*>(args->context);
   auto* rayhit = reinterpret_cast<RTCRayHit*>(args->rayhit);
-  const int index = static_cast<const EmbreeGeometryRecord*>(args->geometryUserPtr)->object;
+  const int index = static_cast<const EmbreeGeometryRecord*>(args->geometryUserPtr)->node;
   HitRecord candidate;
   if (!hit_object(*q, index, q->best->t, candidate)) return;
   *q->best = candidate;
@@ -77,19 +138,55 @@ void occluded_callback(const RTCOccludedFunctionNArguments* args) {
   if (args->N != 1 || !args->valid[0]) return;
   auto* q = reinterpret_cast<QueryContext*>(args->context);
   auto* ray = reinterpret_cast<RTCRay*>(args->ray);
-  const int index = static_cast<const EmbreeGeometryRecord*>(args->geometryUserPtr)->object;
+  const int index = static_cast<const EmbreeGeometryRecord*>(args->geometryUserPtr)->node;
   if (occludes(*q, index, q->best ? q->best->t : kInfinity)) {
     q->occluded = true;
     ray->tfar = -std::numeric_limits<float>::infinity();  // Embree's "occluded" mark
   }
 }
 
+/// Native triangles: each candidate Embree's float test finds is redone in
+/// double by the primitive; a spawned ray's re-hit of its own surface and
+/// no_shadow meshes (for shadow rays) are rejected here.
+void triangle_filter(const RTCFilterFunctionNArguments* args) {
+  if (args->N != 1 || !args->valid[0]) return;
+  auto* q = reinterpret_cast<QueryContext*>(args->context);
+  int index = static_cast<const EmbreeGeometryRecord*>(args->geometryUserPtr)->node;
+  if (index < 0) {
+    // A shared mesh: the instance says which copy was hit.
+    const unsigned instance = RTCHitN_instID(args->hit, 1, 0, 0);
+    if (instance >= q->instance_nodes->size()) {
+      args->valid[0] = 0;
+      return;
+    }
+    index = (*q->instance_nodes)[instance];
+  }
+  const CsgNode& node = q->scene->nodes[static_cast<size_t>(index)];
+  const SceneObject& object = q->scene->objects[static_cast<size_t>(node.object)];
+  if ((q->shadow_casters_only || q->any_hit) && object.no_shadow) {
+    args->valid[0] = 0;
+    return;
+  }
+  const unsigned prim = RTCHitN_primID(args->hit, 1, 0);
+  SurfaceHit hit;
+  if (!object.primitive->intersect_triangle(object.transform.ray_to_object(*q->ray), prim, q->t_min, q->best->t, hit)) {
+    args->valid[0] = 0;
+    return;
+  }
+  if (q->any_hit) {
+    q->occluded = true;
+    return;
+  }
+  q->best->t = hit.t;
+  q->best->object = node.object;
+  q->best->hit = hit;
+}
+
 void error_callback(void*, RTCError, const char*) {}
 
 }  // namespace
 
-EmbreeScene::EmbreeScene(const std::vector<SceneObject>& objects, const Vec3& reference)
-    : objects_(objects), reference_(reference) {
+EmbreeScene::EmbreeScene(const BuiltScene& scene, const Vec3& reference) : built_(scene), reference_(reference) {
   device_ = rtcNewDevice(nullptr);
   if (!device_) throw KernelError("cannot create the Embree device");
   rtcSetDeviceErrorFunction(device_, error_callback, nullptr);
@@ -97,14 +194,30 @@ EmbreeScene::EmbreeScene(const std::vector<SceneObject>& objects, const Vec3& re
   // Robust traversal: no culling shortcuts that could miss a padded box.
   rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_ROBUST);
 
-  geometries_.reserve(objects.size());
-  for (size_t i = 0; i < objects.size(); ++i) {
-    const SceneObject& o = objects[i];
+  geometries_.reserve(scene.solids.size());
+  // How many solids use each mesh: a mesh used more than once is one Embree
+  // scene instanced per copy.
+  for (int i : scene.solids) {
+    const CsgNode& o = scene.nodes[static_cast<size_t>(i)];
+    TriangleArrays mesh;
+    if (o.simple() && o.bounded && scene.objects[static_cast<size_t>(o.object)].primitive->triangles(mesh))
+      ++mesh_users_[scene.objects[static_cast<size_t>(o.object)].primitive.get()];
+  }
+  for (int i : scene.solids) {
+    const CsgNode& o = scene.nodes[static_cast<size_t>(i)];
     if (!o.bounded) {
-      unbounded_.push_back(static_cast<int>(i));
+      unbounded_.push_back(i);
       continue;
     }
     if (o.world_bounds.empty()) continue;
+    TriangleArrays mesh;
+    if (o.simple() && scene.objects[static_cast<size_t>(o.object)].primitive->triangles(mesh)) {
+      EmbreeGeometryRecord g;
+      g.node = i;
+      g.triangles = true;
+      geometries_.push_back(g);
+      continue;
+    }
     // Bounds relative to the reference point, rounded outwards and padded
     // for the float ray's own rounding (origin and direction are float
     // copies of the double ray) with a relative margin.
@@ -114,7 +227,7 @@ EmbreeScene::EmbreeScene(const std::vector<SceneObject>& objects, const Vec3& re
                                    std::abs(hi.y), std::abs(hi.z)});
     const double pad = scale * 0x1.0p-18;
     EmbreeGeometryRecord g;
-    g.object = static_cast<int>(i);
+    g.node = i;
     g.bounds.lower_x = round_down(lo.x - pad);
     g.bounds.lower_y = round_down(lo.y - pad);
     g.bounds.lower_z = round_down(lo.z - pad);
@@ -125,6 +238,12 @@ EmbreeScene::EmbreeScene(const std::vector<SceneObject>& objects, const Vec3& re
     geometries_.push_back(g);
   }
   for (EmbreeGeometryRecord& g : geometries_) {
+    if (g.triangles) {
+      const Primitive* mesh = built_.objects[static_cast<size_t>(built_.nodes[static_cast<size_t>(g.node)].object)].primitive.get();
+      if (mesh_users_[mesh] > 1) add_instance(g);
+      else add_triangles(g);
+      continue;
+    }
     RTCGeometry geometry = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_USER);
     rtcSetGeometryUserPrimitiveCount(geometry, 1);
     // The same record is the geometry's user data and the bounds callback's
@@ -141,8 +260,79 @@ EmbreeScene::EmbreeScene(const std::vector<SceneObject>& objects, const Vec3& re
   if (rtcGetDeviceError(device_) != RTC_ERROR_NONE) throw KernelError("Embree failed to build the scene");
 }
 
+RTCGeometry EmbreeScene::triangle_geometry(const Primitive& primitive, const Transform* to_world,
+                                           EmbreeGeometryRecord* record, const SourceLocation& where) {
+  TriangleArrays mesh;
+  primitive.triangles(mesh);
+  RTCGeometry geometry = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
+  auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                                               3 * sizeof(float), mesh.vertex_count));
+  auto* indices = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                                                 3 * sizeof(unsigned), mesh.triangle_count));
+  if (!vertices || !indices) {
+    rtcReleaseGeometry(geometry);
+    throw KernelError("Embree cannot allocate a mesh of " + std::to_string(mesh.triangle_count) + " triangles", where);
+  }
+  // World space relative to the reference point (DESIGN-NOTES 2), or the
+  // mesh's own space for a shared mesh (its instances carry the placement).
+  for (size_t v = 0; v < mesh.vertex_count; ++v) {
+    Vec3 p{mesh.positions[3 * v], mesh.positions[3 * v + 1], mesh.positions[3 * v + 2]};
+    if (to_world) p = to_world->point_to_world(p) - reference_;
+    vertices[3 * v] = static_cast<float>(p.x);
+    vertices[3 * v + 1] = static_cast<float>(p.y);
+    vertices[3 * v + 2] = static_cast<float>(p.z);
+  }
+  for (size_t k = 0; k < 3 * mesh.triangle_count; ++k) indices[k] = mesh.indices[k];
+  rtcSetGeometryUserData(geometry, record);
+  rtcSetGeometryIntersectFilterFunction(geometry, triangle_filter);
+  rtcSetGeometryOccludedFilterFunction(geometry, triangle_filter);
+  rtcCommitGeometry(geometry);
+  return geometry;
+}
+
+void EmbreeScene::add_triangles(EmbreeGeometryRecord& g) {
+  const CsgNode& node = built_.nodes[static_cast<size_t>(g.node)];
+  const SceneObject& object = built_.objects[static_cast<size_t>(node.object)];
+  RTCGeometry geometry = triangle_geometry(*object.primitive, &object.transform, &g, object.where);
+  rtcAttachGeometry(scene_, geometry);
+  rtcReleaseGeometry(geometry);
+  ++triangle_geometries_;
+}
+
+void EmbreeScene::add_instance(EmbreeGeometryRecord& g) {
+  const CsgNode& node = built_.nodes[static_cast<size_t>(g.node)];
+  const SceneObject& object = built_.objects[static_cast<size_t>(node.object)];
+  RTCScene& prototype = prototypes_[object.primitive.get()];
+  if (!prototype) {
+    prototype = rtcNewScene(device_);
+    rtcSetSceneFlags(prototype, RTC_SCENE_FLAG_ROBUST);
+    prototype_records_.push_back(std::make_unique<EmbreeGeometryRecord>(EmbreeGeometryRecord{-1, {}, true}));
+    RTCGeometry geometry = triangle_geometry(*object.primitive, nullptr, prototype_records_.back().get(), object.where);
+    rtcAttachGeometry(prototype, geometry);
+    rtcReleaseGeometry(geometry);
+    rtcCommitScene(prototype);
+    ++triangle_geometries_;
+  }
+  RTCGeometry instance = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_INSTANCE);
+  rtcSetGeometryInstancedScene(instance, prototype);
+  // The placement relative to the reference point, column-major 3x4.
+  const Mat4& m = object.transform.to_world();
+  float xfm[12];
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 3; ++r) xfm[3 * c + r] = static_cast<float>(c == 3 ? m[3][r] - reference_[r] : m[c][r]);
+  rtcSetGeometryTransform(instance, 0, RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR, xfm);
+  rtcCommitGeometry(instance);
+  const unsigned id = rtcAttachGeometry(scene_, instance);
+  rtcReleaseGeometry(instance);
+  if (instance_nodes_.size() <= id) instance_nodes_.resize(id + 1, -1);
+  instance_nodes_[id] = g.node;
+  ++instances_;
+}
+
 EmbreeScene::~EmbreeScene() {
   if (scene_) rtcReleaseScene(scene_);
+  for (auto& [mesh, prototype] : prototypes_)
+    if (prototype) rtcReleaseScene(prototype);
   if (device_) rtcReleaseDevice(device_);
 }
 
@@ -168,11 +358,13 @@ bool EmbreeScene::intersect(const Ray& ray, double t_min, double t_max, HitRecor
   record.t = t_max;
   QueryContext q;
   rtcInitIntersectContext(&q.embree);
-  q.objects = &objects_;
+  q.scene = &built_;
   q.ray = &ray;
   q.t_min = t_min;
   q.best = &record;
   q.shadow_casters_only = shadow_casters_only;
+  q.any_hit = false;
+  q.instance_nodes = &instance_nodes_;
   q.occluded = false;
   // Unbounded objects first: their hit (if any) tightens Embree's range.
   for (int index : unbounded_) {
@@ -195,11 +387,13 @@ bool EmbreeScene::occluded(const Ray& ray, double t_min, double t_max) const noe
   rtcInitIntersectContext(&q.embree);
   HitRecord limit;
   limit.t = t_max;
-  q.objects = &objects_;
+  q.scene = &built_;
   q.ray = &ray;
   q.t_min = t_min;
   q.best = &limit;
   q.shadow_casters_only = true;
+  q.any_hit = true;
+  q.instance_nodes = &instance_nodes_;
   q.occluded = false;
   for (int index : unbounded_)
     if (occludes(q, index, t_max)) return true;

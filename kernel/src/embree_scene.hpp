@@ -1,38 +1,46 @@
 #pragma once
-// One Embree scene over the bounded objects. Each object is Embree user
+// One Embree scene over the bounded solids (BuiltScene::solids: primitives,
+// CSG objects, and the parts of split unions). Each solid is Embree user
 // geometry whose float bounds are relative to the camera position, so the
 // float BVH spends its precision near the viewer (DESIGN-NOTES 2); the
 // callbacks intersect the double-precision ray with the plugin in object
-// space and keep the exact closest double hit. Unbounded objects (planes)
-// are never given to Embree: a short list is tested directly.
+// space (or walk the CSG tree, csg.hpp) and keep the exact closest double
+// hit. A primitive that hands over triangles (meshes) becomes a native
+// Embree triangle geometry instead, with camera-relative float vertices;
+// a filter function refines each candidate in double through the
+// primitive and rejects a spawned ray's re-hit of its own surface. Unbounded solids (planes) are never given to Embree: a short list is
+// tested directly.
 
 #include "scene_builder.hpp"
 
 #include <embree3/rtcore.h>
 
+#include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
 namespace vermeer {
 
-/// The closest hit: which object and its object-space surface hit.
+/// The closest hit: which object (primitive) and its object-space surface hit.
 struct HitRecord {
   double t = kInfinity;
   int object = -1;
   SurfaceHit hit;
 };
 
-/// The user data of one Embree geometry: the object index and its box.
+/// The user data of one Embree geometry: the solid's node index and its box.
 struct EmbreeGeometryRecord {
-  int object;
-  RTCBounds bounds;
+  int node;
+  RTCBounds bounds;         ///< user geometry only
+  bool triangles = false;   ///< native Embree triangles (a primitive's triangles())
 };
 
 class EmbreeScene {
  public:
-  /// `objects` must outlive the EmbreeScene; `reference` is the world point
+  /// `scene` must outlive the EmbreeScene; `reference` is the world point
   /// float coordinates are taken relative to.
-  EmbreeScene(const std::vector<SceneObject>& objects, const Vec3& reference);
+  EmbreeScene(const BuiltScene& scene, const Vec3& reference);
   ~EmbreeScene();
   EmbreeScene(const EmbreeScene&) = delete;
   EmbreeScene& operator=(const EmbreeScene&) = delete;
@@ -45,16 +53,30 @@ class EmbreeScene {
   bool occluded(const Ray& ray, double t_min, double t_max) const noexcept;
 
   size_t unbounded_count() const { return unbounded_.size(); }
+  /// How many solids are native triangle geometries.
+  size_t triangle_geometry_count() const { return triangle_geometries_; }
+  /// How many solids are Embree instances of a shared mesh.
+  size_t instance_count() const { return instances_; }
 
  private:
   void set_ray(const Ray& ray, double t_min, double t_max, RTCRay& out) const noexcept;
+  void add_triangles(EmbreeGeometryRecord& record);
+  void add_instance(EmbreeGeometryRecord& record);
+  RTCGeometry triangle_geometry(const Primitive& primitive, const Transform* to_world, EmbreeGeometryRecord* record,
+                                const SourceLocation& where);
 
-  const std::vector<SceneObject>& objects_;
+  const BuiltScene& built_;
   Vec3 reference_;
   std::vector<EmbreeGeometryRecord> geometries_;  ///< user data of the Embree geometries (stable addresses)
   std::vector<int> unbounded_;
   RTCDevice device_ = nullptr;
   RTCScene scene_ = nullptr;
+  size_t triangle_geometries_ = 0;
+  size_t instances_ = 0;
+  std::map<const Primitive*, int> mesh_users_;
+  std::map<const Primitive*, RTCScene> prototypes_;  ///< one Embree scene per shared mesh
+  std::vector<std::unique_ptr<EmbreeGeometryRecord>> prototype_records_;
+  std::vector<int> instance_nodes_;  ///< node of each instance, by its geometry ID (-1: not an instance)
 };
 
 }  // namespace vermeer

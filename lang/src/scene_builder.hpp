@@ -37,6 +37,9 @@ class SceneBuilder {
   ObjectValue object(const EItem& block);
   ObjectValue csg(const EItem& block);
   bool object_modifier(ObjectValue& object, const EItem& item, bool csg_texture = false);
+  void clip_or_bound(ObjectValue& object, const EItem& block);
+  /// An object inside a CSG, clipped_by or bounded_by block.
+  ObjectValue child_object(const EItem& item, const std::string& owner);
   description::Pigment pigment(const EItem& block, description::Pigment base);
   description::Finish finish_block(const EItem& block, description::Finish base);
   void reflection_block(const EItem& block, description::Finish& finish);
@@ -51,6 +54,7 @@ class SceneBuilder {
   Parameter parameter(const ParameterDeclaration& decl, const std::string& owner, const EItem& item);
   Parameter positional(const ParameterDeclaration& decl, const std::string& owner, const Value& value,
                        const SourceLocation& where);
+  Parameter list_parameter(const ParameterDeclaration& decl, const std::string& owner, const EItem& block);
   void add_parameter(description::PluginCall& call, Parameter p);
   std::string accepted(const PluginDeclaration& decl, bool modifiers) const;
 

@@ -6,6 +6,9 @@ set(VERMEER_KERNEL_TESTS
   sampler_test
   spawn_test
   primitive_test
+  shapes_test
+  csg_test
+  mesh_test
   camera_test
   camera_projection_test
   effect_plan_test
@@ -13,8 +16,8 @@ set(VERMEER_KERNEL_TESTS
   determinism_test
   reflectance_test
   appearance_test)
-set(VERMEER_KERNEL_TESTS_WITH_PLUGINS primitive_test camera_test camera_projection_test effect_plan_test render_test determinism_test
-    appearance_test)
+set(VERMEER_KERNEL_TESTS_WITH_PLUGINS primitive_test shapes_test csg_test mesh_test camera_test camera_projection_test
+    effect_plan_test render_test determinism_test appearance_test)
 
 foreach(test IN LISTS VERMEER_KERNEL_TESTS)
   vermeer_add_test(${test} SOURCES ${test}.cpp LIBS vermeer::kernel)

@@ -92,11 +92,15 @@ TEST(AppearanceScene, InteriorBlockAndDeclaredInterior) {
   EXPECT_FALSE(s.objects[2].interior.where.known());
 }
 
-TEST(AppearanceScene, UnionInteriorGoesToChildrenWithoutOne) {
+TEST(AppearanceScene, UnionKeepsItsInteriorAndEachChildItsOwn) {
+  // The union is one CSG node; the kernel gives its interior to the
+  // children that have none (kernel/src/scene_builder.cpp).
   auto s = scene("union { sphere { 0, 1 interior { ior 2 } } sphere { 0, 1 } interior { ior 1.5 } }");
-  ASSERT_EQ(s.objects.size(), 2u);
-  EXPECT_DOUBLE_EQ(s.objects[0].interior.ior, 2);
-  EXPECT_DOUBLE_EQ(s.objects[1].interior.ior, 1.5);
+  ASSERT_EQ(s.objects.size(), 1u);
+  ASSERT_EQ(s.objects[0].children.size(), 2u);
+  EXPECT_DOUBLE_EQ(s.objects[0].interior.ior, 1.5);
+  EXPECT_DOUBLE_EQ(s.objects[0].children[0].interior.ior, 2);
+  EXPECT_FALSE(s.objects[0].children[1].interior.where.known());
 }
 
 TEST(AppearanceScene, InteriorOfInteriorAsGlassIncWritesIt) {

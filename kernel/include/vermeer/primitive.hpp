@@ -6,6 +6,9 @@
 #include <vermeer/math.hpp>
 #include <vermeer/ray.hpp>
 
+#include <cstddef>
+#include <cstdint>
+
 namespace vermeer {
 
 struct SurfaceHit {
@@ -16,8 +19,36 @@ struct SurfaceHit {
   Vec2 uv{0};
 };
 
+/// Receives the crossings of a ray with a primitive's surface, one at a
+/// time (Primitive::all_hits). CSG keeps or drops each crossing by the other
+/// children's inside tests, as POV-Ray 3.7 does ("CSG", and its
+/// All_*_Intersections), so the sink sees hits in increasing t and may stop
+/// the search early.
+class HitSink {
+ public:
+  /// One crossing at hit.t; `entering` when the ray passes from outside the
+  /// solid to inside there. Return false to stop the search.
+  virtual bool add(const SurfaceHit& hit, bool entering) noexcept = 0;
+
+ protected:
+  ~HitSink() = default;
+};
+
+/// Triangles a primitive hands to the kernel for native intersection (one
+/// Embree triangle geometry, watertight in robust mode): object-space
+/// vertex positions and three indices per triangle. The arrays belong to
+/// the primitive and live as long as it does.
+struct TriangleArrays {
+  const double* positions = nullptr;  ///< x, y, z per vertex
+  std::size_t vertex_count = 0;
+  const std::uint32_t* indices = nullptr;  ///< three vertex indices per triangle
+  std::size_t triangle_count = 0;
+};
+
 class Primitive {
  public:
+  static constexpr int kMaxWalkedHits = 256;
+
   virtual ~Primitive() = default;
 
   /// Object-space bounds; Bounds3::infinite() for unbounded primitives.
@@ -30,6 +61,42 @@ class Primitive {
   virtual bool occluded(const Ray& ray, double t_min, double t_max) const noexcept {
     SurfaceHit hit;
     return intersect(ray, t_min, t_max, hit);
+  }
+
+  /// Every crossing of the surface with t in (t_min, t_max), in increasing
+  /// t, handed to `sink` until it returns false. The default walks the
+  /// crossings with intersect(), each search starting at the previous hit
+  /// (a primitive accepts a root only beyond its own rounding error, so the
+  /// walk advances), and takes "entering" from the outward normal. A
+  /// primitive with a closed-form root list (quadrics, quartics) should
+  /// override it to solve once.
+  virtual void all_hits(const Ray& ray, double t_min, double t_max, HitSink& sink) const noexcept {
+    double from = t_min;
+    // A bound on the walk: no primitive has this many crossings on one ray
+    // in practice, and it guarantees termination if a hit fails to advance.
+    for (int i = 0; i < kMaxWalkedHits; ++i) {
+      SurfaceHit hit;
+      if (!intersect(ray, from, t_max, hit) || !(hit.t > from)) return;
+      const bool entering = glm::dot(hit.normal, ray.direction) < 0;
+      if (!sink.add(hit, entering)) return;
+      from = hit.t;
+    }
+  }
+
+  /// A primitive made of triangles (meshes) may hand them to the kernel,
+  /// which then intersects them natively and asks intersect_triangle() only
+  /// to refine the hit in double. Default: not a mesh.
+  virtual bool triangles(TriangleArrays&) const noexcept { return false; }
+
+  /// The hit on triangle `index` of triangles(), recomputed in double: false
+  /// when the ray crosses the triangle's plane outside (t_min, t_max) beyond
+  /// its error bound (a spawned ray re-finding the surface it left). A ray
+  /// the float test found but that crosses just outside the triangle in
+  /// double (the two tests may disagree at an edge) still hits, at the
+  /// nearest point of the triangle, so no crack opens between neighbours.
+  virtual bool intersect_triangle(const Ray&, std::size_t /*index*/, double /*t_min*/, double /*t_max*/,
+                                  SurfaceHit&) const noexcept {
+    return false;
   }
 
   /// Whether an object-space point is inside the solid (POV-Ray's
