@@ -13,3 +13,4 @@ endforeach()
 add_custom_target(vermeer_plugins DEPENDS ${VERMEER_PLUGIN_TARGETS})
 # Meshes are built through OpenMesh (Debian libopenmesh-dev).
 target_link_libraries(mesh2 PRIVATE OpenMeshCore)
+target_link_libraries(mesh PRIVATE OpenMeshCore)

@@ -27,11 +27,10 @@
 /// inside_vector nothing is inside. Intersection outside the kernel's
 /// native path (in CSG, or the inside test) tests every triangle: fine for
 /// small meshes, slow for large ones.
-#include "support/triangle_math.hpp"
+#include "support/triangle_mesh.hpp"
 
 #include <vermeer/plugin.hpp>
 
-#include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 
 #include <algorithm>
 #include <array>
@@ -45,19 +44,11 @@ namespace {
 using namespace vermeer;
 using namespace vermeer::plugin_support;
 
-struct DoubleTraits : public OpenMesh::DefaultTraits {
-  typedef OpenMesh::Vec3d Point;
-  typedef OpenMesh::Vec3d Normal;
-  VertexAttributes(OpenMesh::Attributes::Normal);
-  FaceAttributes(OpenMesh::Attributes::Normal);
-};
-using OMesh = OpenMesh::TriMesh_ArrayKernelT<DoubleTraits>;
-
 std::array<int, 3> indices_of(const Vec3& v) {
   return {static_cast<int>(v.x), static_cast<int>(v.y), static_cast<int>(v.z)};
 }
 
-class Mesh2 final : public Primitive {
+class Mesh2 final : public TriangleMesh {
  public:
   explicit Mesh2(const ParameterMap& p) {
     const VectorList& vertices = p.get_vector_list("vertex_vectors");
@@ -157,87 +148,8 @@ class Mesh2 final : public Primitive {
       }
       ++f;
     }
-    for (std::size_t i = 0; i + 2 < positions_.size(); i += 3) bounds_.extend(Vec3{positions_[i], positions_[i + 1], positions_[i + 2]});
+    compute_bounds();
   }
-
-  Bounds3 bounds() const override { return bounds_; }
-
-  bool triangles(TriangleArrays& out) const noexcept override {
-    out.positions = positions_.data();
-    out.vertex_count = positions_.size() / 3;
-    out.indices = indices_.data();
-    out.triangle_count = indices_.size() / 3;
-    return true;
-  }
-
-  bool intersect_triangle(const Ray& ray, std::size_t index, double t_min, double t_max,
-                          SurfaceHit& hit) const noexcept override {
-    if (index >= indices_.size() / 3) return false;
-    Vec3 p0, p1, p2;
-    corners(index, p0, p1, p2);
-    TriangleHit h;
-    if (!refine_triangle(ray, t_min, t_max, p0, p1, p2, h)) return false;
-    fill(index, h, p0, p1, p2, hit);
-    return true;
-  }
-
-  bool intersect(const Ray& ray, double t_min, double t_max, SurfaceHit& hit) const noexcept override {
-    bool found = false;
-    for (std::size_t i = 0; i < indices_.size() / 3; ++i) {
-      Vec3 p0, p1, p2;
-      corners(i, p0, p1, p2);
-      TriangleHit h;
-      if (!intersect_triangle_test(ray, t_min, t_max, p0, p1, p2, h)) continue;
-      t_max = h.t;
-      fill(i, h, p0, p1, p2, hit);
-      found = true;
-    }
-    return found;
-  }
-
-  bool inside(const Vec3& p) const noexcept override {
-    if (inside_vector_ == Vec3{0}) return false;
-    int crossings = 0;
-    const Ray ray{p, inside_vector_};
-    for (std::size_t i = 0; i < indices_.size() / 3; ++i) {
-      Vec3 p0, p1, p2;
-      corners(i, p0, p1, p2);
-      TriangleHit h;
-      if (intersect_triangle_test(ray, 0, kInfinity, p0, p1, p2, h)) ++crossings;
-    }
-    return crossings % 2 == 1;
-  }
-
- private:
-  static bool intersect_triangle_test(const Ray& ray, double t_min, double t_max, const Vec3& p0, const Vec3& p1,
-                                      const Vec3& p2, TriangleHit& h) noexcept {
-    return watertight_triangle_hit(ray, t_min, t_max, p0, p1, p2, h);
-  }
-  void corners(std::size_t i, Vec3& p0, Vec3& p1, Vec3& p2) const noexcept {
-    auto at = [&](std::uint32_t v) { return Vec3{positions_[3 * v], positions_[3 * v + 1], positions_[3 * v + 2]}; };
-    p0 = at(indices_[3 * i]);
-    p1 = at(indices_[3 * i + 1]);
-    p2 = at(indices_[3 * i + 2]);
-  }
-  void fill(std::size_t i, const TriangleHit& h, const Vec3& p0, const Vec3& p1, const Vec3& p2, SurfaceHit& hit) const noexcept {
-    hit.t = h.t;
-    hit.point = triangle_point(h, p0, p1, p2, hit.point_error);
-    Vec3 n{0};
-    if (!corner_normals_.empty())
-      n = h.b0 * corner_normals_[3 * i] + h.b1 * corner_normals_[3 * i + 1] + h.b2 * corner_normals_[3 * i + 2];
-    if (!(glm::length(n) > 0)) n = glm::cross(p1 - p0, p2 - p0);
-    hit.normal = n;
-    hit.uv = corner_uvs_.empty()
-                 ? Vec2{h.b1, h.b2}
-                 : h.b0 * corner_uvs_[3 * i] + h.b1 * corner_uvs_[3 * i + 1] + h.b2 * corner_uvs_[3 * i + 2];
-  }
-
-  std::vector<double> positions_;
-  std::vector<std::uint32_t> indices_;
-  std::vector<Vec3> corner_normals_;
-  std::vector<Vec2> corner_uvs_;
-  Vec3 inside_vector_{0};
-  Bounds3 bounds_;
 };
 
 const vm_param_decl kParams[] = {

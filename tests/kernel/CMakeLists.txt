@@ -9,11 +9,12 @@ set(VERMEER_KERNEL_TESTS
   shapes_test
   csg_test
   mesh_test
+  mesh_file_test
   camera_test
   effect_plan_test
   render_test
   determinism_test)
-set(VERMEER_KERNEL_TESTS_WITH_PLUGINS primitive_test shapes_test csg_test mesh_test camera_test effect_plan_test render_test determinism_test)
+set(VERMEER_KERNEL_TESTS_WITH_PLUGINS primitive_test shapes_test csg_test mesh_test mesh_file_test camera_test effect_plan_test render_test determinism_test)
 
 foreach(test IN LISTS VERMEER_KERNEL_TESTS)
   vermeer_add_test(${test} SOURCES ${test}.cpp LIBS vermeer::kernel)
@@ -24,3 +25,4 @@ foreach(test IN LISTS VERMEER_KERNEL_TESTS_WITH_PLUGINS)
   add_dependencies(${test} vermeer_plugins)
 endforeach()
 target_link_libraries(image_output_test PRIVATE OpenImageIO::OpenImageIO)
+target_link_libraries(mesh_file_test PRIVATE OpenMeshCore)
