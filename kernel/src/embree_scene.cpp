@@ -24,6 +24,7 @@ struct QueryContext {
   HitRecord* best;       ///< for occlusion queries: only its t (the limit) is meaningful
   bool shadow_casters_only;
   bool any_hit;          ///< an occlusion query
+  bool refine_in_filter; ///< closest-hit query: refine every triangle candidate in the filter
   const std::vector<int>* instance_nodes;  ///< node of each instance geometry, by Embree geometry ID
   bool occluded;
 };
@@ -125,7 +126,10 @@ void intersect_callback(const RTCIntersectFunctionNArguments* args) {
   auto* rayhit = reinterpret_cast<RTCRayHit*>(args->rayhit);
   const int index = static_cast<const EmbreeGeometryRecord*>(args->geometryUserPtr)->node;
   HitRecord candidate;
-  if (!hit_object(*q, index, q->best->t, candidate)) return;
+  // Within both the closest double hit so far and Embree's current range,
+  // which a native triangle found in float may have shortened.
+  const double limit = std::min(q->best->t, static_cast<double>(rayhit->ray.tfar));
+  if (!hit_object(*q, index, limit, candidate)) return;
   *q->best = candidate;
   // Let Embree cull what lies beyond; the exact comparison is in double.
   rayhit->ray.tfar = round_up(candidate.t);
@@ -167,6 +171,9 @@ void triangle_filter(const RTCFilterFunctionNArguments* args) {
     args->valid[0] = 0;
     return;
   }
+  // Closest-hit queries refine only the final hit (EmbreeScene::intersect),
+  // unless that was refused: then every candidate is refined here.
+  if (!q->any_hit && !q->refine_in_filter) return;
   const unsigned prim = RTCHitN_primID(args->hit, 1, 0);
   SurfaceHit hit;
   if (!object.primitive->intersect_triangle(object.transform.ray_to_object(*q->ray), prim, q->t_min, q->best->t, hit)) {
@@ -294,7 +301,9 @@ void EmbreeScene::add_triangles(EmbreeGeometryRecord& g) {
   const CsgNode& node = built_.nodes[static_cast<size_t>(g.node)];
   const SceneObject& object = built_.objects[static_cast<size_t>(node.object)];
   RTCGeometry geometry = triangle_geometry(*object.primitive, &object.transform, &g, object.where);
-  rtcAttachGeometry(scene_, geometry);
+  const unsigned id = rtcAttachGeometry(scene_, geometry);
+  if (triangle_nodes_.size() <= id) triangle_nodes_.resize(id + 1, -1);
+  triangle_nodes_[id] = g.node;
   rtcReleaseGeometry(geometry);
   ++triangle_geometries_;
 }
@@ -364,6 +373,7 @@ bool EmbreeScene::intersect(const Ray& ray, double t_min, double t_max, HitRecor
   q.best = &record;
   q.shadow_casters_only = shadow_casters_only;
   q.any_hit = false;
+  q.refine_in_filter = false;
   q.instance_nodes = &instance_nodes_;
   q.occluded = false;
   // Unbounded objects first: their hit (if any) tightens Embree's range.
@@ -371,14 +381,40 @@ bool EmbreeScene::intersect(const Ray& ray, double t_min, double t_max, HitRecor
     HitRecord candidate;
     if (hit_object(q, index, record.t, candidate)) record = candidate;
   }
-  if (!geometries_.empty()) {
-    RTCRayHit rayhit;
-    set_ray(ray, t_min, record.t, rayhit.ray);
-    rayhit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-    rayhit.hit.primID = RTC_INVALID_GEOMETRY_ID;
-    rayhit.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-    rtcIntersect1(scene_, &q.embree, &rayhit);
+  if (geometries_.empty()) return record.object >= 0;
+  RTCRayHit rayhit;
+  set_ray(ray, t_min, record.t, rayhit.ray);
+  // A triangle is refined in double only if it is the closest in float.
+  // If the refinement refuses it (a spawned ray re-finding the surface it
+  // left, or a tie that other geometry wins in double), the query is run
+  // again refining every candidate in the filter, so a neighbour at the
+  // same float distance is still found.
+  rayhit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rayhit.hit.primID = RTC_INVALID_GEOMETRY_ID;
+  rayhit.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  rtcIntersect1(scene_, &q.embree, &rayhit);
+  if (rayhit.hit.geomID == RTC_INVALID_GEOMETRY_ID) return record.object >= 0;
+  const unsigned inst = rayhit.hit.instID[0];
+  int node_index = -1;
+  if (inst != RTC_INVALID_GEOMETRY_ID) node_index = inst < instance_nodes_.size() ? instance_nodes_[inst] : -1;
+  else if (rayhit.hit.geomID < triangle_nodes_.size()) node_index = triangle_nodes_[rayhit.hit.geomID];
+  if (node_index < 0) return record.object >= 0;  // user geometry: its callback has recorded the hit
+  const CsgNode& node = built_.nodes[static_cast<size_t>(node_index)];
+  const SceneObject& object = built_.objects[static_cast<size_t>(node.object)];
+  SurfaceHit hit;
+  if (object.primitive->intersect_triangle(object.transform.ray_to_object(ray), rayhit.hit.primID, t_min, record.t,
+                                           hit)) {
+    record.t = hit.t;
+    record.object = node.object;
+    record.hit = hit;
+    return true;
   }
+  q.refine_in_filter = true;
+  set_ray(ray, t_min, record.t, rayhit.ray);
+  rayhit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rayhit.hit.primID = RTC_INVALID_GEOMETRY_ID;
+  rayhit.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  rtcIntersect1(scene_, &q.embree, &rayhit);
   return record.object >= 0;
 }
 
@@ -393,6 +429,7 @@ bool EmbreeScene::occluded(const Ray& ray, double t_min, double t_max) const noe
   q.best = &limit;
   q.shadow_casters_only = true;
   q.any_hit = true;
+  q.refine_in_filter = false;
   q.instance_nodes = &instance_nodes_;
   q.occluded = false;
   for (int index : unbounded_)

@@ -76,6 +76,7 @@ class EmbreeScene {
   std::map<const Primitive*, int> mesh_users_;
   std::map<const Primitive*, RTCScene> prototypes_;  ///< one Embree scene per shared mesh
   std::vector<std::unique_ptr<EmbreeGeometryRecord>> prototype_records_;
+  std::vector<int> triangle_nodes_;  ///< node of each native triangle geometry, by geometry ID (-1: not one)
   std::vector<int> instance_nodes_;  ///< node of each instance, by its geometry ID (-1: not an instance)
 };
 

@@ -106,12 +106,15 @@ TEST(MeshInEmbree, NativeTrianglesRefinedInDouble) {
   EXPECT_EQ(h.object, 0);
   EXPECT_DOUBLE_EQ(h.hit.point.x, 0.75);  // object space
   // Beside the mesh: the sphere behind it.
-  ASSERT_TRUE(accel.intersect(Ray{{0, 0, -3}, {0, 0, 1}}, 0, kInfinity, h) );
-  EXPECT_EQ(h.object, 0);  // the corner (0,0) belongs to the mesh
+  // Through the middle of the diagonal the two triangles share: watertight.
+  ASSERT_TRUE(accel.intersect(Ray{{1, 1, -3}, {0, 0, 1}}, 0, kInfinity, h));
+  EXPECT_EQ(h.object, 0);
+  EXPECT_DOUBLE_EQ(h.t, 3.0);
   ASSERT_TRUE(accel.intersect(Ray{{-0.5, 0, -3}, {0, 0, 1}}, 0, kInfinity, h));
   EXPECT_EQ(h.object, 1);
   EXPECT_NEAR(h.t, 8.0 - std::sqrt(0.75), 1e-12);
-  // Shadow rays spawned from the mesh never re-hit it.
+  // Rays spawned from the mesh never re-hit it: shadow rays, and closest-hit
+  // rays (which continue past a refused self-hit to what lies beyond).
   ASSERT_TRUE(accel.intersect(Ray{{1.2, 0.7, -3}, {0, 0, 1}}, 0, kInfinity, h));
   const Vec3 p = built.objects[0].transform.point_to_world(h.hit.point);
   const Vec3 e = built.objects[0].transform.error_to_world(h.hit.point, h.hit.point_error);
@@ -119,6 +122,14 @@ TEST(MeshInEmbree, NativeTrianglesRefinedInDouble) {
   for (const Vec3 w : {Vec3{0.3, 0.1, -1}, Vec3{-0.2, 0.4, -1}, Vec3{0, 0, -1}}) {
     const Vec3 o = offset_ray_origin(p, e, n, w);
     EXPECT_FALSE(accel.occluded(Ray{o, w}, 0, kInfinity));
+    EXPECT_FALSE(accel.intersect(Ray{o, w}, 0, kInfinity, h));
+  }
+  // Spawned through the mesh (towards +z): the sphere behind it, not the mesh again.
+  {
+    const Vec3 w{-0.1, -0.1, 1};
+    const Vec3 o = offset_ray_origin(p, e, n, w);
+    ASSERT_TRUE(accel.intersect(Ray{o, w}, 0, kInfinity, h));
+    EXPECT_EQ(h.object, 1);
   }
   EXPECT_TRUE(accel.occluded(Ray{{1.2, 0.7, -3}, {0, 0, 1}}, 0, kInfinity));
   EXPECT_FALSE(accel.occluded(Ray{{1.2, 0.7, -3}, {0, 0, 1}}, 0, 2.5));
