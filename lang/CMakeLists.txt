@@ -3,6 +3,8 @@
 # PEGTL; it knows nothing of rendering (DESIGN-NOTES 1).
 add_library(vermeer_lang STATIC
   src/builtins.cpp
+  src/callables.cpp
+  src/splines.cpp
   src/diagnostic.cpp
   src/evaluator.cpp
   src/expressions.cpp

@@ -29,6 +29,9 @@ struct Expr {
     Dot,         ///< text: member; operands[0]
     Color,       ///< text: prefix (rgb, ..., or empty); operands: base (0 or 1); modifiers
     Block,       ///< block: a block used as a value (a macro argument)
+    Array,       ///< operands: dimensions; elements: the initialiser (ArrayInit), if any
+    ArrayInit,   ///< elements: values or nested initialisers
+    Index,       ///< operands: the array, the index
   };
   Kind kind = Kind::Number;
   SourceLocation where;
@@ -40,6 +43,8 @@ struct Expr {
   std::vector<std::string> modifier_names;
   std::vector<Expr> modifier_values;
   std::shared_ptr<const Item> block;
+  std::vector<Expr> elements;
+  bool has_init = false;
 };
 
 /// Where a macro body lies in its file, to be parsed at its use.
@@ -62,6 +67,7 @@ struct Item {
   SourceLocation after;
   std::string found;
   std::shared_ptr<const Directive> directive;
+  std::vector<std::string> params;  ///< Block `function (a, b) {...}`
 };
 
 using ItemList = std::vector<Item>;
@@ -83,6 +89,7 @@ struct Directive {
   SourceLocation where;
   std::string name;                 ///< declared / undefined / tested / loop / macro name
   std::vector<std::string> params;  ///< macro parameters
+  std::vector<Expr> indices;        ///< #declare A[i][j] = ...
   std::vector<Expr> exprs;          ///< value, file name, condition, loop bounds...
   std::vector<Clause> clauses;      ///< #if / #switch branches
   ItemList items;                   ///< loop and #default bodies

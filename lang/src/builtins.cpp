@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 
 namespace vermeer::lang {
@@ -56,6 +57,65 @@ Value Evaluator::call_builtin(const ast::Expr& e) {
     double r = num(0);
     for (std::size_t i = 1; i < args.size(); ++i) r = f == "min" ? std::min(r, num(i)) : std::max(r, num(i));
     return r;
+  }
+  if (f == "dimensions" || f == "dimension_size") {
+    need(f == "dimensions" ? 1 : 2);
+    const Value v = eval(args[0]);
+    const auto* a = std::get_if<ArrayValue>(&v);
+    if (!a) reporter_.fail(args[0].where, "'" + f + "' needs an array, found " + type_name(v));
+    if (f == "dimensions") return static_cast<double>(a->sizes.size());
+    const double d = num(1);
+    if (d < 1 || d > static_cast<double>(a->sizes.size()))
+      return 0.0;  // POV-Ray: a dimension the array does not have has size 0
+    return static_cast<double>(a->sizes[static_cast<std::size_t>(d) - 1]);
+  }
+  if (f == "sum" || f == "prod") {
+    // sum(i, from, to, expression): i runs over the whole numbers from..to.
+    need(4);
+    if (args[0].kind != ast::Expr::Kind::Identifier && args[0].kind != ast::Expr::Kind::Constant)
+      reporter_.fail(args[0].where, "expected the name of the running variable in '" + f + "'");
+    const double from = num(1), to = num(2);
+    double r = f == "sum" ? 0.0 : 1.0;
+    auto frame = function_frames_.empty() ? std::unordered_map<std::string, double>{} : function_frames_.back();
+    uint64_t n = 0;
+    for (double i = from; i <= to; i += 1.0) {
+      if (++n > options_.limits.loop_iterations) reporter_.fail(e.where, "'" + f + "' ran more than the loop limit");
+      frame[args[0].text] = i;
+      function_frames_.push_back(frame);
+      const double term = eval_float(args[3], ("the term of '" + f + "'").c_str());
+      function_frames_.pop_back();
+      r = f == "sum" ? r + term : r * term;
+    }
+    return r;
+  }
+  if (f == "bitwise_and" || f == "bitwise_or" || f == "bitwise_xor") {
+    if (args.size() < 2) reporter_.fail(e.where, "'" + f + "' needs at least two arguments");
+    auto bits = [&](std::size_t i) { return static_cast<long long>(num(i)); };
+    long long r = bits(0);
+    for (std::size_t i = 1; i < args.size(); ++i)
+      r = f == "bitwise_and" ? (r & bits(i)) : f == "bitwise_or" ? (r | bits(i)) : (r ^ bits(i));
+    return static_cast<double>(r);
+  }
+  if (f == "sqr") { need(1); const double a = num(0); return a * a; }
+  if (f == "internal") {
+    need(1);
+    reporter_.fail(e.where, "internal function " + std::to_string(static_cast<int>(num(0))) +
+                                " (functions.inc) is evaluated only while rendering; it cannot be called here");
+  }
+  if (f == "vturbulence")
+    reporter_.fail(e.where, "'vturbulence' is not evaluated while parsing yet");
+  if (f == "trace" || f == "inside" || f == "min_extent" || f == "max_extent") return geometry_query(e);
+  if (f == "datetime") {
+    if (args.empty() || args.size() > 2) reporter_.fail(e.where, "'datetime' takes 1 or 2 arguments");
+    // datetime(days since 2000-01-01 [, strftime format]).
+    const double days = num(0);
+    const std::string format = args.size() > 1 ? str(1) : "%Y-%m-%d %H:%M:%SZ";
+    const std::time_t t = static_cast<std::time_t>(946684800.0 + days * 86400.0);
+    std::tm tm{};
+    gmtime_r(&t, &tm);
+    char buf[256];
+    const std::size_t n = std::strftime(buf, sizeof buf, format.c_str(), &tm);
+    return std::string(buf, n);
   }
   if (f == "concat") {
     std::string r;

@@ -35,6 +35,7 @@ template <> inline constexpr const char* error_message<colon> = "expected ':'";
 template <> inline constexpr const char* error_message<bracket_close> = "expected ']'";
 template <> inline constexpr const char* error_message<brace_open> = "expected '{'";
 template <> inline constexpr const char* error_message<declared_name> = "expected an identifier";
+template <> inline constexpr const char* error_message<declared_target> = "expected an identifier";
 template <> inline constexpr const char* error_message<equals> = "expected '='";
 template <> inline constexpr const char* error_message<rvalue> = "expected a value";
 template <> inline constexpr const char* error_message<condition> = "expected '(' condition ')'";
@@ -46,6 +47,8 @@ template <> inline constexpr const char* error_message<for_head> = "expected '('
 template <> inline constexpr const char* error_message<macro_parameters> = "expected '(' parameter names ')'";
 template <> inline constexpr const char* error_message<string_body> = "unterminated string";
 template <> inline constexpr const char* error_message<comma> = "expected ','";
+template <> inline constexpr const char* error_message<bracket_close_sym> = "expected ']'";
+template <> inline constexpr const char* error_message<array_element> = "expected an array element";
 template <> inline constexpr const char* error_message<file_end> = "unexpected";
 
 /// What the input holds at p, for "found '...'" in messages.
@@ -56,6 +59,7 @@ template <> inline constexpr bool counts_nesting<unary> = true;
 template <> inline constexpr bool counts_nesting<block_body> = true;
 template <> inline constexpr bool counts_nesting<bracket_body> = true;
 template <> inline constexpr bool counts_nesting<directive> = true;
+template <> inline constexpr bool counts_nesting<array_initialiser> = true;
 
 template <class Rule>
 struct control : normal<Rule> {

@@ -59,22 +59,48 @@ std::shared_ptr<const ast::ItemList> Evaluator::parse_span(int file, std::size_t
   }
 }
 
+std::pair<std::size_t, std::string> Evaluator::resolve(const std::string& name) const {
+  std::string n = name;
+  std::size_t top = scopes_.size();
+  // A reference points to a scope outside its own, so following them ends.
+  while (true) {
+    std::size_t found = std::string::npos;
+    for (std::size_t i = top; i-- > 0;)
+      if (scopes_[i].count(n)) { found = i; break; }
+    if (found == std::string::npos) return {found, n};
+    const Symbol& s = scopes_[found].at(n);
+    const Ref* r = std::get_if<Ref>(&s);
+    if (!r) return {found, n};
+    top = std::min(found, r->scope + 1);
+    n = r->name;
+  }
+}
+
 const Symbol* Evaluator::lookup(const std::string& name) const {
-  for (auto it = scopes_.rbegin(); it != scopes_.rend(); ++it)
-    if (auto found = it->find(name); found != it->end()) return &found->second;
-  return nullptr;
+  const auto [scope, n] = resolve(name);
+  if (scope == std::string::npos) return nullptr;
+  return &scopes_[scope].at(n);
 }
 
 void Evaluator::declare(const std::string& name, Symbol value, bool local) {
-  // #declare makes a global identifier, #local one of the current macro or
-  // include file ("#declare vs. #local", 3.3.2.2).
-  (local ? scopes_.back() : scopes_.front())[name] = std::move(value);
-  if (!local) {
-    // A #declare of a name that an enclosing scope holds locally updates
-    // nothing there; make the new value visible by dropping the shadow only
-    // in the innermost scopes that are not local declarations. POV-Ray
-    // keeps the local, and so do we: nothing to do.
+  // "#declare vs. #local" (3.3.2.2), as POV-Ray 3.7's parser does it:
+  // #local makes or replaces the identifier of the current macro or include
+  // file; #declare replaces the identifier where it is already visible
+  // (innermost first), else makes a global one. Either one, given a macro
+  // parameter passed by reference, assigns the caller's identifier.
+  auto& current = scopes_.back();
+  if (local) {
+    auto it = current.find(name);
+    if (it != current.end() && std::holds_alternative<Ref>(it->second)) {
+      const auto [scope, n] = resolve(name);
+      if (scope != std::string::npos) { scopes_[scope][n] = std::move(value); return; }
+    }
+    current[name] = std::move(value);
+    return;
   }
+  const auto [scope, n] = resolve(name);
+  if (scope != std::string::npos) { scopes_[scope][n] = std::move(value); return; }
+  scopes_.front()[name] = std::move(value);
 }
 
 void Evaluator::console(const std::string& text) {
@@ -89,6 +115,20 @@ Evaluator::Flow Evaluator::run_items(const ast::ItemList& items, Sink& sink) {
 }
 
 EItem Evaluator::evaluate_block(const ast::Item& item) {
+  if (item.kind == ast::Item::Kind::Block && item.keyword == "function") {
+    // A function's body runs when it is called, with its parameters bound.
+    EItem out;
+    out.kind = EItem::Kind::Block;
+    out.keyword = "function";
+    out.where = item.where;
+    FunctionValue f;
+    f.params = item.params;
+    f.body = std::make_shared<const ast::Item>(item);
+    f.where = item.where;
+    out.args.push_back(std::move(f));
+    out.arg_where.push_back(item.where);
+    return out;
+  }
   EItem out;
   out.kind = item.kind == ast::Item::Kind::Bracket ? EItem::Kind::Block : EItem::Kind::Block;
   out.keyword = item.kind == ast::Item::Kind::Bracket ? "[" : item.keyword;
@@ -128,12 +168,28 @@ Evaluator::Flow Evaluator::run_item(const ast::Item& item, Sink& sink) {
     }
     case ast::Item::Kind::Value: {
       const ast::Expr& e = item.args.at(0);
+      if (e.kind == ast::Expr::Kind::Vector && e.operands.size() > 5) {
+        // `quartic { <35 coefficients> }`, `poly`, `polynomial`: a list
+        // of floats, kept as a one-dimensional array.
+        ArrayValue list;
+        list.sizes = {static_cast<int>(e.operands.size())};
+        list.data = std::make_shared<ArrayData>();
+        for (const auto& c : e.operands) list.data->elements.emplace_back(Value{eval_float(c, "a coefficient")});
+        EItem out;
+        out.kind = EItem::Kind::Value;
+        out.where = e.where;
+        out.args.push_back(std::move(list));
+        out.arg_where.push_back(e.where);
+        sink.take(std::move(out));
+        return Flow::Normal;
+      }
       if (e.kind == ast::Expr::Kind::MacroCall) {
         // A macro used as a statement: its body's items join this list.
         const Symbol* s = lookup(e.text);
         if (!s) reporter_.fail(e.where, "undeclared identifier '" + e.text + "'");
         if (const Macro* m = std::get_if<Macro>(s)) {
-          invoke(*m, e, sink);
+          const Macro copy = *m;  // the body may redefine or #undef it
+          invoke(copy, e, sink);
           return Flow::Normal;
         }
       }
@@ -169,26 +225,19 @@ Evaluator::Flow Evaluator::run_directive(const ast::Directive& d, Sink& sink) {
     case K::Declare:
     case K::Local: {
       const ast::Expr& rhs = d.exprs.at(0);
-      Value value;
-      if (rhs.kind == ast::Expr::Kind::Block) {
-        EItem block = evaluate_block(*rhs.block);
-        auto v = builder_.value_of(block);
-        if (!v) return Flow::Normal;  // warned: not rendered yet
-        value = std::move(*v);
-      } else if (rhs.kind == ast::Expr::Kind::Identifier) {
-        // `#declare M2 = M1` copies a macro too? POV-Ray does not allow it;
-        // values only.
-        value = eval(rhs);
-      } else {
-        value = eval(rhs);
+      Value value = rhs.kind == ast::Expr::Kind::Block ? block_value(*rhs.block) : eval(rhs);
+      if (!d.indices.empty()) {
+        assign_element(d, std::move(value));
+        return Flow::Normal;
       }
       declare(d.name, std::move(value), d.kind == K::Local);
       return Flow::Normal;
     }
-    case K::Undef:
+    case K::Undef: {
       for (auto it = scopes_.rbegin(); it != scopes_.rend(); ++it)
         if (it->erase(d.name)) break;
       return Flow::Normal;
+    }
     case K::Include:
       include(d, sink);
       return Flow::Normal;
@@ -338,10 +387,14 @@ void Evaluator::invoke(const Macro& m, const ast::Expr& call, Sink& sink) {
   for (std::size_t i = 0; i < m.params.size(); ++i) {
     const ast::Expr& a = call.operands[i];
     if (a.kind == ast::Expr::Kind::Block) {
-      EItem block = evaluate_block(*a.block);
-      auto v = builder_.value_of(block);
-      if (!v) reporter_.fail(a.where, "'" + a.block->keyword + "' cannot be passed to a macro");
-      params[m.params[i]] = std::move(*v);
+      params[m.params[i]] = block_value(*a.block);
+    } else if (a.kind == ast::Expr::Kind::Identifier && function_frames_.empty()) {
+      // An identifier argument is passed by reference.
+      const auto [scope, n] = resolve(a.text);
+      if (scope == std::string::npos) reporter_.fail(a.where, "undeclared identifier '" + a.text + "'");
+      if (!std::holds_alternative<Value>(scopes_[scope].at(n)))
+        reporter_.fail(a.where, "macro '" + a.text + "' cannot be passed as a parameter");
+      params[m.params[i]] = Ref{scope, n};
     } else {
       params[m.params[i]] = eval(a);
     }
@@ -356,6 +409,21 @@ void Evaluator::invoke(const Macro& m, const ast::Expr& call, Sink& sink) {
   reporter_.stack.pop_back();
 }
 
+Value Evaluator::block_value(const ast::Item& block) {
+  if (block.keyword == "#layered") {
+    // A layered texture: each layer is evaluated; the top (last) one is
+    // what the scene gets until layers are rendered.
+    reporter_.unsupported("layered texture (only the top layer is rendered)", block.where);
+    Value top;
+    for (const auto& layer : block.items) top = block_value(layer);
+    return top;
+  }
+  EItem e = evaluate_block(block);
+  auto v = builder_.value_of(e);
+  if (!v) reporter_.fail(block.where, "'" + block.keyword + "' is not a value");
+  return std::move(*v);
+}
+
 Value Evaluator::macro_value(const Macro& m, const ast::Expr& call) {
   Collect out;
   invoke(m, call, out);
@@ -364,6 +432,10 @@ Value Evaluator::macro_value(const Macro& m, const ast::Expr& call) {
     if (item.kind == EItem::Kind::Value) return std::move(item.args.front());
     if (item.kind == EItem::Kind::Block)
       if (auto v = builder_.value_of(item)) return std::move(*v);
+    if (item.kind == EItem::Kind::Keyword && item.args.empty()) {
+      // A macro that gives a bare keyword (`#macro M() x #end` is a value,
+      // but `ambient` is not): an error below.
+    }
   }
   reporter_.fail(call.where, "macro '" + m.name + "' used as a value gave " + std::to_string(out.items.size()) +
                                  " items; expected one value");

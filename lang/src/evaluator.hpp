@@ -14,6 +14,7 @@
 
 #include <vermeer/lang/load.hpp>
 
+#include <deque>
 #include <map>
 #include <memory>
 #include <unordered_map>
@@ -28,7 +29,15 @@ struct Macro {
   SourceLocation where;
 };
 
-using Symbol = std::variant<Value, Macro>;
+/// A macro parameter whose argument was an identifier: POV-Ray passes
+/// those by reference ("Invoking Macros": "the parameter is an alias of the
+/// identifier"), so assigning the parameter assigns the caller's identifier.
+struct Ref {
+  std::size_t scope = 0;
+  std::string name;
+};
+
+using Symbol = std::variant<Value, Macro, Ref>;
 
 class Evaluator {
  public:
@@ -65,12 +74,26 @@ class Evaluator {
                                                   std::size_t line, std::size_t column);
   Value macro_value(const Macro& m, const ast::Expr& call);
   Value call_builtin(const ast::Expr& e);
+  Value geometry_query(const ast::Expr& e);
   Value binary(const std::string& op, const Value& a, const Value& b, const SourceLocation& where);
   Value color_expression(const ast::Expr& e);
   Value dot(const Value& v, const std::string& member, const SourceLocation& where);
   Value constant(const ast::Expr& e);
+  Value array_expression(const ast::Expr& e);
+  void fill_array(const ast::Expr& init, ArrayValue& array, std::size_t dim, std::size_t offset);
+  Value index_expression(const ast::Expr& e);
+  std::size_t flat_index(const ArrayValue& a, const std::vector<double>& indices, const SourceLocation& where);
+  void assign_element(const ast::Directive& d, Value value);
+  Value call_function(const FunctionValue& f, const ast::Expr& call);
+  Value call_spline(const SplineValue& s, const ast::Expr& call);
+  Value call_value(const Value& v, const ast::Expr& call);
+  Value block_value(const ast::Item& block);
 
+  /// The symbol a name means here (references followed), or nullptr.
   const Symbol* lookup(const std::string& name) const;
+  /// The scope and name that hold `name`'s value (references followed);
+  /// scope == npos when undeclared.
+  std::pair<std::size_t, std::string> resolve(const std::string& name) const;
   void declare(const std::string& name, Symbol value, bool local);
   bool truth(const ast::Expr& e);
   std::string eval_string(const ast::Expr& e, const char* what);
@@ -82,7 +105,10 @@ class Evaluator {
   Reporter& reporter_;
   SceneBuilder& builder_;
 
-  std::vector<std::unordered_map<std::string, Symbol>> scopes_;  ///< [0] is global
+  /// [0] is global; a deque, so pushing a scope moves no symbol.
+  std::deque<std::unordered_map<std::string, Symbol>> scopes_;
+  /// Parameters of the user functions being evaluated, innermost last.
+  std::vector<std::unordered_map<std::string, double>> function_frames_;
   std::map<std::tuple<int, std::size_t, std::size_t>, std::shared_ptr<const ast::ItemList>> parsed_;
   std::map<std::string, int> loaded_;  ///< include path -> file index
   std::vector<std::filesystem::path> folders_;  ///< the folder of each file being run

@@ -5,6 +5,7 @@
 #include "evaluator.hpp"
 
 #include <cmath>
+#include <ctime>
 
 namespace vermeer::lang {
 namespace {
@@ -30,12 +31,19 @@ Value Evaluator::eval(const ast::Expr& e) {
     case K::Number: return e.number;
     case K::String: return e.text;
     case K::Identifier: {
+      if (!function_frames_.empty())
+        if (auto it = function_frames_.back().find(e.text); it != function_frames_.back().end()) return it->second;
       const Symbol* s = lookup(e.text);
       if (!s) reporter_.fail(e.where, "undeclared identifier '" + e.text + "'");
       if (const Value* v = std::get_if<Value>(s)) return *v;
       reporter_.fail(e.where, "macro '" + e.text + "' used without '()'");
     }
-    case K::Constant: return constant(e);
+    case K::Constant: {
+      // In a user function x, y, z (and u, v, t) are its parameters.
+      if (!function_frames_.empty())
+        if (auto it = function_frames_.back().find(e.text); it != function_frames_.back().end()) return it->second;
+      return constant(e);
+    }
     case K::Vector: {
       if (e.operands.size() < 2 || e.operands.size() > 5)
         reporter_.fail(e.where, "a vector has 2 to 5 components, not " + std::to_string(e.operands.size()));
@@ -79,9 +87,16 @@ Value Evaluator::eval(const ast::Expr& e) {
     case K::MacroCall: {
       const Symbol* s = lookup(e.text);
       if (!s) reporter_.fail(e.where, "undeclared identifier '" + e.text + "'");
-      if (const Macro* m = std::get_if<Macro>(s)) return macro_value(*m, e);
-      reporter_.fail(e.where, "'" + e.text + "' is not a macro");
+      if (const Macro* m = std::get_if<Macro>(s)) {
+        const Macro copy = *m;
+        return macro_value(copy, e);
+      }
+      const Value v = std::get<Value>(*s);
+      return call_value(v, e);
     }
+    case K::Array: return array_expression(e);
+    case K::ArrayInit: reporter_.fail(e.where, "an array initialiser '{...}' needs 'array[size]' before it");
+    case K::Index: return index_expression(e);
     case K::Dot: return dot(eval(e.operands.at(0)), e.text, e.where);
     case K::Color: return color_expression(e);
     case K::Block: {
@@ -115,6 +130,10 @@ Value Evaluator::constant(const ast::Expr& e) {
   if (w == "image_width") return static_cast<double>(options_.image_width);
   if (w == "image_height") return static_cast<double>(options_.image_height);
   if (w == "version") return version_;
+  if (w == "now") {
+    // Days since 2000-01-01 00:00 UTC ("now", 3.7).
+    return (static_cast<double>(std::time(nullptr)) - 946684800.0) / 86400.0;
+  }
   reporter_.fail(e.where, "'" + w + "' is not supported yet");
 }
 

@@ -94,6 +94,7 @@ struct function_word : word_of<WordKind::Function> {};
 struct color_word : word_of<WordKind::ColorWord> {};
 struct color_prefix : word_of<WordKind::ColorPrefix> {};
 struct color_component : word_of<WordKind::ColorComponent> {};
+struct array_word : word_of<WordKind::Array> {};
 /// Any word at all, reserved or not (after '.', in #ifdef).
 struct any_word : pegtl::identifier {};
 
@@ -126,13 +127,17 @@ struct expr_any : seq<expression<false>> {};
 struct vector_open : sym<'<'> {};
 struct vector_close : sym<'>'> {};
 struct vector_component : seq<expression<true>> {};
-struct vector_literal : seq<vector_open, must<vector_component>, star<comma, must<vector_component>>, must<vector_close>> {};
+/// Commas between components may be left out (`< -1 0 0 >` in woods.inc):
+/// POV-Ray ends a component where no operator follows.
+struct vector_literal : seq<vector_open, must<vector_component>, star<opt<comma>, vector_component>, must<vector_close>> {};
 
 struct paren_open : sym<'('> {};
 struct paren_close : sym<')'> {};
 struct parenthesised : seq<paren_open, must<expr_any>, must<paren_close>> {};
 
-struct argument : sor<block, expr_any> {};
+struct array_literal;
+struct function_block;
+struct argument : sor<array_literal, function_block, block, expr_any> {};
 struct argument_list : opt<list<argument, comma>> {};
 struct call_args : seq<paren_open, argument_list, must<paren_close>> {};
 struct function_call : seq<pad<function_word>, must<call_args>> {};
@@ -157,7 +162,12 @@ struct primary : sor<number_token, string_token, parenthesised, vector_literal, 
                      function_call, constant, identifier_use> {};
 struct dot_member : pad<any_word> {};
 struct dot_access : seq<one<'.'>, must<dot_member>> {};
-struct postfix : seq<primary, star<dot_access>> {};
+/// `A[i]`: no commit point, so `Name [0.5 color Red]` in a map still reads
+/// as a name and a bracket group when it is not an index.
+struct index_open : sym<'['> {};
+struct index_close : sym<']'> {};
+struct index_access : seq<index_open, expr_any, index_close> {};
+struct postfix : seq<primary, star<sor<dot_access, index_access>>> {};
 
 struct unary_operator : pad<one<'-', '+', '!'>> {};
 struct unary_operand : seq<unary> {};
@@ -181,7 +191,7 @@ struct compare_operator<true> : pad<sor<string<'<', '='>, string<'!', '='>, one<
 // out) must not commit to a comparison.
 /// `<` starts a comparison only where it does not start a vector literal
 /// (a lookahead without commit points).
-struct vector_ahead : seq<vector_open, expression<true>, star<comma, expression<true>>, vector_close> {};
+struct vector_ahead : seq<vector_open, expression<true>, star<opt<comma>, expression<true>>, vector_close> {};
 template <bool InVector> struct comparison_step : seq<not_at<vector_ahead>, compare_operator<InVector>, sum> {};
 template <bool InVector> struct comparison : seq<sum, star<comparison_step<InVector>>> {};
 
@@ -213,9 +223,25 @@ struct brace_close : sym<'}'> {};
 /// The inside of a block; guarded by the nesting limit.
 struct block_body : seq<items, must<brace_close>> {};
 struct keyword_arguments : star<opt<comma>, expr_any> {};
+struct bracket_open_sym : sym<'['> {};
+struct bracket_close_sym : sym<']'> {};
 struct block : seq<pad<statement_word>, brace_open, block_body> {};
-/// `phong 0.5`, `area_light <1,0,0>, <0,0,1>, 5, 5`, `shadowless`.
-struct keyword_item : seq<pad<statement_word>, keyword_arguments> {};
+/// `function (a, b) { a*b }`: a block with parameter names.
+struct kw_function : TAO_PEGTL_KEYWORD("function") {};
+/// x, y, z, u, v are the usual parameter names, reserved words elsewhere.
+struct function_parameter : pad<sor<identifier, constant_word>> {};
+struct function_parameters : seq<paren_open, opt<list<function_parameter, comma>>, must<paren_close>> {};
+struct function_block : seq<pad<kw_function>, function_parameters, must<brace_open>, block_body> {};
+/// `phong 0.5`, `area_light <1,0,0>, <0,0,1>, 5, 5`, `shadowless`; and a
+/// colour component used as a keyword (`filter all 0.5` in an image_map).
+struct component_keyword : seq<color_component, at<sp, statement_word>> {};
+struct keyword_item : seq<pad<sor<statement_word, component_keyword>>, keyword_arguments> {};
+/// `array[2][3]` with an optional initialiser `{ {1, 2, 3}, {4, 5, 6} }`.
+struct array_dimension : seq<bracket_open_sym, must<expr_any>, must<bracket_close_sym>> {};
+struct array_element;
+struct array_initialiser : seq<brace_open, opt<list<array_element, opt<comma>>>, opt<comma>, must<brace_close>> {};
+struct array_element : sor<array_initialiser, function_block, block, expr_any> {};
+struct array_literal : seq<pad<array_word>, plus<array_dimension>, opt<array_initialiser>> {};
 struct bracket_open : sym<'['> {};
 struct bracket_close : sym<']'> {};
 struct bracket_body : seq<items, must<bracket_close>> {};
@@ -253,13 +279,24 @@ struct kw_error : TAO_PEGTL_KEYWORD("error") {};
 struct kw_default : TAO_PEGTL_KEYWORD("default") {};
 
 struct declared_name : pad<identifier> {};
+struct declared_index : seq<bracket_open_sym, must<expr_any>, must<bracket_close_sym>> {};
+/// `#declare deprecated once "message" Name = ...` (3.7): parsed; the
+/// deprecation is not reported.
+struct kw_deprecated : TAO_PEGTL_KEYWORD("deprecated") {};
+struct kw_once : TAO_PEGTL_KEYWORD("once") {};
+struct deprecation : seq<pad<kw_deprecated>, opt<pad<kw_once>>, opt<string_token>> {};
+struct declared_target : seq<opt<deprecation>, declared_name, star<declared_index>> {};
 struct equals : sym<'='> {};
-struct rvalue : sor<block, expr_any> {};
+/// `#declare T = texture {...} texture {...}`: a layered texture.
+struct kw_texture : TAO_PEGTL_KEYWORD("texture") {};
+struct texture_layer : seq<pad<kw_texture>, brace_open, block_body> {};
+struct layered_texture : seq<texture_layer, plus<texture_layer>> {};
+struct rvalue : sor<array_literal, function_block, layered_texture, block, expr_any> {};
 struct condition : seq<paren_open, must<expr_any>, must<paren_close>> {};
 struct directive_end : seq<hash, directive_word<kw_end>> {};
 
-struct d_declare : seq<directive_word<kw_declare>, must<declared_name>, must<equals>, must<rvalue>, opt<semicolon>> {};
-struct d_local : seq<directive_word<kw_local>, must<declared_name>, must<equals>, must<rvalue>, opt<semicolon>> {};
+struct d_declare : seq<directive_word<kw_declare>, must<declared_target>, must<equals>, must<rvalue>, opt<semicolon>> {};
+struct d_local : seq<directive_word<kw_local>, must<declared_target>, must<equals>, must<rvalue>, opt<semicolon>> {};
 struct d_undef : seq<directive_word<kw_undef>, must<declared_name>> {};
 struct d_include : seq<directive_word<kw_include>, must<expr_any>> {};
 struct d_version : seq<directive_word<kw_version>, must<expr_any>, opt<semicolon>> {};
@@ -329,7 +366,8 @@ struct macro_body {
     return true;  // at the end of input; `#end` is then reported missing
   }
 };
-struct macro_parameters : seq<paren_open, opt<list<declared_name, comma>>, must<paren_close>> {};
+X
+struct macro_parameters : seq<paren_open, opt<list<declared_name, opt<comma>>>, opt<comma>, must<paren_close>> {};
 struct d_macro : seq<directive_word<kw_macro>, must<declared_name>, must<macro_parameters>, macro_body, must<directive_end>> {};
 
 struct d_debug : seq<directive_word<kw_debug>, must<expr_any>> {};
@@ -359,7 +397,7 @@ struct directive_body : sor<d_declare, d_local, d_undef, d_include, d_version, d
 /// Guarded by the nesting limit: `#if` inside `#if` recurses.
 struct directive : seq<hash, directive_body> {};
 
-struct item : sor<directive, block, keyword_item, bracket_group, value_item, comma, semicolon> {};
+struct item : sor<directive, function_block, block, keyword_item, bracket_group, value_item, comma, semicolon> {};
 
 struct file_end : eof {};
 /// A whole file, an included file, or a macro body used as statements.

@@ -1,83 +1,153 @@
 #include "keywords.hpp"
 
+#include <set>
+#include <sstream>
+
 namespace vermeer::lang {
 namespace {
 
-// Words that start blocks or keyword items. Objects that no plugin provides
-// yet are listed too, so that `cylinder { ... }` parses and the evaluator can
-// say that it is not supported instead of "undeclared identifier".
+/// Every statement word of POV-Ray 3.7's reserved word list (its parser's
+/// reswords.cpp), less the expression and directive words listed below.
 constexpr const char* kStatementWords[] = {
-    // scene statements and CSG
-    "camera", "light_source", "object", "union", "merge", "intersection", "difference",
-    "background", "global_settings", "fog", "media", "sky_sphere", "rainbow", "photons",
-    "radiosity", "light_group", "declare_object",
-    // object modifiers
-    "translate", "rotate", "scale", "matrix", "transform", "inverse", "no_shadow", "no_image",
-    "no_reflection", "no_radiosity", "double_illuminate", "hollow", "bounded_by", "clipped_by",
-    "material", "interior", "interior_texture", "open", "sturm", "split_union", "cutaway_textures",
-    // textures
-    "pigment", "finish", "texture", "normal", "ambient", "diffuse", "brilliance", "phong",
-    "phong_size", "specular", "roughness", "reflection", "emission", "metallic", "irid",
-    "crand", "conserve_energy", "fresnel", "falloff", "exponent", "subsurface", "thickness",
-    "turbulence", "octaves", "omega", "lambda", "frequency", "phase", "warp", "quick_color",
-    "quick_colour", "color_map", "colour_map", "pigment_map", "normal_map", "texture_map",
-    "slope_map", "material_map", "image_map", "bump_map", "uv_mapping", "noise_generator",
-    "checker", "hexagon", "brick", "gradient", "agate", "bozo", "granite", "leopard", "marble",
-    "onion", "spotted", "wood", "radial", "bumps", "dents", "ripples", "waves", "wrinkles",
-    "crackle", "cells", "spiral1", "spiral2", "average", "boxed", "cylindrical", "spherical",
-    "planar", "mandel", "julia", "facets", "granite", "quilted", "ramp_wave", "triangle_wave",
-    "sine_wave", "scallop_wave", "cubic_wave", "poly_wave", "bump_size", "use_color",
-    "use_colour", "use_index", "pattern", "function", "pigment_pattern", "image_pattern",
-    // interior
-    "ior", "dispersion", "dispersion_samples", "caustics", "fade_distance", "fade_power",
-    "fade_color", "fade_colour",
-    // global settings
-    "assumed_gamma", "max_trace_level", "adc_bailout", "ambient_light", "max_intersections",
-    "number_of_waves", "charset", "hf_gray_16", "irid_wavelength", "mm_per_unit",
-    "subsurface",
-    // camera (types other than the plugins' may still be written)
-    "orthographic", "fisheye", "ultra_wide_angle", "omnimax", "panoramic", "location",
-    "look_at", "right", "up", "direction", "angle", "sky", "focal_point", "aperture",
-    "blur_samples", "confidence", "variance",
-    // lights
-    "spotlight", "cylinder", "area_light", "shadowless", "point_at", "radius", "tightness",
-    "looks_like", "projected_through", "parallel", "circular", "orient", "adaptive", "jitter",
-    "area_illumination", "media_interaction", "media_attenuation",
-    // shapes no plugin may provide yet
-    "sphere", "box", "plane", "cone", "torus", "disc", "blob", "mesh", "mesh2", "polygon",
-    "prism", "lathe", "sor", "superellipsoid", "height_field", "julia_fractal", "text",
-    "isosurface", "parametric", "triangle", "smooth_triangle", "bicubic_patch", "quadric",
-    "quartic", "poly", "cubic", "ovus", "lemon", "sphere_sweep", "threshold", "strength",
-    // media, photons, radiosity contents
-    "absorption", "scattering", "density", "samples", "method", "intervals", "target",
-    "collect", "pass_through", "spacing", "count", "gather", "pretrace_start", "pretrace_end",
-    "brightness", "error_bound", "recursion_limit", "distance", "emission",
+    "aa_level", "aa_threshold", "absorption", "accuracy", "adaptive", "adc_bailout", "agate", "agate_turb", "albedo",
+    "all", "all_intersections", "alpha", "altitude", "always_sample", "ambient", "ambient_light", "angle", "anisotropy",
+    "aoi", "aperture", "arc_angle", "area_illumination", "area_light", "ascii", "assumed_gamma", "autostop", "average",
+    "b_spline", "background", "bezier_spline", "bicubic_patch", "black_hole", "blob", "blur_samples", "bmp", "bokeh",
+    "bounded_by", "box", "boxed", "bozo", "brick", "brick_size", "brightness", "brilliance", "bump_map",
+    "bump_size", "bumps", "camera", "caustics", "cells", "charset", "checker", "circular", "clipped_by",
+    "collect", "color_map", "colour_map", "component", "composite", "cone", "confidence", "conic_sweep", "conserve_energy",
+    "contained_by", "control0", "control1", "coords", "count", "crackle", "crand", "cube", "cubic",
+    "cubic_spline", "cubic_wave", "cutaway_textures", "cylinder", "cylindrical", "density", "density_file", "density_map", "dents",
+    "deprecated", "df3", "difference", "diffuse", "direction", "disc", "dispersion", "dispersion_samples", "dist_exp",
+    "distance", "distance_maximum", "double_illuminate", "dtag", "eccentricity", "emission", "error_bound", "evaluate", "expand_thresholds",
+    "exponent", "exr", "exterior", "extinction", "face_indices", "facets", "fade_color", "fade_colour", "fade_distance",
+    "fade_power", "falloff", "falloff_angle", "finish", "fisheye", "flatness", "flip", "focal_point", "fog",
+    "fog_alt", "fog_offset", "fog_type", "form", "frequency", "fresnel", "function", "gamma", "gather",
+    "gif", "global", "global_lights", "global_settings", "gradient", "granite", "gray", "gray_threshold", "hdr",
+    "height_field", "hexagon", "hf_gray_16", "hierarchy", "hollow", "hypercomplex", "iff", "image_map", "image_pattern",
+    "importance", "inside_vector", "interior", "interior_texture", "interpolate", "intersection", "intervals", "inverse", "ior",
+    "irid", "irid_wavelength", "isosurface", "jitter", "jpeg", "julia", "julia_fractal", "lambda", "lathe",
+    "leopard", "light_group", "light_source", "linear_spline", "linear_sweep", "load_file", "location", "look_at", "looks_like",
+    "low_error_factor", "magnet", "major_radius", "mandel", "map_type", "marble", "material", "material_map", "matrix",
+    "max_gradient", "max_intersections", "max_iteration", "max_sample", "max_trace", "max_trace_level", "maximum_reuse", "media", "media_attenuation",
+    "media_interaction", "merge", "mesh", "mesh2", "mesh_camera", "metallic", "method", "metric", "minimum_reuse",
+    "mm_per_unit", "mortar", "natural_spline", "nearest_count", "no_bump_scale", "no_image", "no_radiosity", "no_reflection", "no_shadow",
+    "noise_generator", "normal", "normal_indices", "normal_map", "normal_vectors", "number_of_sides", "number_of_tiles", "number_of_waves", "object",
+    "octaves", "offset", "omega", "omnimax", "once", "onion", "open", "orient", "orientation",
+    "orthographic", "ovus", "panoramic", "parallel", "parametric", "pass_through", "pattern", "pavement", "perspective",
+    "pgm", "phase", "phong", "phong_size", "photons", "pigment", "pigment_map", "pigment_pattern", "planar",
+    "plane", "png", "point_at", "poly", "poly_wave", "polygon", "polynomial", "pot", "ppm",
+    "precision", "precompute", "premultiplied", "pretrace_end", "pretrace_start", "prism", "projected_through", "pwr", "quadratic_spline",
+    "quadric", "quartic", "quaternion", "quick_color", "quick_colour", "quilted", "radial", "radiosity", "radius",
+    "rainbow", "ramp_wave", "ratio", "reciprocal", "recursion_limit", "reflection", "reflection_exponent", "refraction", "render",
+    "repeat", "right", "ripples", "rotate", "roughness", "samples", "save_file", "scale", "scallop_wave",
+    "scattering", "shadowless", "sine_wave", "sint16be", "sint16le", "sint32be", "sint32le", "sint8", "size",
+    "sky", "sky_sphere", "slice", "slope", "slope_map", "smooth", "smooth_triangle", "solid", "sor",
+    "spacing", "specular", "sphere", "sphere_sweep", "spherical", "spiral1", "spiral2", "spline", "split_union",
+    "spotlight", "spotted", "square", "statistics", "steps", "strength", "sturm", "subsurface", "superellipsoid",
+    "sys", "target", "text", "texture", "texture_list", "texture_map", "tga", "thickness", "threshold",
+    "tiff", "tightness", "tile2", "tiles", "tiling", "tolerance", "toroidal", "torus", "transform",
+    "translate", "translucency", "triangle", "triangle_wave", "triangular", "ttf", "turb_depth", "turbulence", "type",
+    "u_steps", "uint16be", "uint16le", "uint8", "ultra_wide_angle", "union", "up", "use_alpha", "use_color",
+    "use_colour", "use_index", "utf8", "uv_indices", "uv_mapping", "uv_vectors", "v_steps", "variance", "vertex_vectors",
+    "warp", "water_level", "waves", "width", "wood", "wrinkles", "xyz",
 };
 
-constexpr const char* kConstantWords[] = {
-    "x", "y", "z", "t", "u", "v", "pi", "true", "false", "yes", "no", "on", "off", "clock",
-    "clock_delta", "clock_on", "initial_clock", "final_clock", "initial_frame", "final_frame",
-    "frame_number", "image_width", "image_height", "version",
+struct Group {
+  const char* name;
+  WordKind kind;
+  KeywordStatus status;
+  const char* note;
+  const char* words;  ///< space-separated
 };
 
-constexpr const char* kFunctionWords[] = {
-    "abs", "acos", "acosh", "asc", "asin", "asinh", "atan", "atan2", "atanh", "ceil", "chr",
-    "concat", "cos", "cosh", "defined", "degrees", "div", "exp", "file_exists", "floor", "int",
-    "ln", "log", "max", "min", "mod", "pow", "radians", "rand", "seed", "select", "sin", "sinh",
-    "sqrt", "str", "strcmp", "strlen", "strlwr", "strupr", "substr", "tan", "tanh", "val",
-    "vaxis_rotate", "vcross", "vdot", "vlength", "vnormalize", "vrotate", "vstr",
+// The sections of docs/language.md. A statement word in no group is listed
+// under "Other keywords" as parsed only.
+constexpr Group kGroups[] = {
+    {"Directives", WordKind::Directive, KeywordStatus::Works, "",
+     "declare local undef include if ifdef ifndef elseif else end switch case range break while for macro "
+     "debug warning error default"},
+    {"Directives", WordKind::Directive, KeywordStatus::Works,
+     "files only in the scene's folder or the output folder",
+     "fopen fclose read write append"},
+    {"Constants", WordKind::Constant, KeywordStatus::Works, "",
+     "x y z t u v pi true false yes no on off clock clock_delta clock_on initial_clock final_clock "
+     "initial_frame final_frame frame_number image_width image_height version now"},
+    {"Functions", WordKind::Function, KeywordStatus::Works, "",
+     "abs acos acosh asc asin asinh atan atan2 atanh bitwise_and bitwise_or bitwise_xor ceil chr concat cos "
+     "cosh datetime defined degrees dimension_size dimensions div exp file_exists floor int ln log max min mod "
+     "pow prod radians rand seed select sin sinh sqr sqrt str strcmp strlen strlwr strupr substr sum tan tanh "
+     "val vaxis_rotate vcross vdot vlength vnormalize vrotate vstr"},
+    {"Functions", WordKind::Function, KeywordStatus::Partial,
+     "needs the renderer's geometry: an error without it (vermeer check and render provide it)",
+     "trace inside min_extent max_extent"},
+    {"Functions", WordKind::Function, KeywordStatus::Partial,
+     "evaluated with POV-Ray's noise only while rendering; while parsing an error",
+     "vturbulence"},
+    {"Functions", WordKind::Function, KeywordStatus::Partial,
+     "functions.inc's internal functions are declared; calling one while parsing is an error",
+     "internal"},
+    {"Colours", WordKind::ColorWord, KeywordStatus::Works, "", "color colour"},
+    {"Colours", WordKind::ColorPrefix, KeywordStatus::Works, "", "rgb rgbf rgbt rgbft srgb srgbf srgbt srgbft"},
+    {"Colours", WordKind::ColorComponent, KeywordStatus::Works, "", "red green blue filter transmit sred sgreen sblue"},
+    {"Values", WordKind::Array, KeywordStatus::Works, "multi-dimensional, with initialisers", "array"},
+    {"Values", WordKind::Statement, KeywordStatus::Works, "user functions evaluate while parsing; patterns and isosurfaces receive them as values",
+     "function"},
+    {"Values", WordKind::Statement, KeywordStatus::Works, "", "spline linear_spline quadratic_spline cubic_spline natural_spline"},
+    {"Values", WordKind::Statement, KeywordStatus::ParsedOnly, "", "b_spline bezier_spline"},
+    {"Transformations", WordKind::Statement, KeywordStatus::Works, "",
+     "translate rotate scale matrix transform inverse"},
+    {"Objects", WordKind::Statement, KeywordStatus::Works, "", "object"},
+    {"Objects", WordKind::Statement, KeywordStatus::Partial, "rendered as the flattened list of its children",
+     "union merge"},
+    {"Objects", WordKind::Statement, KeywordStatus::ParsedOnly, "",
+     "intersection difference bicubic_patch blob box cone cubic cylinder disc height_field isosurface "
+     "julia_fractal lathe mesh mesh2 ovus parametric plane poly polygon polynomial prism quadric quartic "
+     "smooth_triangle sor sphere sphere_sweep superellipsoid text torus triangle"},
+    {"Object modifiers", WordKind::Statement, KeywordStatus::Works, "", "no_shadow hollow"},
+    {"Object modifiers", WordKind::Statement, KeywordStatus::ParsedOnly, "",
+     "bounded_by clipped_by no_image no_reflection no_radiosity double_illuminate interior_texture "
+     "cutaway_textures split_union sturm open"},
+    {"Textures", WordKind::Statement, KeywordStatus::Partial, "a uniform colour; patterns are parsed only",
+     "pigment texture"},
+    {"Textures", WordKind::Statement, KeywordStatus::Works, "",
+     "finish ambient diffuse brilliance phong phong_size specular roughness reflection emission"},
+    {"Textures", WordKind::Statement, KeywordStatus::ParsedOnly, "",
+     "normal material interior media fog rainbow sky_sphere photons radiosity light_group color_map colour_map "
+     "pigment_map normal_map texture_map slope_map material_map density density_map"},
+    {"Scene", WordKind::Statement, KeywordStatus::Works, "", "camera light_source background"},
+    {"Scene", WordKind::Statement, KeywordStatus::Partial, "assumed_gamma, max_trace_level, adc_bailout, ambient_light",
+     "global_settings"},
+    {"Scene", WordKind::Statement, KeywordStatus::Works, "",
+     "assumed_gamma max_trace_level adc_bailout ambient_light location look_at right up direction angle sky "
+     "perspective"},
 };
+
+std::vector<std::string> split(const char* words) {
+  std::istringstream in(words);
+  std::vector<std::string> out;
+  for (std::string w; in >> w;) out.push_back(w);
+  return out;
+}
 
 }  // namespace
 
+const std::vector<KeywordInfo>& language_keywords() {
+  static const std::vector<KeywordInfo> table = [] {
+    std::vector<KeywordInfo> out;
+    std::set<std::string> seen;
+    for (const Group& g : kGroups)
+      for (const auto& w : split(g.words))
+        if (seen.insert(w).second) out.push_back({w, g.kind, g.status, g.name, g.note});
+    for (const char* w : kStatementWords)
+      if (seen.insert(w).second) out.push_back({w, WordKind::Statement, KeywordStatus::ParsedOnly, "Other keywords", ""});
+    return out;
+  }();
+  return table;
+}
+
 KeywordTable::KeywordTable(const PluginCatalog* plugins) {
-  for (const char* w : kConstantWords) add(w, WordKind::Constant);
-  for (const char* w : kFunctionWords) add(w, WordKind::Function);
-  for (const char* w : {"color", "colour"}) add(w, WordKind::ColorWord);
-  for (const char* w : {"rgb", "rgbf", "rgbt", "rgbft", "srgb", "srgbf", "srgbt", "srgbft"})
-    add(w, WordKind::ColorPrefix);
-  for (const char* w : {"red", "green", "blue", "filter", "transmit"}) add(w, WordKind::ColorComponent);
-  for (const char* w : kStatementWords) add(w, WordKind::Statement);
+  for (const auto& k : language_keywords()) add(k.word, k.kind);
   if (plugins) {
     // A plugin's keyword and its named parameters become statement words
     // (DESIGN-NOTES 4). A name that is already an expression word (a

@@ -2,12 +2,15 @@
 // The reserved words of the scene language. POV-Ray's keywords are reserved
 // (POV-Ray 3.7 documentation, "Reserved Keywords"); plugins add more at run
 // time, so the table is data the grammar consults, not part of the grammar.
+// Each word also carries how far Vermeer gets with it (works / partial /
+// parsed only): docs/language.md is generated from this table.
 
 #include <vermeer/plugin_declaration.hpp>
 
 #include <string>
 #include <string_view>
 #include <unordered_map>
+#include <vector>
 
 namespace vermeer::lang {
 
@@ -21,7 +24,27 @@ enum class WordKind {
   ColorWord,       ///< color, colour
   ColorPrefix,     ///< rgb rgbf rgbt rgbft srgb...
   ColorComponent,  ///< red green blue filter transmit
+  Directive,       ///< declare, include, ... (only after '#'); reserved
+  Array,           ///< array
 };
+
+enum class KeywordStatus {
+  Works,       ///< evaluated and rendered as POV-Ray does
+  Partial,     ///< evaluated; rendered in part (the note says how)
+  ParsedOnly,  ///< parsed and evaluated; "not rendered yet" when used
+};
+
+struct KeywordInfo {
+  std::string word;
+  WordKind kind = WordKind::Statement;
+  KeywordStatus status = KeywordStatus::ParsedOnly;
+  std::string group;  ///< section of docs/language.md
+  std::string note;
+};
+
+/// Every reserved word of POV-Ray 3.7 (and Vermeer's constants), with its
+/// kind and status, in the order docs/language.md lists them.
+const std::vector<KeywordInfo>& language_keywords();
 
 class KeywordTable {
  public:

@@ -30,7 +30,9 @@ struct selector
               g::d_version, g::d_if, g::d_ifdef, g::d_ifndef, g::d_switch, g::d_break, g::d_while,
               g::d_for, g::d_macro, g::d_debug, g::d_warning, g::d_error, g::d_default,
               g::elseif_clause, g::else_clause, g::case_clause, g::range_clause, g::switch_else,
-              g::macro_body, g::block_body, g::bracket_body, g::directive>,
+              g::macro_body, g::block_body, g::bracket_body, g::directive, g::index_access,
+              g::array_literal, g::array_initialiser, g::function_block, g::layered_texture,
+              g::texture_layer>,
           pt::fold_one::on<g::unary, g::product, g::sum, g::comparison<false>, g::comparison<true>,
                            g::conjunction<false>, g::conjunction<true>, g::disjunction<false>,
                            g::disjunction<true>, g::conditional<false>, g::conditional<true>,
@@ -64,7 +66,7 @@ class Converter {
   }
 
   static bool is_item(const Node& n) {
-    return n.is_type<g::block>() || n.is_type<g::keyword_item>() || n.is_type<g::bracket_group>() ||
+    return n.is_type<g::block>() || n.is_type<g::function_block>() || n.is_type<g::keyword_item>() || n.is_type<g::bracket_group>() ||
            n.is_type<g::value_item>() || is_directive(n);
   }
   static bool is_directive(const Node& n) {
@@ -93,6 +95,17 @@ class Converter {
       it.kind = ast::Item::Kind::Block;
       it.keyword = n.children.at(0)->string();
       it.items = items(n, 1);
+    } else if (n.is_type<g::layered_texture>() || n.is_type<g::texture_layer>()) {
+      it.kind = ast::Item::Kind::Block;
+      it.keyword = n.is_type<g::layered_texture>() ? "#layered" : "texture";
+      it.items = items(n);
+    } else if (n.is_type<g::function_block>()) {
+      it.kind = ast::Item::Kind::Block;
+      it.keyword = "function";
+      std::size_t i = 0;
+      for (; i < n.children.size() && (n.children[i]->is_type<g::identifier>() || n.children[i]->is_type<g::constant_word>()); ++i)
+        it.params.push_back(n.children[i]->string());
+      it.items = items(n, i);
     } else if (n.is_type<g::keyword_item>()) {
       it.kind = ast::Item::Kind::Keyword;
       it.keyword = n.children.at(0)->string();
@@ -137,8 +150,10 @@ class Converter {
     auto name = [&](std::size_t i) { return ch.at(i)->string(); };
     if (n.is_type<g::d_declare>() || n.is_type<g::d_local>()) {
       d.kind = n.is_type<g::d_declare>() ? K::Declare : K::Local;
-      d.name = name(0);
-      d.exprs.push_back(expr(*ch.at(1)));
+      const std::size_t first = ch.at(0)->is_type<g::string_literal>() ? 1 : 0;  // a deprecation message
+      d.name = name(first);
+      for (std::size_t i = first + 1; i + 1 < ch.size(); ++i) d.indices.push_back(expr(*ch[i]));
+      d.exprs.push_back(expr(*ch.back()));
     } else if (n.is_type<g::d_undef>()) {
       d.kind = K::Undef;
       d.name = name(0);
@@ -273,13 +288,32 @@ class Converter {
       e = expr(*ch.at(0));
       for (std::size_t i = 1; i < ch.size(); ++i) {
         ast::Expr dot;
-        dot.kind = K::Dot;
         dot.where = where(*ch[i]);
-        dot.text = ch[i]->string();
-        dot.operands.push_back(std::move(e));
+        if (ch[i]->is_type<g::index_access>()) {
+          dot.kind = K::Index;
+          dot.operands.push_back(std::move(e));
+          dot.operands.push_back(expr(*ch[i]->children.at(0)));
+        } else {
+          dot.kind = K::Dot;
+          dot.text = ch[i]->string();
+          dot.operands.push_back(std::move(e));
+        }
         e = std::move(dot);
       }
-    } else if (n.is_type<g::block>()) {
+    } else if (n.is_type<g::array_literal>()) {
+      e.kind = K::Array;
+      for (const auto& c : ch) {
+        if (c->is_type<g::array_initialiser>()) {
+          e.has_init = true;
+          e.elements.push_back(expr(*c));
+        } else {
+          e.operands.push_back(expr(*c));
+        }
+      }
+    } else if (n.is_type<g::array_initialiser>()) {
+      e.kind = K::ArrayInit;
+      for (const auto& c : ch) e.elements.push_back(expr(*c));
+    } else if (n.is_type<g::block>() || n.is_type<g::function_block>() || n.is_type<g::layered_texture>()) {
       e.kind = K::Block;
       e.block = std::make_shared<const ast::Item>(item(n));
     } else {

@@ -1,6 +1,7 @@
 #include "scene_builder.hpp"
 
 #include "scene_builder_internal.hpp"
+#include "splines.hpp"
 #include "transforms.hpp"
 
 #include <cmath>
@@ -14,8 +15,21 @@ std::string kind_word(vm_plugin_kind k) { return to_string(k); }
 
 }  // namespace
 
+bool is_pov_shape(const std::string& k) {
+  // POV-Ray 3.7's finite, infinite and CSG objects ("Objects", 3.4.5).
+  static const char* const shapes[] = {
+      "bicubic_patch", "blob", "box", "cone", "cubic", "cylinder", "disc", "height_field", "isosurface",
+      "julia_fractal", "lathe", "mesh", "mesh2", "ovus", "parametric", "plane", "poly", "polygon", "polynomial",
+      "prism", "quadric", "quartic", "smooth_triangle", "sor", "sphere", "sphere_sweep", "superellipsoid", "text",
+      "torus", "triangle", "intersection", "difference", "light_group"};
+  for (const char* s : shapes)
+    if (k == s) return true;
+  return false;
+}
+
 bool ignored_statement(const std::string& k) {
   return k == "fog" || k == "media" || k == "sky_sphere" || k == "rainbow" || k == "photons" ||
+         k == "density_map" || k == "light_group" ||
          k == "radiosity" || k == "light_group" || k == "material" || k == "interior" ||
          k == "normal" || k == "interior_texture" || k == "color_map" || k == "colour_map" ||
          k == "pigment_map" || k == "normal_map" || k == "texture_map" || k == "slope_map" ||
@@ -39,7 +53,7 @@ SceneBuilder::SceneBuilder(Reporter& reporter, const PluginCatalog* plugins)
 
 bool SceneBuilder::makes_value(const std::string& k) const {
   return k == "pigment" || k == "finish" || k == "texture" || k == "transform" || k == "object" ||
-         is_csg(k) || k == "camera" || k == "light_source" ||
+         is_csg(k) || k == "camera" || k == "light_source" || is_pov_shape(k) ||
          (plugins_ && plugins_->find(VM_PLUGIN_PRIMITIVE, k));
 }
 
@@ -240,7 +254,8 @@ bool SceneBuilder::object_modifier(ObjectValue& object, const EItem& item, bool 
     };
     if (k == "no_shadow") { const bool on = flag(); for (auto& p : object.parts) p.object.no_shadow = on; return true; }
     if (k == "inverse") { for (auto& p : object.parts) p.object.inverse = !p.object.inverse; return true; }
-    if (k == "hollow" || k == "no_image" || k == "no_reflection" || k == "no_radiosity" || k == "double_illuminate") {
+    if (k == "hollow" || k == "no_image" || k == "no_reflection" || k == "no_radiosity" || k == "double_illuminate" ||
+        k == "uv_mapping" || k == "sturm" || k == "split_union" || k == "cutaway_textures") {
       if (k != "hollow") reporter_.unsupported("'" + k + "'", item.where);
       return true;
     }
@@ -381,18 +396,22 @@ std::optional<Value> SceneBuilder::value_of(const EItem& block) {
   if (k == "color" || k == "colour") reporter_.fail(block.where, "'" + k + "' takes no braces");
   if (plugins_)
     if (const PluginDeclaration* decl = plugins_->find(VM_PLUGIN_PRIMITIVE, k)) return Value{primitive(*decl, block)};
-  if (ignored_statement(k)) {
-    reporter_.unsupported("'" + k + "'", block.where);
-    return std::nullopt;
-  }
-  if (k == "intersection" || k == "difference")
-    reporter_.fail(block.where, "'" + k + "' (CSG) is not supported yet");
+  if (k == "function" && !block.args.empty()) return block.args.front();  // evaluated as a FunctionValue
+  if (k == "spline") return Value{make_spline(block, reporter_)};
   if (plugins_) {
     for (const auto& p : plugins_->plugins)
-      if (p.keyword == k)
+      if (p.keyword == k && p.kind != VM_PLUGIN_PRIMITIVE && !is_pov_shape(k))
         reporter_.fail(block.where, "'" + k + "' is a " + kind_word(p.kind) + " plugin; it cannot be used here");
   }
-  reporter_.fail(block.where, "'" + k + "' is not available: no plugin provides it");
+  if (is_pov_shape(k)) {
+    // A POV-Ray object no plugin renders yet: evaluated (its contents were
+    // checked as expressions), reported once, and left out of the scene.
+    reporter_.unsupported("'" + k + "'", block.where);
+    return Value{ObjectValue{}};
+  }
+  // Any other block (normal, interior, media, fog, maps, ...): kept as its
+  // evaluated items; the builders warn where one is used.
+  return Value{BlockValue{k, block.where, std::make_shared<const EItem>(block)}};
 }
 
 void SceneBuilder::add(const EItem& item) {
@@ -429,6 +448,11 @@ void SceneBuilder::add(const EItem& item) {
   if (!v) return;
   if (auto* o = std::get_if<ObjectValue>(&*v)) {
     for (auto& part : o->parts) scene_.objects.push_back(std::move(part.object));
+    return;
+  }
+  if (ignored_statement(k)) {
+    // fog, media, sky_sphere, rainbow, ...: scene statements not rendered yet.
+    reporter_.unsupported("'" + k + "'", item.where);
     return;
   }
   reporter_.fail(item.where, "'" + k + "' is not a scene statement");

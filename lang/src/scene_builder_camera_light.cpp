@@ -31,7 +31,10 @@ description::Camera SceneBuilder::camera(const EItem& block) {
       }
       if (k == "orthographic" || k == "fisheye" || k == "ultra_wide_angle" || k == "omnimax" ||
           k == "panoramic" || k == "spherical" || k == "cylinder")
-        reporter_.fail(item.where, "camera type '" + k + "' is not available (no camera plugin provides it)");
+      {
+        reporter_.unsupported("camera type '" + k + "' (rendered as perspective)", item.where);
+        continue;
+      }
     }
     if (auto m = transform_item(item)) { cam.transform = *m * cam.transform; continue; }
     if (decl) {
@@ -79,8 +82,10 @@ description::Light SceneBuilder::light(const EItem& block) {
         add_parameter(light.emitter, parameter(*p, light.emitter.keyword, item));
         continue;
       }
-      reporter_.fail(item.where, "light '" + light.emitter.keyword + "' does not accept '" + k + "'; it accepts " +
-                                     accepted(*decl, false) + ", and transformations");
+      // A POV-Ray light keyword the plugin does not take (spotlight,
+      // area_light, looks_like...): not rendered yet.
+      reporter_.unsupported("light '" + k + "'", item.where);
+      continue;
     }
     if (item.kind == EItem::Kind::Keyword) {
       add_parameter(light.emitter, Parameter{k, item.args.empty() ? ParameterValue{true} : untyped(item.args[0]), item.where, true});

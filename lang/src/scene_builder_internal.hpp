@@ -13,6 +13,9 @@ namespace vermeer::lang {
 /// warning, and the scene goes on.
 bool ignored_statement(const std::string& keyword);
 
+/// POV-Ray's object keywords (shapes and CSG), rendered or not.
+bool is_pov_shape(const std::string& keyword);
+
 /// A value in a plugin block whose declaration we do not have: typed by
 /// what it is.
 ParameterValue untyped(const Value& v);

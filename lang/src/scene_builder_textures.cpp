@@ -88,7 +88,7 @@ description::Texture SceneBuilder::texture(const EItem& block, description::Text
     else if (item.kind == EItem::Kind::Block && item.keyword == "finish") base.finish = finish_block(item, base.finish);
     else if (transform_item(item)) continue;  // a texture transform; uniform textures do not move
     else if (ignored_statement(item.keyword)) reporter_.unsupported("'" + item.keyword + "'", item.where);
-    else reporter_.fail(item.where, "'" + item.keyword + "' is not allowed in 'texture'");
+    else reporter_.unsupported("texture pattern '" + item.keyword + "'", item.where);  // tiles, checker texture...
   }
   return base;
 }

@@ -15,6 +15,10 @@ std::string type_name(const Value& v) {
     std::string operator()(const TransformValue&) const { return "a transform"; }
     std::string operator()(const CameraValue&) const { return "a camera"; }
     std::string operator()(const LightValue&) const { return "a light"; }
+    std::string operator()(const BlockValue& b) const { return "a '" + b.keyword + "'"; }
+    std::string operator()(const FunctionValue&) const { return "a function"; }
+    std::string operator()(const SplineValue&) const { return "a spline"; }
+    std::string operator()(const ArrayValue&) const { return "an array"; }
   };
   return std::visit(Namer{}, v);
 }

@@ -7,11 +7,16 @@
 #include <vermeer/description/scene.hpp>
 
 #include <array>
+#include <optional>
+#include <memory>
 #include <string>
 #include <variant>
 #include <vector>
 
 namespace vermeer::lang {
+
+struct EItem;
+namespace ast { struct Item; }
 
 struct Vector {
   int size = 3;
@@ -41,8 +46,49 @@ struct TextureValue { description::Texture texture; };
 struct CameraValue { description::Camera camera; };
 struct LightValue { description::Light light; };
 
+/// A block the language evaluates but the scene builders do not turn into
+/// description data yet (normal, interior, media, fog, maps, ...): kept as
+/// its evaluated items, copied on use and modifiable (`normal { N scale 2 }`
+/// holds N's items then the new ones). Builders warn "not rendered yet"
+/// where one is used.
+struct BlockValue {
+  std::string keyword;
+  SourceLocation where;
+  std::shared_ptr<const EItem> block;
+};
+
+/// `function [(params)] { body }` (POV-Ray 3.7 documentation, "User-Defined
+/// Functions"): the body is kept unevaluated and run with the parameters
+/// bound, by the evaluator while parsing or by a pattern later. Without a
+/// parameter list the parameters are x, y, z.
+struct FunctionValue {
+  std::vector<std::string> params;
+  std::shared_ptr<const ast::Item> body;  ///< the `function` block
+  SourceLocation where;
+};
+
+/// `spline { type  t0, P0  t1, P1 ... }` ("Splines").
+struct SplineValue {
+  std::string type = "linear_spline";
+  std::vector<std::pair<double, Vector>> points;  ///< sorted by t
+  SourceLocation where;
+};
+
+struct ArrayData;
+/// `array[N][M] { ... }`: elements in row-major order; an element may be
+/// unset. Shared until written (copy on write), so copies are cheap.
+struct ArrayValue {
+  std::vector<int> sizes;
+  std::shared_ptr<ArrayData> data;
+};
+
 using Value = std::variant<double, Vector, Color5, std::string, PigmentValue, FinishValue, TextureValue,
-                           ObjectValue, TransformValue, CameraValue, LightValue>;
+                           ObjectValue, TransformValue, CameraValue, LightValue, BlockValue, FunctionValue,
+                           SplineValue, ArrayValue>;
+
+struct ArrayData {
+  std::vector<std::optional<Value>> elements;
+};
 
 /// "a float", "a vector", "a colour", ... for messages.
 std::string type_name(const Value& v);

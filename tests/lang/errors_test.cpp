@@ -61,9 +61,12 @@ TEST(Errors, UnknownKeywordInPluginBlock) {
   const Diagnostic d = error_of(r);
   EXPECT_EQ(d.message, "'sphere' does not accept 'depth'; it accepts no named parameters, and the object modifiers");
   EXPECT_EQ(d.where.column, 15);
+  // A POV-Ray light keyword the point light plugin does not take is
+  // reported as not rendered yet (spotlight's radius).
   r = load("light_source { 0, 1 radius 3 }");
-  EXPECT_EQ(error_of(r).message,
-            "light 'point' does not accept 'radius'; it accepts shadowless, and transformations");
+  ASSERT_TRUE(r.ok());
+  ASSERT_EQ(r.diagnostics.size(), 1u);
+  EXPECT_EQ(r.diagnostics[0].message, "light 'radius' is not rendered yet; ignored (1 use)");
 }
 
 TEST(Errors, SyntaxErrorPointsWhereInputWentWrong) {

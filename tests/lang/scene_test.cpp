@@ -199,11 +199,22 @@ TEST(Scene, UnsupportedStatementsWarnOncePerKind) {
   EXPECT_EQ(r.scene->objects.size(), 1u);
 }
 
-TEST(Scene, WithoutACatalogPrimitivesAreReported) {
+TEST(Scene, ObjectsNoPluginRendersAreEvaluatedAndReportedOnce) {
+  // POV-Ray objects without a plugin are parsed, evaluated (their
+  // expressions must be valid) and reported once per kind with the first
+  // position; the scene goes on.
   LoadOptions o = options();
   o.plugins = nullptr;
-  LoadResult r = load("cylinder { 0, y, 1 }", o);
-  EXPECT_EQ(error_of(r).message, "'cylinder' is not available: no plugin provides it");
+  LoadResult r = load("cylinder { 0, y, 1 }\n#declare C = cone { 0, 1, y, 0 }\nobject { C }\ncylinder { 0, x, 2 }", o);
+  ASSERT_TRUE(r.ok());
+  ASSERT_EQ(r.diagnostics.size(), 2u);
+  EXPECT_EQ(r.diagnostics[0].message, "'cylinder' is not rendered yet; ignored (2 uses)");
+  EXPECT_EQ(r.diagnostics[0].where.line, 1);
+  EXPECT_EQ(r.diagnostics[1].message, "'cone' is not rendered yet; ignored (1 use)");
+  EXPECT_TRUE(r.scene->objects.empty());
+  // Their contents are still checked.
+  r = load("cylinder { 0, y, Undeclared }", o);
+  EXPECT_EQ(error_of(r).message, "undeclared identifier 'Undeclared'");
 }
 
 }  // namespace

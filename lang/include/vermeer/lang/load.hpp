@@ -25,6 +25,28 @@ struct Limits {
   int nesting_depth = 1000;               ///< braces, parentheses, blocks
 };
 
+/// Where `trace` hits an object: the point and the surface normal there.
+struct GeometryHit {
+  Vec3 point{0.0};
+  Vec3 normal{0.0};
+};
+
+/// What `trace`, `inside`, `min_extent` and `max_extent` need from the
+/// renderer's geometry while a scene is parsed (POV-Ray 3.7 documentation,
+/// "Functions": they act on an already declared object). lang has no
+/// geometry of its own: the caller (the command line) provides this over
+/// the kernel. An object is given as the description objects it is made of.
+class GeometryQueries {
+ public:
+  virtual ~GeometryQueries() = default;
+  /// The first intersection of the ray origin + t direction, t > 0.
+  virtual std::optional<GeometryHit> trace(const std::vector<description::Object>& object, const Vec3& origin,
+                                           const Vec3& direction) const = 0;
+  virtual bool inside(const std::vector<description::Object>& object, const Vec3& point) const = 0;
+  /// The object's bounding box (min, max).
+  virtual std::pair<Vec3, Vec3> bounds(const std::vector<description::Object>& object) const = 0;
+};
+
 struct LoadOptions {
   /// Searched after the scene's own folder (POV-Ray +L / Library_Path).
   std::vector<std::filesystem::path> library_paths;
@@ -37,6 +59,12 @@ struct LoadOptions {
   int image_width = 320, image_height = 240;  ///< for image_width / image_height
   /// Where #debug and #warning text goes; stderr when unset.
   std::function<void(const std::string&)> console;
+  /// Geometry for trace/inside/min_extent/max_extent; without it they are
+  /// an error ("needs the renderer").
+  const GeometryQueries* geometry = nullptr;
+  /// Where #fopen may write besides the scene's folder (the render's
+  /// output folder); empty: the scene's folder only.
+  std::filesystem::path output_folder;
 };
 
 struct LoadResult {
