@@ -366,7 +366,8 @@ struct macro_body {
     return true;  // at the end of input; `#end` is then reported missing
   }
 };
-X
+/// Commas are optional, as POV-Ray's Parse_Comma makes them (shapes3.inc
+/// leaves one out, and ends a list with one).
 struct macro_parameters : seq<paren_open, opt<list<declared_name, opt<comma>>>, opt<comma>, must<paren_close>> {};
 struct d_macro : seq<directive_word<kw_macro>, must<declared_name>, must<macro_parameters>, macro_body, must<directive_end>> {};
 
