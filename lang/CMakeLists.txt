@@ -8,6 +8,7 @@ add_library(vermeer_lang STATIC
   src/diagnostic.cpp
   src/evaluator.cpp
   src/expressions.cpp
+  src/file_io.cpp
   src/keywords.cpp
   src/load.cpp
   src/parser.cpp

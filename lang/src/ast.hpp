@@ -83,12 +83,12 @@ struct Clause {
 struct Directive {
   enum class Kind {
     Declare, Local, Undef, Include, Version, If, Ifdef, Ifndef, Switch, Break, While, For,
-    Macro, Debug, Warning, Error, Default,
+    Macro, Debug, Warning, Error, Default, Fopen, Fclose, Read, Write,
   };
   Kind kind = Kind::Declare;
   SourceLocation where;
   std::string name;                 ///< declared / undefined / tested / loop / macro name
-  std::vector<std::string> params;  ///< macro parameters
+  std::vector<std::string> params;  ///< macro parameters; #read targets; #fopen mode
   std::vector<Expr> indices;        ///< #declare A[i][j] = ...
   std::vector<Expr> exprs;          ///< value, file name, condition, loop bounds...
   std::vector<Clause> clauses;      ///< #if / #switch branches

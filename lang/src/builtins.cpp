@@ -227,11 +227,12 @@ Value Evaluator::call_builtin(const ast::Expr& e) {
     return std::string(buf);
   }
   if (f == "vstr") {
+    // vstr(N, V, separator, length, precision): the first N components of V.
     need(5);
-    Value v = eval(args[0]);
+    Value v = eval(args[1]);
     Vector c;
-    if (!to_components(v, c)) reporter_.fail(args[0].where, "'vstr' needs a vector");
-    const int n = static_cast<int>(num(1));
+    if (!to_components(v, c)) reporter_.fail(args[1].where, "'vstr' needs a vector");
+    const int n = static_cast<int>(num(0));
     const std::string sep = str(2);
     const int length = static_cast<int>(num(3)), precision = static_cast<int>(num(4));
     std::string out;

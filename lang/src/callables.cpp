@@ -141,13 +141,34 @@ Value Evaluator::call_value(const Value& v, const ast::Expr& call) {
 
 Value Evaluator::call_function(const FunctionValue& f, const ast::Expr& call) {
   static const std::vector<std::string> xyz = {"x", "y", "z"};
-  const auto& params = f.params.empty() ? xyz : f.params;
+  static const std::vector<std::string> t = {"t"};
+  const ast::ItemList& body = f.body->items;
+  const bool spline_body = body.size() == 1 && body[0].kind == ast::Item::Kind::Block && body[0].keyword == "spline";
+  const bool transform_body = body.size() == 1 && body[0].kind == ast::Item::Kind::Block && body[0].keyword == "transform";
+  // A spline function takes the spline's parameter ("User-Defined
+  // Functions": function { spline { ... } }).
+  const auto& params = !f.params.empty() ? f.params : spline_body ? t : xyz;
   if (call.operands.size() != params.size())
     reporter_.fail(call.where, "function '" + call.text + "' takes " + std::to_string(params.size()) +
                                    " parameter(s), " + std::to_string(call.operands.size()) + " given");
   std::unordered_map<std::string, double> frame;
   for (std::size_t i = 0; i < params.size(); ++i) frame[params[i]] = eval_float(call.operands[i], "a function argument");
-  const ast::ItemList& body = f.body->items;
+  if (spline_body || transform_body) {
+    const Value v = block_value(body[0]);
+    if (const auto* sp = std::get_if<SplineValue>(&v)) {
+      Vector r = spline_at(*sp, frame.at(params[0]));
+      if (r.size == 1) return r.c[0];
+      return r;
+    }
+    if (const auto* tr = std::get_if<TransformValue>(&v)) {
+      // function { transform {...} }: the point <x, y, z> transformed.
+      const Vec4 p = tr->matrix * Vec4(frame.at(params[0]), frame.at(params[1]), frame.at(params[2]), 1.0);
+      Vector r;
+      r.size = 3;
+      r.c = {p.x, p.y, p.z, 0, 0};
+      return r;
+    }
+  }
   if (body.size() != 1 || body[0].kind != ast::Item::Kind::Value) {
     const std::string what = body.empty() ? "an empty function" : "a '" + body[0].keyword + "' function";
     reporter_.fail(call.where, what + " is evaluated only while rendering; it cannot be called here");

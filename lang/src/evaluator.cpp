@@ -253,7 +253,21 @@ Evaluator::Flow Evaluator::run_directive(const ast::Directive& d, Sink& sink) {
       return Flow::Normal;
     case K::Ifdef:
     case K::Ifndef: {
-      const bool defined = lookup(d.name) != nullptr;
+      bool defined = lookup(d.name) != nullptr;
+      if (defined && !d.indices.empty()) {
+        // #ifdef (A[i]): whether that element has a value.
+        const Value* v = std::get_if<Value>(lookup(d.name));
+        for (std::size_t k = 0; defined && k < d.indices.size();) {
+          const auto* a = v ? std::get_if<ArrayValue>(v) : nullptr;
+          if (!a || d.indices.size() - k < a->sizes.size()) { defined = false; break; }
+          std::vector<double> idx;
+          for (std::size_t j = 0; j < a->sizes.size(); ++j) idx.push_back(eval_float(d.indices[k + j], "an array index"));
+          const auto& el = a->data->elements[flat_index(*a, idx, d.indices[k].where)];
+          k += a->sizes.size();
+          defined = el.has_value();
+          v = defined ? &*el : nullptr;
+        }
+      }
       const bool take = (d.kind == K::Ifdef) == defined;
       if (take) return run_items(d.clauses.at(0).items, sink);
       if (d.clauses.size() > 1) return run_items(d.clauses[1].items, sink);
@@ -332,6 +346,10 @@ Evaluator::Flow Evaluator::run_directive(const ast::Directive& d, Sink& sink) {
     }
     case K::Error:
       reporter_.fail(d.where, eval_string(d.exprs.at(0), "#error"));
+    case K::Fopen: fopen(d); return Flow::Normal;
+    case K::Fclose: fclose(d); return Flow::Normal;
+    case K::Read: read(d); return Flow::Normal;
+    case K::Write: write(d); return Flow::Normal;
     case K::Default: {
       ast::Item block;
       block.kind = ast::Item::Kind::Block;
@@ -350,8 +368,11 @@ void Evaluator::include(const ast::Directive& d, Sink& sink) {
   if (include_depth_ >= options_.limits.include_depth)
     reporter_.fail(d.where, "includes nested deeper than " + std::to_string(options_.limits.include_depth) +
                                 " levels (does '" + name + "' include itself?)");
+  // Files the scene wrote with #write are found in the output folder.
+  std::vector<std::filesystem::path> library = options_.library_paths;
+  if (!options_.output_folder.empty()) library.insert(library.begin(), options_.output_folder);
   const auto found = SourceFiles::find_include(name, folders_.empty() ? scene_folder_ : folders_.back(),
-                                               scene_folder_, options_.library_paths);
+                                               scene_folder_, library);
   if (!found) reporter_.fail(d.exprs.at(0).where, "cannot open include file '" + name + "'");
   const std::string key = found->lexically_normal().string();
   int file;
@@ -410,10 +431,24 @@ void Evaluator::invoke(const Macro& m, const ast::Expr& call, Sink& sink) {
 }
 
 Value Evaluator::block_value(const ast::Item& block) {
+  if (block.kind == ast::Item::Kind::Directive) {
+    // `#declare X = #include "file"` / `= #if (...) ... #end`: the one item
+    // the directive gives.
+    Collect out;
+    run_directive(*block.directive, out);
+    if (out.items.size() != 1)
+      reporter_.fail(block.where, "the directive after '=' gave " + std::to_string(out.items.size()) +
+                                      " items; expected one value");
+    EItem& item = out.items.front();
+    if (item.kind == EItem::Kind::Value) return std::move(item.args.front());
+    if (item.kind == EItem::Kind::Block)
+      if (auto v = builder_.value_of(item)) return std::move(*v);
+    reporter_.fail(item.where, "'" + item.keyword + "' is not a value");
+  }
   if (block.keyword == "#layered") {
     // A layered texture: each layer is evaluated; the top (last) one is
     // what the scene gets until layers are rendered.
-    reporter_.unsupported("layered texture (only the top layer is rendered)", block.where);
+    reporter_.unsupported("layered texture (lower layers)", block.where);
     Value top;
     for (const auto& layer : block.items) top = block_value(layer);
     return top;

@@ -15,6 +15,7 @@
 #include <vermeer/lang/load.hpp>
 
 #include <deque>
+#include <fstream>
 #include <map>
 #include <memory>
 #include <unordered_map>
@@ -69,6 +70,18 @@ class Evaluator {
   Flow run_directive(const ast::Directive& d, Sink& sink);
   EItem evaluate_block(const ast::Item& item);
   void include(const ast::Directive& d, Sink& sink);
+  // File directives (file_io.cpp).
+  void fopen(const ast::Directive& d);
+  void fclose(const ast::Directive& d);
+  void read(const ast::Directive& d);
+  void write(const ast::Directive& d);
+  std::filesystem::path confined_path(const std::string& name, bool writing, const SourceLocation& where);
+  struct OpenFile {
+    std::fstream stream;
+    bool writing = false;
+    std::string name;
+  };
+  OpenFile& open_file(const ast::Directive& d);
   void invoke(const Macro& m, const ast::Expr& call, Sink& sink);
   std::shared_ptr<const ast::ItemList> parse_span(int file, std::size_t begin, std::size_t end,
                                                   std::size_t line, std::size_t column);
@@ -113,6 +126,8 @@ class Evaluator {
   std::map<std::string, int> loaded_;  ///< include path -> file index
   std::vector<std::filesystem::path> folders_;  ///< the folder of each file being run
   std::filesystem::path scene_folder_;
+  std::map<int, std::unique_ptr<OpenFile>> files_open_;
+  int next_file_ = 0;
   int include_depth_ = 0;
   int macro_depth_ = 0;
   double version_ = 3.7;

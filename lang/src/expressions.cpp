@@ -145,6 +145,14 @@ Value Evaluator::binary(const std::string& op, const Value& a, const Value& b, c
     return op == "&" ? ((*fa != 0 && *fb != 0) ? 1.0 : 0.0) : ((*fa != 0 || *fb != 0) ? 1.0 : 0.0);
   }
   if (op == "<" || op == "<=" || op == ">" || op == ">=" || op == "=" || op == "!=") {
+    const auto* sa = std::get_if<std::string>(&a);
+    const auto* sb = std::get_if<std::string>(&b);
+    if (sa && sb) {
+      // Strings compare as strcmp does.
+      const int c = sa->compare(*sb);
+      const bool r = op == "<" ? c < 0 : op == "<=" ? c <= 0 : op == ">" ? c > 0 : op == ">=" ? c >= 0 : op == "=" ? c == 0 : c != 0;
+      return r ? 1.0 : 0.0;
+    }
     if (!fa || !fb) reporter_.fail(where, "'" + op + "' compares floats, found " + type_name(fa ? b : a));
     const double x = *fa, y = *fb;
     bool r = false;

@@ -129,7 +129,7 @@ struct vector_close : sym<'>'> {};
 struct vector_component : seq<expression<true>> {};
 /// Commas between components may be left out (`< -1 0 0 >` in woods.inc):
 /// POV-Ray ends a component where no operator follows.
-struct vector_literal : seq<vector_open, must<vector_component>, star<opt<comma>, vector_component>, must<vector_close>> {};
+struct vector_literal : seq<vector_open, must<vector_component>, star<opt<comma>, vector_component>, opt<comma>, must<vector_close>> {};
 
 struct paren_open : sym<'('> {};
 struct paren_close : sym<')'> {};
@@ -138,9 +138,12 @@ struct parenthesised : seq<paren_open, must<expr_any>, must<paren_close>> {};
 struct array_literal;
 struct function_block;
 struct argument : sor<array_literal, function_block, block, expr_any> {};
-struct argument_list : opt<list<argument, comma>> {};
+/// Commas between arguments are optional, as in POV-Ray (o_shapes.pov
+/// leaves one out).
+struct argument_list : opt<list<argument, opt<comma>>> {};
 struct call_args : seq<paren_open, argument_list, must<paren_close>> {};
-struct function_call : seq<pad<function_word>, must<call_args>> {};
+/// A function word not followed by '(' is a keyword (julia_fractal's `sqr`).
+struct function_call : seq<pad<function_word>, at<one<'('>>, must<call_args>> {};
 /// An identifier, or a macro call `Name(args)`.
 struct identifier_use : seq<pad<identifier>, opt<call_args>> {};
 struct constant : pad<constant_word> {};
@@ -161,7 +164,8 @@ struct color_expression : sor<color_keyworded, color_prefixed, color_modifiers> 
 struct primary : sor<number_token, string_token, parenthesised, vector_literal, color_expression,
                      function_call, constant, identifier_use> {};
 struct dot_member : pad<any_word> {};
-struct dot_access : seq<one<'.'>, must<dot_member>> {};
+/// Not before a digit: `<1 .5 0>` is three components.
+struct dot_access : seq<one<'.'>, not_at<digit>, must<dot_member>> {};
 /// `A[i]`: no commit point, so `Name [0.5 color Red]` in a map still reads
 /// as a name and a bracket group when it is not an index.
 struct index_open : sym<'['> {};
@@ -231,11 +235,16 @@ struct kw_function : TAO_PEGTL_KEYWORD("function") {};
 /// x, y, z, u, v are the usual parameter names, reserved words elsewhere.
 struct function_parameter : pad<sor<identifier, constant_word>> {};
 struct function_parameters : seq<paren_open, opt<list<function_parameter, comma>>, must<paren_close>> {};
-struct function_block : seq<pad<kw_function>, function_parameters, must<brace_open>, block_body> {};
+/// height_field's `function 300, 300 { ... }` gives a resolution first.
+struct function_resolution : seq<expr_any, opt<comma>, expr_any> {};
+struct function_block : seq<pad<kw_function>, sor<function_parameters, function_resolution>, must<brace_open>, block_body> {};
 /// `phong 0.5`, `area_light <1,0,0>, <0,0,1>, 5, 5`, `shadowless`; and a
 /// colour component used as a keyword (`filter all 0.5` in an image_map).
 struct component_keyword : seq<color_component, at<sp, statement_word>> {};
-struct keyword_item : seq<pad<sor<statement_word, component_keyword>>, keyword_arguments> {};
+/// A function name not followed by '(' is a keyword: julia_fractal's
+/// `sqr`, text's `internal 1`.
+struct function_keyword : seq<function_word, not_at<sp, one<'('>>> {};
+struct keyword_item : seq<pad<sor<statement_word, component_keyword, function_keyword>>, keyword_arguments> {};
 /// `array[2][3]` with an optional initialiser `{ {1, 2, 3}, {4, 5, 6} }`.
 struct array_dimension : seq<bracket_open_sym, must<expr_any>, must<bracket_close_sym>> {};
 struct array_element;
@@ -291,7 +300,11 @@ struct equals : sym<'='> {};
 struct kw_texture : TAO_PEGTL_KEYWORD("texture") {};
 struct texture_layer : seq<pad<kw_texture>, brace_open, block_body> {};
 struct layered_texture : seq<texture_layer, plus<texture_layer>> {};
-struct rvalue : sor<array_literal, function_block, layered_texture, block, expr_any> {};
+struct directive;
+/// `#declare X = #include "mesh.inc"`, `#declare S = #if (A) box {...} #else sphere {...} #end`:
+/// the directive's single resulting item is the value.
+struct directive_value : seq<at<one<'#'>>, directive> {};
+struct rvalue : sor<array_literal, function_block, layered_texture, block, directive_value, expr_any> {};
 struct condition : seq<paren_open, must<expr_any>, must<paren_close>> {};
 struct directive_end : seq<hash, directive_word<kw_end>> {};
 
@@ -306,7 +319,7 @@ struct else_clause : seq<hash, directive_word<kw_else>, items> {};
 struct d_if : seq<directive_word<kw_if>, must<condition>, items, star<elseif_clause>, opt<else_clause>, must<directive_end>> {};
 
 struct tested_name : pad<any_word> {};
-struct name_condition : seq<paren_open, must<tested_name>, must<paren_close>> {};
+struct name_condition : seq<paren_open, must<tested_name>, star<declared_index>, must<paren_close>> {};
 struct d_ifdef : seq<directive_word<kw_ifdef>, must<name_condition>, items, opt<else_clause>, must<directive_end>> {};
 struct d_ifndef : seq<directive_word<kw_ifndef>, must<name_condition>, items, opt<else_clause>, must<directive_end>> {};
 
@@ -371,6 +384,21 @@ struct macro_body {
 struct macro_parameters : seq<paren_open, opt<list<declared_name, opt<comma>>>, opt<comma>, must<paren_close>> {};
 struct d_macro : seq<directive_word<kw_macro>, must<declared_name>, must<macro_parameters>, macro_body, must<directive_end>> {};
 
+// File input and output ("File I/O Directives", 3.3.1.6).
+struct kw_fopen : TAO_PEGTL_KEYWORD("fopen") {};
+struct kw_fclose : TAO_PEGTL_KEYWORD("fclose") {};
+struct kw_read : TAO_PEGTL_KEYWORD("read") {};
+struct kw_write : TAO_PEGTL_KEYWORD("write") {};
+struct kw_append : TAO_PEGTL_KEYWORD("append") {};
+struct open_mode : pad<sor<kw_read, kw_write, kw_append>> {};
+struct d_fopen : seq<directive_word<kw_fopen>, must<declared_name>, must<expr_any>, must<open_mode>> {};
+struct d_fclose : seq<directive_word<kw_fclose>, must<declared_name>> {};
+struct d_read : seq<directive_word<kw_read>, must<paren_open>, must<declared_name>, star<opt<comma>, declared_name>,
+                    opt<comma>, must<paren_close>> {};
+struct write_item : seq<expr_any> {};
+struct d_write : seq<directive_word<kw_write>, must<paren_open>, must<declared_name>, star<opt<comma>, write_item>,
+                     opt<comma>, must<paren_close>> {};
+
 struct d_debug : seq<directive_word<kw_debug>, must<expr_any>> {};
 struct d_warning : seq<directive_word<kw_warning>, must<expr_any>> {};
 struct d_error : seq<directive_word<kw_error>, must<expr_any>> {};
@@ -394,7 +422,7 @@ struct d_default : seq<directive_word<default_word>, must<brace_open>, block_bod
 
 struct directive_body : sor<d_declare, d_local, d_undef, d_include, d_version, d_ifdef, d_ifndef, d_if,
                             d_switch, d_break, d_while, d_for, d_macro, d_debug, d_warning, d_error,
-                            d_default> {};
+                            d_default, d_fopen, d_fclose, d_read, d_write> {};
 /// Guarded by the nesting limit: `#if` inside `#if` recurses.
 struct directive : seq<hash, directive_body> {};
 

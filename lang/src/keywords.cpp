@@ -66,7 +66,8 @@ struct Group {
 constexpr Group kGroups[] = {
     {"Directives", WordKind::Directive, KeywordStatus::Works, "",
      "declare local undef include if ifdef ifndef elseif else end switch case range break while for macro "
-     "debug warning error default"},
+     "debug warning error"},
+    {"Directives", WordKind::Statement, KeywordStatus::Works, "also written without '#' (older scenes)", "default"},
     {"Directives", WordKind::Directive, KeywordStatus::Works,
      "files only in the scene's folder or the output folder",
      "fopen fclose read write append"},

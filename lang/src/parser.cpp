@@ -32,7 +32,8 @@ struct selector
               g::elseif_clause, g::else_clause, g::case_clause, g::range_clause, g::switch_else,
               g::macro_body, g::block_body, g::bracket_body, g::directive, g::index_access,
               g::array_literal, g::array_initialiser, g::function_block, g::layered_texture,
-              g::texture_layer>,
+              g::texture_layer, g::function_keyword, g::directive_value, g::d_fopen, g::d_fclose,
+              g::d_read, g::d_write, g::open_mode>,
           pt::fold_one::on<g::unary, g::product, g::sum, g::comparison<false>, g::comparison<true>,
                            g::conjunction<false>, g::conjunction<true>, g::disjunction<false>,
                            g::disjunction<true>, g::conditional<false>, g::conditional<true>,
@@ -75,7 +76,8 @@ class Converter {
            n.is_type<g::d_ifdef>() || n.is_type<g::d_ifndef>() || n.is_type<g::d_switch>() ||
            n.is_type<g::d_break>() || n.is_type<g::d_while>() || n.is_type<g::d_for>() ||
            n.is_type<g::d_macro>() || n.is_type<g::d_debug>() || n.is_type<g::d_warning>() ||
-           n.is_type<g::d_error>() || n.is_type<g::d_default>();
+           n.is_type<g::d_error>() || n.is_type<g::d_default>() || n.is_type<g::d_fopen>() ||
+           n.is_type<g::d_fclose>() || n.is_type<g::d_read>() || n.is_type<g::d_write>();
   }
 
  private:
@@ -105,10 +107,13 @@ class Converter {
       std::size_t i = 0;
       for (; i < n.children.size() && (n.children[i]->is_type<g::identifier>() || n.children[i]->is_type<g::constant_word>()); ++i)
         it.params.push_back(n.children[i]->string());
+      // A height_field resolution: the expressions before the body.
+      for (; i < n.children.size() && !is_item(*n.children[i]); ++i) it.args.push_back(expr(*n.children[i]));
       it.items = items(n, i);
     } else if (n.is_type<g::keyword_item>()) {
       it.kind = ast::Item::Kind::Keyword;
       it.keyword = n.children.at(0)->string();
+      if (n.children.at(0)->is_type<g::function_keyword>()) it.keyword = n.children[0]->children.at(0)->string();
       for (std::size_t i = 1; i < n.children.size(); ++i) it.args.push_back(expr(*n.children[i]));
       it.after = end_of(n);
       it.found = g::describe_token(n.m_end.data, input_.text.data() + input_.text.size());
@@ -180,9 +185,11 @@ class Converter {
     } else if (n.is_type<g::d_ifdef>() || n.is_type<g::d_ifndef>()) {
       d.kind = n.is_type<g::d_ifdef>() ? K::Ifdef : K::Ifndef;
       d.name = name(0);
+      std::size_t i = 1;
+      for (; i < ch.size() && !is_item(*ch[i]) && !ch[i]->is_type<g::else_clause>(); ++i) d.indices.push_back(expr(*ch[i]));
       ast::Clause first;
       first.where = d.where;
-      std::size_t i = take_items(n, 1, first.items);
+      i = take_items(n, i, first.items);
       d.clauses.push_back(std::move(first));
       if (i < ch.size()) d.clauses.push_back(clause(*ch[i], ast::Clause::Kind::Else, 0));
     } else if (n.is_type<g::d_switch>()) {
@@ -217,6 +224,22 @@ class Converter {
       d.body.line = body.m_begin.line;
       d.body.column = body.m_begin.column;
       d.body_where = where(body);
+    } else if (n.is_type<g::d_fopen>()) {
+      d.kind = K::Fopen;
+      d.name = name(0);
+      d.exprs.push_back(expr(*ch.at(1)));
+      d.params.push_back(trim_word(ch.at(2)->string()));
+    } else if (n.is_type<g::d_fclose>()) {
+      d.kind = K::Fclose;
+      d.name = name(0);
+    } else if (n.is_type<g::d_read>()) {
+      d.kind = K::Read;
+      d.name = name(0);
+      for (std::size_t i = 1; i < ch.size(); ++i) d.params.push_back(ch[i]->string());
+    } else if (n.is_type<g::d_write>()) {
+      d.kind = K::Write;
+      d.name = name(0);
+      for (std::size_t i = 1; i < ch.size(); ++i) d.exprs.push_back(expr(*ch[i]));
     } else if (n.is_type<g::d_default>()) {
       d.kind = K::Default;
       take_items(n, 0, d.items);
@@ -313,6 +336,9 @@ class Converter {
     } else if (n.is_type<g::array_initialiser>()) {
       e.kind = K::ArrayInit;
       for (const auto& c : ch) e.elements.push_back(expr(*c));
+    } else if (n.is_type<g::directive_value>()) {
+      e.kind = K::Block;
+      e.block = std::make_shared<const ast::Item>(item(*ch.at(0)));
     } else if (n.is_type<g::block>() || n.is_type<g::function_block>() || n.is_type<g::layered_texture>()) {
       e.kind = K::Block;
       e.block = std::make_shared<const ast::Item>(item(n));
@@ -340,6 +366,12 @@ class Converter {
     } else {
       e.operands.push_back(expr(n));
     }
+  }
+
+  static std::string trim_word(const std::string& s) {
+    std::size_t n = 0;
+    while (n < s.size() && (std::isalnum(static_cast<unsigned char>(s[n])) || s[n] == '_')) ++n;
+    return s.substr(0, n);
   }
 
   /// The operator of an operator node (whose text runs on over whitespace).

@@ -442,6 +442,7 @@ void SceneBuilder::add(const EItem& item) {
     return;
   }
   if (k == "global_settings") { global_settings(item); return; }
+  if (k == "default") { set_default(item); return; }  // `default {...}` without '#', as older scenes write it
   if (k == "pigment" || k == "finish" || k == "texture" || k == "transform")
     reporter_.fail(item.where, "'" + k + "' must be inside an object (or declared)");
   auto v = value_of(item);

@@ -12,6 +12,7 @@ description::Camera SceneBuilder::camera(const EItem& block) {
   cam.projection.keyword = "perspective";
   cam.projection.where = block.where;
   const PluginDeclaration* decl = plugins_ ? plugins_->find(VM_PLUGIN_CAMERA, "perspective") : nullptr;
+  bool other_type = false;
   for (const auto& item : block.children) {
     if (item.kind == EItem::Kind::Value) {
       if (const auto* c = std::get_if<CameraValue>(&item.args[0])) {
@@ -29,21 +30,29 @@ description::Camera SceneBuilder::camera(const EItem& block) {
         decl = type;
         continue;
       }
-      if (k == "orthographic" || k == "fisheye" || k == "ultra_wide_angle" || k == "omnimax" ||
-          k == "panoramic" || k == "spherical" || k == "cylinder")
-      {
-        reporter_.unsupported("camera type '" + k + "' (rendered as perspective)", item.where);
-        continue;
-      }
+    }
+    if (k == "orthographic" || k == "fisheye" || k == "ultra_wide_angle" || k == "omnimax" || k == "panoramic" ||
+        k == "spherical" || k == "cylinder" || k == "mesh_camera") {
+      // A camera type no plugin provides: rendered as the default
+      // perspective camera, without the other type's parameters.
+      reporter_.unsupported("camera type '" + k + "' (rendered as perspective)", item.where);
+      other_type = true;
+      continue;
     }
     if (auto m = transform_item(item)) { cam.transform = *m * cam.transform; continue; }
+    if (other_type || item.kind == EItem::Kind::Block) {
+      if (item.kind == EItem::Kind::Block) reporter_.unsupported("camera '" + k + "'", item.where);
+      continue;
+    }
     if (decl) {
       if (const ParameterDeclaration* p = decl->find(k); p && !p->positional && item.kind == EItem::Kind::Keyword) {
         add_parameter(cam.projection, parameter(*p, cam.projection.keyword, item));
         continue;
       }
-      reporter_.fail(item.where, "camera '" + cam.projection.keyword + "' does not accept '" + k + "'; it accepts " +
-                                     accepted(*decl, false) + ", and transformations");
+      // Focal blur, camera normal, ...: POV-Ray camera items the plugin
+      // does not take are not rendered yet.
+      reporter_.unsupported("camera '" + k + "'", item.where);
+      continue;
     }
     if (item.kind == EItem::Kind::Keyword && !item.args.empty()) {
       add_parameter(cam.projection, Parameter{k, untyped(item.args[0]), item.where, true});

@@ -19,6 +19,7 @@ std::string type_name(const Value& v) {
     std::string operator()(const FunctionValue&) const { return "a function"; }
     std::string operator()(const SplineValue&) const { return "a spline"; }
     std::string operator()(const ArrayValue&) const { return "an array"; }
+    std::string operator()(const FileValue&) const { return "a file"; }
   };
   return std::visit(Namer{}, v);
 }

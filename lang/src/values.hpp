@@ -74,6 +74,11 @@ struct SplineValue {
   SourceLocation where;
 };
 
+/// A file opened by #fopen (its index in the evaluator's open files).
+struct FileValue {
+  int id = -1;
+};
+
 struct ArrayData;
 /// `array[N][M] { ... }`: elements in row-major order; an element may be
 /// unset. Shared until written (copy on write), so copies are cheap.
@@ -84,7 +89,7 @@ struct ArrayValue {
 
 using Value = std::variant<double, Vector, Color5, std::string, PigmentValue, FinishValue, TextureValue,
                            ObjectValue, TransformValue, CameraValue, LightValue, BlockValue, FunctionValue,
-                           SplineValue, ArrayValue>;
+                           SplineValue, ArrayValue, FileValue>;
 
 struct ArrayData {
   std::vector<std::optional<Value>> elements;

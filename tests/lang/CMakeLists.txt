@@ -2,3 +2,10 @@ vermeer_add_test(vermeer_lang_tests
   SOURCES grammar_test.cpp evaluator_test.cpp scene_test.cpp errors_test.cpp
   LIBS vermeer::lang taocpp::pegtl)
 target_include_directories(vermeer_lang_tests PRIVATE ${PROJECT_SOURCE_DIR}/lang/src)
+
+# The corpus: POV-Ray's include files and example scenes (Debian's
+# povray-includes and povray-examples), with the real plugins' declarations.
+vermeer_add_test(vermeer_lang_corpus_tests
+  SOURCES corpus_test.cpp
+  LIBS vermeer::lang vermeer::kernel)
+add_dependencies(vermeer_lang_corpus_tests vermeer_plugins)

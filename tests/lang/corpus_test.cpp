@@ -1,0 +1,157 @@
+// The language against real POV-Ray files: every include file of Debian's
+// povray-includes evaluates, and the scenes of Debian's povray-examples
+// load without a language error (parse or evaluation), at least as many as
+// the floor below. Objects and textures the renderer does not draw yet are
+// warnings, not errors, so what is counted is the language alone.
+//
+// VERMEER_WRITE_CORPUS_REPORT=1 rewrites docs/language-corpus.md with the
+// figure and the list of failures.
+
+#include <vermeer/kernel/plugin_registry.hpp>
+#include <vermeer/lang/load.hpp>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <thread>
+
+namespace vermeer::lang::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kIncludes = "/usr/share/povray-3.7/include";
+const fs::path kExamples = "/usr/share/doc/povray/examples";
+
+/// Scenes of povray-examples that load without a language error. Raise it
+/// when failures are fixed; it must never fall.
+constexpr std::size_t kFloor = 380;
+
+const PluginCatalog& real_catalog() {
+  static PluginRegistry registry;
+  static const bool loaded = [] {
+    registry.load_directory(VERMEER_PLUGIN_BUILD_DIR);
+    return true;
+  }();
+  (void)loaded;
+  return registry.catalog();
+}
+
+LoadOptions corpus_options(const fs::path& output) {
+  LoadOptions o;
+  o.plugins = &real_catalog();
+  o.library_paths.push_back(default_library_path());
+  o.console = [](const std::string&) {};
+  o.output_folder = output;
+  return o;
+}
+
+std::string first_error(const LoadResult& r) {
+  for (const auto& d : r.diagnostics)
+    if (d.severity == Severity::Error)
+      return d.where.file + ":" + std::to_string(d.where.line) + ":" + std::to_string(d.where.column) + ": " + d.message;
+  return "(no diagnostic)";
+}
+
+std::vector<fs::path> files_under(const fs::path& root, const std::string& extension) {
+  std::vector<fs::path> out;
+  std::error_code ec;
+  for (auto it = fs::recursive_directory_iterator(root, ec); !ec && it != fs::recursive_directory_iterator(); it.increment(ec))
+    if (it->is_regular_file() && it->path().extension() == extension) out.push_back(it->path());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+fs::path scratch_folder(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() / ("vermeer-corpus-" + name + "-" + std::to_string(::getpid()));
+  fs::create_directories(p);
+  return p;
+}
+
+TEST(Corpus, EveryIncludeFileEvaluates) {
+  if (!fs::exists(kIncludes)) GTEST_SKIP() << "povray-includes is not installed";
+  const fs::path out = scratch_folder("inc");
+  const LoadOptions o = corpus_options(out);
+  std::size_t count = 0, need_prelude = 0;
+  for (const auto& inc : files_under(kIncludes, ".inc")) {
+    ++count;
+    const std::string name = inc.filename().string();
+    LoadResult r = load_scene_text("#include \"" + name + "\"\n", "check-" + name + ".pov", o);
+    if (r.ok()) continue;
+    // A few include files use names from colors.inc or shapes.inc without
+    // including them; they are evaluated after those two, as scenes do.
+    ++need_prelude;
+    r = load_scene_text("#include \"colors.inc\"\n#include \"shapes.inc\"\n#include \"" + name + "\"\n",
+                        "check-" + name + ".pov", o);
+    EXPECT_TRUE(r.ok()) << name << ": " << first_error(r);
+  }
+  EXPECT_GE(count, 39u);
+  EXPECT_LE(need_prelude, 8u);
+  fs::remove_all(out);
+}
+
+TEST(Corpus, ExampleScenesLoadWithoutLanguageErrors) {
+  if (!fs::exists(kExamples)) GTEST_SKIP() << "povray-examples is not installed";
+  const auto scenes = files_under(kExamples, ".pov");
+  ASSERT_GE(scenes.size(), 396u);
+  const fs::path out = scratch_folder("scenes");
+  const LoadOptions o = corpus_options(out);
+  std::vector<std::string> failures(scenes.size());
+  std::vector<double> seconds(scenes.size());
+  std::atomic<std::size_t> next{0};
+  auto work = [&] {
+    for (std::size_t i = next++; i < scenes.size(); i = next++) {
+      const auto start = std::chrono::steady_clock::now();
+      const LoadResult r = load_scene(scenes[i], o);
+      seconds[i] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      if (!r.ok()) failures[i] = first_error(r);
+    }
+  };
+  // Two loads at a time: the machine has two cores.
+  std::thread helper(work);
+  work();
+  helper.join();
+  fs::remove_all(out);
+
+  std::size_t ok = 0;
+  std::string list;
+  for (std::size_t i = 0; i < scenes.size(); ++i) {
+    if (failures[i].empty()) { ++ok; continue; }
+    std::string rel = fs::relative(scenes[i], kExamples).string();
+    std::string message = failures[i];
+    if (message.rfind(kExamples.string(), 0) == 0) message = message.substr(kExamples.string().size() + 1);
+    list += "| " + rel + " | `" + message + "` |\n";
+  }
+  const double percent = 100.0 * static_cast<double>(ok) / static_cast<double>(scenes.size());
+  std::printf("corpus: %zu of %zu scenes load without a language error (%.1f%%)\n", ok, scenes.size(), percent);
+  if (const char* w = std::getenv("VERMEER_WRITE_CORPUS_REPORT"); w && std::string(w) == "1") {
+    std::ofstream doc(fs::path(VERMEER_SOURCE_DIR) / "docs" / "language-corpus.md");
+    char figure[160];
+    std::snprintf(figure, sizeof figure, "**%zu of %zu scenes (%.1f%%)** load without a language error.", ok,
+                  scenes.size(), percent);
+    doc << "# The language against POV-Ray's example scenes\n\n"
+        << "Every scene of Debian's povray-examples (`" << kExamples.string() << "`) loaded with\n"
+        << "`lang::load_scene` and the built-in plugins' declarations, as `vermeer check` does.\n"
+        << "What the renderer does not draw yet is a warning; only language errors count here.\n\n"
+        << figure << "\n\n"
+        << "Generated by `VERMEER_WRITE_CORPUS_REPORT=1 build/tests/lang/vermeer_lang_corpus_tests`;\n"
+        << "the test fails if the figure falls below its floor (" << kFloor << ").\n\n"
+        << "## Scenes that fail\n\n| scene | first error |\n| --- | --- |\n"
+        << list;
+  }
+  for (std::size_t i = 0; i < scenes.size(); ++i)
+    if (!failures[i].empty()) std::printf("  %s\n", failures[i].c_str());
+  EXPECT_GE(ok, kFloor) << "fewer example scenes load than before";
+  double total = 0;
+  for (double s : seconds) total += s;
+  std::printf("corpus: %.1f s of loading in all\n", total);
+}
+
+}  // namespace
+}  // namespace vermeer::lang::test
