@@ -5,6 +5,7 @@ add_library(vermeer_cli_lib STATIC
   progress.cpp
   statistics.cpp
   error_report.cpp
+  geometry_queries.cpp
   compare/image_metrics.cpp)
 target_include_directories(vermeer_cli_lib PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(vermeer_cli_lib PUBLIC vermeer::kernel vermeer::lang nlohmann_json::nlohmann_json

@@ -1,5 +1,7 @@
 #include "pipeline.hpp"
 
+#include "geometry_queries.hpp"
+
 #include "error_report.hpp"
 #include "progress.hpp"
 #include "statistics.hpp"
@@ -63,6 +65,9 @@ lang::LoadOptions load_options(const RenderRequest& request, const PluginCatalog
   options.plugins = &catalog;
   options.image_width = request.width;
   options.image_height = request.height;
+  // #write may write beside the image (and #read read back from there).
+  if (request.write_output) options.output_folder = output_path(request).parent_path();
+  if (options.output_folder.empty()) options.output_folder = std::filesystem::current_path();
   return options;
 }
 
@@ -108,7 +113,10 @@ int run_pipeline(const RenderRequest& request, PipelineMode mode, const Pipeline
   }
 
   const auto parse_start = Clock::now();
-  lang::LoadResult loaded = lang::load_scene(request.input, load_options(request, registry.catalog()));
+  const KernelGeometryQueries geometry(registry);
+  lang::LoadOptions load = load_options(request, registry.catalog());
+  load.geometry = &geometry;
+  lang::LoadResult loaded = lang::load_scene(request.input, load);
   stats.parse_seconds = seconds_since(parse_start);
   print_diagnostics(loaded);
   if (!loaded.ok()) return kExitSceneError;

@@ -235,13 +235,27 @@ Value Evaluator::geometry_query(const ast::Expr& e) {
     out.c = {v.x, v.y, v.z, 0, 0};
     return Value{out};
   };
-  if (f == "inside") return options_.geometry->inside(parts, vec3(1)) ? 1.0 : 0.0;
+  // The renderer may reject an object (a plugin's parameter check): its
+  // message, at this call.
+  auto guarded = [&](auto&& query) {
+    try {
+      return query();
+    } catch (const EvalFailure&) {
+      throw;
+    } catch (const std::exception& x) {
+      reporter_.fail(e.where, "'" + f + "': " + x.what());
+    }
+  };
+  if (f == "inside") {
+    const Vec3 p = vec3(1);
+    return guarded([&] { return options_.geometry->inside(parts, p); }) ? 1.0 : 0.0;
+  }
   if (f == "min_extent" || f == "max_extent") {
-    const auto [lo, hi] = options_.geometry->bounds(parts);
+    const auto [lo, hi] = guarded([&] { return options_.geometry->bounds(parts); });
     return vector3(f == "min_extent" ? lo : hi);
   }
   const Vec3 origin = vec3(1), direction = vec3(2);
-  const auto hit = options_.geometry->trace(parts, origin, direction);
+  const auto hit = guarded([&] { return options_.geometry->trace(parts, origin, direction); });
   // A miss gives <0,0,0> and a zero normal.
   const GeometryHit h = hit ? *hit : GeometryHit{};
   if (args.size() == 4) {

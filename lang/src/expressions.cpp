@@ -123,10 +123,19 @@ Value Evaluator::constant(const ast::Expr& e) {
   if (w == "pi") return kPi;
   if (w == "true" || w == "yes" || w == "on") return 1.0;
   if (w == "false" || w == "no" || w == "off") return 0.0;
-  if (w == "clock" || w == "initial_clock" || w == "final_clock") return options_.clock;
-  if (w == "clock_delta") return 0.0;
-  if (w == "clock_on") return 0.0;
-  if (w == "initial_frame" || w == "final_frame" || w == "frame_number") return 0.0;
+  const LoadOptions& o = options_;
+  if (w == "clock") return o.clock;
+  if (w == "initial_clock") return o.initial_clock;
+  if (w == "final_clock") return o.final_clock;
+  if (w == "clock_delta") {
+    // The clock step between frames ("clock_delta").
+    const int frames = o.final_frame - o.initial_frame;
+    return o.clock_on && frames > 0 ? (o.final_clock - o.initial_clock) / frames : 0.0;
+  }
+  if (w == "clock_on") return o.clock_on ? 1.0 : 0.0;
+  if (w == "initial_frame") return static_cast<double>(o.initial_frame);
+  if (w == "final_frame") return static_cast<double>(o.final_frame);
+  if (w == "frame_number") return static_cast<double>(o.frame_number);
   if (w == "image_width") return static_cast<double>(options_.image_width);
   if (w == "image_height") return static_cast<double>(options_.image_height);
   if (w == "version") return version_;

@@ -7,5 +7,5 @@ target_include_directories(vermeer_lang_tests PRIVATE ${PROJECT_SOURCE_DIR}/lang
 # povray-includes and povray-examples), with the real plugins' declarations.
 vermeer_add_test(vermeer_lang_corpus_tests
   SOURCES corpus_test.cpp
-  LIBS vermeer::lang vermeer::kernel)
+  LIBS vermeer::lang vermeer::kernel vermeer_cli_lib)
 add_dependencies(vermeer_lang_corpus_tests vermeer_plugins)

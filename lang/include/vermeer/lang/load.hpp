@@ -56,6 +56,12 @@ struct LoadOptions {
   const PluginCatalog* plugins = nullptr;
   Limits limits;
   double clock = 0.0;
+  /// Animation (POV-Ray's Initial_Frame, Final_Frame, Initial_Clock,
+  /// Final_Clock): the frame being parsed and the range. Without an
+  /// animation clock_on is false and the frame numbers are 0.
+  int frame_number = 0, initial_frame = 0, final_frame = 0;
+  double initial_clock = 0.0, final_clock = 0.0;
+  bool clock_on = false;
   int image_width = 320, image_height = 240;  ///< for image_width / image_height
   /// Where #debug and #warning text goes; stderr when unset.
   std::function<void(const std::string&)> console;
