@@ -12,6 +12,7 @@ add_library(vermeer_lang STATIC
   src/keywords.cpp
   src/load.cpp
   src/parser.cpp
+  src/reference.cpp
   src/scene_builder.cpp
   src/scene_builder_camera_light.cpp
   src/scene_builder_textures.cpp
@@ -22,3 +23,8 @@ add_library(vermeer::lang ALIAS vermeer_lang)
 target_include_directories(vermeer_lang PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(vermeer_lang PUBLIC vermeer::sdk PRIVATE taocpp::pegtl Threads::Threads)
 vermeer_warnings(vermeer_lang)
+
+# Prints docs/language.md from the keyword table and the built-in plugins.
+add_executable(vermeer_language_reference tools/language_reference.cpp)
+target_link_libraries(vermeer_language_reference PRIVATE vermeer::lang vermeer::kernel)
+vermeer_warnings(vermeer_language_reference)
