@@ -44,6 +44,17 @@ int run_subcommands(int argc, char** argv, const PipelineContext& context) {
     command->add_option("--plugin-path", request.plugin_paths, "folder searched for plugins (repeatable)");
     command->add_option("--width", request.width, "image width in pixels")->check(CLI::PositiveNumber);
     command->add_option("--height", request.height, "image height in pixels")->check(CLI::PositiveNumber);
+    // The scene language's guards against runaway scenes (lang::Limits).
+    command->add_option("--max-include-depth", request.limits.include_depth, "#include files nested deeper than this are an error (default 64)")
+        ->check(CLI::PositiveNumber);
+    command->add_option("--max-macro-depth", request.limits.macro_depth, "macro calls nested deeper than this are an error (default 1000)")
+        ->check(CLI::PositiveNumber);
+    command->add_option("--max-loop-iterations", request.limits.loop_iterations,
+                        "a #while or #for loop running more often than this is an error (default 10000000)")
+        ->check(CLI::PositiveNumber);
+    command->add_option("--max-nesting", request.limits.nesting_depth,
+                        "braces, parentheses and directives nested deeper than this are an error (default 1000)")
+        ->check(CLI::PositiveNumber);
     command->allow_extras();
   };
 

@@ -62,6 +62,7 @@ lang::LoadOptions load_options(const RenderRequest& request, const PluginCatalog
   options.library_paths = request.library_paths;
   options.library_paths.push_back(lang::default_library_path());
   options.declares = request.declares;
+  options.limits = request.limits;
   options.plugins = &catalog;
   options.image_width = request.width;
   options.image_height = request.height;

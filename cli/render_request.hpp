@@ -2,6 +2,8 @@
 // Everything one render needs from the command line, whichever form it
 // was given in: POV-Ray's switches and .ini files, or `vermeer render`.
 
+#include <vermeer/lang/load.hpp>
+
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -31,6 +33,8 @@ struct RenderRequest {
   double file_gamma = 0.0;  ///< <= 0: sRGB
   bool quiet = false;
   std::optional<std::filesystem::path> stats_json;
+  /// --max-include-depth, --max-macro-depth, --max-loop-iterations, --max-nesting.
+  lang::Limits limits;
   /// Switches and ini settings that were understood but are not supported
   /// yet; each becomes a warning, never a silent no-op.
   std::vector<std::string> warnings;

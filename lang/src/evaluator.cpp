@@ -65,8 +65,12 @@ std::pair<std::size_t, std::string> Evaluator::resolve(const std::string& name) 
   // A reference points to a scope outside its own, so following them ends.
   while (true) {
     std::size_t found = std::string::npos;
-    for (std::size_t i = top; i-- > 0;)
-      if (scopes_[i].count(n)) { found = i; break; }
+    if (local_names_.count(n) == 0) {
+      if (scopes_.front().count(n)) found = 0;
+    } else {
+      for (std::size_t i = top; i-- > 0;)
+        if (scopes_[i].count(n)) { found = i; break; }
+    }
     if (found == std::string::npos) return {found, n};
     const Symbol& s = scopes_[found].at(n);
     const Ref* r = std::get_if<Ref>(&s);
@@ -95,12 +99,38 @@ void Evaluator::declare(const std::string& name, Symbol value, bool local) {
       const auto [scope, n] = resolve(name);
       if (scope != std::string::npos) { scopes_[scope][n] = std::move(value); return; }
     }
-    current[name] = std::move(value);
+    assign(scopes_.size() - 1, name, std::move(value));
     return;
   }
   const auto [scope, n] = resolve(name);
   if (scope != std::string::npos) { scopes_[scope][n] = std::move(value); return; }
   scopes_.front()[name] = std::move(value);
+}
+
+void Evaluator::assign(std::size_t scope, const std::string& name, Symbol value) {
+  auto [it, inserted] = scopes_[scope].insert_or_assign(name, std::move(value));
+  (void)it;
+  if (inserted && scope > 0) ++local_names_[name];
+}
+
+void Evaluator::push_scope(std::unordered_map<std::string, Symbol> scope) {
+  for (const auto& entry : scope) ++local_names_[entry.first];
+  scopes_.push_back(std::move(scope));
+}
+
+void Evaluator::pop_scope() {
+  for (const auto& entry : scopes_.back())
+    if (--local_names_[entry.first] == 0) local_names_.erase(entry.first);
+  scopes_.pop_back();
+}
+
+void Evaluator::undefine(const std::string& name) {
+  for (std::size_t i = scopes_.size(); i-- > 0;) {
+    if (scopes_[i].erase(name)) {
+      if (i > 0 && --local_names_[name] == 0) local_names_.erase(name);
+      return;
+    }
+  }
 }
 
 void Evaluator::console(const std::string& text) {
@@ -233,11 +263,9 @@ Evaluator::Flow Evaluator::run_directive(const ast::Directive& d, Sink& sink) {
       declare(d.name, std::move(value), d.kind == K::Local);
       return Flow::Normal;
     }
-    case K::Undef: {
-      for (auto it = scopes_.rbegin(); it != scopes_.rend(); ++it)
-        if (it->erase(d.name)) break;
+    case K::Undef:
+      undefine(d.name);
       return Flow::Normal;
-    }
     case K::Include:
       include(d, sink);
       return Flow::Normal;
@@ -387,13 +415,13 @@ void Evaluator::include(const ast::Directive& d, Sink& sink) {
   const auto items = parse_span(file, 0, files_.at(file).text.size(), 1, 1);
   // An include file's #local identifiers are its own.
   reporter_.stack.push_back({"included from here", d.where});
-  scopes_.emplace_back();
+  push_scope({});
   folders_.push_back(found->parent_path());
   ++include_depth_;
   run_items(*items, sink);
   --include_depth_;
   folders_.pop_back();
-  scopes_.pop_back();
+  pop_scope();
   reporter_.stack.pop_back();
 }
 
@@ -422,11 +450,11 @@ void Evaluator::invoke(const Macro& m, const ast::Expr& call, Sink& sink) {
   }
   const auto body = parse_span(m.body.file, m.body.begin, m.body.end, m.body.line, m.body.column);
   reporter_.stack.push_back({"in macro '" + m.name + "' called from here", call.where});
-  scopes_.push_back(std::move(params));
+  push_scope(std::move(params));
   ++macro_depth_;
   run_items(*body, sink);
   --macro_depth_;
-  scopes_.pop_back();
+  pop_scope();
   reporter_.stack.pop_back();
 }
 

@@ -108,6 +108,12 @@ class Evaluator {
   /// scope == npos when undeclared.
   std::pair<std::size_t, std::string> resolve(const std::string& name) const;
   void declare(const std::string& name, Symbol value, bool local);
+  /// Scope bookkeeping: how many non-global scopes hold each name, so a
+  /// global name is found without searching a deep macro recursion's scopes.
+  void assign(std::size_t scope, const std::string& name, Symbol value);
+  void push_scope(std::unordered_map<std::string, Symbol> scope);
+  void pop_scope();
+  void undefine(const std::string& name);
   bool truth(const ast::Expr& e);
   std::string eval_string(const ast::Expr& e, const char* what);
   void console(const std::string& text);
@@ -120,6 +126,7 @@ class Evaluator {
 
   /// [0] is global; a deque, so pushing a scope moves no symbol.
   std::deque<std::unordered_map<std::string, Symbol>> scopes_;
+  std::unordered_map<std::string, int> local_names_;
   /// Parameters of the user functions being evaluated, innermost last.
   std::vector<std::unordered_map<std::string, double>> function_frames_;
   std::map<std::tuple<int, std::size_t, std::size_t>, std::shared_ptr<const ast::ItemList>> parsed_;

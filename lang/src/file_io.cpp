@@ -95,8 +95,7 @@ void Evaluator::fclose(const ast::Directive& d) {
   // Closing a file that reached its end (and so is undefined) is fine.
   if (!v) return;
   if (const FileValue* f = std::get_if<FileValue>(v)) files_open_.erase(f->id);
-  for (auto it = scopes_.rbegin(); it != scopes_.rend(); ++it)
-    if (it->erase(d.name)) break;
+  undefine(d.name);
 }
 
 void Evaluator::write(const ast::Directive& d) {

@@ -42,15 +42,26 @@ LoadResult load(std::string text, const std::string& name, const std::filesystem
   return result;
 }
 
-/// Runs `work` on a thread with a large stack. Nesting is bounded by the
-/// limits, but the bound times the parser's frames per level can exceed a
-/// default 8 MiB stack; 512 MiB of address space (touched only as used)
-/// makes every limit safe.
+/// The stack a load needs for its limits: recursion the scene drives is
+/// bounded by them, and each level of nesting, macro call or include costs
+/// at most this much stack (measured with room to spare). Address space
+/// is only touched as used.
+std::size_t stack_for(const Limits& l) {
+  const double bytes = 256.0 * (1 << 20) + 4096.0 * l.nesting_depth + 16384.0 * l.macro_depth +
+                       65536.0 * l.include_depth;
+  return static_cast<std::size_t>(bytes);
+}
+
+/// The most stack a load may ask for; limits that need more are refused.
+constexpr std::size_t kMaxStack = std::size_t{16} << 30;
+
+/// Runs `work` on a thread with the stack the limits need, so no limit
+/// the command line allows can overflow it.
 template <class Work>
-void run_with_large_stack(Work& work) {
+bool run_with_large_stack(Work& work, std::size_t stack) {
   pthread_attr_t attr;
   pthread_attr_init(&attr);
-  pthread_attr_setstacksize(&attr, std::size_t{512} << 20);
+  pthread_attr_setstacksize(&attr, stack);
   pthread_t thread;
   auto entry = [](void* p) -> void* {
     (*static_cast<Work*>(p))();
@@ -58,18 +69,30 @@ void run_with_large_stack(Work& work) {
   };
   const int rc = pthread_create(&thread, &attr, entry, &work);
   pthread_attr_destroy(&attr);
-  if (rc != 0) {
-    work();  // no thread: run here
-    return;
-  }
+  // No thread with that stack: refuse rather than risk a smaller one.
+  if (rc != 0) return false;
   pthread_join(thread, nullptr);
+  return true;
 }
 
 LoadResult load_on_large_stack(std::string text, const std::string& name, const std::filesystem::path& path,
                                const LoadOptions& options) {
   LoadResult result;
+  const std::size_t stack = stack_for(options.limits);
+  if (stack > kMaxStack) {
+    Diagnostic d;
+    d.message = "the limits asked for (nesting, macro depth, include depth) need more than 16 GiB of stack; lower them";
+    d.where.file = name;
+    result.diagnostics.push_back(d);
+    return result;
+  }
   auto work = [&] { result = load(std::move(text), name, path, options); };
-  run_with_large_stack(work);
+  if (!run_with_large_stack(work, stack)) {
+    Diagnostic d;
+    d.message = "cannot start the parser with a " + std::to_string(stack >> 20) + " MiB stack; lower the limits";
+    d.where.file = name;
+    result.diagnostics.push_back(d);
+  }
   return result;
 }
 

@@ -44,7 +44,19 @@ class Reporter {
     d.message = message;
     d.where = where;
     d.source_line = files_.line_text(where.file, where.line);
-    for (auto it = stack.rbegin(); it != stack.rend(); ++it) d.stack.push_back(*it);
+    // A runaway recursion has a stack of thousands of calls: the ten
+    // innermost and the ten outermost tell the story.
+    constexpr std::size_t kShown = 10;
+    std::size_t i = 0;
+    for (auto it = stack.rbegin(); it != stack.rend(); ++it, ++i) {
+      if (stack.size() > 2 * kShown && i == kShown) {
+        d.stack.push_back({"... " + std::to_string(stack.size() - 2 * kShown) + " more calls ...", it->where});
+        it += static_cast<long>(stack.size() - 2 * kShown - 1);
+        i += stack.size() - 2 * kShown - 1;
+        continue;
+      }
+      d.stack.push_back(*it);
+    }
     return d;
   }
 

@@ -120,7 +120,9 @@ TEST(Errors, SelfIncludingFile) {
   LoadResult r = load_scene(self, options());
   const Diagnostic d = error_of(r);
   EXPECT_EQ(d.message, "includes nested deeper than 64 levels (does 'self.inc' include itself?)");
-  EXPECT_EQ(d.stack.size(), 64u);
+  // The ten innermost and ten outermost includes, and how many between.
+  ASSERT_EQ(d.stack.size(), 21u);
+  EXPECT_EQ(d.stack[10].what, "... 44 more calls ...");
 }
 
 TEST(Errors, RunawayMacroRecursion) {
@@ -129,9 +131,22 @@ TEST(Errors, RunawayMacroRecursion) {
   EXPECT_EQ(d.message, "macros nested deeper than 1000 calls (runaway recursion in 'M'?)");
   EXPECT_EQ(d.where.line, 1);
   EXPECT_EQ(d.where.column, 13);
-  ASSERT_EQ(d.stack.size(), 1000u);
+  ASSERT_EQ(d.stack.size(), 21u);
+  EXPECT_EQ(d.stack[10].what, "... 980 more calls ...");
   EXPECT_EQ(d.stack.back().what, "in macro 'M' called from here");
   EXPECT_EQ(d.stack.back().where.line, 2);
+}
+
+TEST(Errors, RaisedLimitsDoNotOverflowTheStack) {
+  // 300,000 nested macro calls: an error at the default limit, and fine
+  // once the limit is raised (the parser thread's stack grows with it).
+  const std::string scene = "#macro R(N) #if (N > 0) R(N-1) #end #end\nR(300000)";
+  EXPECT_EQ(error_of(load(scene)).message, "macros nested deeper than 1000 calls (runaway recursion in 'R'?)");
+  LoadOptions o = options();
+  o.limits.macro_depth = 400000;
+  EXPECT_TRUE(load(scene, o).ok());
+  o.limits.macro_depth = 100'000'000;
+  EXPECT_NE(error_of(load(scene, o)).message.find("need more than 16 GiB of stack"), std::string::npos);
 }
 
 TEST(Errors, EndlessWhile) {
