@@ -9,3 +9,8 @@ vermeer_warnings(bench_kernel)
 add_executable(bench_parse bench_parse.cpp)
 target_link_libraries(bench_parse PRIVATE vermeer::lang benchmark::benchmark)
 vermeer_warnings(bench_parse)
+
+# Parse time of scene files, against POV-Ray's in parse_vs_povray.sh.
+add_executable(bench_parse_file parse_file.cpp)
+target_link_libraries(bench_parse_file PRIVATE vermeer::lang)
+vermeer_warnings(bench_parse_file)

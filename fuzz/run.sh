@@ -1,0 +1,11 @@
+#!/bin/bash
+# fuzz/run.sh BUILD_DIR SECONDS: fuzz the language, seeded from POV-Ray's
+# example scenes and include files (Debian's povray-examples, povray-includes).
+set -e
+build=${1:-build-fuzz}; seconds=${2:-300}
+corpus=$build/corpus; mkdir -p "$corpus" "$build/crashes" /tmp/vermeer-fuzz-out
+if [ -z "$(ls -A "$corpus")" ]; then
+  find /usr/share/doc/povray/examples -name '*.pov' -size -64k -exec cp {} "$corpus/" \; 2>/dev/null || true
+fi
+exec "$build/fuzz_lang" "$corpus" -max_total_time="$seconds" -max_len=65536 -timeout=20 -rss_limit_mb=4096 \
+  -artifact_prefix="$build/crashes/" -dict=fuzz/pov.dict
