@@ -104,6 +104,45 @@ void apply_ini(const fs::path& scene, LoadOptions& o) {
   }
 }
 
+TEST(GeometryQueries, TraceInsideAndExtentsOverTheKernel) {
+  // trace, inside, min_extent and max_extent answered by the real sphere
+  // plugin through the command line's adapter.
+  const fs::path out = scratch_folder("geometry");
+  const LoadOptions o = corpus_options(out);
+  const LoadResult r = load_scene_text(
+      "#declare S = sphere { 0, 1 scale 2 translate x * 3 }\n"
+      "#declare P = trace(S, <3, 0, -10>, z, N);\n"
+      "#declare Miss = trace(S, <3, 5, -10>, z, M);\n"
+      "sphere { P, vlength(N) }\n"
+      "sphere { N + Miss + M, 1 }\n"
+      "sphere { max_extent(S), 1 + inside(S, <3, 0, 0>) - inside(S, <0, 0, 0>) }\n"
+      "sphere { min_extent(S), 1 }\n",
+      "geometry.pov", o);
+  ASSERT_TRUE(r.ok()) << (r.diagnostics.empty() ? "" : r.diagnostics.front().message);
+  const auto& objects = r.scene->objects;
+  ASSERT_EQ(objects.size(), 4u);
+  auto center = [&](std::size_t i) {
+    for (const auto& p : objects[i].shape.parameters)
+      if (p.name == "center") return std::get<Vec3>(p.value);
+    return Vec3(-99.0);
+  };
+  auto radius = [&](std::size_t i) {
+    for (const auto& p : objects[i].shape.parameters)
+      if (p.name == "radius") return std::get<double>(p.value);
+    return -99.0;
+  };
+  EXPECT_NEAR(center(0).x, 3.0, 1e-9);
+  EXPECT_NEAR(center(0).z, -2.0, 1e-9);  // the near side of the scaled sphere
+  EXPECT_NEAR(radius(0), 1.0, 1e-9);     // the normal is a unit vector
+  // The normal points back at the ray; a miss gives zero vectors.
+  EXPECT_NEAR(center(1).z, -1.0, 1e-9);
+  EXPECT_NEAR(center(2).x, 5.0, 1e-9);
+  EXPECT_NEAR(center(2).y, 2.0, 1e-9);
+  EXPECT_NEAR(radius(2), 2.0, 1e-12);
+  EXPECT_NEAR(center(3).x, 1.0, 1e-9);
+  fs::remove_all(out);
+}
+
 TEST(Corpus, EveryIncludeFileEvaluates) {
   if (!fs::exists(kIncludes)) GTEST_SKIP() << "povray-includes is not installed";
   const fs::path out = scratch_folder("inc");
