@@ -57,7 +57,7 @@ struct SourceSpan {
 struct Directive;
 
 struct Item {
-  enum class Kind { Block, Keyword, Value, Bracket, Directive };
+  enum class Kind { Block, Keyword, Value, Bracket, Directive, Literals };
   Kind kind = Kind::Value;
   SourceLocation where;
   std::string keyword;       ///< Block, Keyword
@@ -68,6 +68,12 @@ struct Item {
   std::string found;
   std::shared_ptr<const Directive> directive;
   std::vector<std::string> params;  ///< Block `function (a, b) {...}`
+  /// Literals: a run of literal numbers and vectors, flat; `sizes` gives
+  /// each one's component count (1 for a float) and `positions` its line
+  /// and column.
+  std::vector<double> numbers;
+  std::vector<unsigned char> sizes;
+  std::vector<std::pair<int, int>> positions;
 };
 
 using ItemList = std::vector<Item>;

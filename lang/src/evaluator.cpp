@@ -237,6 +237,25 @@ Evaluator::Flow Evaluator::run_item(const ast::Item& item, Sink& sink) {
     }
     case ast::Item::Kind::Directive:
       return run_directive(*item.directive, sink);
+    case ast::Item::Kind::Literals: {
+      std::size_t k = 0;
+      for (std::size_t i = 0; i < item.sizes.size(); ++i) {
+        EItem out;
+        out.kind = EItem::Kind::Value;
+        out.where = {item.where.file, item.positions[i].first, item.positions[i].second};
+        if (item.sizes[i] == 1) {
+          out.args.push_back(item.numbers[k++]);
+        } else {
+          Vector v;
+          v.size = item.sizes[i];
+          for (int c = 0; c < v.size; ++c) v.c[static_cast<std::size_t>(c)] = item.numbers[k++];
+          out.args.push_back(v);
+        }
+        out.arg_where.push_back(out.where);
+        sink.take(std::move(out));
+      }
+      return Flow::Normal;
+    }
   }
   return Flow::Normal;
 }

@@ -426,7 +426,103 @@ struct directive_body : sor<d_declare, d_local, d_undef, d_include, d_version, d
 /// Guarded by the nesting limit: `#if` inside `#if` recurses.
 struct directive : seq<hash, directive_body> {};
 
-struct item : sor<directive, function_block, block, keyword_item, bracket_group, value_item, comma, semicolon> {};
+/// A run of literal numbers and vectors (`<1, 2, 3>, <4, 5, 6>, ...`), the
+/// bulk of mesh2, polygon and prism bodies: matched by a scanner into one
+/// node, not a tree node per token. It ends before a literal that an
+/// operator follows, so `1, 2 + 3` leaves `2 + 3` to the expression rules.
+struct literal_run {
+  using rule_t = literal_run;
+  using subs_t = empty_list;
+  static constexpr std::size_t kMinimum = 4;
+
+  template <class Input>
+  static std::size_t skip_space(const Input& in, std::size_t i) {
+    const std::size_t n = in.size(i + 2);
+    while (i < n) {
+      const char c = in.peek_char(i);
+      if (c == ' ' || c == '\t' || c == '\n' || c == '\r') { ++i; continue; }
+      if (c == '/' && i + 1 < in.size(i + 2) && in.peek_char(i + 1) == '/') {
+        while (i < in.size(i + 1) && in.peek_char(i) != '\n') ++i;
+        continue;
+      }
+      break;
+    }
+    return i;
+  }
+  /// A number at i (optionally signed when `sign`); its end, or 0.
+  template <class Input>
+  static std::size_t number_at(const Input& in, std::size_t i, bool sign) {
+    auto at = [&](std::size_t k) { return k < in.size(k + 1) ? in.peek_char(k) : '\0'; };
+    if (sign && (at(i) == '-' || at(i) == '+')) i = skip_space(in, i + 1);
+    const std::size_t start = i;
+    while (std::isdigit(static_cast<unsigned char>(at(i)))) ++i;
+    if (at(i) == '.') {
+      ++i;
+      while (std::isdigit(static_cast<unsigned char>(at(i)))) ++i;
+    }
+    if (i == start || (i == start + 1 && at(start) == '.')) return 0;
+    if (at(i) == 'e' || at(i) == 'E') {
+      std::size_t k = i + 1;
+      if (at(k) == '+' || at(k) == '-') ++k;
+      if (std::isdigit(static_cast<unsigned char>(at(k)))) {
+        while (std::isdigit(static_cast<unsigned char>(at(k)))) ++k;
+        i = k;
+      }
+    }
+    const char next = at(i);
+    if (std::isalnum(static_cast<unsigned char>(next)) || next == '_') return 0;
+    return i;
+  }
+  /// A literal (a number, or a vector of 2 to 5 numbers) at i; its end, or 0.
+  template <class Input>
+  static std::size_t literal_at(const Input& in, std::size_t i, bool sign) {
+    if (i < in.size(i + 1) && in.peek_char(i) == '<') {
+      std::size_t k = skip_space(in, i + 1);
+      for (int c = 0; c < 5; ++c) {
+        const std::size_t e = number_at(in, k, true);
+        if (!e) return 0;
+        k = skip_space(in, e);
+        if (k < in.size(k + 1) && in.peek_char(k) == '>') return c >= 1 ? k + 1 : 0;
+        if (!(k < in.size(k + 1) && in.peek_char(k) == ',')) return 0;
+        k = skip_space(in, k + 1);
+      }
+      return 0;
+    }
+    return number_at(in, i, sign);
+  }
+  /// Whether an operator (not a new literal) follows at i.
+  template <class Input>
+  static bool operator_at(const Input& in, std::size_t i) {
+    if (i >= in.size(i + 1)) return false;
+    const char c = in.peek_char(i);
+    if (c == '<') return literal_at(in, i, false) == 0;
+    return c == '+' || c == '-' || c == '*' || c == '/' || c == '?' || c == ':' || c == '&' || c == '|' ||
+           c == '=' || c == '!' || c == '>' || c == '.' || c == '[' || c == '(';
+  }
+
+  template <apply_mode, rewind_mode, template <class...> class, template <class...> class, class Input,
+            class... States>
+  static bool match(Input& in, States&&...) {
+    std::size_t i = 0, end = 0, count = 0;
+    bool after_comma = true;
+    while (true) {
+      const std::size_t e = literal_at(in, i, after_comma);
+      if (!e) break;
+      std::size_t k = skip_space(in, e);
+      if (operator_at(in, k)) break;
+      end = e;
+      ++count;
+      after_comma = k < in.size(k + 1) && in.peek_char(k) == ',';
+      i = after_comma ? skip_space(in, k + 1) : k;
+    }
+    if (count < kMinimum) return false;
+    in.bump(end);
+    return true;
+  }
+};
+
+struct item : sor<directive, function_block, block, keyword_item, bracket_group, seq<literal_run, sp>, value_item, comma,
+                  semicolon> {};
 
 struct file_end : eof {};
 /// A whole file, an included file, or a macro body used as statements.
@@ -445,4 +541,6 @@ template <class Name>
 struct analyze_traits<Name, vermeer::lang::grammar::macro_body> : analyze_opt_traits<> {};
 template <class Name>
 struct analyze_traits<Name, vermeer::lang::grammar::default_word> : analyze_any_traits<> {};
+template <class Name>
+struct analyze_traits<Name, vermeer::lang::grammar::literal_run> : analyze_any_traits<> {};
 }  // namespace tao::pegtl

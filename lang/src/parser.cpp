@@ -33,7 +33,7 @@ struct selector
               g::macro_body, g::block_body, g::bracket_body, g::directive, g::index_access,
               g::array_literal, g::array_initialiser, g::function_block, g::layered_texture,
               g::texture_layer, g::function_keyword, g::directive_value, g::d_fopen, g::d_fclose,
-              g::d_read, g::d_write, g::open_mode>,
+              g::d_read, g::d_write, g::open_mode, g::literal_run>,
           pt::fold_one::on<g::unary, g::product, g::sum, g::comparison<false>, g::comparison<true>,
                            g::conjunction<false>, g::conjunction<true>, g::disjunction<false>,
                            g::disjunction<true>, g::conditional<false>, g::conditional<true>,
@@ -68,6 +68,7 @@ class Converter {
 
   static bool is_item(const Node& n) {
     return n.is_type<g::block>() || n.is_type<g::function_block>() || n.is_type<g::keyword_item>() || n.is_type<g::bracket_group>() ||
+           n.is_type<g::literal_run>() ||
            n.is_type<g::value_item>() || is_directive(n);
   }
   static bool is_directive(const Node& n) {
@@ -97,6 +98,9 @@ class Converter {
       it.kind = ast::Item::Kind::Block;
       it.keyword = n.children.at(0)->string();
       it.items = items(n, 1);
+    } else if (n.is_type<g::literal_run>()) {
+      it.kind = ast::Item::Kind::Literals;
+      literals(n, it);
     } else if (n.is_type<g::layered_texture>() || n.is_type<g::texture_layer>()) {
       it.kind = ast::Item::Kind::Block;
       it.keyword = n.is_type<g::layered_texture>() ? "#layered" : "texture";
@@ -365,6 +369,63 @@ class Converter {
       e.modifier_values.push_back(expr(*n.children.at(1)));
     } else {
       e.operands.push_back(expr(n));
+    }
+  }
+
+  /// The numbers of a literal run, scanned again (the grammar checked them).
+  static void literals(const Node& n, ast::Item& it) {
+    const char* p = n.m_begin.data;
+    const char* end = n.m_end.data;
+    int line = static_cast<int>(n.m_begin.line), column = static_cast<int>(n.m_begin.column);
+    auto advance = [&](const char* to) {
+      for (; p < to; ++p) {
+        if (*p == '\n') { ++line; column = 1; }
+        else ++column;
+      }
+    };
+    auto skip = [&] {
+      while (p < end) {
+        if (*p == ' ' || *p == '\t' || *p == '\r' || *p == '\n' || *p == ',') { advance(p + 1); continue; }
+        if (*p == '/' && p + 1 < end && p[1] == '/') {
+          const char* q = p;
+          while (q < end && *q != '\n') ++q;
+          advance(q);
+          continue;
+        }
+        break;
+      }
+    };
+    auto number = [&] {
+      // A sign may be apart from its digits.
+      double sign = 1;
+      if (*p == '-' || *p == '+') {
+        if (*p == '-') sign = -1;
+        advance(p + 1);
+        while (p < end && (*p == ' ' || *p == '\t' || *p == '\r' || *p == '\n')) advance(p + 1);
+      }
+      char* stop = nullptr;
+      const double v = std::strtod(p, &stop);
+      advance(stop);
+      return sign * v;
+    };
+    skip();
+    while (p < end) {
+      it.positions.emplace_back(line, column);
+      if (*p == '<') {
+        advance(p + 1);
+        unsigned char count = 0;
+        while (true) {
+          skip();
+          if (*p == '>') { advance(p + 1); break; }
+          it.numbers.push_back(number());
+          ++count;
+        }
+        it.sizes.push_back(count);
+      } else {
+        it.numbers.push_back(number());
+        it.sizes.push_back(1);
+      }
+      skip();
     }
   }
 

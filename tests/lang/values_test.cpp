@@ -139,6 +139,22 @@ TEST(Values, GeometryFunctionsNeedTheRenderer) {
             "'trace' needs the renderer's geometry, which this load was not given");
 }
 
+TEST(Values, RunsOfLiteralsEndWhereAnExpressionStarts) {
+  // Long lists of literal numbers and vectors take a fast path; a literal
+  // that an operator follows belongs to the expression.
+  const std::string s1 = "#declare S = spline { 0, <0,0,0>, 1, <1,1,1>, 2, <2,2,2> - <1,1,1>, 3, <3,3,3> }";
+  EXPECT_DOUBLE_EQ(eval_vector("S(2)", s1).x, 1.0);
+  EXPECT_DOUBLE_EQ(eval_vector("S(3)", s1).x, 3.0);
+  // `3 -1` is 2, as in POV-Ray: t = 2 is given again.
+  const std::string s2 = "#declare S = spline { 0, <0,0,0> 1, <1,1,1> 2, <2,2,2> 3 -1, <5,5,5> }";
+  EXPECT_DOUBLE_EQ(eval_vector("S(2)", s2).y, 5.0);
+  EXPECT_DOUBLE_EQ(eval_vector("S(0.5)", "#declare S = spline { 0, < -1, 2.5e1 > 1, <1, -2e-1, 3> 2 <0,0,0> 3, <1, 1, 1> }").y, 12.4);
+  // Positions stay exact for errors inside a run.
+  const Diagnostic d = error_of(load("#declare S = spline { 0, <0,0,0>, 1, <1,1,1>,\n  2, <2,2,2>, 3 }"));
+  EXPECT_EQ(d.where.line, 2);
+  EXPECT_EQ(d.where.column, 15);
+}
+
 TEST(Values, OptionalCommasAndKeywordsAsPovRayReadsThem) {
   EXPECT_DOUBLE_EQ(eval_vector("< -1 0 2 >").z, 2.0);
   EXPECT_DOUBLE_EQ(eval_vector("<1, .5, 3,>").y, 0.5);
