@@ -20,7 +20,7 @@ packages=(
   g++ cmake ninja-build pkg-config
   tao-pegtl-dev libglm-dev libopenimageio-dev openimageio-tools libembree-dev libtbb-dev
   libcli11-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev libopenmesh-dev
-  povray povray-includes
+  povray povray-includes povray-examples
 )
 
 missing=()

@@ -23,3 +23,8 @@ target_include_directories(bench_geometry PRIVATE "${PROJECT_SOURCE_DIR}/kernel/
 target_compile_definitions(bench_geometry PRIVATE VERMEER_PLUGIN_BUILD_DIR="${VERMEER_PLUGIN_OUTPUT_DIR}")
 add_dependencies(bench_geometry vermeer_plugins)
 vermeer_warnings(bench_geometry)
+
+# Parse time of scene files, against POV-Ray's in parse_vs_povray.sh.
+add_executable(bench_parse_file parse_file.cpp)
+target_link_libraries(bench_parse_file PRIVATE vermeer::lang)
+vermeer_warnings(bench_parse_file)

@@ -6,6 +6,7 @@ add_library(vermeer_cli_lib STATIC
   statistics.cpp
   error_report.cpp
   process.cpp
+  geometry_queries.cpp
   compare/image_metrics.cpp
   compare/compare_command.cpp
   compare/compare_report.cpp

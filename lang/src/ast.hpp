@@ -29,6 +29,9 @@ struct Expr {
     Dot,         ///< text: member; operands[0]
     Color,       ///< text: prefix (rgb, ..., or empty); operands: base (0 or 1); modifiers
     Block,       ///< block: a block used as a value (a macro argument)
+    Array,       ///< operands: dimensions; elements: the initialiser (ArrayInit), if any
+    ArrayInit,   ///< elements: values or nested initialisers
+    Index,       ///< operands: the array, the index
   };
   Kind kind = Kind::Number;
   SourceLocation where;
@@ -40,6 +43,8 @@ struct Expr {
   std::vector<std::string> modifier_names;
   std::vector<Expr> modifier_values;
   std::shared_ptr<const Item> block;
+  std::vector<Expr> elements;
+  bool has_init = false;
 };
 
 /// Where a macro body lies in its file, to be parsed at its use.
@@ -52,7 +57,7 @@ struct SourceSpan {
 struct Directive;
 
 struct Item {
-  enum class Kind { Block, Keyword, Value, Bracket, Directive };
+  enum class Kind { Block, Keyword, Value, Bracket, Directive, Literals };
   Kind kind = Kind::Value;
   SourceLocation where;
   std::string keyword;       ///< Block, Keyword
@@ -62,6 +67,13 @@ struct Item {
   SourceLocation after;
   std::string found;
   std::shared_ptr<const Directive> directive;
+  std::vector<std::string> params;  ///< Block `function (a, b) {...}`
+  /// Literals: a run of literal numbers and vectors, flat; `sizes` gives
+  /// each one's component count (1 for a float) and `positions` its line
+  /// and column.
+  std::vector<double> numbers;
+  std::vector<unsigned char> sizes;
+  std::vector<std::pair<int, int>> positions;
 };
 
 using ItemList = std::vector<Item>;
@@ -77,12 +89,13 @@ struct Clause {
 struct Directive {
   enum class Kind {
     Declare, Local, Undef, Include, Version, If, Ifdef, Ifndef, Switch, Break, While, For,
-    Macro, Debug, Warning, Error, Default,
+    Macro, Debug, Warning, Error, Default, Fopen, Fclose, Read, Write,
   };
   Kind kind = Kind::Declare;
   SourceLocation where;
   std::string name;                 ///< declared / undefined / tested / loop / macro name
-  std::vector<std::string> params;  ///< macro parameters
+  std::vector<std::string> params;  ///< macro parameters; #read targets; #fopen mode
+  std::vector<Expr> indices;        ///< #declare A[i][j] = ...
   std::vector<Expr> exprs;          ///< value, file name, condition, loop bounds...
   std::vector<Clause> clauses;      ///< #if / #switch branches
   ItemList items;                   ///< loop and #default bodies

@@ -59,21 +59,77 @@ std::shared_ptr<const ast::ItemList> Evaluator::parse_span(int file, std::size_t
   }
 }
 
+std::pair<std::size_t, std::string> Evaluator::resolve(const std::string& name) const {
+  std::string n = name;
+  std::size_t top = scopes_.size();
+  // A reference points to a scope outside its own, so following them ends.
+  while (true) {
+    std::size_t found = std::string::npos;
+    if (local_names_.count(n) == 0) {
+      if (scopes_.front().count(n)) found = 0;
+    } else {
+      for (std::size_t i = top; i-- > 0;)
+        if (scopes_[i].count(n)) { found = i; break; }
+    }
+    if (found == std::string::npos) return {found, n};
+    const Symbol& s = scopes_[found].at(n);
+    const Ref* r = std::get_if<Ref>(&s);
+    if (!r) return {found, n};
+    top = std::min(found, r->scope + 1);
+    n = r->name;
+  }
+}
+
 const Symbol* Evaluator::lookup(const std::string& name) const {
-  for (auto it = scopes_.rbegin(); it != scopes_.rend(); ++it)
-    if (auto found = it->find(name); found != it->end()) return &found->second;
-  return nullptr;
+  const auto [scope, n] = resolve(name);
+  if (scope == std::string::npos) return nullptr;
+  return &scopes_[scope].at(n);
 }
 
 void Evaluator::declare(const std::string& name, Symbol value, bool local) {
-  // #declare makes a global identifier, #local one of the current macro or
-  // include file ("#declare vs. #local", 3.3.2.2).
-  (local ? scopes_.back() : scopes_.front())[name] = std::move(value);
-  if (!local) {
-    // A #declare of a name that an enclosing scope holds locally updates
-    // nothing there; make the new value visible by dropping the shadow only
-    // in the innermost scopes that are not local declarations. POV-Ray
-    // keeps the local, and so do we: nothing to do.
+  // "#declare vs. #local" (3.3.2.2), as POV-Ray 3.7's parser does it:
+  // #local makes or replaces the identifier of the current macro or include
+  // file; #declare replaces the identifier where it is already visible
+  // (innermost first), else makes a global one. Either one, given a macro
+  // parameter passed by reference, assigns the caller's identifier.
+  auto& current = scopes_.back();
+  if (local) {
+    auto it = current.find(name);
+    if (it != current.end() && std::holds_alternative<Ref>(it->second)) {
+      const auto [scope, n] = resolve(name);
+      if (scope != std::string::npos) { scopes_[scope][n] = std::move(value); return; }
+    }
+    assign(scopes_.size() - 1, name, std::move(value));
+    return;
+  }
+  const auto [scope, n] = resolve(name);
+  if (scope != std::string::npos) { scopes_[scope][n] = std::move(value); return; }
+  scopes_.front()[name] = std::move(value);
+}
+
+void Evaluator::assign(std::size_t scope, const std::string& name, Symbol value) {
+  auto [it, inserted] = scopes_[scope].insert_or_assign(name, std::move(value));
+  (void)it;
+  if (inserted && scope > 0) ++local_names_[name];
+}
+
+void Evaluator::push_scope(std::unordered_map<std::string, Symbol> scope) {
+  for (const auto& entry : scope) ++local_names_[entry.first];
+  scopes_.push_back(std::move(scope));
+}
+
+void Evaluator::pop_scope() {
+  for (const auto& entry : scopes_.back())
+    if (--local_names_[entry.first] == 0) local_names_.erase(entry.first);
+  scopes_.pop_back();
+}
+
+void Evaluator::undefine(const std::string& name) {
+  for (std::size_t i = scopes_.size(); i-- > 0;) {
+    if (scopes_[i].erase(name)) {
+      if (i > 0 && --local_names_[name] == 0) local_names_.erase(name);
+      return;
+    }
   }
 }
 
@@ -89,6 +145,20 @@ Evaluator::Flow Evaluator::run_items(const ast::ItemList& items, Sink& sink) {
 }
 
 EItem Evaluator::evaluate_block(const ast::Item& item) {
+  if (item.kind == ast::Item::Kind::Block && item.keyword == "function") {
+    // A function's body runs when it is called, with its parameters bound.
+    EItem out;
+    out.kind = EItem::Kind::Block;
+    out.keyword = "function";
+    out.where = item.where;
+    FunctionValue f;
+    f.params = item.params;
+    f.body = std::make_shared<const ast::Item>(item);
+    f.where = item.where;
+    out.args.push_back(std::move(f));
+    out.arg_where.push_back(item.where);
+    return out;
+  }
   EItem out;
   out.kind = item.kind == ast::Item::Kind::Bracket ? EItem::Kind::Block : EItem::Kind::Block;
   out.keyword = item.kind == ast::Item::Kind::Bracket ? "[" : item.keyword;
@@ -128,12 +198,28 @@ Evaluator::Flow Evaluator::run_item(const ast::Item& item, Sink& sink) {
     }
     case ast::Item::Kind::Value: {
       const ast::Expr& e = item.args.at(0);
+      if (e.kind == ast::Expr::Kind::Vector && e.operands.size() > 5) {
+        // `quartic { <35 coefficients> }`, `poly`, `polynomial`: a list
+        // of floats, kept as a one-dimensional array.
+        ArrayValue list;
+        list.sizes = {static_cast<int>(e.operands.size())};
+        list.data = std::make_shared<ArrayData>();
+        for (const auto& c : e.operands) list.data->elements.emplace_back(Value{eval_float(c, "a coefficient")});
+        EItem out;
+        out.kind = EItem::Kind::Value;
+        out.where = e.where;
+        out.args.push_back(std::move(list));
+        out.arg_where.push_back(e.where);
+        sink.take(std::move(out));
+        return Flow::Normal;
+      }
       if (e.kind == ast::Expr::Kind::MacroCall) {
         // A macro used as a statement: its body's items join this list.
         const Symbol* s = lookup(e.text);
         if (!s) reporter_.fail(e.where, "undeclared identifier '" + e.text + "'");
         if (const Macro* m = std::get_if<Macro>(s)) {
-          invoke(*m, e, sink);
+          const Macro copy = *m;  // the body may redefine or #undef it
+          invoke(copy, e, sink);
           return Flow::Normal;
         }
       }
@@ -151,6 +237,25 @@ Evaluator::Flow Evaluator::run_item(const ast::Item& item, Sink& sink) {
     }
     case ast::Item::Kind::Directive:
       return run_directive(*item.directive, sink);
+    case ast::Item::Kind::Literals: {
+      std::size_t k = 0;
+      for (std::size_t i = 0; i < item.sizes.size(); ++i) {
+        EItem out;
+        out.kind = EItem::Kind::Value;
+        out.where = {item.where.file, item.positions[i].first, item.positions[i].second};
+        if (item.sizes[i] == 1) {
+          out.args.push_back(item.numbers[k++]);
+        } else {
+          Vector v;
+          v.size = item.sizes[i];
+          for (int c = 0; c < v.size; ++c) v.c[static_cast<std::size_t>(c)] = item.numbers[k++];
+          out.args.push_back(v);
+        }
+        out.arg_where.push_back(out.where);
+        sink.take(std::move(out));
+      }
+      return Flow::Normal;
+    }
   }
   return Flow::Normal;
 }
@@ -169,25 +274,16 @@ Evaluator::Flow Evaluator::run_directive(const ast::Directive& d, Sink& sink) {
     case K::Declare:
     case K::Local: {
       const ast::Expr& rhs = d.exprs.at(0);
-      Value value;
-      if (rhs.kind == ast::Expr::Kind::Block) {
-        EItem block = evaluate_block(*rhs.block);
-        auto v = builder_.value_of(block);
-        if (!v) return Flow::Normal;  // warned: not rendered yet
-        value = std::move(*v);
-      } else if (rhs.kind == ast::Expr::Kind::Identifier) {
-        // `#declare M2 = M1` copies a macro too? POV-Ray does not allow it;
-        // values only.
-        value = eval(rhs);
-      } else {
-        value = eval(rhs);
+      Value value = rhs.kind == ast::Expr::Kind::Block ? block_value(*rhs.block) : eval(rhs);
+      if (!d.indices.empty()) {
+        assign_element(d, std::move(value));
+        return Flow::Normal;
       }
       declare(d.name, std::move(value), d.kind == K::Local);
       return Flow::Normal;
     }
     case K::Undef:
-      for (auto it = scopes_.rbegin(); it != scopes_.rend(); ++it)
-        if (it->erase(d.name)) break;
+      undefine(d.name);
       return Flow::Normal;
     case K::Include:
       include(d, sink);
@@ -204,7 +300,21 @@ Evaluator::Flow Evaluator::run_directive(const ast::Directive& d, Sink& sink) {
       return Flow::Normal;
     case K::Ifdef:
     case K::Ifndef: {
-      const bool defined = lookup(d.name) != nullptr;
+      bool defined = lookup(d.name) != nullptr;
+      if (defined && !d.indices.empty()) {
+        // #ifdef (A[i]): whether that element has a value.
+        const Value* v = std::get_if<Value>(lookup(d.name));
+        for (std::size_t k = 0; defined && k < d.indices.size();) {
+          const auto* a = v ? std::get_if<ArrayValue>(v) : nullptr;
+          if (!a || d.indices.size() - k < a->sizes.size()) { defined = false; break; }
+          std::vector<double> idx;
+          for (std::size_t j = 0; j < a->sizes.size(); ++j) idx.push_back(eval_float(d.indices[k + j], "an array index"));
+          const auto& el = a->data->elements[flat_index(*a, idx, d.indices[k].where)];
+          k += a->sizes.size();
+          defined = el.has_value();
+          v = defined ? &*el : nullptr;
+        }
+      }
       const bool take = (d.kind == K::Ifdef) == defined;
       if (take) return run_items(d.clauses.at(0).items, sink);
       if (d.clauses.size() > 1) return run_items(d.clauses[1].items, sink);
@@ -283,6 +393,10 @@ Evaluator::Flow Evaluator::run_directive(const ast::Directive& d, Sink& sink) {
     }
     case K::Error:
       reporter_.fail(d.where, eval_string(d.exprs.at(0), "#error"));
+    case K::Fopen: fopen(d); return Flow::Normal;
+    case K::Fclose: fclose(d); return Flow::Normal;
+    case K::Read: read(d); return Flow::Normal;
+    case K::Write: write(d); return Flow::Normal;
     case K::Default: {
       ast::Item block;
       block.kind = ast::Item::Kind::Block;
@@ -301,8 +415,11 @@ void Evaluator::include(const ast::Directive& d, Sink& sink) {
   if (include_depth_ >= options_.limits.include_depth)
     reporter_.fail(d.where, "includes nested deeper than " + std::to_string(options_.limits.include_depth) +
                                 " levels (does '" + name + "' include itself?)");
+  // Files the scene wrote with #write are found in the output folder.
+  std::vector<std::filesystem::path> library = options_.library_paths;
+  if (!options_.output_folder.empty()) library.insert(library.begin(), options_.output_folder);
   const auto found = SourceFiles::find_include(name, folders_.empty() ? scene_folder_ : folders_.back(),
-                                               scene_folder_, options_.library_paths);
+                                               scene_folder_, library);
   if (!found) reporter_.fail(d.exprs.at(0).where, "cannot open include file '" + name + "'");
   const std::string key = found->lexically_normal().string();
   int file;
@@ -317,13 +434,13 @@ void Evaluator::include(const ast::Directive& d, Sink& sink) {
   const auto items = parse_span(file, 0, files_.at(file).text.size(), 1, 1);
   // An include file's #local identifiers are its own.
   reporter_.stack.push_back({"included from here", d.where});
-  scopes_.emplace_back();
+  push_scope({});
   folders_.push_back(found->parent_path());
   ++include_depth_;
   run_items(*items, sink);
   --include_depth_;
   folders_.pop_back();
-  scopes_.pop_back();
+  pop_scope();
   reporter_.stack.pop_back();
 }
 
@@ -338,22 +455,55 @@ void Evaluator::invoke(const Macro& m, const ast::Expr& call, Sink& sink) {
   for (std::size_t i = 0; i < m.params.size(); ++i) {
     const ast::Expr& a = call.operands[i];
     if (a.kind == ast::Expr::Kind::Block) {
-      EItem block = evaluate_block(*a.block);
-      auto v = builder_.value_of(block);
-      if (!v) reporter_.fail(a.where, "'" + a.block->keyword + "' cannot be passed to a macro");
-      params[m.params[i]] = std::move(*v);
+      params[m.params[i]] = block_value(*a.block);
+    } else if (a.kind == ast::Expr::Kind::Identifier && function_frames_.empty()) {
+      // An identifier argument is passed by reference.
+      const auto [scope, n] = resolve(a.text);
+      if (scope == std::string::npos) reporter_.fail(a.where, "undeclared identifier '" + a.text + "'");
+      if (!std::holds_alternative<Value>(scopes_[scope].at(n)))
+        reporter_.fail(a.where, "macro '" + a.text + "' cannot be passed as a parameter");
+      params[m.params[i]] = Ref{scope, n};
     } else {
       params[m.params[i]] = eval(a);
     }
   }
   const auto body = parse_span(m.body.file, m.body.begin, m.body.end, m.body.line, m.body.column);
   reporter_.stack.push_back({"in macro '" + m.name + "' called from here", call.where});
-  scopes_.push_back(std::move(params));
+  push_scope(std::move(params));
   ++macro_depth_;
   run_items(*body, sink);
   --macro_depth_;
-  scopes_.pop_back();
+  pop_scope();
   reporter_.stack.pop_back();
+}
+
+Value Evaluator::block_value(const ast::Item& block) {
+  if (block.kind == ast::Item::Kind::Directive) {
+    // `#declare X = #include "file"` / `= #if (...) ... #end`: the one item
+    // the directive gives.
+    Collect out;
+    run_directive(*block.directive, out);
+    if (out.items.size() != 1)
+      reporter_.fail(block.where, "the directive after '=' gave " + std::to_string(out.items.size()) +
+                                      " items; expected one value");
+    EItem& item = out.items.front();
+    if (item.kind == EItem::Kind::Value) return std::move(item.args.front());
+    if (item.kind == EItem::Kind::Block)
+      if (auto v = builder_.value_of(item)) return std::move(*v);
+    reporter_.fail(item.where, "'" + item.keyword + "' is not a value");
+  }
+  if (block.keyword == "#layered") {
+    // A layered texture: each layer is evaluated; the top (last) one is
+    // what the scene gets until layers are rendered.
+    reporter_.unsupported("layered texture (lower layers)", block.where);
+    Value top;
+    for (const auto& layer : block.items) top = block_value(layer);
+    return top;
+  }
+  EItem e = evaluate_block(block);
+  auto v = builder_.value_of(e);
+  if (!v) reporter_.fail(block.where, "'" + block.keyword + "' is not a value");
+  return std::move(*v);
 }
 
 Value Evaluator::macro_value(const Macro& m, const ast::Expr& call) {
@@ -364,6 +514,10 @@ Value Evaluator::macro_value(const Macro& m, const ast::Expr& call) {
     if (item.kind == EItem::Kind::Value) return std::move(item.args.front());
     if (item.kind == EItem::Kind::Block)
       if (auto v = builder_.value_of(item)) return std::move(*v);
+    if (item.kind == EItem::Kind::Keyword && item.args.empty()) {
+      // A macro that gives a bare keyword (`#macro M() x #end` is a value,
+      // but `ambient` is not): an error below.
+    }
   }
   reporter_.fail(call.where, "macro '" + m.name + "' used as a value gave " + std::to_string(out.items.size()) +
                                  " items; expected one value");

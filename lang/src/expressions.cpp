@@ -5,6 +5,7 @@
 #include "evaluator.hpp"
 
 #include <cmath>
+#include <ctime>
 
 namespace vermeer::lang {
 namespace {
@@ -30,12 +31,19 @@ Value Evaluator::eval(const ast::Expr& e) {
     case K::Number: return e.number;
     case K::String: return e.text;
     case K::Identifier: {
+      if (!function_frames_.empty())
+        if (auto it = function_frames_.back().find(e.text); it != function_frames_.back().end()) return it->second;
       const Symbol* s = lookup(e.text);
       if (!s) reporter_.fail(e.where, "undeclared identifier '" + e.text + "'");
       if (const Value* v = std::get_if<Value>(s)) return *v;
       reporter_.fail(e.where, "macro '" + e.text + "' used without '()'");
     }
-    case K::Constant: return constant(e);
+    case K::Constant: {
+      // In a user function x, y, z (and u, v, t) are its parameters.
+      if (!function_frames_.empty())
+        if (auto it = function_frames_.back().find(e.text); it != function_frames_.back().end()) return it->second;
+      return constant(e);
+    }
     case K::Vector: {
       if (e.operands.size() < 2 || e.operands.size() > 5)
         reporter_.fail(e.where, "a vector has 2 to 5 components, not " + std::to_string(e.operands.size()));
@@ -79,9 +87,16 @@ Value Evaluator::eval(const ast::Expr& e) {
     case K::MacroCall: {
       const Symbol* s = lookup(e.text);
       if (!s) reporter_.fail(e.where, "undeclared identifier '" + e.text + "'");
-      if (const Macro* m = std::get_if<Macro>(s)) return macro_value(*m, e);
-      reporter_.fail(e.where, "'" + e.text + "' is not a macro");
+      if (const Macro* m = std::get_if<Macro>(s)) {
+        const Macro copy = *m;
+        return macro_value(copy, e);
+      }
+      const Value v = std::get<Value>(*s);
+      return call_value(v, e);
     }
+    case K::Array: return array_expression(e);
+    case K::ArrayInit: reporter_.fail(e.where, "an array initialiser '{...}' needs 'array[size]' before it");
+    case K::Index: return index_expression(e);
     case K::Dot: return dot(eval(e.operands.at(0)), e.text, e.where);
     case K::Color: return color_expression(e);
     case K::Block: {
@@ -108,13 +123,26 @@ Value Evaluator::constant(const ast::Expr& e) {
   if (w == "pi") return kPi;
   if (w == "true" || w == "yes" || w == "on") return 1.0;
   if (w == "false" || w == "no" || w == "off") return 0.0;
-  if (w == "clock" || w == "initial_clock" || w == "final_clock") return options_.clock;
-  if (w == "clock_delta") return 0.0;
-  if (w == "clock_on") return 0.0;
-  if (w == "initial_frame" || w == "final_frame" || w == "frame_number") return 0.0;
+  const LoadOptions& o = options_;
+  if (w == "clock") return o.clock;
+  if (w == "initial_clock") return o.initial_clock;
+  if (w == "final_clock") return o.final_clock;
+  if (w == "clock_delta") {
+    // The clock step between frames ("clock_delta").
+    const int frames = o.final_frame - o.initial_frame;
+    return o.clock_on && frames > 0 ? (o.final_clock - o.initial_clock) / frames : 0.0;
+  }
+  if (w == "clock_on") return o.clock_on ? 1.0 : 0.0;
+  if (w == "initial_frame") return static_cast<double>(o.initial_frame);
+  if (w == "final_frame") return static_cast<double>(o.final_frame);
+  if (w == "frame_number") return static_cast<double>(o.frame_number);
   if (w == "image_width") return static_cast<double>(options_.image_width);
   if (w == "image_height") return static_cast<double>(options_.image_height);
   if (w == "version") return version_;
+  if (w == "now") {
+    // Days since 2000-01-01 00:00 UTC ("now", 3.7).
+    return (static_cast<double>(std::time(nullptr)) - 946684800.0) / 86400.0;
+  }
   reporter_.fail(e.where, "'" + w + "' is not supported yet");
 }
 
@@ -126,6 +154,14 @@ Value Evaluator::binary(const std::string& op, const Value& a, const Value& b, c
     return op == "&" ? ((*fa != 0 && *fb != 0) ? 1.0 : 0.0) : ((*fa != 0 || *fb != 0) ? 1.0 : 0.0);
   }
   if (op == "<" || op == "<=" || op == ">" || op == ">=" || op == "=" || op == "!=") {
+    const auto* sa = std::get_if<std::string>(&a);
+    const auto* sb = std::get_if<std::string>(&b);
+    if (sa && sb) {
+      // Strings compare as strcmp does.
+      const int c = sa->compare(*sb);
+      const bool r = op == "<" ? c < 0 : op == "<=" ? c <= 0 : op == ">" ? c > 0 : op == ">=" ? c >= 0 : op == "=" ? c == 0 : c != 0;
+      return r ? 1.0 : 0.0;
+    }
     if (!fa || !fb) reporter_.fail(where, "'" + op + "' compares floats, found " + type_name(fa ? b : a));
     const double x = *fa, y = *fb;
     bool r = false;

@@ -94,6 +94,7 @@ struct function_word : word_of<WordKind::Function> {};
 struct color_word : word_of<WordKind::ColorWord> {};
 struct color_prefix : word_of<WordKind::ColorPrefix> {};
 struct color_component : word_of<WordKind::ColorComponent> {};
+struct array_word : word_of<WordKind::Array> {};
 /// Any word at all, reserved or not (after '.', in #ifdef).
 struct any_word : pegtl::identifier {};
 
@@ -126,16 +127,23 @@ struct expr_any : seq<expression<false>> {};
 struct vector_open : sym<'<'> {};
 struct vector_close : sym<'>'> {};
 struct vector_component : seq<expression<true>> {};
-struct vector_literal : seq<vector_open, must<vector_component>, star<comma, must<vector_component>>, must<vector_close>> {};
+/// Commas between components may be left out (`< -1 0 0 >` in woods.inc):
+/// POV-Ray ends a component where no operator follows.
+struct vector_literal : seq<vector_open, must<vector_component>, star<opt<comma>, vector_component>, opt<comma>, must<vector_close>> {};
 
 struct paren_open : sym<'('> {};
 struct paren_close : sym<')'> {};
 struct parenthesised : seq<paren_open, must<expr_any>, must<paren_close>> {};
 
-struct argument : sor<block, expr_any> {};
-struct argument_list : opt<list<argument, comma>> {};
+struct array_literal;
+struct function_block;
+struct argument : sor<array_literal, function_block, block, expr_any> {};
+/// Commas between arguments are optional, as in POV-Ray (o_shapes.pov
+/// leaves one out).
+struct argument_list : opt<list<argument, opt<comma>>> {};
 struct call_args : seq<paren_open, argument_list, must<paren_close>> {};
-struct function_call : seq<pad<function_word>, must<call_args>> {};
+/// A function word not followed by '(' is a keyword (julia_fractal's `sqr`).
+struct function_call : seq<pad<function_word>, at<one<'('>>, must<call_args>> {};
 /// An identifier, or a macro call `Name(args)`.
 struct identifier_use : seq<pad<identifier>, opt<call_args>> {};
 struct constant : pad<constant_word> {};
@@ -156,8 +164,14 @@ struct color_expression : sor<color_keyworded, color_prefixed, color_modifiers> 
 struct primary : sor<number_token, string_token, parenthesised, vector_literal, color_expression,
                      function_call, constant, identifier_use> {};
 struct dot_member : pad<any_word> {};
-struct dot_access : seq<one<'.'>, must<dot_member>> {};
-struct postfix : seq<primary, star<dot_access>> {};
+/// Not before a digit: `<1 .5 0>` is three components.
+struct dot_access : seq<one<'.'>, not_at<digit>, must<dot_member>> {};
+/// `A[i]`: no commit point, so `Name [0.5 color Red]` in a map still reads
+/// as a name and a bracket group when it is not an index.
+struct index_open : sym<'['> {};
+struct index_close : sym<']'> {};
+struct index_access : seq<index_open, expr_any, index_close> {};
+struct postfix : seq<primary, star<sor<dot_access, index_access>>> {};
 
 struct unary_operator : pad<one<'-', '+', '!'>> {};
 struct unary_operand : seq<unary> {};
@@ -181,7 +195,7 @@ struct compare_operator<true> : pad<sor<string<'<', '='>, string<'!', '='>, one<
 // out) must not commit to a comparison.
 /// `<` starts a comparison only where it does not start a vector literal
 /// (a lookahead without commit points).
-struct vector_ahead : seq<vector_open, expression<true>, star<comma, expression<true>>, vector_close> {};
+struct vector_ahead : seq<vector_open, expression<true>, star<opt<comma>, expression<true>>, vector_close> {};
 template <bool InVector> struct comparison_step : seq<not_at<vector_ahead>, compare_operator<InVector>, sum> {};
 template <bool InVector> struct comparison : seq<sum, star<comparison_step<InVector>>> {};
 
@@ -213,9 +227,30 @@ struct brace_close : sym<'}'> {};
 /// The inside of a block; guarded by the nesting limit.
 struct block_body : seq<items, must<brace_close>> {};
 struct keyword_arguments : star<opt<comma>, expr_any> {};
+struct bracket_open_sym : sym<'['> {};
+struct bracket_close_sym : sym<']'> {};
 struct block : seq<pad<statement_word>, brace_open, block_body> {};
-/// `phong 0.5`, `area_light <1,0,0>, <0,0,1>, 5, 5`, `shadowless`.
-struct keyword_item : seq<pad<statement_word>, keyword_arguments> {};
+/// `function (a, b) { a*b }`: a block with parameter names.
+struct kw_function : TAO_PEGTL_KEYWORD("function") {};
+/// x, y, z, u, v are the usual parameter names, reserved words elsewhere.
+struct function_parameter : pad<sor<identifier, constant_word>> {};
+struct function_parameters : seq<paren_open, opt<list<function_parameter, comma>>, must<paren_close>> {};
+/// height_field's `function 300, 300 { ... }` gives a resolution first.
+struct function_resolution : seq<expr_any, opt<comma>, expr_any> {};
+struct function_block : seq<pad<kw_function>, sor<function_parameters, function_resolution>, must<brace_open>, block_body> {};
+/// `phong 0.5`, `area_light <1,0,0>, <0,0,1>, 5, 5`, `shadowless`; and a
+/// colour component used as a keyword (`filter all 0.5` in an image_map).
+struct component_keyword : seq<color_component, at<sp, statement_word>> {};
+/// A function name not followed by '(' is a keyword: julia_fractal's
+/// `sqr`, text's `internal 1`.
+struct function_keyword : seq<function_word, not_at<sp, one<'('>>> {};
+struct keyword_item : seq<pad<sor<statement_word, component_keyword, function_keyword>>, keyword_arguments> {};
+/// `array[2][3]` with an optional initialiser `{ {1, 2, 3}, {4, 5, 6} }`.
+struct array_dimension : seq<bracket_open_sym, must<expr_any>, must<bracket_close_sym>> {};
+struct array_element;
+struct array_initialiser : seq<brace_open, opt<list<array_element, opt<comma>>>, opt<comma>, must<brace_close>> {};
+struct array_element : sor<array_initialiser, function_block, block, expr_any> {};
+struct array_literal : seq<pad<array_word>, plus<array_dimension>, opt<array_initialiser>> {};
 struct bracket_open : sym<'['> {};
 struct bracket_close : sym<']'> {};
 struct bracket_body : seq<items, must<bracket_close>> {};
@@ -253,13 +288,28 @@ struct kw_error : TAO_PEGTL_KEYWORD("error") {};
 struct kw_default : TAO_PEGTL_KEYWORD("default") {};
 
 struct declared_name : pad<identifier> {};
+struct declared_index : seq<bracket_open_sym, must<expr_any>, must<bracket_close_sym>> {};
+/// `#declare deprecated once "message" Name = ...` (3.7): parsed; the
+/// deprecation is not reported.
+struct kw_deprecated : TAO_PEGTL_KEYWORD("deprecated") {};
+struct kw_once : TAO_PEGTL_KEYWORD("once") {};
+struct deprecation : seq<pad<kw_deprecated>, opt<pad<kw_once>>, opt<string_token>> {};
+struct declared_target : seq<opt<deprecation>, declared_name, star<declared_index>> {};
 struct equals : sym<'='> {};
-struct rvalue : sor<block, expr_any> {};
+/// `#declare T = texture {...} texture {...}`: a layered texture.
+struct kw_texture : TAO_PEGTL_KEYWORD("texture") {};
+struct texture_layer : seq<pad<kw_texture>, brace_open, block_body> {};
+struct layered_texture : seq<texture_layer, plus<texture_layer>> {};
+struct directive;
+/// `#declare X = #include "mesh.inc"`, `#declare S = #if (A) box {...} #else sphere {...} #end`:
+/// the directive's single resulting item is the value.
+struct directive_value : seq<at<one<'#'>>, directive> {};
+struct rvalue : sor<array_literal, function_block, layered_texture, block, directive_value, expr_any> {};
 struct condition : seq<paren_open, must<expr_any>, must<paren_close>> {};
 struct directive_end : seq<hash, directive_word<kw_end>> {};
 
-struct d_declare : seq<directive_word<kw_declare>, must<declared_name>, must<equals>, must<rvalue>, opt<semicolon>> {};
-struct d_local : seq<directive_word<kw_local>, must<declared_name>, must<equals>, must<rvalue>, opt<semicolon>> {};
+struct d_declare : seq<directive_word<kw_declare>, must<declared_target>, must<equals>, must<rvalue>, opt<semicolon>> {};
+struct d_local : seq<directive_word<kw_local>, must<declared_target>, must<equals>, must<rvalue>, opt<semicolon>> {};
 struct d_undef : seq<directive_word<kw_undef>, must<declared_name>> {};
 struct d_include : seq<directive_word<kw_include>, must<expr_any>> {};
 struct d_version : seq<directive_word<kw_version>, must<expr_any>, opt<semicolon>> {};
@@ -269,7 +319,7 @@ struct else_clause : seq<hash, directive_word<kw_else>, items> {};
 struct d_if : seq<directive_word<kw_if>, must<condition>, items, star<elseif_clause>, opt<else_clause>, must<directive_end>> {};
 
 struct tested_name : pad<any_word> {};
-struct name_condition : seq<paren_open, must<tested_name>, must<paren_close>> {};
+struct name_condition : seq<paren_open, must<tested_name>, star<declared_index>, must<paren_close>> {};
 struct d_ifdef : seq<directive_word<kw_ifdef>, must<name_condition>, items, opt<else_clause>, must<directive_end>> {};
 struct d_ifndef : seq<directive_word<kw_ifndef>, must<name_condition>, items, opt<else_clause>, must<directive_end>> {};
 
@@ -329,8 +379,25 @@ struct macro_body {
     return true;  // at the end of input; `#end` is then reported missing
   }
 };
-struct macro_parameters : seq<paren_open, opt<list<declared_name, comma>>, must<paren_close>> {};
+/// Commas are optional, as POV-Ray's Parse_Comma makes them (shapes3.inc
+/// leaves one out, and ends a list with one).
+struct macro_parameters : seq<paren_open, opt<list<declared_name, opt<comma>>>, opt<comma>, must<paren_close>> {};
 struct d_macro : seq<directive_word<kw_macro>, must<declared_name>, must<macro_parameters>, macro_body, must<directive_end>> {};
+
+// File input and output ("File I/O Directives", 3.3.1.6).
+struct kw_fopen : TAO_PEGTL_KEYWORD("fopen") {};
+struct kw_fclose : TAO_PEGTL_KEYWORD("fclose") {};
+struct kw_read : TAO_PEGTL_KEYWORD("read") {};
+struct kw_write : TAO_PEGTL_KEYWORD("write") {};
+struct kw_append : TAO_PEGTL_KEYWORD("append") {};
+struct open_mode : pad<sor<kw_read, kw_write, kw_append>> {};
+struct d_fopen : seq<directive_word<kw_fopen>, must<declared_name>, must<expr_any>, must<open_mode>> {};
+struct d_fclose : seq<directive_word<kw_fclose>, must<declared_name>> {};
+struct d_read : seq<directive_word<kw_read>, must<paren_open>, must<declared_name>, star<opt<comma>, declared_name>,
+                    opt<comma>, must<paren_close>> {};
+struct write_item : seq<expr_any> {};
+struct d_write : seq<directive_word<kw_write>, must<paren_open>, must<declared_name>, star<opt<comma>, write_item>,
+                     opt<comma>, must<paren_close>> {};
 
 struct d_debug : seq<directive_word<kw_debug>, must<expr_any>> {};
 struct d_warning : seq<directive_word<kw_warning>, must<expr_any>> {};
@@ -355,11 +422,107 @@ struct d_default : seq<directive_word<default_word>, must<brace_open>, block_bod
 
 struct directive_body : sor<d_declare, d_local, d_undef, d_include, d_version, d_ifdef, d_ifndef, d_if,
                             d_switch, d_break, d_while, d_for, d_macro, d_debug, d_warning, d_error,
-                            d_default> {};
+                            d_default, d_fopen, d_fclose, d_read, d_write> {};
 /// Guarded by the nesting limit: `#if` inside `#if` recurses.
 struct directive : seq<hash, directive_body> {};
 
-struct item : sor<directive, block, keyword_item, bracket_group, value_item, comma, semicolon> {};
+/// A run of literal numbers and vectors (`<1, 2, 3>, <4, 5, 6>, ...`), the
+/// bulk of mesh2, polygon and prism bodies: matched by a scanner into one
+/// node, not a tree node per token. It ends before a literal that an
+/// operator follows, so `1, 2 + 3` leaves `2 + 3` to the expression rules.
+struct literal_run {
+  using rule_t = literal_run;
+  using subs_t = empty_list;
+  static constexpr std::size_t kMinimum = 4;
+
+  template <class Input>
+  static std::size_t skip_space(const Input& in, std::size_t i) {
+    const std::size_t n = in.size(i + 2);
+    while (i < n) {
+      const char c = in.peek_char(i);
+      if (c == ' ' || c == '\t' || c == '\n' || c == '\r') { ++i; continue; }
+      if (c == '/' && i + 1 < in.size(i + 2) && in.peek_char(i + 1) == '/') {
+        while (i < in.size(i + 1) && in.peek_char(i) != '\n') ++i;
+        continue;
+      }
+      break;
+    }
+    return i;
+  }
+  /// A number at i (optionally signed when `sign`); its end, or 0.
+  template <class Input>
+  static std::size_t number_at(const Input& in, std::size_t i, bool sign) {
+    auto at = [&](std::size_t k) { return k < in.size(k + 1) ? in.peek_char(k) : '\0'; };
+    if (sign && (at(i) == '-' || at(i) == '+')) i = skip_space(in, i + 1);
+    const std::size_t start = i;
+    while (std::isdigit(static_cast<unsigned char>(at(i)))) ++i;
+    if (at(i) == '.') {
+      ++i;
+      while (std::isdigit(static_cast<unsigned char>(at(i)))) ++i;
+    }
+    if (i == start || (i == start + 1 && at(start) == '.')) return 0;
+    if (at(i) == 'e' || at(i) == 'E') {
+      std::size_t k = i + 1;
+      if (at(k) == '+' || at(k) == '-') ++k;
+      if (std::isdigit(static_cast<unsigned char>(at(k)))) {
+        while (std::isdigit(static_cast<unsigned char>(at(k)))) ++k;
+        i = k;
+      }
+    }
+    const char next = at(i);
+    if (std::isalnum(static_cast<unsigned char>(next)) || next == '_') return 0;
+    return i;
+  }
+  /// A literal (a number, or a vector of 2 to 5 numbers) at i; its end, or 0.
+  template <class Input>
+  static std::size_t literal_at(const Input& in, std::size_t i, bool sign) {
+    if (i < in.size(i + 1) && in.peek_char(i) == '<') {
+      std::size_t k = skip_space(in, i + 1);
+      for (int c = 0; c < 5; ++c) {
+        const std::size_t e = number_at(in, k, true);
+        if (!e) return 0;
+        k = skip_space(in, e);
+        if (k < in.size(k + 1) && in.peek_char(k) == '>') return c >= 1 ? k + 1 : 0;
+        if (!(k < in.size(k + 1) && in.peek_char(k) == ',')) return 0;
+        k = skip_space(in, k + 1);
+      }
+      return 0;
+    }
+    return number_at(in, i, sign);
+  }
+  /// Whether an operator (not a new literal) follows at i.
+  template <class Input>
+  static bool operator_at(const Input& in, std::size_t i) {
+    if (i >= in.size(i + 1)) return false;
+    const char c = in.peek_char(i);
+    if (c == '<') return literal_at(in, i, false) == 0;
+    return c == '+' || c == '-' || c == '*' || c == '/' || c == '?' || c == ':' || c == '&' || c == '|' ||
+           c == '=' || c == '!' || c == '>' || c == '.' || c == '[' || c == '(';
+  }
+
+  template <apply_mode, rewind_mode, template <class...> class, template <class...> class, class Input,
+            class... States>
+  static bool match(Input& in, States&&...) {
+    std::size_t i = 0, end = 0, count = 0;
+    bool after_comma = true;
+    while (true) {
+      const std::size_t e = literal_at(in, i, after_comma);
+      if (!e) break;
+      std::size_t k = skip_space(in, e);
+      if (operator_at(in, k)) break;
+      end = e;
+      ++count;
+      after_comma = k < in.size(k + 1) && in.peek_char(k) == ',';
+      i = after_comma ? skip_space(in, k + 1) : k;
+    }
+    if (count < kMinimum) return false;
+    in.bump(end);
+    return true;
+  }
+};
+
+struct item : sor<directive, function_block, block, keyword_item, bracket_group, seq<literal_run, sp>, value_item, comma,
+                  semicolon> {};
 
 struct file_end : eof {};
 /// A whole file, an included file, or a macro body used as statements.
@@ -378,4 +541,6 @@ template <class Name>
 struct analyze_traits<Name, vermeer::lang::grammar::macro_body> : analyze_opt_traits<> {};
 template <class Name>
 struct analyze_traits<Name, vermeer::lang::grammar::default_word> : analyze_any_traits<> {};
+template <class Name>
+struct analyze_traits<Name, vermeer::lang::grammar::literal_run> : analyze_any_traits<> {};
 }  // namespace tao::pegtl

@@ -30,7 +30,10 @@ struct selector
               g::d_version, g::d_if, g::d_ifdef, g::d_ifndef, g::d_switch, g::d_break, g::d_while,
               g::d_for, g::d_macro, g::d_debug, g::d_warning, g::d_error, g::d_default,
               g::elseif_clause, g::else_clause, g::case_clause, g::range_clause, g::switch_else,
-              g::macro_body, g::block_body, g::bracket_body, g::directive>,
+              g::macro_body, g::block_body, g::bracket_body, g::directive, g::index_access,
+              g::array_literal, g::array_initialiser, g::function_block, g::layered_texture,
+              g::texture_layer, g::function_keyword, g::directive_value, g::d_fopen, g::d_fclose,
+              g::d_read, g::d_write, g::open_mode, g::literal_run>,
           pt::fold_one::on<g::unary, g::product, g::sum, g::comparison<false>, g::comparison<true>,
                            g::conjunction<false>, g::conjunction<true>, g::disjunction<false>,
                            g::disjunction<true>, g::conditional<false>, g::conditional<true>,
@@ -64,7 +67,8 @@ class Converter {
   }
 
   static bool is_item(const Node& n) {
-    return n.is_type<g::block>() || n.is_type<g::keyword_item>() || n.is_type<g::bracket_group>() ||
+    return n.is_type<g::block>() || n.is_type<g::function_block>() || n.is_type<g::keyword_item>() || n.is_type<g::bracket_group>() ||
+           n.is_type<g::literal_run>() ||
            n.is_type<g::value_item>() || is_directive(n);
   }
   static bool is_directive(const Node& n) {
@@ -73,7 +77,8 @@ class Converter {
            n.is_type<g::d_ifdef>() || n.is_type<g::d_ifndef>() || n.is_type<g::d_switch>() ||
            n.is_type<g::d_break>() || n.is_type<g::d_while>() || n.is_type<g::d_for>() ||
            n.is_type<g::d_macro>() || n.is_type<g::d_debug>() || n.is_type<g::d_warning>() ||
-           n.is_type<g::d_error>() || n.is_type<g::d_default>();
+           n.is_type<g::d_error>() || n.is_type<g::d_default>() || n.is_type<g::d_fopen>() ||
+           n.is_type<g::d_fclose>() || n.is_type<g::d_read>() || n.is_type<g::d_write>();
   }
 
  private:
@@ -93,9 +98,26 @@ class Converter {
       it.kind = ast::Item::Kind::Block;
       it.keyword = n.children.at(0)->string();
       it.items = items(n, 1);
+    } else if (n.is_type<g::literal_run>()) {
+      it.kind = ast::Item::Kind::Literals;
+      literals(n, it);
+    } else if (n.is_type<g::layered_texture>() || n.is_type<g::texture_layer>()) {
+      it.kind = ast::Item::Kind::Block;
+      it.keyword = n.is_type<g::layered_texture>() ? "#layered" : "texture";
+      it.items = items(n);
+    } else if (n.is_type<g::function_block>()) {
+      it.kind = ast::Item::Kind::Block;
+      it.keyword = "function";
+      std::size_t i = 0;
+      for (; i < n.children.size() && (n.children[i]->is_type<g::identifier>() || n.children[i]->is_type<g::constant_word>()); ++i)
+        it.params.push_back(n.children[i]->string());
+      // A height_field resolution: the expressions before the body.
+      for (; i < n.children.size() && !is_item(*n.children[i]); ++i) it.args.push_back(expr(*n.children[i]));
+      it.items = items(n, i);
     } else if (n.is_type<g::keyword_item>()) {
       it.kind = ast::Item::Kind::Keyword;
       it.keyword = n.children.at(0)->string();
+      if (n.children.at(0)->is_type<g::function_keyword>()) it.keyword = n.children[0]->children.at(0)->string();
       for (std::size_t i = 1; i < n.children.size(); ++i) it.args.push_back(expr(*n.children[i]));
       it.after = end_of(n);
       it.found = g::describe_token(n.m_end.data, input_.text.data() + input_.text.size());
@@ -137,8 +159,10 @@ class Converter {
     auto name = [&](std::size_t i) { return ch.at(i)->string(); };
     if (n.is_type<g::d_declare>() || n.is_type<g::d_local>()) {
       d.kind = n.is_type<g::d_declare>() ? K::Declare : K::Local;
-      d.name = name(0);
-      d.exprs.push_back(expr(*ch.at(1)));
+      const std::size_t first = ch.at(0)->is_type<g::string_literal>() ? 1 : 0;  // a deprecation message
+      d.name = name(first);
+      for (std::size_t i = first + 1; i + 1 < ch.size(); ++i) d.indices.push_back(expr(*ch[i]));
+      d.exprs.push_back(expr(*ch.back()));
     } else if (n.is_type<g::d_undef>()) {
       d.kind = K::Undef;
       d.name = name(0);
@@ -165,9 +189,11 @@ class Converter {
     } else if (n.is_type<g::d_ifdef>() || n.is_type<g::d_ifndef>()) {
       d.kind = n.is_type<g::d_ifdef>() ? K::Ifdef : K::Ifndef;
       d.name = name(0);
+      std::size_t i = 1;
+      for (; i < ch.size() && !is_item(*ch[i]) && !ch[i]->is_type<g::else_clause>(); ++i) d.indices.push_back(expr(*ch[i]));
       ast::Clause first;
       first.where = d.where;
-      std::size_t i = take_items(n, 1, first.items);
+      i = take_items(n, i, first.items);
       d.clauses.push_back(std::move(first));
       if (i < ch.size()) d.clauses.push_back(clause(*ch[i], ast::Clause::Kind::Else, 0));
     } else if (n.is_type<g::d_switch>()) {
@@ -202,6 +228,22 @@ class Converter {
       d.body.line = body.m_begin.line;
       d.body.column = body.m_begin.column;
       d.body_where = where(body);
+    } else if (n.is_type<g::d_fopen>()) {
+      d.kind = K::Fopen;
+      d.name = name(0);
+      d.exprs.push_back(expr(*ch.at(1)));
+      d.params.push_back(trim_word(ch.at(2)->string()));
+    } else if (n.is_type<g::d_fclose>()) {
+      d.kind = K::Fclose;
+      d.name = name(0);
+    } else if (n.is_type<g::d_read>()) {
+      d.kind = K::Read;
+      d.name = name(0);
+      for (std::size_t i = 1; i < ch.size(); ++i) d.params.push_back(ch[i]->string());
+    } else if (n.is_type<g::d_write>()) {
+      d.kind = K::Write;
+      d.name = name(0);
+      for (std::size_t i = 1; i < ch.size(); ++i) d.exprs.push_back(expr(*ch[i]));
     } else if (n.is_type<g::d_default>()) {
       d.kind = K::Default;
       take_items(n, 0, d.items);
@@ -273,13 +315,35 @@ class Converter {
       e = expr(*ch.at(0));
       for (std::size_t i = 1; i < ch.size(); ++i) {
         ast::Expr dot;
-        dot.kind = K::Dot;
         dot.where = where(*ch[i]);
-        dot.text = ch[i]->string();
-        dot.operands.push_back(std::move(e));
+        if (ch[i]->is_type<g::index_access>()) {
+          dot.kind = K::Index;
+          dot.operands.push_back(std::move(e));
+          dot.operands.push_back(expr(*ch[i]->children.at(0)));
+        } else {
+          dot.kind = K::Dot;
+          dot.text = ch[i]->string();
+          dot.operands.push_back(std::move(e));
+        }
         e = std::move(dot);
       }
-    } else if (n.is_type<g::block>()) {
+    } else if (n.is_type<g::array_literal>()) {
+      e.kind = K::Array;
+      for (const auto& c : ch) {
+        if (c->is_type<g::array_initialiser>()) {
+          e.has_init = true;
+          e.elements.push_back(expr(*c));
+        } else {
+          e.operands.push_back(expr(*c));
+        }
+      }
+    } else if (n.is_type<g::array_initialiser>()) {
+      e.kind = K::ArrayInit;
+      for (const auto& c : ch) e.elements.push_back(expr(*c));
+    } else if (n.is_type<g::directive_value>()) {
+      e.kind = K::Block;
+      e.block = std::make_shared<const ast::Item>(item(*ch.at(0)));
+    } else if (n.is_type<g::block>() || n.is_type<g::function_block>() || n.is_type<g::layered_texture>()) {
       e.kind = K::Block;
       e.block = std::make_shared<const ast::Item>(item(n));
     } else {
@@ -306,6 +370,69 @@ class Converter {
     } else {
       e.operands.push_back(expr(n));
     }
+  }
+
+  /// The numbers of a literal run, scanned again (the grammar checked them).
+  static void literals(const Node& n, ast::Item& it) {
+    const char* p = n.m_begin.data;
+    const char* end = n.m_end.data;
+    int line = static_cast<int>(n.m_begin.line), column = static_cast<int>(n.m_begin.column);
+    auto advance = [&](const char* to) {
+      for (; p < to; ++p) {
+        if (*p == '\n') { ++line; column = 1; }
+        else ++column;
+      }
+    };
+    auto skip = [&] {
+      while (p < end) {
+        if (*p == ' ' || *p == '\t' || *p == '\r' || *p == '\n' || *p == ',') { advance(p + 1); continue; }
+        if (*p == '/' && p + 1 < end && p[1] == '/') {
+          const char* q = p;
+          while (q < end && *q != '\n') ++q;
+          advance(q);
+          continue;
+        }
+        break;
+      }
+    };
+    auto number = [&] {
+      // A sign may be apart from its digits.
+      double sign = 1;
+      if (*p == '-' || *p == '+') {
+        if (*p == '-') sign = -1;
+        advance(p + 1);
+        while (p < end && (*p == ' ' || *p == '\t' || *p == '\r' || *p == '\n')) advance(p + 1);
+      }
+      char* stop = nullptr;
+      const double v = std::strtod(p, &stop);
+      advance(stop);
+      return sign * v;
+    };
+    skip();
+    while (p < end) {
+      it.positions.emplace_back(line, column);
+      if (*p == '<') {
+        advance(p + 1);
+        unsigned char count = 0;
+        while (true) {
+          skip();
+          if (*p == '>') { advance(p + 1); break; }
+          it.numbers.push_back(number());
+          ++count;
+        }
+        it.sizes.push_back(count);
+      } else {
+        it.numbers.push_back(number());
+        it.sizes.push_back(1);
+      }
+      skip();
+    }
+  }
+
+  static std::string trim_word(const std::string& s) {
+    std::size_t n = 0;
+    while (n < s.size() && (std::isalnum(static_cast<unsigned char>(s[n])) || s[n] == '_')) ++n;
+    return s.substr(0, n);
   }
 
   /// The operator of an operator node (whose text runs on over whitespace).

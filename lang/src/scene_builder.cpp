@@ -1,6 +1,7 @@
 #include "scene_builder.hpp"
 
 #include "scene_builder_internal.hpp"
+#include "splines.hpp"
 #include "transforms.hpp"
 
 #include <cmath>
@@ -23,9 +24,31 @@ std::string kind_word(vm_plugin_kind k) { return to_string(k); }
 
 }  // namespace
 
+bool is_pov_shape(const std::string& k) {
+  // POV-Ray 3.7's finite, infinite and CSG objects ("Objects", 3.4.5).
+  static const char* const shapes[] = {
+      "bicubic_patch", "blob", "box", "cone", "cubic", "cylinder", "disc", "height_field", "isosurface",
+      "julia_fractal", "lathe", "mesh", "mesh2", "ovus", "parametric", "plane", "poly", "polygon", "polynomial",
+      "prism", "quadric", "quartic", "smooth_triangle", "sor", "sphere", "sphere_sweep", "superellipsoid", "text",
+      "torus", "triangle", "intersection", "difference", "light_group"};
+  for (const char* s : shapes)
+    if (k == s) return true;
+  return false;
+}
+
+bool povray_item_not_rendered_yet(const std::string& object, const std::string& item) {
+  // Parts of POV-Ray's syntax for an object whose plugin does not take them
+  // yet: valid scenes use them, so they are reported once and skipped,
+  // where a word POV-Ray does not know there stays an error.
+  if (object == "mesh2") return item == "texture_list";
+  if (object == "mesh") return item == "triangle" || item == "smooth_triangle" || item == "texture_list";
+  return false;
+}
+
 bool ignored_statement(const std::string& k) {
   return k == "fog" || k == "media" || k == "sky_sphere" || k == "rainbow" || k == "photons" ||
-         k == "radiosity" || k == "light_group" || k == "material" ||
+         k == "density_map" || k == "light_group" ||
+         k == "radiosity" || k == "material" ||
          k == "normal" || k == "interior_texture" || k == "color_map" || k == "colour_map" ||
          k == "pigment_map" || k == "normal_map" || k == "texture_map" || k == "slope_map" ||
          k == "material_map" || k == "density";
@@ -48,7 +71,7 @@ SceneBuilder::SceneBuilder(Reporter& reporter, const PluginCatalog* plugins)
 
 bool SceneBuilder::makes_value(const std::string& k) const {
   return k == "pigment" || k == "finish" || k == "texture" || k == "interior" || k == "transform" || k == "object" ||
-         is_csg(k) || k == "camera" || k == "light_source" ||
+         is_csg(k) || k == "camera" || k == "light_source" || is_pov_shape(k) ||
          (plugins_ && plugins_->find(VM_PLUGIN_PRIMITIVE, k));
 }
 
@@ -208,6 +231,13 @@ Parameter SceneBuilder::list_parameter(const ParameterDeclaration& decl, const s
     if (item.kind != EItem::Kind::Value) reporter_.fail(item.where, "'" + item.keyword + "' is not allowed in '" + decl.name + "'");
     const Value& v = item.args[0];
     const auto* vec = std::get_if<Vector>(&v);
+    // face_indices may give each face one or three texture_list indices
+    // after its vector (POV-Ray 3.7, "mesh2"): per-face textures are not
+    // rendered yet, so the indices are reported once and skipped.
+    if (!vec && decl.name == "face_indices" && !list.empty() && std::holds_alternative<double>(v)) {
+      reporter_.unsupported("per-face texture indices in 'face_indices'", item.where);
+      continue;
+    }
     if (!vec) reporter_.fail(item.where, "expected a vector in '" + decl.name + "' of '" + owner + "', found " + type_name(v));
     list.push_back(vec->vec3());
   }
@@ -290,7 +320,8 @@ bool SceneBuilder::object_modifier(ObjectValue& object, const EItem& item, bool 
     if (k == "no_shadow") { const bool on = flag(); for (auto& p : object.parts) p.object.no_shadow = on; return true; }
     if (k == "inverse") { for (auto& p : object.parts) p.object.inverse = !p.object.inverse; return true; }
     if (k == "hollow") { const bool on = flag(); for (auto& p : object.parts) p.object.hollow = on; return true; }
-    if (k == "no_image" || k == "no_reflection" || k == "no_radiosity" || k == "double_illuminate") {
+    if (k == "no_image" || k == "no_reflection" || k == "no_radiosity" || k == "double_illuminate" ||
+        k == "uv_mapping" || k == "sturm" || k == "split_union" || k == "cutaway_textures") {
       reporter_.unsupported("'" + k + "'", item.where);
       return true;
     }
@@ -336,8 +367,10 @@ ObjectValue SceneBuilder::child_object(const EItem& item, const std::string& own
   }
   if (item.kind == EItem::Kind::Block && makes_value(item.keyword)) {
     auto v = value_of(item);
-    if (v)
-      if (auto* o = std::get_if<ObjectValue>(&*v)) return std::move(*o);
+    // An object kind no plugin renders was already reported once as not
+    // rendered yet: it contributes nothing to the CSG.
+    if (!v || std::holds_alternative<BlockValue>(*v)) return {};
+    if (auto* o = std::get_if<ObjectValue>(&*v)) return std::move(*o);
   }
   reporter_.fail(item.where, "expected an object in '" + owner + "', found '" + item.keyword + "'");
 }
@@ -375,6 +408,10 @@ ObjectValue SceneBuilder::primitive(const PluginDeclaration& decl, const EItem& 
       continue;
     }
     if (object_modifier(out, item)) continue;
+    if (povray_item_not_rendered_yet(decl.keyword, item.keyword)) {
+      reporter_.unsupported("'" + item.keyword + "' in '" + decl.keyword + "'", item.where);
+      continue;
+    }
     reporter_.fail(item.where, "'" + decl.keyword + "' does not accept '" + item.keyword + "'; it accepts " +
                                    accepted(decl, true));
   }
@@ -421,6 +458,13 @@ ObjectValue SceneBuilder::csg(const EItem& block) {
         (item.kind == EItem::Kind::Block && makes_value(item.keyword) && item.keyword != "pigment" &&
          item.keyword != "finish" && item.keyword != "texture" && item.keyword != "interior" &&
          item.keyword != "transform");
+    const bool is_light = (item.kind == EItem::Kind::Block && item.keyword == "light_source") ||
+                          (item.kind == EItem::Kind::Value && std::holds_alternative<LightValue>(item.args[0]));
+    if (is_light) {
+      // POV-Ray moves a light in a CSG with it; not modelled yet.
+      reporter_.unsupported("'light_source' inside '" + block.keyword + "'", item.where);
+      continue;
+    }
     if (!is_object) {
       modifiers.push_back(&item);
       continue;
@@ -428,7 +472,12 @@ ObjectValue SceneBuilder::csg(const EItem& block) {
     ObjectValue child = child_object(item, block.keyword);
     for (auto& p : child.parts) node.object.children.push_back(std::move(p.object));
   }
-  if (node.object.children.empty()) reporter_.fail(block.where, "'" + block.keyword + "' needs at least one object");
+  // POV-Ray accepts a CSG with fewer than two objects (with a warning); one
+  // whose objects are all not rendered yet renders as nothing.
+  if (node.object.children.empty()) {
+    reporter_.unsupported("'" + block.keyword + "' with no object that renders", block.where);
+    return {};
+  }
   ObjectValue out;
   out.parts.push_back(std::move(node));
   for (const EItem* m : modifiers) {
@@ -479,16 +528,22 @@ std::optional<Value> SceneBuilder::value_of(const EItem& block) {
   if (k == "color" || k == "colour") reporter_.fail(block.where, "'" + k + "' takes no braces");
   if (plugins_)
     if (const PluginDeclaration* decl = plugins_->find(VM_PLUGIN_PRIMITIVE, k)) return Value{primitive(*decl, block)};
-  if (ignored_statement(k)) {
-    reporter_.unsupported("'" + k + "'", block.where);
-    return std::nullopt;
-  }
+  if (k == "function" && !block.args.empty()) return block.args.front();  // evaluated as a FunctionValue
+  if (k == "spline") return Value{make_spline(block, reporter_)};
   if (plugins_) {
     for (const auto& p : plugins_->plugins)
-      if (p.keyword == k)
+      if (p.keyword == k && p.kind != VM_PLUGIN_PRIMITIVE && !is_pov_shape(k))
         reporter_.fail(block.where, "'" + k + "' is a " + kind_word(p.kind) + " plugin; it cannot be used here");
   }
-  reporter_.fail(block.where, "'" + k + "' is not available: no plugin provides it");
+  if (is_pov_shape(k)) {
+    // A POV-Ray object no plugin renders yet: evaluated (its contents were
+    // checked as expressions), reported once, and left out of the scene.
+    reporter_.unsupported("'" + k + "'", block.where);
+    return Value{ObjectValue{}};
+  }
+  // Any other block (normal, interior, media, fog, maps, ...): kept as its
+  // evaluated items; the builders warn where one is used.
+  return Value{BlockValue{k, block.where, std::make_shared<const EItem>(block)}};
 }
 
 void SceneBuilder::add(const EItem& item) {
@@ -519,12 +574,18 @@ void SceneBuilder::add(const EItem& item) {
     return;
   }
   if (k == "global_settings") { global_settings(item); return; }
+  if (k == "default") { set_default(item); return; }  // `default {...}` without '#', as older scenes write it
   if (k == "pigment" || k == "finish" || k == "texture" || k == "interior" || k == "transform")
     reporter_.fail(item.where, "'" + k + "' must be inside an object (or declared)");
   auto v = value_of(item);
   if (!v) return;
   if (auto* o = std::get_if<ObjectValue>(&*v)) {
     for (auto& part : o->parts) scene_.objects.push_back(std::move(part.object));
+    return;
+  }
+  if (ignored_statement(k)) {
+    // fog, media, sky_sphere, rainbow, ...: scene statements not rendered yet.
+    reporter_.unsupported("'" + k + "'", item.where);
     return;
   }
   reporter_.fail(item.where, "'" + k + "' is not a scene statement");

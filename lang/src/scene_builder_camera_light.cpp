@@ -12,6 +12,7 @@ description::Camera SceneBuilder::camera(const EItem& block) {
   cam.projection.keyword = "perspective";
   cam.projection.where = block.where;
   const PluginDeclaration* decl = plugins_ ? plugins_->find(VM_PLUGIN_CAMERA, "perspective") : nullptr;
+  bool other_type = false;
   for (const auto& item : block.children) {
     if (item.kind == EItem::Kind::Value) {
       if (const auto* c = std::get_if<CameraValue>(&item.args[0])) {
@@ -29,18 +30,29 @@ description::Camera SceneBuilder::camera(const EItem& block) {
         decl = type;
         continue;
       }
-      if (k == "orthographic" || k == "fisheye" || k == "ultra_wide_angle" || k == "omnimax" ||
-          k == "panoramic" || k == "spherical" || k == "cylinder")
-        reporter_.fail(item.where, "camera type '" + k + "' is not available (no camera plugin provides it)");
+    }
+    if (k == "orthographic" || k == "fisheye" || k == "ultra_wide_angle" || k == "omnimax" || k == "panoramic" ||
+        k == "spherical" || k == "cylinder" || k == "mesh_camera") {
+      // A camera type no plugin provides: rendered as the default
+      // perspective camera, without the other type's parameters.
+      reporter_.unsupported("camera type '" + k + "' (rendered as perspective)", item.where);
+      other_type = true;
+      continue;
     }
     if (auto m = transform_item(item)) { cam.transform = *m * cam.transform; continue; }
+    if (other_type || item.kind == EItem::Kind::Block) {
+      if (item.kind == EItem::Kind::Block) reporter_.unsupported("camera '" + k + "'", item.where);
+      continue;
+    }
     if (decl) {
       if (const ParameterDeclaration* p = decl->find(k); p && !p->positional && item.kind == EItem::Kind::Keyword) {
         add_parameter(cam.projection, parameter(*p, cam.projection.keyword, item));
         continue;
       }
-      reporter_.fail(item.where, "camera '" + cam.projection.keyword + "' does not accept '" + k + "'; it accepts " +
-                                     accepted(*decl, false) + ", and transformations");
+      // Focal blur, camera normal, ...: POV-Ray camera items the plugin
+      // does not take are not rendered yet.
+      reporter_.unsupported("camera '" + k + "'", item.where);
+      continue;
     }
     if (item.kind == EItem::Kind::Keyword && !item.args.empty()) {
       add_parameter(cam.projection, Parameter{k, untyped(item.args[0]), item.where, true});
@@ -79,8 +91,10 @@ description::Light SceneBuilder::light(const EItem& block) {
         add_parameter(light.emitter, parameter(*p, light.emitter.keyword, item));
         continue;
       }
-      reporter_.fail(item.where, "light '" + light.emitter.keyword + "' does not accept '" + k + "'; it accepts " +
-                                     accepted(*decl, false) + ", and transformations");
+      // A POV-Ray light keyword the plugin does not take (spotlight,
+      // area_light, looks_like...): not rendered yet.
+      reporter_.unsupported("light '" + k + "'", item.where);
+      continue;
     }
     if (item.kind == EItem::Kind::Keyword) {
       add_parameter(light.emitter, Parameter{k, item.args.empty() ? ParameterValue{true} : untyped(item.args[0]), item.where, true});

@@ -16,6 +16,11 @@ std::string type_name(const Value& v) {
     std::string operator()(const CameraValue&) const { return "a camera"; }
     std::string operator()(const LightValue&) const { return "a light"; }
     std::string operator()(const InteriorValue&) const { return "an interior"; }
+    std::string operator()(const BlockValue& b) const { return "a '" + b.keyword + "'"; }
+    std::string operator()(const FunctionValue&) const { return "a function"; }
+    std::string operator()(const SplineValue&) const { return "a spline"; }
+    std::string operator()(const ArrayValue&) const { return "an array"; }
+    std::string operator()(const FileValue&) const { return "a file"; }
   };
   return std::visit(Namer{}, v);
 }

@@ -65,11 +65,16 @@ TEST(Csg, ClippedByBoundedByReusesTheBounds) {
   EXPECT_NE(error_of(r).message.find("needs a bounded_by"), std::string::npos);
 }
 
-TEST(Csg, EmptyCsgAndNonObjectsAreErrorsAtTheirPosition) {
+TEST(Csg, EmptyCsgIsAWarningAndNonObjectsAreErrorsAtTheirPosition) {
+  // POV-Ray accepts a CSG with fewer than two objects, with a warning; one
+  // whose objects no plugin renders (teapot.inc's bicubic patches) draws nothing.
   auto r = load("union {\n  pigment { rgb 1 }\n}");
-  const Diagnostic e = error_of(r);
-  EXPECT_EQ(e.where.line, 1);
-  EXPECT_NE(e.message.find("needs at least one object"), std::string::npos);
+  ASSERT_TRUE(r.ok());
+  EXPECT_TRUE(r.scene->objects.empty());
+  ASSERT_FALSE(r.diagnostics.empty());
+  EXPECT_EQ(r.diagnostics[0].severity, Severity::Warning);
+  EXPECT_EQ(r.diagnostics[0].where.line, 1);
+  EXPECT_NE(r.diagnostics[0].message.find("with no object that renders"), std::string::npos);
   auto r2 = load("difference { sphere { 0, 1 }\n  3 }");
   EXPECT_EQ(error_of(r2).where.line, 2);
 }

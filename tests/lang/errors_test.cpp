@@ -61,9 +61,12 @@ TEST(Errors, UnknownKeywordInPluginBlock) {
   const Diagnostic d = error_of(r);
   EXPECT_EQ(d.message, "'sphere' does not accept 'depth'; it accepts no named parameters, and the object modifiers");
   EXPECT_EQ(d.where.column, 15);
+  // A POV-Ray light keyword the point light plugin does not take is
+  // reported as not rendered yet (spotlight's radius).
   r = load("light_source { 0, 1 radius 3 }");
-  EXPECT_EQ(error_of(r).message,
-            "light 'point' does not accept 'radius'; it accepts shadowless, and transformations");
+  ASSERT_TRUE(r.ok());
+  ASSERT_EQ(r.diagnostics.size(), 1u);
+  EXPECT_EQ(r.diagnostics[0].message, "light 'radius' is not rendered yet; ignored (1 use)");
 }
 
 TEST(Errors, SyntaxErrorPointsWhereInputWentWrong) {
@@ -117,7 +120,9 @@ TEST(Errors, SelfIncludingFile) {
   LoadResult r = load_scene(self, options());
   const Diagnostic d = error_of(r);
   EXPECT_EQ(d.message, "includes nested deeper than 64 levels (does 'self.inc' include itself?)");
-  EXPECT_EQ(d.stack.size(), 64u);
+  // The ten innermost and ten outermost includes, and how many between.
+  ASSERT_EQ(d.stack.size(), 21u);
+  EXPECT_EQ(d.stack[10].what, "... 44 more calls ...");
 }
 
 TEST(Errors, RunawayMacroRecursion) {
@@ -126,9 +131,22 @@ TEST(Errors, RunawayMacroRecursion) {
   EXPECT_EQ(d.message, "macros nested deeper than 1000 calls (runaway recursion in 'M'?)");
   EXPECT_EQ(d.where.line, 1);
   EXPECT_EQ(d.where.column, 13);
-  ASSERT_EQ(d.stack.size(), 1000u);
+  ASSERT_EQ(d.stack.size(), 21u);
+  EXPECT_EQ(d.stack[10].what, "... 980 more calls ...");
   EXPECT_EQ(d.stack.back().what, "in macro 'M' called from here");
   EXPECT_EQ(d.stack.back().where.line, 2);
+}
+
+TEST(Errors, RaisedLimitsDoNotOverflowTheStack) {
+  // 300,000 nested macro calls: an error at the default limit, and fine
+  // once the limit is raised (the parser thread's stack grows with it).
+  const std::string scene = "#macro R(N) #if (N > 0) R(N-1) #end #end\nR(300000)";
+  EXPECT_EQ(error_of(load(scene)).message, "macros nested deeper than 1000 calls (runaway recursion in 'R'?)");
+  LoadOptions o = options();
+  o.limits.macro_depth = 400000;
+  EXPECT_TRUE(load(scene, o).ok());
+  o.limits.macro_depth = 100'000'000;
+  EXPECT_NE(error_of(load(scene, o)).message.find("need more than 16 GiB of stack"), std::string::npos);
 }
 
 TEST(Errors, EndlessWhile) {
