@@ -57,8 +57,12 @@ EffectDecision reflection(const description::Scene& scene) {
 EffectDecision refraction(const description::Scene& scene) {
   EffectDecision d{Effect::Refraction};
   for (const auto& object : scene.objects) {
-    const Color5& c = object.texture.pigment.color;
-    if (c.filter > 0 || c.transmit > 0) d.cause.push_back(object.texture.pigment.where);
+    // A pattern lets light through if any colour of its map does.
+    const description::Pigment& p = object.texture.pigment;
+    bool through = !p.patterned() && (p.color.filter > 0 || p.color.transmit > 0);
+    for (const auto& e : p.patterned() ? p.color_map : std::vector<description::ColorMapEntry>{})
+      through = through || e.color.filter > 0 || e.color.transmit > 0;
+    if (through) d.cause.push_back(p.where);
   }
   d.enabled = !d.cause.empty();
   d.reason = d.enabled ? std::to_string(d.cause.size()) +

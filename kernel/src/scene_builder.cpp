@@ -26,9 +26,10 @@ namespace {
 Material make_material(const description::Texture& texture, const description::Interior& interior) {
   Material m;
   m.pigment = texture.pigment.color;
+  if (texture.pigment.patterned()) m.pattern.emplace(texture.pigment);
   m.finish = texture.finish;
   m.interior = interior;
-  m.opaque = texture.pigment.color.filter == 0.0 && texture.pigment.color.transmit == 0.0;
+  m.opaque = !(m.pattern ? m.pattern->pigment.transparent() : texture.pigment.transparent());
   return m;
 }
 

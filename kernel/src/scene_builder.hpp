@@ -2,22 +2,28 @@
 // The kernel's own scene: the description's objects, lights and camera
 // built into plugin objects, each with its double-precision placement.
 
+#include "pigment.hpp"
 #include "transform.hpp"
 
 #include <vermeer/description/scene.hpp>
 #include <vermeer/kernel/plugin_registry.hpp>
 
+#include <optional>
 #include <vector>
 
 namespace vermeer {
 
 /// A pigment and finish reduced to what shading reads.
 struct Material {
-  Color5 pigment;
+  Color5 pigment;  ///< a plain pigment's colour
+  std::optional<PatternedPigment> pattern;  ///< a pattern, evaluated per shading point
   description::Finish finish;
   description::Interior interior;
   /// Neither filter nor transmit: a shadow ray that hits it is blocked.
   bool opaque = true;
+
+  /// The pigment's colour at a point in the object's space.
+  Color5 pigment_at(const Vec3& object_point) const { return pattern ? pattern->at(object_point) : pigment; }
 };
 
 struct SceneObject {

@@ -64,6 +64,7 @@ double point_hash(const Vec3& p, uint64_t salt) {
 /// A world-space hit ready for shading.
 struct ShadingPoint {
   Vec3 point;
+  Vec3 object_point;      ///< the hit in the object's space, where pigments are evaluated
   Vec3 error;
   Vec3 geometric_normal;  ///< unit, facing the incoming ray
   double depth;           ///< distance from the ray's origin
@@ -116,6 +117,7 @@ class Whitted final : public Integrator {
     sp.object = &object;
     sp.index = record.object;
     sp.point = object.transform.point_to_world(record.hit.point);
+    sp.object_point = record.hit.point;
     sp.error = object.transform.error_to_world(record.hit.point, record.hit.point_error);
     sp.depth = record.t * glm::length(ray.direction);
     Vec3 n = object.transform.normal_to_world(record.hit.normal);
@@ -140,10 +142,12 @@ class Whitted final : public Integrator {
                     RayCounters& counters) const noexcept {
     const Material& m = sp.object->material;
     const description::Finish& f = m.finish;
-    const Rgb pigment = rgb_of(m.pigment);
+    // The pigment once per shading point (POV-Ray's Compute_Pigment).
+    const Color5 colour = m.pigment_at(sp.object_point);
+    const Rgb pigment = rgb_of(colour);
     const Vec3 dir = glm::normalize(ray.direction);
     const Vec3& N = sp.geometric_normal;
-    const double opacity = 1.0 - m.pigment.filter - m.pigment.transmit;
+    const double opacity = 1.0 - colour.filter - colour.transmit;
 
     // Angle-dependent reflectivity, needed before the transmitted part
     // (conserve_energy takes the reflected share from it).
@@ -166,7 +170,7 @@ class Whitted final : public Integrator {
 
     bool total_internal_reflection = false;
     if constexpr (kRefraction) {
-      Rgb filter = rgb_transmit(m.pigment);
+      Rgb filter = rgb_transmit(colour);
       if (f.conserve_energy)
         filter *= Rgb(std::min(1.0, 1.0 - reflec.x), std::min(1.0, 1.0 - reflec.y), std::min(1.0, 1.0 - reflec.z));
       const double trans = std::min(1.0, std::abs(greyscale(filter)));
@@ -390,7 +394,7 @@ class Whitted final : public Integrator {
         const SceneObject& object = scene_.objects[static_cast<size_t>(record.object)];
         if (object.material.opaque) return Rgb{0};
         const description::Interior& in = object.material.interior;
-        Rgb through = rgb_transmit(object.material.pigment);
+        Rgb through = rgb_transmit(object.material.pigment_at(record.hit.point));
         const Vec3 p = object.transform.point_to_world(record.hit.point);
         const Vec3 e = object.transform.error_to_world(record.hit.point, record.hit.point_error);
         const Vec3 n = object.transform.normal_to_world(record.hit.normal);

@@ -29,6 +29,7 @@ constexpr const char* kStatementWords[] = {
     "planar", "mandel", "julia", "facets", "granite", "quilted", "ramp_wave", "triangle_wave",
     "sine_wave", "scallop_wave", "cubic_wave", "poly_wave", "bump_size", "use_color",
     "use_colour", "use_index", "pattern", "function", "pigment_pattern", "image_pattern",
+    "mortar", "brick_size", "control0", "control1", "agate_turb", "square", "triangular",
     // interior
     "ior", "dispersion", "dispersion_samples", "caustics", "fade_distance", "fade_power",
     "fade_color", "fade_colour",

@@ -213,8 +213,8 @@ void SceneBuilder::add_parameter(description::PluginCall& call, Parameter p) {
 bool SceneBuilder::object_modifier(ObjectValue& object, const EItem& item, bool csg_texture) {
   const std::string& k = item.keyword;
   if (auto m = transform_item(item)) {
-    // Transforms after a texture move it too; the description's textures
-    // are uniform for now, so only the object transform is kept.
+    // Transforms after a texture move it too: the pigment's transform is
+    // kept relative to the object, so it follows the object's.
     for (auto& part : object.parts) part.object.transform = *m * part.object.transform;
     return true;
   }
@@ -223,10 +223,16 @@ bool SceneBuilder::object_modifier(ObjectValue& object, const EItem& item, bool 
       // A CSG's texture goes only to children that have none.
       if (csg_texture && part.textured) continue;
       description::Texture& t = part.object.texture;
+      // The texture is written in the object's present space: its pattern
+      // space is taken relative to the object so that the transforms that
+      // follow move both (POV-Ray 3.7 "Transformations" on textures).
+      const Mat4& to_world = part.object.transform;
       if (!part.textured) t = default_texture_;
+      else t.pigment.transform = to_world * t.pigment.transform;
       if (k == "pigment") t.pigment = pigment(item, t.pigment);
       else if (k == "finish") t.finish = finish_block(item, t.finish);
       else t = texture(item, t);
+      t.pigment.transform = glm::inverse(to_world) * t.pigment.transform;
       part.textured = true;
     }
     return true;

@@ -38,6 +38,7 @@ class SceneBuilder {
   ObjectValue csg(const EItem& block);
   bool object_modifier(ObjectValue& object, const EItem& item, bool csg_texture = false);
   description::Pigment pigment(const EItem& block, description::Pigment base);
+  std::vector<description::ColorMapEntry> color_map(const EItem& block);
   description::Finish finish_block(const EItem& block, description::Finish base);
   void reflection_block(const EItem& block, description::Finish& finish);
   void irid_block(const EItem& block, description::Finish& finish);

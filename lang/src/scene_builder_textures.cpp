@@ -4,31 +4,179 @@
 #include "scene_builder_internal.hpp"
 
 #include <cmath>
+#include <optional>
+#include <utility>
 
 namespace vermeer::lang {
 
 // ---------------------------------------------------------------- textures
 
+namespace {
+
+using description::Pattern;
+
+/// Patterns written as a bare keyword (or, for gradient, with a vector).
+std::optional<Pattern> pattern_word(const std::string& k) {
+  static const std::pair<const char*, Pattern> words[] = {
+      {"checker", Pattern::Checker},   {"gradient", Pattern::Gradient},       {"hexagon", Pattern::Hexagon},
+      {"brick", Pattern::Brick},       {"radial", Pattern::Radial},           {"onion", Pattern::Onion},
+      {"spherical", Pattern::Spherical}, {"cylindrical", Pattern::Cylindrical}, {"planar", Pattern::Planar},
+      {"boxed", Pattern::Boxed},       {"leopard", Pattern::Leopard},         {"quilted", Pattern::Quilted},
+  };
+  for (const auto& [word, pattern] : words)
+    if (k == word) return pattern;
+  return std::nullopt;
+}
+
+/// How many colours a pattern's list form takes (`checker C1, C2`), 0 for
+/// patterns that take none.
+std::size_t list_size(Pattern p) {
+  switch (p) {
+    case Pattern::Checker: case Pattern::Brick: return 2;
+    case Pattern::Hexagon: return 3;
+    default: return 0;
+  }
+}
+
+bool pattern_not_rendered(const std::string& k) {
+  return k == "agate" || k == "bozo" || k == "granite" || k == "marble" || k == "spotted" || k == "wood" ||
+         k == "bumps" || k == "dents" || k == "ripples" || k == "waves" || k == "wrinkles" || k == "crackle" ||
+         k == "cells" || k == "spiral1" || k == "spiral2" || k == "average" || k == "mandel" || k == "julia" ||
+         k == "facets" || k == "function" || k == "pigment_pattern" || k == "image_pattern" || k == "image_map" ||
+         k == "uv_mapping" || k == "object" || k == "square" || k == "triangular" || k == "cubic" ||
+         k == "tiling" || k == "pavement" || k == "slope" || k == "aoi" || k == "density_file";
+}
+
+}  // namespace
+
+std::vector<description::ColorMapEntry> SceneBuilder::color_map(const EItem& block) {
+  // color_map { [value colour] ... } ("Color Maps"): entries in ascending
+  // order of value; a map needs at least one.
+  std::vector<description::ColorMapEntry> map;
+  for (const auto& entry : block.children) {
+    if (entry.kind != EItem::Kind::Block || entry.keyword != "[")
+      reporter_.fail(entry.where, "expected '[ value colour ]' in '" + block.keyword + "'");
+    std::vector<const EItem*> values;
+    for (const auto& v : entry.children) {
+      if (v.kind != EItem::Kind::Value) reporter_.fail(v.where, "expected a value and a colour in '[ ]'");
+      values.push_back(&v);
+    }
+    if (values.size() != 2)
+      reporter_.fail(entry.where, values.size() == 4 ? "the old '[ v1 v2 colour1 colour2 ]' colour map form is not supported"
+                                                     : "a colour map entry is '[ value colour ]'");
+    description::ColorMapEntry e;
+    if (!to_float(values[0]->args[0], e.value))
+      reporter_.fail(values[0]->where, "expected a float in '[ ]', found " + type_name(values[0]->args[0]));
+    if (!to_color(values[1]->args[0], e.color))
+      reporter_.fail(values[1]->where, "expected a colour in '[ ]', found " + type_name(values[1]->args[0]));
+    if (!map.empty() && e.value < map.back().value)
+      reporter_.fail(entry.where, "colour map values must not decrease");
+    if (map.size() >= 256) reporter_.fail(entry.where, "colour map too long (at most 256 entries)");
+    map.push_back(e);
+  }
+  if (map.empty()) reporter_.fail(block.where, "a colour map needs at least one entry");
+  return map;
+}
+
 description::Pigment SceneBuilder::pigment(const EItem& block, description::Pigment base) {
+  // POV-Ray 3.7 "Pigment" (parser: Parse_Pigment, Parse_Pattern). Its
+  // transforms move the pattern; they compose in order into
+  // `transform` (pattern space to the space the pigment is written in).
   base.where = block.where;
+  bool map_given = !base.color_map.empty() && base.patterned();
   for (const auto& item : block.children) {
+    const std::string& k = item.keyword;
     if (item.kind == EItem::Kind::Value) {
       const Value& v = item.args[0];
-      if (const auto* p = std::get_if<PigmentValue>(&v)) { base = p->pigment; base.where = block.where; continue; }
+      if (const auto* p = std::get_if<PigmentValue>(&v)) {
+        base = p->pigment;
+        base.where = block.where;
+        map_given = base.patterned();
+        continue;
+      }
       Color5 c;
       if (!to_color(v, c)) reporter_.fail(item.where, "expected a colour in 'pigment', found " + type_name(v));
+      base.pattern = Pattern::Plain;
       base.color = c;
       continue;
     }
-    if (transform_item(item)) continue;  // a uniform colour does not move
-    if (item.keyword == "quick_color" || item.keyword == "quick_colour") continue;
-    // Patterns: the first colour given stands in for the pattern.
-    reporter_.unsupported("pigment pattern '" + item.keyword + "'", item.where);
-    if (item.kind == EItem::Kind::Keyword && !item.args.empty()) {
-      Color5 c;
-      if (to_color(item.args[0], c)) base.color = c;
+    if (auto m = transform_item(item)) { base.transform = *m * base.transform; continue; }
+    if (item.kind == EItem::Kind::Block && (k == "color_map" || k == "colour_map")) {
+      base.color_map = color_map(item);
+      map_given = true;
+      continue;
     }
+    if (item.kind == EItem::Kind::Keyword) {
+      if (auto pattern = pattern_word(k)) {
+        base.pattern = *pattern;
+        // Discrete patterns use their value as it is (Parse_Pattern sets
+        // frequency 0 for them); mortar and brick size start at POV-Ray's.
+        if (*pattern == Pattern::Checker || *pattern == Pattern::Hexagon || *pattern == Pattern::Brick ||
+            *pattern == Pattern::Quilted)
+          base.frequency = 0.0;
+        if (*pattern == Pattern::Quilted) base.control0 = base.control1 = 1.0;
+        if (*pattern == Pattern::Gradient) {
+          Vec3 g;
+          if (!to_vec3(one_value(item), g)) reporter_.fail(item.arg_where[0], "expected a vector after 'gradient'");
+          const double len = glm::length(g);
+          if (len == 0.0) reporter_.fail(item.arg_where[0], "the gradient vector must not be zero");
+          base.gradient = g / len;
+        } else if (const std::size_t n = list_size(*pattern); n > 0) {
+          // `checker C1, C2`: colours at 0, 1, ...; missing ones default.
+          if (item.args.size() > n)
+            reporter_.fail(item.arg_where[n], "'" + k + "' takes at most " + std::to_string(n) + " colours");
+          if (!item.args.empty() || !map_given) {
+            auto map = description::default_color_map(*pattern);
+            for (std::size_t i = 0; i < item.args.size(); ++i)
+              if (!to_color(item.args[i], map[i].color))
+                reporter_.fail(item.arg_where[i], "expected a colour after '" + k + "', found " + type_name(item.args[i]));
+            base.color_map = map;
+            map_given = true;
+          }
+        } else if (!item.args.empty()) {
+          reporter_.fail(item.arg_where[0], "'" + k + "' takes no values");
+        }
+        continue;
+      }
+      if (k == "frequency") { base.frequency = one_float(item); continue; }
+      if (k == "phase") { base.phase = one_float(item); continue; }
+      if (k == "ramp_wave") { base.wave = description::WaveType::Ramp; continue; }
+      if (k == "triangle_wave") { base.wave = description::WaveType::Triangle; continue; }
+      if (k == "sine_wave") { base.wave = description::WaveType::Sine; continue; }
+      if (k == "scallop_wave") { base.wave = description::WaveType::Scallop; continue; }
+      if (k == "cubic_wave") { base.wave = description::WaveType::Cubic; continue; }
+      if (k == "poly_wave") {
+        base.wave = description::WaveType::Poly;
+        if (!item.args.empty()) base.wave_exponent = one_float(item);
+        continue;
+      }
+      auto only_with = [&](Pattern p, const char* name) {
+        if (base.pattern != p) reporter_.fail(item.where, "'" + k + "' is only allowed with " + name);
+      };
+      if (k == "brick_size") {
+        only_with(Pattern::Brick, "brick");
+        if (!to_vec3(one_value(item), base.brick_size)) reporter_.fail(item.arg_where[0], "expected a vector after 'brick_size'");
+        continue;
+      }
+      if (k == "mortar") { only_with(Pattern::Brick, "brick"); base.mortar = one_float(item); continue; }
+      if (k == "control0") { only_with(Pattern::Quilted, "quilted"); base.control0 = one_float(item); continue; }
+      if (k == "control1") { only_with(Pattern::Quilted, "quilted"); base.control1 = one_float(item); continue; }
+      if (k == "quick_color" || k == "quick_colour") continue;
+    }
+    if (pattern_not_rendered(k) || k == "turbulence" || k == "octaves" || k == "omega" || k == "lambda" ||
+        k == "warp" || k == "noise_generator" || k == "pigment_map" || k == "agate_turb") {
+      // Not rendered yet: the first colour given stands in for the pattern.
+      reporter_.unsupported("pigment '" + k + "'", item.where);
+      if (pattern_not_rendered(k)) {
+        base.pattern = Pattern::Plain;
+        Color5 c;
+        if (item.kind == EItem::Kind::Keyword && !item.args.empty() && to_color(item.args[0], c)) base.color = c;
+      }
+      continue;
+    }
+    reporter_.fail(item.where, "'" + k + "' is not allowed in 'pigment'");
   }
+  if (base.patterned() && !map_given) base.color_map = description::default_color_map(base.pattern);
   return base;
 }
 
@@ -235,7 +383,7 @@ description::Texture SceneBuilder::texture(const EItem& block, description::Text
     }
     if (item.kind == EItem::Kind::Block && item.keyword == "pigment") base.pigment = pigment(item, base.pigment);
     else if (item.kind == EItem::Kind::Block && item.keyword == "finish") base.finish = finish_block(item, base.finish);
-    else if (transform_item(item)) continue;  // a texture transform; uniform textures do not move
+    else if (auto m = transform_item(item)) base.pigment.transform = *m * base.pigment.transform;
     else if (ignored_statement(item.keyword)) reporter_.unsupported("'" + item.keyword + "'", item.where);
     else reporter_.fail(item.where, "'" + item.keyword + "' is not allowed in 'texture'");
   }

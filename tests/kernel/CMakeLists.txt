@@ -11,9 +11,11 @@ set(VERMEER_KERNEL_TESTS
   render_test
   determinism_test
   reflectance_test
-  appearance_test)
+  appearance_test
+  pattern_test)
 set(VERMEER_KERNEL_TESTS_WITH_PLUGINS primitive_test camera_test effect_plan_test render_test determinism_test
-    appearance_test)
+    appearance_test
+  pattern_test)
 
 foreach(test IN LISTS VERMEER_KERNEL_TESTS)
   vermeer_add_test(${test} SOURCES ${test}.cpp LIBS vermeer::kernel)

@@ -11,10 +11,65 @@
 
 namespace vermeer::description {
 
-/// POV-Ray 3.7 "pigment"; a single colour for now.
+/// POV-Ray 3.7 pigment patterns ("Patterns"); Plain is a single colour.
+enum class Pattern {
+  Plain, Checker, Gradient, Hexagon, Brick, Radial, Onion, Spherical, Cylindrical, Planar, Boxed, Leopard, Quilted,
+};
+
+/// "Wave Types": how a pattern's value is shaped before the colour map.
+enum class WaveType { Ramp, Triangle, Sine, Scallop, Cubic, Poly };
+
+/// One `[ value colour ]` of a colour map ("Color Maps").
+struct ColorMapEntry {
+  double value = 0.0;
+  Color5 color{};
+  bool operator==(const ColorMapEntry&) const = default;
+};
+
+/// POV-Ray's colour map for a pattern written without one (pigment.cpp's
+/// default blend maps: checker blue/green, hexagon blue/green/red, brick
+/// grey mortar and red brick, radial cyan-yellow-magenta, others black to
+/// white).
+inline std::vector<ColorMapEntry> default_color_map(Pattern pattern) {
+  auto c = [](double r, double g, double b) { return Color5{r, g, b, 0.0, 0.0}; };
+  switch (pattern) {
+    case Pattern::Checker: return {{0, c(0, 0, 1)}, {1, c(0, 1, 0)}};
+    case Pattern::Hexagon: return {{0, c(0, 0, 1)}, {1, c(0, 1, 0)}, {2, c(1, 0, 0)}};
+    case Pattern::Brick: return {{0, c(0.5, 0.5, 0.5)}, {1, c(0.6, 0.15, 0.15)}};
+    case Pattern::Radial:
+      return {{0, c(0, 1, 1)}, {0.333, c(1, 1, 0)}, {0.666, c(1, 0, 1)}, {1, c(0, 1, 1)}};
+    default: return {{0, c(0, 0, 0)}, {1, c(1, 1, 1)}};
+  }
+}
+
+/// POV-Ray 3.7 "pigment": one colour, or a pattern whose value picks a
+/// colour from its map.
 struct Pigment {
-  Color5 color{};  ///< POV-Ray's default pigment is black
+  Color5 color{};  ///< Plain: the colour (POV-Ray's default pigment is black)
+  Pattern pattern = Pattern::Plain;
+  /// Ascending values; the language fills in the pattern's default map.
+  std::vector<ColorMapEntry> color_map;
+  Vec3 gradient{0.0, 1.0, 0.0};      ///< gradient: unit direction
+  Vec3 brick_size{8.0, 3.0, 4.5};    ///< brick
+  double mortar = 0.5;               ///< brick
+  double control0 = 1.0, control1 = 1.0;  ///< quilted
+  WaveType wave = WaveType::Ramp;
+  double wave_exponent = 1.0;        ///< poly_wave
+  double frequency = 1.0;            ///< 0: the value is used as it is (checker, brick, hexagon, quilted)
+  double phase = 0.0;
+  /// Pattern space to the object's space: the pigment's own transforms and
+  /// those written after it (texture, then object transforms that follow).
+  Mat4 transform{1.0};
   SourceLocation where;
+
+  bool patterned() const { return pattern != Pattern::Plain; }
+  /// Whether any colour it can give filters or transmits.
+  bool transparent() const {
+    if (!patterned()) return color.filter != 0.0 || color.transmit != 0.0;
+    for (const auto& e : color_map)
+      if (e.color.filter != 0.0 || e.color.transmit != 0.0) return true;
+    return false;
+  }
 };
 
 /// POV-Ray 3.7 "finish", with its documented defaults ("Finish"). The

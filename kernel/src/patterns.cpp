@@ -1,0 +1,130 @@
+// The value of each pigment pattern at a point in pattern space, as POV-Ray
+// 3.7 computes it (documentation "Patterns"; pattern.cpp). Constants that
+// decide which side of an edge a point falls on (POV-Ray's EPSILON, the
+// brick mortar's fudge, the hexagon grid's factors) are POV-Ray's, so
+// edges land where they land there.
+#include "pigment.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace vermeer {
+namespace {
+
+constexpr double kEpsilon = 1.0e-10;  // POV-Ray's EPSILON
+
+using description::Pattern;
+
+/// CLIP_DENSITY: 1 at the centre falling to 0 at distance 1, 0 beyond.
+double density(double r) {
+  if (r < 0.0) return 1.0;
+  if (r > 1.0) return 0.0;
+  return 1.0 - r;
+}
+
+/// The fractional part as POV-Ray's brick takes it: truncation toward
+/// zero, then wrapped into [0, 1).
+double brick_fraction(double v) {
+  double f = v - static_cast<double>(static_cast<long long>(v));
+  if (f < 0.0) f += 1.0;
+  return f;
+}
+
+double checker(const Vec3& p) {
+  const long long sum = static_cast<long long>(std::floor(p.x + kEpsilon) + std::floor(p.y + kEpsilon) +
+                                               std::floor(p.z + kEpsilon));
+  return (sum & 1) ? 1.0 : 0.0;
+}
+
+double gradient(const description::Pigment& pg, const Vec3& p) {
+  const double r = glm::dot(p, pg.gradient);
+  return r > 1.0 ? std::fmod(r, 1.0) : r;
+}
+
+/// Three colours tiling the x-z plane in hexagons of unit side, one centred
+/// at the origin ("Hexagon"). POV-Ray works in a grid of half-triangles
+/// six by six, where the colour of most cells depends only on the cell and
+/// the rest are split on their diagonal.
+double hexagon(const Vec3& p) {
+  constexpr double xfactor = 0.5, zfactor = 0.866025404;  // half a side; the triangle's height
+  const double x = std::abs(p.x);
+  const double z = p.z < 0.0 ? 5.196152424 - std::abs(p.z) : p.z;  // no mirroring across the x axis
+  double xs = x / xfactor, zs = z / zfactor;
+  xs -= std::floor(xs / 6.0) * 6.0;
+  zs -= std::floor(zs / 6.0) * 6.0;
+  const int xm = static_cast<int>(std::floor(xs)) % 6;
+  const int zm = static_cast<int>(std::floor(zs)) % 6;
+  static constexpr int edge_cells[6] = {0, 1, 1, 2, 2, 0};    // xm 0 or 5, by zm
+  static constexpr int middle_cells[6] = {2, 2, 0, 0, 1, 1};  // xm 2 or 3
+  static constexpr int below_diagonal[6] = {0, 2, 1, 0, 2, 1};
+  static constexpr int above_diagonal[6] = {2, 1, 0, 2, 1, 0};
+  switch (xm) {
+    case 0: case 5: return edge_cells[zm];
+    case 2: case 3: return middle_cells[zm];
+    default: {
+      double xl = xs - xm;
+      const double zl = zs - zm;
+      if ((xm + zm) % 2 == 1) xl = 1.0 - xl;  // cells sloping the other way
+      if (xl == 0.0) xl = 0.0001;             // POV-Ray's guard
+      return (zl / xl) < 1.0 ? below_diagonal[zm] : above_diagonal[zm];
+    }
+  }
+}
+
+/// Bricks of brick_size with mortar between, every other course offset by
+/// half a brick in x and z ("Brick"): 0 in the mortar, 1 in a brick.
+double brick(const description::Pigment& pg, const Vec3& p) {
+  const double mortar = pg.mortar - 2.0 * kEpsilon;  // as POV-Ray's parser stores it
+  const double fudge = kEpsilon + mortar;
+  const double x = p.x + fudge, y = p.y + fudge, z = p.z + fudge;
+  const Vec3& size = pg.brick_size;
+  if (brick_fraction(y / size.y) <= mortar / size.y) return 0.0;  // between courses
+  const bool odd_course = brick_fraction(y / size.y * 0.5) <= 0.5;
+  if (brick_fraction(x / size.x + (odd_course ? 0.0 : 0.5)) <= mortar / size.x) return 0.0;  // ends
+  if (brick_fraction(z / size.z + (odd_course ? 0.5 : 0.0)) <= mortar / size.z) return 0.0;  // faces
+  return 1.0;
+}
+
+double radial(const Vec3& p) {
+  if (std::abs(p.x) < 0.001 && std::abs(p.z) < 0.001) return 0.25;
+  return 0.25 + (std::atan2(p.x, p.z) + kPi) / (2.0 * kPi);
+}
+
+double leopard(const Vec3& p) {
+  const double s = (std::sin(p.x) + std::sin(p.y) + std::sin(p.z)) / 3.0;
+  return s * s;
+}
+
+/// "Quilted": each unit cube's offset from its centre, scaled by a cubic
+/// in its length with control points control0 and control1.
+double quilted(const description::Pigment& pg, const Vec3& p) {
+  Vec3 v = p - glm::floor(p) - Vec3(0.5);
+  const double t = glm::length(v);
+  const double it = 1.0 - t;
+  const double q = (t * t * t + 3.0 * t * it * it * pg.control0 + 3.0 * t * t * it * pg.control1) * 1.154700538;
+  v *= q;
+  return (std::abs(v.x) + std::abs(v.y) + std::abs(v.z)) / 3.0;
+}
+
+}  // namespace
+
+double pattern_value(const description::Pigment& pg, const Vec3& p) {
+  switch (pg.pattern) {
+    case Pattern::Plain: return 0.0;
+    case Pattern::Checker: return checker(p);
+    case Pattern::Gradient: return gradient(pg, p);
+    case Pattern::Hexagon: return hexagon(p);
+    case Pattern::Brick: return brick(pg, p);
+    case Pattern::Radial: return radial(p);
+    case Pattern::Onion: return std::fmod(glm::length(p), 1.0);
+    case Pattern::Spherical: return density(glm::length(p));
+    case Pattern::Cylindrical: return density(std::sqrt(p.x * p.x + p.z * p.z));
+    case Pattern::Planar: return density(std::abs(p.y));
+    case Pattern::Boxed: return density(std::max(std::abs(p.x), std::max(std::abs(p.y), std::abs(p.z))));
+    case Pattern::Leopard: return leopard(p);
+    case Pattern::Quilted: return quilted(pg, p);
+  }
+  return 0.0;
+}
+
+}  // namespace vermeer

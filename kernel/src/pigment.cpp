@@ -1,0 +1,68 @@
+#include "pigment.hpp"
+
+#include <cmath>
+
+namespace vermeer {
+namespace {
+
+/// POV-Ray's cycloidal(): a sine of the fractional part, one period per unit.
+double cycloidal(double v) {
+  if (v >= 0.0) return std::sin((v - std::floor(v)) * 2.0 * kPi);
+  return -std::sin((-(v + std::floor(-v))) * 2.0 * kPi);
+}
+
+/// POV-Ray's Triangle_Wave(): 0 -> 1 -> 0 over each unit.
+double triangle_wave(double v) {
+  const double offset = v >= 0.0 ? v - std::floor(v) : v + 1.0 + std::floor(std::abs(v));
+  return offset >= 0.5 ? 2.0 * (1.0 - offset) : 2.0 * offset;
+}
+
+}  // namespace
+
+double shaped_pattern_value(const description::Pigment& pigment, const Vec3& p) {
+  double value = pattern_value(pigment, p);
+  // Evaluate_TPat: frequency and phase wrap the value with a modulus just
+  // above 1 (POV-Ray's 1.00001), so that 1 itself survives.
+  if (pigment.frequency != 0.0) value = std::fmod(value * pigment.frequency + pigment.phase, 1.00001);
+  if (value < 0.0) value -= std::floor(value);  // negative frequencies
+  switch (pigment.wave) {
+    case description::WaveType::Ramp: break;
+    case description::WaveType::Sine: value = (1.0 + cycloidal(value)) * 0.5; break;
+    case description::WaveType::Triangle: value = triangle_wave(value); break;
+    case description::WaveType::Scallop: value = std::abs(cycloidal(value * 0.5)); break;
+    case description::WaveType::Cubic: value = value * value * (-2.0 * value + 3.0); break;
+    case description::WaveType::Poly: value = std::pow(value, pigment.wave_exponent); break;
+  }
+  return value;
+}
+
+Color5 color_map_at(const std::vector<description::ColorMapEntry>& map, double value) {
+  if (map.empty()) return {};
+  // Search_Blend_Map: the first entry not below the value, and the one
+  // before it; at or above the last entry, the last.
+  std::size_t cur = map.size() - 1, prev = cur;
+  if (value < map.back().value) {
+    cur = 0;
+    prev = 0;
+    while (value > map[cur].value) prev = cur++;
+  }
+  if (value == map[cur].value) prev = cur;
+  if (prev == cur) return map[cur].color;
+  const Color5& a = map[prev].color;
+  const Color5& b = map[cur].color;
+  const double f = (value - map[prev].value) / (map[cur].value - map[prev].value);
+  return {a.red + f * (b.red - a.red), a.green + f * (b.green - a.green), a.blue + f * (b.blue - a.blue),
+          a.filter + f * (b.filter - a.filter), a.transmit + f * (b.transmit - a.transmit)};
+}
+
+PatternedPigment::PatternedPigment(const description::Pigment& p) : pigment(p) {
+  if (pigment.color_map.empty()) pigment.color_map = description::default_color_map(pigment.pattern);
+  object_to_pattern = glm::inverse(pigment.transform);
+}
+
+Color5 PatternedPigment::at(const Vec3& object_point) const {
+  const Vec3 p = Vec3(object_to_pattern * Vec4(object_point, 1.0));
+  return color_map_at(pigment.color_map, shaped_pattern_value(pigment, p));
+}
+
+}  // namespace vermeer

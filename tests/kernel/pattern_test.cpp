@@ -1,0 +1,141 @@
+// Pigment patterns and colour maps at chosen points, against values worked
+// out by hand from POV-Ray 3.7's definitions ("Patterns", "Color Maps").
+#include "pigment.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace vermeer {
+namespace {
+
+using description::Pattern;
+using description::Pigment;
+
+Pigment with(Pattern p) {
+  Pigment pg;
+  pg.pattern = p;
+  pg.color_map = description::default_color_map(p);
+  return pg;
+}
+
+TEST(Pattern, CheckerAlternatesByUnitCubes) {
+  const Pigment pg = with(Pattern::Checker);
+  EXPECT_EQ(pattern_value(pg, {0.5, 0.5, 0.5}), 0.0);
+  EXPECT_EQ(pattern_value(pg, {1.5, 0.5, 0.5}), 1.0);
+  EXPECT_EQ(pattern_value(pg, {1.5, 1.5, 0.5}), 0.0);
+  EXPECT_EQ(pattern_value(pg, {-0.5, 0.5, 0.5}), 1.0);
+  // POV-Ray nudges by EPSILON: a point a hair below an integer counts as on it.
+  EXPECT_EQ(pattern_value(pg, {1.0 - 1e-12, 0.5, 0.5}), 1.0);
+}
+
+TEST(Pattern, GradientWrapsAboveOneButKeepsOne) {
+  Pigment pg = with(Pattern::Gradient);
+  pg.gradient = {1, 0, 0};
+  EXPECT_DOUBLE_EQ(pattern_value(pg, {0.25, 7, 7}), 0.25);
+  EXPECT_DOUBLE_EQ(pattern_value(pg, {1.0, 0, 0}), 1.0);
+  EXPECT_NEAR(pattern_value(pg, {2.75, 0, 0}), 0.75, 1e-12);
+  // Frequency 1 wraps negatives into [0, 1).
+  EXPECT_NEAR(shaped_pattern_value(pg, {-0.25, 0, 0}), 0.75, 1e-4);
+}
+
+TEST(Pattern, HexagonCentresAndNeighbours) {
+  const Pigment pg = with(Pattern::Hexagon);
+  EXPECT_EQ(pattern_value(pg, {0, 0, 0}), 0.0);
+  // The hexagons round the one at the origin take the other two colours,
+  // alternating: centres at distance sqrt(3) along +-z, 1.5 in x.
+  const double z = std::sqrt(3.0);
+  const double up = pattern_value(pg, {0, 0, z});
+  const double side = pattern_value(pg, {1.5, 0, z / 2});
+  EXPECT_NE(up, 0.0);
+  EXPECT_NE(side, 0.0);
+  EXPECT_NE(up, side);
+  EXPECT_EQ(pattern_value(pg, {3.0, 0, 0}), 0.0);  // the next same-coloured centre
+}
+
+TEST(Pattern, BrickHasMortarBetweenCoursesAndOffsetEnds) {
+  Pigment pg = with(Pattern::Brick);
+  pg.frequency = 0;
+  EXPECT_EQ(pattern_value(pg, {4, 1.5, 1}), 1.0);        // inside a brick (8 x 3 x 4.5)
+  EXPECT_EQ(pattern_value(pg, {4, -0.25, 1}), 0.0);      // the mortar under the first course
+  EXPECT_EQ(pattern_value(pg, {-0.25, 1.5, 1}), 0.0);    // an end joint of the first course
+  EXPECT_EQ(pattern_value(pg, {-0.25, 4.5, 1}), 1.0);    // the next course is offset by half a brick
+  EXPECT_EQ(pattern_value(pg, {3.75, 4.5, 1}), 0.0);     // ... and has its joint there
+  pg.mortar = 0.1;
+  EXPECT_EQ(pattern_value(pg, {2, -0.25, 1}), 1.0);  // thinner mortar: brick there
+}
+
+TEST(Pattern, RadialOnionAndDensityShapes) {
+  EXPECT_DOUBLE_EQ(pattern_value(with(Pattern::Radial), {0, 0, 1}), 0.75);
+  EXPECT_DOUBLE_EQ(pattern_value(with(Pattern::Radial), {1, 0, 0}), 1.0);
+  EXPECT_DOUBLE_EQ(pattern_value(with(Pattern::Radial), {0, 5, 0}), 0.25);
+  EXPECT_NEAR(pattern_value(with(Pattern::Onion), {0, 2.3, 0}), 0.3, 1e-12);
+  EXPECT_DOUBLE_EQ(pattern_value(with(Pattern::Spherical), {0.6, 0, 0.8}), 0.0);
+  EXPECT_DOUBLE_EQ(pattern_value(with(Pattern::Spherical), {0.25, 0, 0}), 0.75);
+  EXPECT_DOUBLE_EQ(pattern_value(with(Pattern::Cylindrical), {0, 9, 0.5}), 0.5);
+  EXPECT_DOUBLE_EQ(pattern_value(with(Pattern::Planar), {9, -0.25, 9}), 0.75);
+  EXPECT_DOUBLE_EQ(pattern_value(with(Pattern::Boxed), {0.1, -0.5, 0.2}), 0.5);
+  EXPECT_DOUBLE_EQ(pattern_value(with(Pattern::Boxed), {2, 0, 0}), 0.0);
+  const double s = std::sin(1.0) / 3.0;
+  EXPECT_NEAR(pattern_value(with(Pattern::Leopard), {1, 0, 0}), s * s, 1e-15);
+}
+
+TEST(Pattern, QuiltedIsZeroAtCellCentres) {
+  Pigment pg = with(Pattern::Quilted);
+  EXPECT_DOUBLE_EQ(pattern_value(pg, {0.5, 3.5, -1.5}), 0.0);
+  const double corner = pattern_value(pg, {0.1, 0.1, 0.1});
+  pg.control0 = 0.2;
+  EXPECT_NE(pattern_value(pg, {0.1, 0.1, 0.1}), corner);
+}
+
+TEST(Pattern, WaveTypesShapeTheValue) {
+  Pigment pg = with(Pattern::Gradient);
+  pg.gradient = {1, 0, 0};
+  pg.wave = description::WaveType::Triangle;
+  EXPECT_NEAR(shaped_pattern_value(pg, {0.25, 0, 0}), 0.5, 1e-4);
+  EXPECT_NEAR(shaped_pattern_value(pg, {0.75, 0, 0}), 0.5, 1e-4);
+  pg.wave = description::WaveType::Sine;
+  EXPECT_NEAR(shaped_pattern_value(pg, {0.25, 0, 0}), 1.0, 1e-3);
+  pg.wave = description::WaveType::Cubic;
+  EXPECT_NEAR(shaped_pattern_value(pg, {0.5, 0, 0}), 0.5, 1e-4);
+  pg.wave = description::WaveType::Poly;
+  pg.wave_exponent = 2;
+  EXPECT_NEAR(shaped_pattern_value(pg, {0.5, 0, 0}), 0.25, 1e-4);
+  pg.wave = description::WaveType::Ramp;
+  pg.frequency = 2;
+  pg.phase = 0.1;
+  EXPECT_NEAR(shaped_pattern_value(pg, {0.3, 0, 0}), 0.7, 1e-4);
+}
+
+TEST(ColorMap, BlendsBetweenEntriesAndClampsAtTheEnds) {
+  const std::vector<description::ColorMapEntry> map = {
+      {0.2, Color5{1, 0, 0, 0, 0}}, {0.6, Color5{0, 0, 1, 0, 1}}, {0.6, Color5{0, 1, 0, 0, 0}}, {1.0, Color5{1, 1, 1, 0, 0}}};
+  EXPECT_EQ(color_map_at(map, 0.0), (Color5{1, 0, 0, 0, 0}));
+  const Color5 mid = color_map_at(map, 0.4);
+  EXPECT_NEAR(mid.red, 0.5, 1e-12);
+  EXPECT_NEAR(mid.blue, 0.5, 1e-12);
+  EXPECT_NEAR(mid.transmit, 0.5, 1e-12);
+  // At a repeated value the first of the pair is found: a sharp step.
+  EXPECT_EQ(color_map_at(map, 0.6), (Color5{0, 0, 1, 0, 1}));
+  const Color5 above = color_map_at(map, 0.8);
+  EXPECT_NEAR(above.red, 0.5, 1e-12);
+  EXPECT_NEAR(above.green, 1.0, 1e-12);
+  EXPECT_EQ(above.transmit, 0.0);
+  EXPECT_EQ(color_map_at(map, 1.0), (Color5{1, 1, 1, 0, 0}));
+  EXPECT_EQ(color_map_at(map, 7.0), (Color5{1, 1, 1, 0, 0}));
+}
+
+TEST(PatternedPigment, EvaluatesInPatternSpace) {
+  Pigment pg;
+  pg.pattern = Pattern::Checker;
+  pg.frequency = 0;
+  // Pattern space scaled by 2 in the object: cubes of side 2.
+  pg.transform = Mat4(1.0);
+  pg.transform[0][0] = pg.transform[1][1] = pg.transform[2][2] = 2.0;
+  const PatternedPigment p(pg);
+  EXPECT_EQ(p.at({1.5, 0.5, 0.5}), (Color5{0, 0, 1, 0, 0}));  // default map: blue ...
+  EXPECT_EQ(p.at({2.5, 0.5, 0.5}), (Color5{0, 1, 0, 0, 0}));  // ... and green
+}
+
+}  // namespace
+}  // namespace vermeer

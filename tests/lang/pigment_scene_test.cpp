@@ -1,0 +1,114 @@
+// Pigment patterns, colour maps and texture transforms to scene description
+// (POV-Ray 3.7 documentation "Patterns", "Color Maps", "Transformations").
+#include "test_support.hpp"
+
+namespace vermeer::lang {
+namespace {
+
+using description::Pattern;
+using test::all_diagnostics;
+using test::load;
+using test::scene;
+
+const description::Pigment& pigment_of(const description::Scene& s, std::size_t i = 0) {
+  return s.objects.at(i).texture.pigment;
+}
+
+Vec3 apply(const Mat4& m, const Vec3& p) { return Vec3(m * Vec4(p, 1.0)); }
+
+void expect_near(const Vec3& a, const Vec3& b) {
+  EXPECT_NEAR(a.x, b.x, 1e-12);
+  EXPECT_NEAR(a.y, b.y, 1e-12);
+  EXPECT_NEAR(a.z, b.z, 1e-12);
+}
+
+TEST(PigmentScene, CheckerListFormAndDefaults) {
+  auto s = scene("sphere { 0, 1 pigment { checker rgb <1, 0, 0>, rgb <0, 0, 1> } }\n"
+                 "sphere { 0, 1 pigment { checker rgb 1 } }\n"
+                 "sphere { 0, 1 pigment { hexagon } }\n"
+                 "sphere { 0, 1 pigment { brick brick_size <1, 2, 3> mortar 0.1 } }");
+  const auto& a = pigment_of(s, 0);
+  EXPECT_EQ(a.pattern, Pattern::Checker);
+  EXPECT_EQ(a.frequency, 0.0);
+  ASSERT_EQ(a.color_map.size(), 2u);
+  EXPECT_EQ(a.color_map[0].color, (Color5{1, 0, 0, 0, 0}));
+  EXPECT_EQ(a.color_map[1].value, 1.0);
+  EXPECT_EQ(a.color_map[1].color, (Color5{0, 0, 1, 0, 0}));
+  // One colour given: the second is POV-Ray's default (green).
+  EXPECT_EQ(pigment_of(s, 1).color_map[1].color, (Color5{0, 1, 0, 0, 0}));
+  EXPECT_EQ(pigment_of(s, 2).color_map, description::default_color_map(Pattern::Hexagon));
+  EXPECT_EQ(pigment_of(s, 3).brick_size, Vec3(1, 2, 3));
+  EXPECT_EQ(pigment_of(s, 3).mortar, 0.1);
+}
+
+TEST(PigmentScene, ColorMapWaveAndGradient) {
+  auto s = scene("sphere { 0, 1 pigment { gradient <0, 2, 0> colour_map { [0 rgb 0] [0.5, rgbt <1, 0, 0, 0.5>] [1 rgb 1] }"
+                 " triangle_wave frequency 3 phase 0.25 } }\n"
+                 "sphere { 0, 1 pigment { onion poly_wave 2.5 } }");
+  const auto& p = pigment_of(s);
+  EXPECT_EQ(p.pattern, Pattern::Gradient);
+  EXPECT_EQ(p.gradient, Vec3(0, 1, 0));  // normalised
+  ASSERT_EQ(p.color_map.size(), 3u);
+  EXPECT_EQ(p.color_map[1].value, 0.5);
+  EXPECT_EQ(p.color_map[1].color.transmit, 0.5);
+  EXPECT_EQ(p.wave, description::WaveType::Triangle);
+  EXPECT_EQ(p.frequency, 3.0);
+  EXPECT_EQ(p.phase, 0.25);
+  EXPECT_TRUE(p.transparent());
+  EXPECT_EQ(pigment_of(s, 1).wave, description::WaveType::Poly);
+  EXPECT_EQ(pigment_of(s, 1).wave_exponent, 2.5);
+  EXPECT_EQ(pigment_of(s, 1).color_map, description::default_color_map(Pattern::Onion));
+}
+
+TEST(PigmentScene, TransformsAfterTheTextureMoveIt) {
+  // The pattern transform is kept relative to the object: world =
+  // object.transform * pigment.transform * pattern point.
+  auto s = scene("sphere { 0, 1 translate <5, 0, 0> pigment { checker scale 2 } translate <0, 3, 0> }\n"
+                 "sphere { 0, 1 texture { pigment { checker translate <1, 0, 0> } scale 2 } }\n"
+                 "#declare P = pigment { checker scale 3 }\n"
+                 "sphere { 0, 1 pigment { P translate <0, 0, 1> } }");
+  const auto& o = s.objects[0];
+  // The pattern was written in world space after the first translate: its
+  // origin sits at <0, 3, 0> in the end, not at the sphere's centre.
+  expect_near(apply(o.transform * o.texture.pigment.transform, {0, 0, 0}), {0, 3, 0});
+  expect_near(apply(o.transform * o.texture.pigment.transform, {1, 0, 0}), {2, 3, 0});
+  // A texture's transform applies after its pigment's.
+  expect_near(apply(pigment_of(s, 1).transform, {0, 0, 0}), {2, 0, 0});
+  // A declared pigment's transforms come first.
+  expect_near(apply(pigment_of(s, 2).transform, {1, 0, 0}), {3, 0, 1});
+}
+
+TEST(PigmentScene, UnionTextureGoesToChildrenInTheirOwnSpace) {
+  auto s = scene("union { sphere { 0, 1 translate <2, 0, 0> } sphere { 0, 1 } pigment { checker scale 0.5 } rotate y * 90 }");
+  for (const auto& o : s.objects) {
+    expect_near(apply(o.transform * o.texture.pigment.transform, {1, 0, 0}), {0, 0, -0.5});
+  }
+}
+
+TEST(PigmentScene, ColourAfterAPatternMakesItPlain) {
+  auto s = scene("#declare P = pigment { checker }\nsphere { 0, 1 pigment { P color rgb <0.1, 0.2, 0.3> } }");
+  EXPECT_EQ(pigment_of(s).pattern, Pattern::Plain);
+  EXPECT_EQ(pigment_of(s).color, (Color5{0.1, 0.2, 0.3, 0, 0}));
+}
+
+TEST(PigmentScene, BadPatternInputIsAnErrorAtItsPosition) {
+  auto r = load("sphere { 0, 1 pigment { checker mortar 0.2 } }");
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(all_diagnostics(r).find("scene.pov:1:33: error: 'mortar' is only allowed with brick"), std::string::npos)
+      << all_diagnostics(r);
+  r = load("sphere { 0, 1 pigment { gradient y color_map { [0.5 rgb 1] [0.2 rgb 0] } } }");
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(all_diagnostics(r).find("colour map values must not decrease"), std::string::npos) << all_diagnostics(r);
+  r = load("sphere { 0, 1 pigment { checker rgb 1, rgb 0, rgb 0.5 } }");
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(all_diagnostics(r).find("'checker' takes at most 2 colours"), std::string::npos) << all_diagnostics(r);
+}
+
+TEST(PigmentScene, NoisePatternsWarnAndStandIn) {
+  auto r = load("sphere { 0, 1 pigment { bozo turbulence 0.5 color_map { [0 rgb 1] [1 rgb 0] } } }");
+  ASSERT_TRUE(r.ok()) << all_diagnostics(r);
+  EXPECT_NE(all_diagnostics(r).find("bozo"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace vermeer::lang
