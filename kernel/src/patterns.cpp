@@ -3,6 +3,7 @@
 // decide which side of an edge a point falls on (POV-Ray's EPSILON, the
 // brick mortar's fudge, the hexagon grid's factors) are POV-Ray's, so
 // edges land where they land there.
+#include "noise.hpp"
 #include "pigment.hpp"
 
 #include <algorithm>
@@ -106,9 +107,61 @@ double quilted(const description::Pigment& pg, const Vec3& p) {
   return (std::abs(v.x) + std::abs(v.y) + std::abs(v.z)) / 3.0;
 }
 
+double cycloidal(double v) {
+  if (v >= 0.0) return std::sin((v - std::floor(v)) * 2.0 * kPi);
+  return -std::sin((-(v + std::floor(-v))) * 2.0 * kPi);
+}
+
+double turbulence(const description::Pigment& pg, const Vec3& p) {
+  return pov_turbulence(p, pg.octaves, pg.omega, pg.lambda, pg.noise_generator);
+}
+
+/// "Granite": six octaves of folded noise at 4 times the scale.
+double granite(const description::Pigment& pg, const Vec3& p) {
+  double value = 0.0, freq = 1.0;
+  for (int i = 0; i < 6; ++i, freq *= 2.0) {
+    const double n = pov_noise(p * 4.0 * freq, pg.noise_generator);
+    const double t = pg.noise_generator == 1 ? std::abs(0.5 - n) : std::min(0.5, std::abs(1.0 - 2.0 * n));
+    value += t / freq;
+  }
+  return value;
+}
+
+/// "Marble": x, plus turbulence (scaled by its x amount) when given.
+double marble(const description::Pigment& pg, const Vec3& p) {
+  return p.x + (pg.turbulent ? pg.turbulence.x * turbulence(pg, p) : 0.0);
+}
+
+/// "Wood": rings about the z axis, their x and y bent by turbulence.
+double wood(const description::Pigment& pg, const Vec3& p) {
+  double x = 0.0, y = 0.0;
+  if (pg.turbulent) {
+    const Vec3 d = pov_dturbulence(p, pg.octaves, pg.omega, pg.lambda);
+    x = cycloidal((p.x + d.x) * pg.turbulence.x);
+    y = cycloidal((p.y + d.y) * pg.turbulence.y);
+  }
+  x += p.x;
+  y += p.y;
+  return std::sqrt(x * x + y * y);
+}
+
+/// "Agate": a sine of turbulence (always on, scaled by agate_turb) and z.
+double agate(const description::Pigment& pg, const Vec3& p) {
+  const double t = pg.agate_turb * turbulence(pg, p);
+  const double n = 0.5 * (cycloidal(1.3 * t + 1.1 * p.z) + 1.0);
+  if (n < 0.0) return 0.0;
+  return std::pow(std::min(1.0, n), 0.77);
+}
+
 }  // namespace
 
-double pattern_value(const description::Pigment& pg, const Vec3& p) {
+double pattern_value(const description::Pigment& pg, const Vec3& point) {
+  Vec3 p = point;
+  // The turbulence warp displaces the point in pattern space (warps.cpp,
+  // Warp_EPoint); marble and wood apply theirs themselves.
+  if (pg.turbulent && pg.pattern != Pattern::Marble && pg.pattern != Pattern::Wood &&
+      (pg.turbulence.x != 0.0 || pg.turbulence.y != 0.0 || pg.turbulence.z != 0.0))
+    p += pov_dturbulence(p, pg.octaves, pg.omega, pg.lambda) * pg.turbulence;
   switch (pg.pattern) {
     case Pattern::Plain: return 0.0;
     case Pattern::Checker: return checker(p);
@@ -123,6 +176,11 @@ double pattern_value(const description::Pigment& pg, const Vec3& p) {
     case Pattern::Boxed: return density(std::max(std::abs(p.x), std::max(std::abs(p.y), std::abs(p.z))));
     case Pattern::Leopard: return leopard(p);
     case Pattern::Quilted: return quilted(pg, p);
+    case Pattern::Bozo: case Pattern::Spotted: return pov_noise(p, pg.noise_generator);
+    case Pattern::Granite: return granite(pg, p);
+    case Pattern::Marble: return marble(pg, p);
+    case Pattern::Wood: return wood(pg, p);
+    case Pattern::Agate: return agate(pg, p);
   }
   return 0.0;
 }

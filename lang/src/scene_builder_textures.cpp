@@ -3,6 +3,7 @@
 
 #include "scene_builder_internal.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <utility>
@@ -22,6 +23,8 @@ std::optional<Pattern> pattern_word(const std::string& k) {
       {"brick", Pattern::Brick},       {"radial", Pattern::Radial},           {"onion", Pattern::Onion},
       {"spherical", Pattern::Spherical}, {"cylindrical", Pattern::Cylindrical}, {"planar", Pattern::Planar},
       {"boxed", Pattern::Boxed},       {"leopard", Pattern::Leopard},         {"quilted", Pattern::Quilted},
+      {"bozo", Pattern::Bozo},         {"spotted", Pattern::Spotted},         {"granite", Pattern::Granite},
+      {"marble", Pattern::Marble},     {"wood", Pattern::Wood},               {"agate", Pattern::Agate},
   };
   for (const auto& [word, pattern] : words)
     if (k == word) return pattern;
@@ -39,8 +42,7 @@ std::size_t list_size(Pattern p) {
 }
 
 bool pattern_not_rendered(const std::string& k) {
-  return k == "agate" || k == "bozo" || k == "granite" || k == "marble" || k == "spotted" || k == "wood" ||
-         k == "bumps" || k == "dents" || k == "ripples" || k == "waves" || k == "wrinkles" || k == "crackle" ||
+  return k == "bumps" || k == "dents" || k == "ripples" || k == "waves" || k == "wrinkles" || k == "crackle" ||
          k == "cells" || k == "spiral1" || k == "spiral2" || k == "average" || k == "mandel" || k == "julia" ||
          k == "facets" || k == "function" || k == "pigment_pattern" || k == "image_pattern" || k == "image_map" ||
          k == "uv_mapping" || k == "object" || k == "square" || k == "triangular" || k == "cubic" ||
@@ -115,6 +117,8 @@ description::Pigment SceneBuilder::pigment(const EItem& block, description::Pigm
             *pattern == Pattern::Quilted)
           base.frequency = 0.0;
         if (*pattern == Pattern::Quilted) base.control0 = base.control1 = 1.0;
+        if (*pattern == Pattern::Marble || *pattern == Pattern::Wood) base.wave = description::WaveType::Triangle;
+        if (*pattern == Pattern::Agate) base.agate_turb = 1.0;
         if (*pattern == Pattern::Gradient) {
           Vec3 g;
           if (!to_vec3(one_value(item), g)) reporter_.fail(item.arg_where[0], "expected a vector after 'gradient'");
@@ -136,6 +140,31 @@ description::Pigment SceneBuilder::pigment(const EItem& block, description::Pigm
         } else if (!item.args.empty()) {
           reporter_.fail(item.arg_where[0], "'" + k + "' takes no values");
         }
+        continue;
+      }
+      if (k == "turbulence") {
+        if (!to_vec3(one_value(item), base.turbulence))
+          reporter_.fail(item.arg_where[0], "expected a float or vector after 'turbulence'");
+        base.turbulent = true;
+        continue;
+      }
+      if (k == "octaves") {
+        base.octaves = std::max(1, static_cast<int>(one_float(item)));
+        base.turbulent = true;
+        continue;
+      }
+      if (k == "omega") { base.omega = one_float(item); base.turbulent = true; continue; }
+      if (k == "lambda") { base.lambda = one_float(item); base.turbulent = true; continue; }
+      if (k == "agate_turb") {
+        if (base.pattern != Pattern::Agate) reporter_.fail(item.where, "'agate_turb' is only allowed with agate");
+        base.agate_turb = one_float(item);
+        continue;
+      }
+      if (k == "noise_generator") {
+        const double g = one_float(item);
+        if (g != 1 && g != 2 && g != 3) reporter_.fail(item.arg_where[0], "noise_generator must be 1, 2 or 3");
+        if (g == 3) reporter_.unsupported("noise_generator 3 (rendered with 2)", item.where);
+        base.noise_generator = g == 1 ? 1 : 2;
         continue;
       }
       if (k == "frequency") { base.frequency = one_float(item); continue; }
@@ -163,8 +192,7 @@ description::Pigment SceneBuilder::pigment(const EItem& block, description::Pigm
       if (k == "control1") { only_with(Pattern::Quilted, "quilted"); base.control1 = one_float(item); continue; }
       if (k == "quick_color" || k == "quick_colour") continue;
     }
-    if (pattern_not_rendered(k) || k == "turbulence" || k == "octaves" || k == "omega" || k == "lambda" ||
-        k == "warp" || k == "noise_generator" || k == "pigment_map" || k == "agate_turb") {
+    if (pattern_not_rendered(k) || k == "warp" || k == "pigment_map") {
       // Not rendered yet: the first colour given stands in for the pattern.
       reporter_.unsupported("pigment '" + k + "'", item.where);
       if (pattern_not_rendered(k)) {

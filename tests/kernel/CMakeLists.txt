@@ -12,10 +12,12 @@ set(VERMEER_KERNEL_TESTS
   determinism_test
   reflectance_test
   appearance_test
-  pattern_test)
+  pattern_test
+  noise_test)
 set(VERMEER_KERNEL_TESTS_WITH_PLUGINS primitive_test camera_test effect_plan_test render_test determinism_test
     appearance_test
-  pattern_test)
+  pattern_test
+  noise_test)
 
 foreach(test IN LISTS VERMEER_KERNEL_TESTS)
   vermeer_add_test(${test} SOURCES ${test}.cpp LIBS vermeer::kernel)

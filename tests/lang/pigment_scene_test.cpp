@@ -104,10 +104,34 @@ TEST(PigmentScene, BadPatternInputIsAnErrorAtItsPosition) {
   EXPECT_NE(all_diagnostics(r).find("'checker' takes at most 2 colours"), std::string::npos) << all_diagnostics(r);
 }
 
-TEST(PigmentScene, NoisePatternsWarnAndStandIn) {
-  auto r = load("sphere { 0, 1 pigment { bozo turbulence 0.5 color_map { [0 rgb 1] [1 rgb 0] } } }");
+TEST(PigmentScene, NoisePatternsAndTurbulence) {
+  auto s = scene("sphere { 0, 1 pigment { bozo turbulence 0.5 octaves 3 omega 0.7 lambda 3 noise_generator 1 } }\n"
+                 "sphere { 0, 1 pigment { marble turbulence <1, 2, 3> } }\n"
+                 "sphere { 0, 1 pigment { agate agate_turb 0.4 } }\n"
+                 "sphere { 0, 1 pigment { wood } }");
+  const auto& b = pigment_of(s, 0);
+  EXPECT_EQ(b.pattern, Pattern::Bozo);
+  EXPECT_TRUE(b.turbulent);
+  EXPECT_EQ(b.turbulence, Vec3(0.5));
+  EXPECT_EQ(b.octaves, 3);
+  EXPECT_EQ(b.omega, 0.7);
+  EXPECT_EQ(b.lambda, 3.0);
+  EXPECT_EQ(b.noise_generator, 1);
+  EXPECT_EQ(b.color_map, description::default_color_map(Pattern::Bozo));
+  EXPECT_EQ(pigment_of(s, 1).turbulence, Vec3(1, 2, 3));
+  EXPECT_EQ(pigment_of(s, 1).wave, description::WaveType::Triangle);  // marble's default
+  EXPECT_EQ(pigment_of(s, 2).agate_turb, 0.4);
+  EXPECT_FALSE(pigment_of(s, 3).turbulent);
+  EXPECT_EQ(pigment_of(s, 3).wave, description::WaveType::Triangle);
+  auto r = load("sphere { 0, 1 pigment { bozo agate_turb 1 } }");
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(all_diagnostics(r).find("'agate_turb' is only allowed with agate"), std::string::npos);
+}
+
+TEST(PigmentScene, PatternsNotRenderedWarnAndStandIn) {
+  auto r = load("sphere { 0, 1 pigment { crackle color_map { [0 rgb 1] [1 rgb 0] } } }");
   ASSERT_TRUE(r.ok()) << all_diagnostics(r);
-  EXPECT_NE(all_diagnostics(r).find("bozo"), std::string::npos);
+  EXPECT_NE(all_diagnostics(r).find("crackle"), std::string::npos);
 }
 
 }  // namespace

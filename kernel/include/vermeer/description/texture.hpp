@@ -14,6 +14,8 @@ namespace vermeer::description {
 /// POV-Ray 3.7 pigment patterns ("Patterns"); Plain is a single colour.
 enum class Pattern {
   Plain, Checker, Gradient, Hexagon, Brick, Radial, Onion, Spherical, Cylindrical, Planar, Boxed, Leopard, Quilted,
+  // Noise patterns (POV-Ray's lattice noise)
+  Bozo, Spotted, Granite, Marble, Wood, Agate,
 };
 
 /// "Wave Types": how a pattern's value is shaped before the colour map.
@@ -28,8 +30,8 @@ struct ColorMapEntry {
 
 /// POV-Ray's colour map for a pattern written without one (pigment.cpp's
 /// default blend maps: checker blue/green, hexagon blue/green/red, brick
-/// grey mortar and red brick, radial cyan-yellow-magenta, others black to
-/// white).
+/// grey mortar and red brick, radial cyan-yellow-magenta, bozo, wood,
+/// marble and agate their own, others black to white).
 inline std::vector<ColorMapEntry> default_color_map(Pattern pattern) {
   auto c = [](double r, double g, double b) { return Color5{r, g, b, 0.0, 0.0}; };
   switch (pattern) {
@@ -38,6 +40,14 @@ inline std::vector<ColorMapEntry> default_color_map(Pattern pattern) {
     case Pattern::Brick: return {{0, c(0.5, 0.5, 0.5)}, {1, c(0.6, 0.15, 0.15)}};
     case Pattern::Radial:
       return {{0, c(0, 1, 1)}, {0.333, c(1, 1, 0)}, {0.666, c(1, 0, 1)}, {1, c(0, 1, 1)}};
+    case Pattern::Bozo:
+      return {{0.4, c(1, 1, 1)}, {0.4, c(0, 1, 0)}, {0.6, c(0, 1, 0)},
+              {0.6, c(0, 0, 1)}, {0.8, c(0, 0, 1)}, {0.8, c(1, 0, 0)}};
+    case Pattern::Wood: return {{0.6, c(0.666, 0.312, 0.2)}, {0.6, c(0.4, 0.1333, 0.066)}};
+    case Pattern::Marble: return {{0, c(0.9, 0.8, 0.8)}, {0.9, c(0.9, 0.08, 0.08)}, {0.9, c(0, 0, 0)}};
+    case Pattern::Agate:
+      return {{0, c(1, 1, 1)},       {0.5, c(0.95, 0.75, 0.5)}, {0.5, c(0.9, 0.7, 0.5)},
+              {0.6, c(0.9, 0.7, 0.4)}, {0.6, c(1, 0.7, 0.4)},    {1, c(0.6, 0.3, 0)}};
     default: return {{0, c(0, 0, 0)}, {1, c(1, 1, 1)}};
   }
 }
@@ -53,6 +63,14 @@ struct Pigment {
   Vec3 brick_size{8.0, 3.0, 4.5};    ///< brick
   double mortar = 0.5;               ///< brick
   double control0 = 1.0, control1 = 1.0;  ///< quilted
+  /// Turbulence ("Turbulence"): the warp's amount per axis and its
+  /// octaves; marble, wood and agate use it in their own way.
+  bool turbulent = false;
+  Vec3 turbulence{0.0};
+  int octaves = 6;
+  double omega = 0.5, lambda = 2.0;
+  double agate_turb = 1.0;           ///< agate
+  int noise_generator = 2;           ///< 1 or 2 (POV-Ray 3.7's default)
   WaveType wave = WaveType::Ramp;
   double wave_exponent = 1.0;        ///< poly_wave
   double frequency = 1.0;            ///< 0: the value is used as it is (checker, brick, hexagon, quilted)

@@ -1,0 +1,24 @@
+#pragma once
+// POV-Ray 3.7's lattice noise (texture.cpp: Noise, DNoise, Turbulence,
+// DTurbulence), so that noise patterns land where POV-Ray's do.
+
+#include <vermeer/math.hpp>
+
+namespace vermeer {
+
+/// Scalar noise in [0, 1]; generator 1 is POV-Ray's original range,
+/// 2 (3.7's default) its range-corrected one.
+double pov_noise(const Vec3& p, int generator);
+
+/// Vector-valued noise (POV-Ray's DNoise), components roughly in [-1, 1].
+Vec3 pov_dnoise(const Vec3& p);
+
+/// Octaves of scalar noise, each `lambda` times finer and `omega` times
+/// weaker (POV-Ray's Turbulence).
+double pov_turbulence(const Vec3& p, int octaves, double omega, double lambda, int generator);
+
+/// Octaves of vector noise (POV-Ray's DTurbulence): the displacement of
+/// the turbulence warp.
+Vec3 pov_dturbulence(const Vec3& p, int octaves, double omega, double lambda);
+
+}  // namespace vermeer
