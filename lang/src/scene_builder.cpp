@@ -17,7 +17,7 @@ std::string kind_word(vm_plugin_kind k) { return to_string(k); }
 bool ignored_statement(const std::string& k) {
   return k == "fog" || k == "media" || k == "sky_sphere" || k == "rainbow" || k == "photons" ||
          k == "radiosity" || k == "light_group" || k == "material" ||
-         k == "normal" || k == "interior_texture" || k == "color_map" || k == "colour_map" ||
+         k == "normal" || k == "interior_texture" ||
          k == "pigment_map" || k == "normal_map" || k == "texture_map" || k == "slope_map" ||
          k == "material_map" || k == "density";
 }
@@ -39,6 +39,7 @@ SceneBuilder::SceneBuilder(Reporter& reporter, const PluginCatalog* plugins)
 
 bool SceneBuilder::makes_value(const std::string& k) const {
   return k == "pigment" || k == "finish" || k == "texture" || k == "interior" || k == "transform" || k == "object" ||
+         k == "color_map" || k == "colour_map" ||
          is_csg(k) || k == "camera" || k == "light_source" ||
          (plugins_ && plugins_->find(VM_PLUGIN_PRIMITIVE, k));
 }
@@ -391,6 +392,7 @@ std::optional<Value> SceneBuilder::value_of(const EItem& block) {
   if (k == "finish") return Value{FinishValue{finish_block(block, default_texture_.finish)}};
   if (k == "texture") return Value{TextureValue{texture(block, default_texture_)}};
   if (k == "interior") return Value{InteriorValue{interior(block, description::Interior{})}};
+  if (k == "color_map" || k == "colour_map") return Value{ColorMapValue{color_map(block)}};
   if (k == "transform") return Value{TransformValue{transform_block(block)}};
   if (k == "object") return Value{object(block)};
   if (is_csg(k)) return Value{csg(block)};
@@ -441,7 +443,8 @@ void SceneBuilder::add(const EItem& item) {
     return;
   }
   if (k == "global_settings") { global_settings(item); return; }
-  if (k == "pigment" || k == "finish" || k == "texture" || k == "interior" || k == "transform")
+  if (k == "pigment" || k == "finish" || k == "texture" || k == "interior" || k == "transform" || k == "color_map" ||
+      k == "colour_map")
     reporter_.fail(item.where, "'" + k + "' must be inside an object (or declared)");
   auto v = value_of(item);
   if (!v) return;

@@ -56,6 +56,10 @@ std::vector<description::ColorMapEntry> SceneBuilder::color_map(const EItem& blo
   // order of value; a map needs at least one.
   std::vector<description::ColorMapEntry> map;
   for (const auto& entry : block.children) {
+    if (entry.kind == EItem::Kind::Value && map.empty()) {
+      // A declared map: `color_map { Name }`.
+      if (const auto* m = std::get_if<ColorMapValue>(&entry.args[0])) { map = m->map; continue; }
+    }
     if (entry.kind != EItem::Kind::Block || entry.keyword != "[")
       reporter_.fail(entry.where, "expected '[ value colour ]' in '" + block.keyword + "'");
     std::vector<const EItem*> values;

@@ -16,6 +16,7 @@ std::string type_name(const Value& v) {
     std::string operator()(const CameraValue&) const { return "a camera"; }
     std::string operator()(const LightValue&) const { return "a light"; }
     std::string operator()(const InteriorValue&) const { return "an interior"; }
+    std::string operator()(const ColorMapValue&) const { return "a colour map"; }
   };
   return std::visit(Namer{}, v);
 }

@@ -39,11 +39,13 @@ struct PigmentValue { description::Pigment pigment; };
 struct FinishValue { description::Finish finish; };
 struct TextureValue { description::Texture texture; };
 struct InteriorValue { description::Interior interior; };
+struct ColorMapValue { std::vector<description::ColorMapEntry> map; };
 struct CameraValue { description::Camera camera; };
 struct LightValue { description::Light light; };
 
 using Value = std::variant<double, Vector, Color5, std::string, PigmentValue, FinishValue, TextureValue,
-                           ObjectValue, TransformValue, CameraValue, LightValue, InteriorValue>;
+                           ObjectValue, TransformValue, CameraValue, LightValue, InteriorValue,
+                           ColorMapValue>;
 
 /// "a float", "a vector", "a colour", ... for messages.
 std::string type_name(const Value& v);

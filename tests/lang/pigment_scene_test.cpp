@@ -128,6 +128,19 @@ TEST(PigmentScene, NoisePatternsAndTurbulence) {
   EXPECT_NE(all_diagnostics(r).find("'agate_turb' is only allowed with agate"), std::string::npos);
 }
 
+TEST(PigmentScene, DeclaredColourMaps) {
+  auto s = scene("#declare M = color_map { [0 rgb <1, 0, 0>] [1 rgb <0, 0, 1>] }\n"
+                 "sphere { 0, 1 pigment { gradient x color_map { M } } }\n"
+                 "#declare P = pigment { onion colour_map { M } }\n"
+                 "sphere { 0, 1 pigment { P } }");
+  ASSERT_EQ(pigment_of(s, 0).color_map.size(), 2u);
+  EXPECT_EQ(pigment_of(s, 0).color_map[0].color, (Color5{1, 0, 0, 0, 0}));
+  EXPECT_EQ(pigment_of(s, 1).color_map, pigment_of(s, 0).color_map);
+  auto r = load("#declare M = color_map { [0 rgb 1] }\ncolor_map { M }");
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(all_diagnostics(r).find("'color_map' must be inside"), std::string::npos) << all_diagnostics(r);
+}
+
 TEST(PigmentScene, PatternsNotRenderedWarnAndStandIn) {
   auto r = load("sphere { 0, 1 pigment { crackle color_map { [0 rgb 1] [1 rgb 0] } } }");
   ASSERT_TRUE(r.ok()) << all_diagnostics(r);

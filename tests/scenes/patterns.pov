@@ -2,8 +2,8 @@
 // Pigment patterns (POV-Ray 3.7 "Patterns"): checker (list form and
 // default map), gradient with a colour map, hexagon, brick with mortar,
 // radial, onion, spherical, cylindrical, planar, boxed, leopard, quilted;
-// pigment transforms and object transforms after the texture; wave types,
-// frequency and phase.
+// a declared colour map; pigment transforms and object transforms after the
+// texture; wave types, frequency and phase.
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
 camera { location <0, 7, -11> look_at <0, 0.5, 0> angle 50 }
@@ -17,7 +17,8 @@ sphere { 0, 1 pigment { hexagon rgb <1, 0.8, 0.2>, rgb <0.2, 0.6, 1>, rgb 1 scal
 box { -1, 1 pigment { brick rgb 0.7, rgb <0.7, 0.2, 0.1> brick_size <0.5, 0.2, 0.25> mortar 0.04 } translate <1.5, 1, 3> }
 sphere { 0, 1 pigment { radial frequency 6 rotate x*90 } translate <4.5, 1, 3> }
 // Front row
-sphere { 0, 1 pigment { onion color_map { [0 rgb <0.1, 0.5, 0.1>] [1 rgb <0.9, 1, 0.6>] } scale 0.3 } translate <-4.5, 1, -0.5> }
+#declare Onion_Map = color_map { [0 rgb <0.1, 0.5, 0.1>] [1 rgb <0.9, 1, 0.6>] }
+sphere { 0, 1 pigment { onion color_map { Onion_Map } scale 0.3 } translate <-4.5, 1, -0.5> }
 sphere { 0, 1 pigment { spherical color_map { [0 rgb 0] [1 rgb <1, 0.5, 0>] } scale 1.2 } translate <-2.7, 1, -0.5> }
 sphere { 0, 1 pigment { cylindrical sine_wave color_map { [0 rgb <0, 0, 0.5>] [1 rgb <0.8, 0.9, 1>] } } translate <-0.9, 1, -0.5> }
 sphere { 0, 1 pigment { planar triangle_wave frequency 3 phase 0.2 } translate <0.9, 1, -0.5> }
