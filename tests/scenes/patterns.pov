@@ -3,7 +3,7 @@
 // default map), gradient with a colour map, hexagon, brick with mortar,
 // radial, onion, spherical, cylindrical, planar, boxed, leopard, quilted;
 // a declared colour map; pigment transforms and object transforms after the
-// texture; wave types, frequency and phase.
+// texture; wave types, frequency and phase; a transmitting colour map.
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
 camera { location <0, 7, -11> look_at <0, 0.5, 0> angle 50 }
@@ -29,3 +29,6 @@ sphere { 0, 1 pigment { leopard scale 0.15 color_map { [0 rgb <1, 0.8, 0.4>] [0.
 box { -0.6, 0.6 texture { pigment { checker scale 0.3 } } rotate <30, 40, 0> translate <-2.5, 0.6, -3.5> }
 sphere { 0, 0.7 pigment { quilted control0 0.5 control1 0.8 scallop_wave scale 0.25 } translate <0, 0.7, -3.5> }
 sphere { 0, 0.7 pigment { gradient x poly_wave 2 scale 0.4 } scale <1.5, 1, 1> translate <2.5, 0.7, -3.5> }
+// A colour map with transmit: refraction and filtered shadows see the pattern.
+sphere { 0, 0.6 pigment { checker rgbt <1, 1, 1, 0.8>, rgb <0.2, 0.2, 0.8> scale 0.3 } interior { ior 1.0 }
+  translate <4.6, 0.6, -3.3> }
