@@ -135,7 +135,7 @@ double pov_noise(const Vec3& p, int generator) {
   sum += corner(l.record(l.h10, l.iz + 1), l.sx * ty * l.sz, gx, l.fy, gz);
   sum += corner(l.record(l.h01, l.iz + 1), tx * l.sy * l.sz, l.fx, gy, gz);
   sum += corner(l.record(l.h11, l.iz + 1), l.sx * l.sy * l.sz, gx, gy, gz);
-  if (generator == 2) {
+  if (generator != 1) {
     // The raw range is about [-1.05242, 0.988997]; POV-Ray maps it onto [0, 1].
     sum = (sum + 1.05242) * 0.48985582;
   } else {
@@ -167,13 +167,13 @@ Vec3 pov_dnoise(const Vec3& p) {
 }
 
 double pov_turbulence(const Vec3& p, int octaves, double omega, double lambda, int generator) {
-  // Generators 2 and 3 spread each octave to 2n - 0.5, the first clipped.
+  // Generators other than 1 spread each octave to 2n - 0.5, the first clipped.
   auto octave = [&](const Vec3& q) {
     const double n = pov_noise(q, generator);
-    return generator > 1 ? 2.0 * n - 0.5 : n;
+    return generator != 1 ? 2.0 * n - 0.5 : n;
   };
   double value = octave(p);
-  if (generator > 1) value = std::min(std::max(value, 0.0), 1.0);
+  if (generator != 1) value = std::min(std::max(value, 0.0), 1.0);
   double l = lambda, o = omega;
   for (int i = 2; i <= octaves; ++i) {
     value += o * octave(p * l);

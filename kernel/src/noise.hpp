@@ -7,7 +7,7 @@
 namespace vermeer {
 
 /// Scalar noise in [0, 1]; generator 1 is POV-Ray's original range,
-/// 2 (3.7's default) its range-corrected one.
+/// any other (2, 3.7's default) its range-corrected one.
 double pov_noise(const Vec3& p, int generator);
 
 /// Vector-valued noise (POV-Ray's DNoise), components roughly in [-1, 1].

@@ -23,10 +23,16 @@ Bounds3 transform_bounds(const Bounds3& bounds, const Transform& transform) {
 
 namespace {
 
-Material make_material(const description::Texture& texture, const description::Interior& interior) {
+Material make_material(const description::Texture& texture, const description::Interior& interior,
+                       const description::GlobalSettings& globals) {
   Material m;
   m.pigment = texture.pigment.color;
-  if (texture.pigment.patterned()) m.pattern.emplace(texture.pigment);
+  if (texture.pigment.patterned()) {
+    m.pattern.emplace(texture.pigment);
+    // A pattern without its own noise generator uses the scene's
+    // (POV-Ray's GetNoiseGen).
+    if (m.pattern->pigment.noise_generator == 0) m.pattern->pigment.noise_generator = globals.noise_generator;
+  }
   m.finish = texture.finish;
   m.interior = interior;
   m.opaque = !(m.pattern ? m.pattern->pigment.transparent() : texture.pigment.transparent());
@@ -67,7 +73,7 @@ BuiltScene build_kernel_scene(const description::Scene& scene, const PluginRegis
     o.primitive = plugins.create_primitive(object.shape);
     if (!o.primitive) throw KernelError("the primitive plugin created no object", object.shape.where);
     o.transform = Transform(object.transform);
-    o.material = make_material(object.texture, object.interior);
+    o.material = make_material(object.texture, object.interior, scene.globals);
     o.no_shadow = object.no_shadow;
     o.inverse = object.inverse;
     o.where = object.shape.where;

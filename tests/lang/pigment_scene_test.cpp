@@ -121,6 +121,9 @@ TEST(PigmentScene, NoisePatternsAndTurbulence) {
   EXPECT_EQ(pigment_of(s, 1).turbulence, Vec3(1, 2, 3));
   EXPECT_EQ(pigment_of(s, 1).wave, description::WaveType::Triangle);  // marble's default
   EXPECT_EQ(pigment_of(s, 2).agate_turb, 0.4);
+  EXPECT_EQ(pigment_of(s, 2).noise_generator, 0);  // the scene's
+  EXPECT_EQ(s.globals.noise_generator, 2);
+  EXPECT_EQ(scene("global_settings { noise_generator 1 }").globals.noise_generator, 1);
   EXPECT_FALSE(pigment_of(s, 3).turbulent);
   EXPECT_EQ(pigment_of(s, 3).wave, description::WaveType::Triangle);
   auto r = load("sphere { 0, 1 pigment { bozo agate_turb 1 } }");

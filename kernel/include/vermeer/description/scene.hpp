@@ -24,6 +24,7 @@ struct GlobalSettings {
   double adc_bailout = 1.0 / 255.0;
   Rgb ambient_light{1.0};
   Rgb irid_wavelength{0.70, 0.52, 0.48};  ///< POV-Ray 3.7's defaults (scene.cpp), in micrometres
+  int noise_generator = 2;  ///< for patterns that do not choose one (1 or 2; POV-Ray 3.7's default 2)
 };
 
 struct Scene {

@@ -70,7 +70,7 @@ struct Pigment {
   int octaves = 6;
   double omega = 0.5, lambda = 2.0;
   double agate_turb = 1.0;           ///< agate
-  int noise_generator = 2;           ///< 1 or 2 (POV-Ray 3.7's default)
+  int noise_generator = 0;           ///< 1 or 2; 0: the scene's (GlobalSettings::noise_generator)
   WaveType wave = WaveType::Ramp;
   double wave_exponent = 1.0;        ///< poly_wave
   double frequency = 1.0;            ///< 0: the value is used as it is (checker, brick, hexagon, quilted)
