@@ -27,12 +27,19 @@ Bounds3 transform_bounds(const Bounds3& bounds, const Transform& transform) {
 
 namespace {
 
-Material make_material(const description::Texture& texture, const description::Interior& interior) {
+Material make_material(const description::Texture& texture, const description::Interior& interior,
+                       const description::GlobalSettings& globals) {
   Material m;
   m.pigment = texture.pigment.color;
+  if (texture.pigment.patterned()) {
+    m.pattern.emplace(texture.pigment);
+    // A pattern without its own noise generator uses the scene's
+    // (POV-Ray's GetNoiseGen).
+    if (m.pattern->pigment.noise_generator == 0) m.pattern->pigment.noise_generator = globals.noise_generator;
+  }
   m.finish = texture.finish;
   m.interior = interior;
-  m.opaque = texture.pigment.color.filter == 0.0 && texture.pigment.color.transmit == 0.0;
+  m.opaque = !(m.pattern ? m.pattern->pigment.transparent() : texture.pigment.transparent());
   return m;
 }
 
@@ -47,14 +54,19 @@ Bounds3 union_bounds(const Bounds3& a, const Bounds3& b) {
 /// nodes, composing transforms, inheriting textures and no_shadow.
 class TreeBuilder {
  public:
-  TreeBuilder(const PluginRegistry& plugins, BuiltScene& built) : plugins_(plugins), built_(built) {}
+  TreeBuilder(const PluginRegistry& plugins, BuiltScene& built, const description::GlobalSettings& globals)
+      : plugins_(plugins), built_(built), globals_(globals) {}
 
   /// `inherited`: the nearest textured ancestor's texture, or null;
   /// `flipped`: the orientation parity of the ancestors.
   int build(const description::Object& object, const Mat4& parent, const description::Texture* inherited,
-            const description::Interior* inherited_interior, bool no_shadow, bool flipped) {
+            const Mat4& inherited_texture_world, const description::Interior* inherited_interior, bool no_shadow,
+            bool flipped) {
     const Mat4 world = parent * object.transform;
     const description::Texture* texture = object.textured ? &object.texture : inherited;
+    // A pigment's pattern is placed relative to the object that carries the
+    // texture; a child that inherits it sees it through its own transform.
+    const Mat4 texture_world = object.textured || !inherited ? world : inherited_texture_world;
     // Children without an interior of their own take their CSG parent's (POV-Ray 3.7, "Interior").
     const description::Interior* interior = object.interior.where.known() ? &object.interior : inherited_interior;
     no_shadow = no_shadow || object.no_shadow;
@@ -72,7 +84,9 @@ class TreeBuilder {
       SceneObject o;
       o.primitive = primitive_for(object.shape);
       o.transform = Transform(world);
-      o.material = make_material(texture ? *texture : object.texture, interior ? *interior : object.interior);
+      o.material = make_material(texture ? *texture : object.texture, interior ? *interior : object.interior, globals_);
+      if (o.material.pattern && texture_world != world)
+        o.material.pattern->pigment.transform = glm::inverse(world) * texture_world * o.material.pattern->pigment.transform;
       o.no_shadow = no_shadow;
       o.inverse = flipped;
       o.where = object.shape.where;
@@ -87,12 +101,12 @@ class TreeBuilder {
       if (object.children.empty()) throw KernelError("a CSG object needs at least one child");
       for (size_t k = 0; k < object.children.size(); ++k) {
         const bool subtracted = object.kind == description::ObjectKind::Difference && k > 0;
-        node.children.push_back(build(object.children[k], world, texture, interior, no_shadow, flipped != subtracted));
+        node.children.push_back(build(object.children[k], world, texture, texture_world, interior, no_shadow, flipped != subtracted));
       }
       combine_bounds(node);
     }
-    for (const auto& clip : object.clipped_by) node.clips.push_back(build(clip, world, texture, interior, no_shadow, false));
-    for (const auto& bound : object.bounded_by) node.bounded_by.push_back(build(bound, world, texture, interior, no_shadow, false));
+    for (const auto& clip : object.clipped_by) node.clips.push_back(build(clip, world, texture, texture_world, interior, no_shadow, false));
+    for (const auto& bound : object.bounded_by) node.bounded_by.push_back(build(bound, world, texture, texture_world, interior, no_shadow, false));
     for (int c : node.clips) restrict_bounds(node, c);
     if (!node.bounded_by.empty()) {
       // The user's bounds replace the computed ones where they are finite.
@@ -212,6 +226,7 @@ class TreeBuilder {
 
   const PluginRegistry& plugins_;
   BuiltScene& built_;
+  const description::GlobalSettings& globals_;
 };
 
 }  // namespace
@@ -243,8 +258,9 @@ BuiltScene build_kernel_scene(const description::Scene& scene, const PluginRegis
   }
 
   built.objects.reserve(scene.objects.size());
-  TreeBuilder tree(plugins, built);
-  for (const auto& object : scene.objects) tree.add_solid(tree.build(object, Mat4(1.0), nullptr, nullptr, false, false));
+  TreeBuilder tree(plugins, built, scene.globals);
+  for (const auto& object : scene.objects)
+    tree.add_solid(tree.build(object, Mat4(1.0), nullptr, Mat4(1.0), nullptr, false, false));
   return built;
 }
 

@@ -49,7 +49,7 @@ bool ignored_statement(const std::string& k) {
   return k == "fog" || k == "media" || k == "sky_sphere" || k == "rainbow" || k == "photons" ||
          k == "density_map" || k == "light_group" ||
          k == "radiosity" || k == "material" ||
-         k == "normal" || k == "interior_texture" || k == "color_map" || k == "colour_map" ||
+         k == "normal" || k == "interior_texture" ||
          k == "pigment_map" || k == "normal_map" || k == "texture_map" || k == "slope_map" ||
          k == "material_map" || k == "density";
 }
@@ -71,6 +71,7 @@ SceneBuilder::SceneBuilder(Reporter& reporter, const PluginCatalog* plugins)
 
 bool SceneBuilder::makes_value(const std::string& k) const {
   return k == "pigment" || k == "finish" || k == "texture" || k == "interior" || k == "transform" || k == "object" ||
+         k == "color_map" || k == "colour_map" ||
          is_csg(k) || k == "camera" || k == "light_source" || is_pov_shape(k) ||
          (plugins_ && plugins_->find(VM_PLUGIN_PRIMITIVE, k));
 }
@@ -287,18 +288,24 @@ bool SceneBuilder::object_modifier(ObjectValue& object, const EItem& item, bool 
   // (description::Object::textured), so no texture is pushed down here.
   const std::string& k = item.keyword;
   if (auto m = transform_item(item)) {
-    // Transforms after a texture move it too; the description's textures
-    // are uniform for now, so only the object transform is kept.
+    // Transforms after a texture move it too: the pigment's transform is
+    // kept relative to the object, so it follows the object's.
     for (auto& part : object.parts) part.object.transform = *m * part.object.transform;
     return true;
   }
   if (item.kind == EItem::Kind::Block && (k == "pigment" || k == "finish" || k == "texture")) {
     for (auto& part : object.parts) {
       description::Texture& t = part.object.texture;
+      // The texture is written in the object's present space: its pattern
+      // space is taken relative to the object so that the transforms that
+      // follow move both (POV-Ray 3.7 "Transformations" on textures).
+      const Mat4& to_world = part.object.transform;
       if (!part.textured) t = default_texture_;
+      else t.pigment.transform = to_world * t.pigment.transform;
       if (k == "pigment") t.pigment = pigment(item, t.pigment);
       else if (k == "finish") t.finish = finish_block(item, t.finish);
       else t = texture(item, t);
+      t.pigment.transform = glm::inverse(to_world) * t.pigment.transform;
       part.textured = true;
       part.object.textured = true;
     }
@@ -504,6 +511,11 @@ void SceneBuilder::global_settings(const EItem& block) {
     } else if (k == "irid_wavelength") {
       const Color5 c = one_color(item);
       scene_.globals.irid_wavelength = Rgb(c.red, c.green, c.blue);
+    } else if (k == "noise_generator") {
+      const double g = one_float(item);
+      if (g != 1 && g != 2 && g != 3) reporter_.fail(item.arg_where[0], "noise_generator must be 1, 2 or 3");
+      if (g == 3) reporter_.unsupported("noise_generator 3 (rendered with 2)", item.where);
+      scene_.globals.noise_generator = g == 1 ? 1 : 2;
     } else if (item.kind == EItem::Kind::Value) {
       reporter_.fail(item.where, "unexpected value in 'global_settings'");
     } else {
@@ -520,6 +532,7 @@ std::optional<Value> SceneBuilder::value_of(const EItem& block) {
   if (k == "finish") return Value{FinishValue{finish_block(block, default_texture_.finish)}};
   if (k == "texture") return Value{TextureValue{texture(block, default_texture_)}};
   if (k == "interior") return Value{InteriorValue{interior(block, description::Interior{})}};
+  if (k == "color_map" || k == "colour_map") return Value{ColorMapValue{color_map(block)}};
   if (k == "transform") return Value{TransformValue{transform_block(block)}};
   if (k == "object") return Value{object(block)};
   if (is_csg(k)) return Value{csg(block)};
@@ -575,7 +588,8 @@ void SceneBuilder::add(const EItem& item) {
   }
   if (k == "global_settings") { global_settings(item); return; }
   if (k == "default") { set_default(item); return; }  // `default {...}` without '#', as older scenes write it
-  if (k == "pigment" || k == "finish" || k == "texture" || k == "interior" || k == "transform")
+  if (k == "pigment" || k == "finish" || k == "texture" || k == "interior" || k == "transform" || k == "color_map" ||
+      k == "colour_map")
     reporter_.fail(item.where, "'" + k + "' must be inside an object (or declared)");
   auto v = value_of(item);
   if (!v) return;

@@ -41,6 +41,7 @@ class SceneBuilder {
   /// An object inside a CSG, clipped_by or bounded_by block.
   ObjectValue child_object(const EItem& item, const std::string& owner);
   description::Pigment pigment(const EItem& block, description::Pigment base);
+  std::vector<description::ColorMapEntry> color_map(const EItem& block);
   description::Finish finish_block(const EItem& block, description::Finish base);
   void reflection_block(const EItem& block, description::Finish& finish);
   void irid_block(const EItem& block, description::Finish& finish);

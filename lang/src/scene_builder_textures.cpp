@@ -3,32 +3,218 @@
 
 #include "scene_builder_internal.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <optional>
+#include <utility>
 
 namespace vermeer::lang {
 
 // ---------------------------------------------------------------- textures
 
+namespace {
+
+using description::Pattern;
+
+/// Patterns written as a bare keyword (or, for gradient, with a vector).
+std::optional<Pattern> pattern_word(const std::string& k) {
+  static const std::pair<const char*, Pattern> words[] = {
+      {"checker", Pattern::Checker},   {"gradient", Pattern::Gradient},       {"hexagon", Pattern::Hexagon},
+      {"brick", Pattern::Brick},       {"radial", Pattern::Radial},           {"onion", Pattern::Onion},
+      {"spherical", Pattern::Spherical}, {"cylindrical", Pattern::Cylindrical}, {"planar", Pattern::Planar},
+      {"boxed", Pattern::Boxed},       {"leopard", Pattern::Leopard},         {"quilted", Pattern::Quilted},
+      {"bozo", Pattern::Bozo},         {"spotted", Pattern::Spotted},         {"granite", Pattern::Granite},
+      {"marble", Pattern::Marble},     {"wood", Pattern::Wood},               {"agate", Pattern::Agate},
+  };
+  for (const auto& [word, pattern] : words)
+    if (k == word) return pattern;
+  return std::nullopt;
+}
+
+/// How many colours a pattern's list form takes (`checker C1, C2`), 0 for
+/// patterns that take none.
+std::size_t list_size(Pattern p) {
+  switch (p) {
+    case Pattern::Checker: case Pattern::Brick: return 2;
+    case Pattern::Hexagon: return 3;
+    default: return 0;
+  }
+}
+
+bool pattern_not_rendered(const std::string& k) {
+  return k == "bumps" || k == "dents" || k == "ripples" || k == "waves" || k == "wrinkles" || k == "crackle" ||
+         k == "cells" || k == "spiral1" || k == "spiral2" || k == "average" || k == "mandel" || k == "julia" ||
+         k == "facets" || k == "function" || k == "pigment_pattern" || k == "image_pattern" || k == "image_map" ||
+         k == "uv_mapping" || k == "object" || k == "square" || k == "triangular" || k == "cubic" ||
+         k == "tiling" || k == "pavement" || k == "slope" || k == "aoi" || k == "density_file";
+}
+
+}  // namespace
+
+std::vector<description::ColorMapEntry> SceneBuilder::color_map(const EItem& block) {
+  // color_map { [value colour] ... } ("Color Maps"): entries in ascending
+  // order of value; a map needs at least one.
+  std::vector<description::ColorMapEntry> map;
+  for (const auto& entry : block.children) {
+    if (entry.kind == EItem::Kind::Value && map.empty()) {
+      // A declared map: `color_map { Name }`.
+      if (const auto* m = std::get_if<ColorMapValue>(&entry.args[0])) { map = m->map; continue; }
+    }
+    if (entry.kind != EItem::Kind::Block || entry.keyword != "[")
+      reporter_.fail(entry.where, "expected '[ value colour ]' in '" + block.keyword + "'");
+    std::vector<const EItem*> values;
+    for (const auto& v : entry.children) {
+      if (v.kind != EItem::Kind::Value) reporter_.fail(v.where, "expected a value and a colour in '[ ]'");
+      values.push_back(&v);
+    }
+    // POV-Ray's old form `[v1 v2 colour1 colour2]` is two entries of the new one.
+    if (values.size() != 2 && values.size() != 4) reporter_.fail(entry.where, "a colour map entry is '[ value colour ]'");
+    for (size_t at = 0; at + 1 < values.size(); at += values.size() == 4 ? 1 : 2) {
+      const EItem* value = values[at];
+      const EItem* colour = values[values.size() == 4 ? at + 2 : at + 1];
+      description::ColorMapEntry e;
+      if (!to_float(value->args[0], e.value))
+        reporter_.fail(value->where, "expected a float in '[ ]', found " + type_name(value->args[0]));
+      if (!to_color(colour->args[0], e.color))
+        reporter_.fail(colour->where, "expected a colour in '[ ]', found " + type_name(colour->args[0]));
+      // POV-Ray takes entries as written, even out of order (the old
+      // form's ranges overlap); its lookup, like ours, scans them in order.
+      if (map.size() >= 256) reporter_.fail(entry.where, "colour map too long (at most 256 entries)");
+      map.push_back(e);
+      if (values.size() == 4 && at == 1) break;
+    }
+  }
+  if (map.empty()) reporter_.fail(block.where, "a colour map needs at least one entry");
+  return map;
+}
+
 description::Pigment SceneBuilder::pigment(const EItem& block, description::Pigment base) {
+  // POV-Ray 3.7 "Pigment" (parser: Parse_Pigment, Parse_Pattern). Its
+  // transforms move the pattern; they compose in order into
+  // `transform` (pattern space to the space the pigment is written in).
   base.where = block.where;
+  bool map_given = !base.color_map.empty() && base.patterned();
   for (const auto& item : block.children) {
+    const std::string& k = item.keyword;
     if (item.kind == EItem::Kind::Value) {
       const Value& v = item.args[0];
-      if (const auto* p = std::get_if<PigmentValue>(&v)) { base = p->pigment; base.where = block.where; continue; }
+      if (const auto* p = std::get_if<PigmentValue>(&v)) {
+        base = p->pigment;
+        base.where = block.where;
+        map_given = base.patterned();
+        continue;
+      }
       Color5 c;
       if (!to_color(v, c)) reporter_.fail(item.where, "expected a colour in 'pigment', found " + type_name(v));
+      base.pattern = Pattern::Plain;
       base.color = c;
       continue;
     }
-    if (transform_item(item)) continue;  // a uniform colour does not move
-    if (item.keyword == "quick_color" || item.keyword == "quick_colour") continue;
-    // Patterns: the first colour given stands in for the pattern.
-    reporter_.unsupported("pigment pattern '" + item.keyword + "'", item.where);
-    if (item.kind == EItem::Kind::Keyword && !item.args.empty()) {
-      Color5 c;
-      if (to_color(item.args[0], c)) base.color = c;
+    if (auto m = transform_item(item)) { base.transform = *m * base.transform; continue; }
+    if (item.kind == EItem::Kind::Block && (k == "color_map" || k == "colour_map")) {
+      base.color_map = color_map(item);
+      map_given = true;
+      continue;
     }
+    if (item.kind == EItem::Kind::Keyword) {
+      if (auto pattern = pattern_word(k)) {
+        base.pattern = *pattern;
+        // Discrete patterns use their value as it is (Parse_Pattern sets
+        // frequency 0 for them); mortar and brick size start at POV-Ray's.
+        if (*pattern == Pattern::Checker || *pattern == Pattern::Hexagon || *pattern == Pattern::Brick ||
+            *pattern == Pattern::Quilted)
+          base.frequency = 0.0;
+        if (*pattern == Pattern::Quilted) base.control0 = base.control1 = 1.0;
+        if (*pattern == Pattern::Marble || *pattern == Pattern::Wood) base.wave = description::WaveType::Triangle;
+        if (*pattern == Pattern::Agate) base.agate_turb = 1.0;
+        if (*pattern == Pattern::Gradient) {
+          Vec3 g;
+          if (!to_vec3(one_value(item), g)) reporter_.fail(item.arg_where[0], "expected a vector after 'gradient'");
+          const double len = glm::length(g);
+          if (len == 0.0) reporter_.fail(item.arg_where[0], "the gradient vector must not be zero");
+          base.gradient = g / len;
+        } else if (const std::size_t n = list_size(*pattern); n > 0) {
+          // `checker C1, C2`: colours at 0, 1, ...; missing ones default.
+          if (item.args.size() > n)
+            reporter_.fail(item.arg_where[n], "'" + k + "' takes at most " + std::to_string(n) + " colours");
+          if (!item.args.empty() || !map_given) {
+            auto map = description::default_color_map(*pattern);
+            for (std::size_t i = 0; i < item.args.size(); ++i)
+              if (!to_color(item.args[i], map[i].color))
+                reporter_.fail(item.arg_where[i], "expected a colour after '" + k + "', found " + type_name(item.args[i]));
+            base.color_map = map;
+            map_given = true;
+          }
+        } else if (!item.args.empty()) {
+          reporter_.fail(item.arg_where[0], "'" + k + "' takes no values");
+        }
+        continue;
+      }
+      if (k == "turbulence") {
+        if (!to_vec3(one_value(item), base.turbulence))
+          reporter_.fail(item.arg_where[0], "expected a float or vector after 'turbulence'");
+        base.turbulent = true;
+        continue;
+      }
+      if (k == "octaves") {
+        base.octaves = std::max(1, static_cast<int>(one_float(item)));
+        base.turbulent = true;
+        continue;
+      }
+      if (k == "omega") { base.omega = one_float(item); base.turbulent = true; continue; }
+      if (k == "lambda") { base.lambda = one_float(item); base.turbulent = true; continue; }
+      if (k == "agate_turb") {
+        if (base.pattern != Pattern::Agate) reporter_.fail(item.where, "'agate_turb' is only allowed with agate");
+        base.agate_turb = one_float(item);
+        continue;
+      }
+      if (k == "noise_generator") {
+        const double g = one_float(item);
+        if (g != 1 && g != 2 && g != 3) reporter_.fail(item.arg_where[0], "noise_generator must be 1, 2 or 3");
+        if (g == 3) reporter_.unsupported("noise_generator 3 (rendered with 2)", item.where);
+        base.noise_generator = g == 1 ? 1 : 2;
+        continue;
+      }
+      if (k == "frequency") { base.frequency = one_float(item); continue; }
+      if (k == "phase") { base.phase = one_float(item); continue; }
+      if (k == "ramp_wave") { base.wave = description::WaveType::Ramp; continue; }
+      if (k == "triangle_wave") { base.wave = description::WaveType::Triangle; continue; }
+      if (k == "sine_wave") { base.wave = description::WaveType::Sine; continue; }
+      if (k == "scallop_wave") { base.wave = description::WaveType::Scallop; continue; }
+      if (k == "cubic_wave") { base.wave = description::WaveType::Cubic; continue; }
+      if (k == "poly_wave") {
+        base.wave = description::WaveType::Poly;
+        if (!item.args.empty()) base.wave_exponent = one_float(item);
+        continue;
+      }
+      auto only_with = [&](Pattern p, const char* name) {
+        if (base.pattern != p) reporter_.fail(item.where, "'" + k + "' is only allowed with " + name);
+      };
+      if (k == "brick_size") {
+        only_with(Pattern::Brick, "brick");
+        if (!to_vec3(one_value(item), base.brick_size)) reporter_.fail(item.arg_where[0], "expected a vector after 'brick_size'");
+        continue;
+      }
+      if (k == "mortar") { only_with(Pattern::Brick, "brick"); base.mortar = one_float(item); continue; }
+      if (k == "control0") { only_with(Pattern::Quilted, "quilted"); base.control0 = one_float(item); continue; }
+      if (k == "control1") { only_with(Pattern::Quilted, "quilted"); base.control1 = one_float(item); continue; }
+      if (k == "quick_color" || k == "quick_colour") continue;
+    }
+    if (pattern_not_rendered(k) || k == "warp" || k == "pigment_map") {
+      // Not rendered yet: the first colour given stands in for the pattern.
+      reporter_.unsupported("pigment '" + k + "'", item.where);
+      if (pattern_not_rendered(k)) {
+        base.pattern = Pattern::Plain;
+        Color5 c;
+        if (item.kind == EItem::Kind::Keyword && !item.args.empty() && to_color(item.args[0], c)) base.color = c;
+      }
+      continue;
+    }
+    // POV-Ray pigment syntax not modelled yet (pigment_map entries,
+    // crackle's metric, mandel's magnet ...): reported once, skipped.
+    reporter_.unsupported("'" + k + "' in 'pigment'", item.where);
   }
+  if (base.patterned() && !map_given) base.color_map = description::default_color_map(base.pattern);
   return base;
 }
 
@@ -235,7 +421,7 @@ description::Texture SceneBuilder::texture(const EItem& block, description::Text
     }
     if (item.kind == EItem::Kind::Block && item.keyword == "pigment") base.pigment = pigment(item, base.pigment);
     else if (item.kind == EItem::Kind::Block && item.keyword == "finish") base.finish = finish_block(item, base.finish);
-    else if (transform_item(item)) continue;  // a texture transform; uniform textures do not move
+    else if (auto m = transform_item(item)) base.pigment.transform = *m * base.pigment.transform;
     else if (ignored_statement(item.keyword)) reporter_.unsupported("'" + item.keyword + "'", item.where);
     else reporter_.unsupported("texture pattern '" + item.keyword + "'", item.where);  // tiles, checker texture...
   }

@@ -21,6 +21,7 @@ std::string type_name(const Value& v) {
     std::string operator()(const SplineValue&) const { return "a spline"; }
     std::string operator()(const ArrayValue&) const { return "an array"; }
     std::string operator()(const FileValue&) const { return "a file"; }
+    std::string operator()(const ColorMapValue&) const { return "a colour map"; }
   };
   return std::visit(Namer{}, v);
 }

@@ -44,6 +44,7 @@ struct PigmentValue { description::Pigment pigment; };
 struct FinishValue { description::Finish finish; };
 struct TextureValue { description::Texture texture; };
 struct InteriorValue { description::Interior interior; };
+struct ColorMapValue { std::vector<description::ColorMapEntry> map; };
 struct CameraValue { description::Camera camera; };
 struct LightValue { description::Light light; };
 
@@ -90,7 +91,7 @@ struct ArrayValue {
 
 using Value = std::variant<double, Vector, Color5, std::string, PigmentValue, FinishValue, TextureValue,
                            ObjectValue, TransformValue, CameraValue, LightValue, InteriorValue, BlockValue, FunctionValue,
-                           SplineValue, ArrayValue, FileValue>;
+                           SplineValue, ArrayValue, FileValue, ColorMapValue>;
 
 struct ArrayData {
   std::vector<std::optional<Value>> elements;
