@@ -16,9 +16,7 @@ class Fisheye final : public Camera {
   explicit Fisheye(const ParameterMap& p) : f_(make_frame(p, AngleSetsDirection::No)) {
     right_length_ = glm::length(f_.right);
     up_length_ = glm::length(f_.up);
-    f_.right = glm::normalize(f_.right);
-    f_.up = glm::normalize(f_.up);
-    f_.direction = glm::normalize(f_.direction);
+    normalise(f_);
   }
 
   bool generate_ray(const CameraSample& s, Ray& ray) const noexcept override {

@@ -14,9 +14,7 @@ class Omnimax final : public Camera {
  public:
   explicit Omnimax(const ParameterMap& p) : f_(make_frame(p, AngleSetsDirection::No)) {
     aspect_ = glm::length(f_.right) / glm::length(f_.up);
-    f_.right = glm::normalize(f_.right);
-    f_.up = glm::normalize(f_.up);
-    f_.direction = glm::normalize(f_.direction);
+    normalise(f_);
   }
 
   bool generate_ray(const CameraSample& s, Ray& ray) const noexcept override {

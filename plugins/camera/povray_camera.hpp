@@ -72,6 +72,14 @@ inline Frame make_frame(const ParameterMap& p, AngleSetsDirection angle_sets_dir
   return f;
 }
 
+/// The angular projections (fisheye, ultra wide angle, omnimax) work with
+/// unit vectors; POV-Ray normalises them after noting their lengths.
+inline void normalise(Frame& f) {
+  f.right = glm::normalize(f.right);
+  f.up = glm::normalize(f.up);
+  f.direction = glm::normalize(f.direction);
+}
+
 /// Film position (u, v), (0,0) the top-left corner, in POV-Ray's centred
 /// coordinates: x0 = u - 0.5 grows rightwards, y0 = 0.5 - v upwards.
 inline double centred_x(const CameraSample& s) { return s.film.x - 0.5; }

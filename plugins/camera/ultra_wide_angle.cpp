@@ -14,9 +14,7 @@ class UltraWideAngle final : public Camera {
  public:
   explicit UltraWideAngle(const ParameterMap& p) : f_(make_frame(p, AngleSetsDirection::No)) {
     aspect_ = glm::length(f_.up) / glm::length(f_.right);
-    f_.right = glm::normalize(f_.right);
-    f_.up = glm::normalize(f_.up);
-    f_.direction = glm::normalize(f_.direction);
+    normalise(f_);
   }
 
   bool generate_ray(const CameraSample& s, Ray& ray) const noexcept override {
