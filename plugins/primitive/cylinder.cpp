@@ -19,7 +19,7 @@ namespace {
 
 using namespace vermeer;
 using plugin_support::ConeSurface;
-using plugin_support::HitList;
+using plugin_support::ConeSurfacePrimitive;
 
 ConeSurface make(const ParameterMap& p) {
   const Vec3 base = p.get_vector("base"), cap = p.get_vector("cap");
@@ -28,25 +28,7 @@ ConeSurface make(const ParameterMap& p) {
   return ConeSurface(base, r, cap, r, p.get_bool("open"));
 }
 
-class Cylinder final : public Primitive {
- public:
-  explicit Cylinder(const ParameterMap& p) : surface_(make(p)) {}
-  Bounds3 bounds() const override { return surface_.bounds(); }
-  bool intersect(const Ray& ray, double t_min, double t_max, SurfaceHit& hit) const noexcept override {
-    HitList<4> hits;
-    surface_.hits(ray, t_min, t_max, hits);
-    return hits.first(hit);
-  }
-  void all_hits(const Ray& ray, double t_min, double t_max, HitSink& sink) const noexcept override {
-    HitList<4> hits;
-    surface_.hits(ray, t_min, t_max, hits);
-    hits.emit(sink);
-  }
-  bool inside(const Vec3& p) const noexcept override { return surface_.inside(p); }
-
- private:
-  ConeSurface surface_;
-};
+using Cylinder = ConeSurfacePrimitive<make>;
 
 const vm_param_decl kParams[] = {
     required("base", VM_PARAM_VECTOR, "centre of one end", Positional),

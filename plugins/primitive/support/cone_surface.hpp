@@ -24,6 +24,7 @@
 
 #include <vermeer/float_error.hpp>
 #include <vermeer/parameters.hpp>
+#include <vermeer/primitive.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -181,6 +182,30 @@ class ConeSurface {
   Vec3 base_, cap_, axis_, centre_;
   double r_base_, r_cap_, length_, slope_;
   bool open_;
+};
+
+
+/// The cone and cylinder plugins: a ConeSurface made from the plugin's own
+/// parameters by `Make`, answering every Primitive query from its hits.
+template <ConeSurface (*Make)(const ParameterMap&)>
+class ConeSurfacePrimitive final : public Primitive {
+ public:
+  explicit ConeSurfacePrimitive(const ParameterMap& p) : surface_(Make(p)) {}
+  Bounds3 bounds() const override { return surface_.bounds(); }
+  bool intersect(const Ray& ray, double t_min, double t_max, SurfaceHit& hit) const noexcept override {
+    HitList<4> hits;
+    surface_.hits(ray, t_min, t_max, hits);
+    return hits.first(hit);
+  }
+  void all_hits(const Ray& ray, double t_min, double t_max, HitSink& sink) const noexcept override {
+    HitList<4> hits;
+    surface_.hits(ray, t_min, t_max, hits);
+    hits.emit(sink);
+  }
+  bool inside(const Vec3& p) const noexcept override { return surface_.inside(p); }
+
+ private:
+  ConeSurface surface_;
 };
 
 }  // namespace vermeer::plugin_support
