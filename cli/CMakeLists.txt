@@ -8,9 +8,11 @@ add_library(vermeer_cli_lib STATIC
   process.cpp
   geometry_queries.cpp
   compare/image_metrics.cpp
+  compare/flip.cpp
   compare/compare_command.cpp
   compare/compare_report.cpp
-  compare/corpus.cpp)
+  compare/corpus.cpp
+  compare/povray_cache.cpp)
 target_include_directories(vermeer_cli_lib PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(vermeer_cli_lib PUBLIC vermeer::kernel vermeer::lang nlohmann_json::nlohmann_json)
 vermeer_warnings(vermeer_cli_lib)

@@ -2,14 +2,17 @@
 // Name=Value settings), or Vermeer's own subcommands.
 
 #include "compare/compare_command.hpp"
+#include "compare/povray_cache.hpp"
 #include "pipeline.hpp"
 #include "povray_options.hpp"
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <set>
 #include <string>
+#include <thread>
 #include <vector>
 
 using namespace vermeer::cli;
@@ -80,16 +83,26 @@ int run_subcommands(int argc, char** argv, const PipelineContext& context) {
   CompareRequest compare_request;
   std::vector<std::string> compare_arguments;
   std::string compare_dir;
-  double min_psnr = 0, min_ssim = 0;
+  double min_psnr = 0, min_ssim = 0, max_flip = 1;
   CLI::App* compare = app.add_subcommand("compare", "render a scene with POV-Ray and with vermeer and compare the images");
   compare->add_option("arguments", compare_arguments, "the scene file, and POV-Ray switches given to both renderers");
   compare->add_option("-o,--output", compare_dir, "report folder (default: <scene>-compare)");
   compare->add_option("--povray", compare_request.povray, "POV-Ray's executable (default: povray on PATH)");
   compare->add_option("--min-psnr", min_psnr, "fail (exit 1) below this PSNR in dB");
   compare->add_option("--min-ssim", min_ssim, "fail (exit 1) below this SSIM");
+  compare->add_option("--max-flip", max_flip, "fail (exit 1) above this mean FLIP (0..1)");
   compare->add_option("--timeout", compare_request.timeout_seconds, "seconds each renderer may take")->check(CLI::PositiveNumber);
   std::string corpus;
   compare->add_option("--corpus", corpus, "compare every .pov scene below this folder, with an index page");
+  std::string cache_dir = PovrayCache::default_folder().string();
+  bool no_cache = false;
+  compare->add_option("--cache", cache_dir, "folder of POV-Ray's renders reused while scene and settings are unchanged")
+      ->default_str("$XDG_CACHE_HOME/vermeer/povray");
+  compare->add_flag("--no-cache", no_cache, "always render with POV-Ray");
+  compare_request.jobs = std::max(1u, std::thread::hardware_concurrency() / 2);
+  compare->add_option("--jobs", compare_request.jobs,
+                      "scenes compared at once with --corpus (default: half the cores; 1 for the steadiest timings)")
+      ->check(CLI::PositiveNumber);
   compare->allow_extras();
 
   try {
@@ -111,8 +124,10 @@ int run_subcommands(int argc, char** argv, const PipelineContext& context) {
       else return usage_error("more than one scene file: '" + compare_request.scene.string() + "' and '" + a + "'");
     }
     compare_request.output_dir = compare_dir;
+    if (!no_cache) compare_request.cache = cache_dir;
     if (min_psnr > 0) compare_request.min_psnr = min_psnr;
     if (min_ssim > 0) compare_request.min_ssim = min_ssim;
+    if (max_flip < 1) compare_request.max_flip = max_flip;
     if (!corpus.empty()) {
       if (!compare_request.scene.empty()) return usage_error("give either a scene or --corpus, not both");
       return run_compare_corpus(corpus, compare_request, context);

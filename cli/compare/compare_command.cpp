@@ -1,9 +1,13 @@
 #include "compare_command.hpp"
 
 #include "compare/compare_report.hpp"
+#include "compare/flip.hpp"
+#include "compare/povray_cache.hpp"
 #include "compare/image_metrics.hpp"
 #include "povray_options.hpp"
 #include "process.hpp"
+
+#include "vermeer/lang/load.hpp"
 
 #include <cstdio>
 #include <cstdlib>
@@ -82,7 +86,20 @@ bool compare_scene(const CompareRequest& request, const PipelineContext& context
   report.switches = request.switches;
   report.width = settings.width;
   report.height = settings.height;
-  report.povray = render_with("POV-Ray", request.povray, request, scene, work / "povray.png");
+  const PovrayCache cache(request.cache);
+  const std::string key =
+      cache.enabled() ? PovrayCache::key(scene, request.switches, request.povray, lang::default_library_path()) : "";
+  if (const auto hit = cache.fetch(key, work / "povray.png")) {
+    report.povray.name = "POV-Ray";
+    report.povray.ok = true;
+    report.povray.exit_code = 0;
+    report.povray.cached = true;
+    report.povray.wall_seconds = hit->wall_seconds;
+    report.povray.peak_memory_kib = hit->peak_memory_kib;
+  } else {
+    report.povray = render_with("POV-Ray", request.povray, request, scene, work / "povray.png");
+    if (report.povray.ok) cache.store(key, work / "povray.png", {report.povray.wall_seconds, report.povray.peak_memory_kib});
+  }
   report.vermeer = render_with("vermeer", context.executable.string(), request, scene, work / "vermeer.png");
   {
     std::istringstream lines(report.vermeer.log_tail);
@@ -109,6 +126,9 @@ bool compare_scene(const CompareRequest& request, const PipelineContext& context
       report.ssim = compare::ssim(a, b);
       report.share_off = compare::share_of_pixels_off(a, b, report.off_threshold);
       compare::write_rgb_image(compare::difference_heat_map(a, b), dir / "difference.png");
+      const compare::FlipMap flip = compare::flip(a, b);
+      report.flip = flip.mean();
+      compare::write_rgb_image(compare::flip_heat_map(flip), dir / "flip.png");
       report.compared = true;
     } catch (const std::exception& e) {
       std::fprintf(stderr, "vermeer: warning: cannot compare the images: %s\n", e.what());
@@ -117,7 +137,9 @@ bool compare_scene(const CompareRequest& request, const PipelineContext& context
 
   report.min_psnr = request.min_psnr.value_or(0.0);
   report.min_ssim = request.min_ssim.value_or(0.0);
-  report.within_bounds = report.compared && report.psnr >= report.min_psnr && report.ssim >= report.min_ssim;
+  report.max_flip = request.max_flip.value_or(1.0);
+  report.within_bounds = report.compared && report.psnr >= report.min_psnr && report.ssim >= report.min_ssim &&
+                         report.flip <= report.max_flip;
 
   if (!write_text(dir / "report.json", to_json(report).dump(2) + "\n") || !write_text(dir / "index.html", to_html(report))) {
     std::fprintf(stderr, "vermeer: error: cannot write the report into '%s'\n", dir.string().c_str());
@@ -148,8 +170,8 @@ int run_compare(const CompareRequest& request, const PipelineContext& context) {
 
   std::fprintf(stderr, "%s: ", report.scene.c_str());
   if (report.compared)
-    std::fprintf(stderr, "PSNR %.2f dB, SSIM %.4f, %.2f%% of pixels off by more than %.2g; ", report.psnr, report.ssim,
-                 100 * report.share_off, report.off_threshold);
+    std::fprintf(stderr, "PSNR %.2f dB, SSIM %.4f, FLIP %.4f, %.2f%% of pixels off by more than %.2g; ", report.psnr,
+                 report.ssim, report.flip, 100 * report.share_off, report.off_threshold);
   std::fprintf(stderr, "POV-Ray %s %.3f s, vermeer %s %.3f s\n", report.povray.ok ? "rendered in" : "FAILED after",
                report.povray.wall_seconds, report.vermeer.ok ? "rendered in" : "FAILED after", report.vermeer.wall_seconds);
   for (const auto& w : report.not_rendered) std::fprintf(stderr, "  %s\n", w.c_str());

@@ -20,7 +20,10 @@ struct CompareRequest {
   std::string povray = "povray";      ///< POV-Ray's executable (PATH is searched)
   std::optional<double> min_psnr;     ///< bounds; the exit code says whether they held
   std::optional<double> min_ssim;
+  std::optional<double> max_flip;
   int timeout_seconds = 600;          ///< per renderer
+  std::filesystem::path cache;        ///< POV-Ray's renders kept here (povray_cache.hpp); empty: none
+  int jobs = 1;                       ///< scenes compared at once by --corpus
 };
 
 struct CompareReport;

@@ -10,7 +10,8 @@ nlohmann::json run_json(const RendererRun& r) {
   return {{"name", r.name},       {"ok", r.ok},
           {"exit_code", r.exit_code}, {"timed_out", r.timed_out},
           {"seconds", r.wall_seconds}, {"peak_memory_kib", r.peak_memory_kib},
-          {"image", r.image},     {"log_tail", r.log_tail}};
+          {"image", r.image},     {"log_tail", r.log_tail},
+          {"cached", r.cached}};
 }
 
 std::string escape(const std::string& text) {
@@ -53,11 +54,13 @@ nlohmann::json to_json(const CompareReport& r) {
     j["ssim"] = r.ssim;
     j["share_of_pixels_off"] = r.share_off;
     j["off_threshold"] = r.off_threshold;
+    j["flip"] = r.flip;
   }
   if (r.povray.ok && r.vermeer.ok && r.vermeer.wall_seconds > 0)
     j["time_ratio_povray_over_vermeer"] = r.povray.wall_seconds / r.vermeer.wall_seconds;
   if (r.min_psnr > 0) j["bounds"]["min_psnr"] = r.min_psnr;
   if (r.min_ssim > 0) j["bounds"]["min_ssim"] = r.min_ssim;
+  if (r.max_flip < 1) j["bounds"]["max_flip"] = r.max_flip;
   return j;
 }
 
@@ -70,11 +73,13 @@ std::string to_html(const CompareReport& r) {
     row("PSNR", number(r.psnr, "%.2f dB"));
     row("SSIM", number(r.ssim, "%.4f"));
     row("pixels off by more than " + number(r.off_threshold, "%.2g"), number(100 * r.share_off, "%.2f %%"));
+    row("FLIP (mean; 0 = indistinguishable, 1 = opposite)", number(r.flip, "%.4f"));
   } else {
     row("comparison", "not possible: a renderer failed or the sizes differ");
   }
   for (const RendererRun* run : {&r.povray, &r.vermeer}) {
-    row(run->name + " time", run->ok ? number(run->wall_seconds, "%.3f s") : "failed");
+    row(run->name + " time",
+        run->ok ? number(run->wall_seconds, "%.3f s") + (run->cached ? " (cached from an earlier run)" : "") : "failed");
     row(run->name + " peak memory", number(static_cast<double>(run->peak_memory_kib) / 1024.0, "%.1f MiB"));
   }
   if (r.povray.ok && r.vermeer.ok && r.vermeer.wall_seconds > 0)
@@ -88,7 +93,8 @@ std::string to_html(const CompareReport& r) {
     images = R"(<h2>Side by side</h2>
 <div class="pair"><figure><img id="left" src="povray.png" alt="POV-Ray's render"><figcaption>POV-Ray 3.7</figcaption></figure>
 <figure><img src="vermeer.png" alt="vermeer's render"><figcaption>vermeer</figcaption></figure>
-<figure><img src="difference.png" alt="difference heat map"><figcaption>difference (black: equal; yellow: 0.25 or more)</figcaption></figure></div>
+<figure><img src="difference.png" alt="difference heat map"><figcaption>difference (black: equal; yellow: 0.25 or more)</figcaption></figure>
+<figure><img src="flip.png" alt="FLIP error map"><figcaption>FLIP: what a viewer notices (black: nothing; pale yellow: everything)</figcaption></figure></div>
 <h2>Slider</h2>
 <div class="slider" id="slider"><img src="vermeer.png" alt="vermeer's render, under the slider">
 <div class="top" id="top"><img src="povray.png" alt="POV-Ray's render, over the slider"></div></div>

@@ -18,6 +18,7 @@ struct RendererRun {
   long peak_memory_kib = 0;
   std::string image;          ///< file name inside the report folder
   std::string log_tail;       ///< the end of what it printed, when it failed
+  bool cached = false;        ///< reused from an earlier run (time and memory are that run's)
 };
 
 struct CompareReport {
@@ -28,8 +29,10 @@ struct CompareReport {
   bool compared = false;      ///< both images were there, of the same size
   double psnr = 0, ssim = 0, share_off = 0;  ///< share of pixels off by more than 0.1
   double off_threshold = 0.1;
+  double flip = 0;            ///< mean LDR-FLIP (compare/flip.hpp), 0 for identical images
   std::vector<std::string> not_rendered;  ///< vermeer's "not rendered yet" warnings
   double min_psnr = 0, min_ssim = 0;       ///< 0: no bound given
+  double max_flip = 1;                     ///< 1: no bound given
   bool within_bounds = true;
 };
 

@@ -6,10 +6,13 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <map>
+#include <mutex>
+#include <thread>
 
 namespace fs = std::filesystem;
 
@@ -90,7 +93,7 @@ th.sort { cursor: pointer; text-decoration: underline; } img { height: 48px; ima
     out += "<option>" + std::string(to_string(static_cast<Status>(s))) + "</option>";
   out += R"(</select></label></p>
 <table id="scenes"><thead><tr><th class="sort" data-type="text">scene</th><th>POV-Ray</th><th>vermeer</th><th>difference</th>
-<th class="sort" data-type="text">status</th><th class="sort" data-type="number">PSNR</th><th class="sort" data-type="number">SSIM</th>
+<th class="sort" data-type="text">status</th><th class="sort" data-type="number">PSNR</th><th class="sort" data-type="number">SSIM</th><th class="sort" data-type="number">FLIP</th>
 <th class="sort" data-type="number">POV-Ray s</th><th class="sort" data-type="number">vermeer s</th><th class="sort" data-type="number">ratio</th></tr></thead><tbody>
 )";
   for (const Row& row : rows) {
@@ -105,7 +108,7 @@ th.sort { cursor: pointer; text-decoration: underline; } img { height: 48px; ima
     out += "<tr data-status=\"" + std::string(to_string(row.status)) + "\"><td><a href=\"" + escape(row.report + "/index.html") +
            "\">" + escape(row.scene) + "</a></td>" + image("povray.png", r.povray.ok) + image("vermeer.png", r.vermeer.ok) +
            image("difference.png", r.compared) + "<td class=\"" + cls + "\">" + to_string(row.status) + "</td><td>" +
-           (r.compared ? fixed(r.psnr, 2) : "") + "</td><td>" + (r.compared ? fixed(r.ssim, 4) : "") + "</td><td>" +
+           (r.compared ? fixed(r.psnr, 2) : "") + "</td><td>" + (r.compared ? fixed(r.ssim, 4) : "") + "</td><td>" + (r.compared ? fixed(r.flip, 4) : "") + "</td><td>" +
            (r.povray.ok ? fixed(r.povray.wall_seconds, 3) : "") + "</td><td>" + (r.vermeer.ok ? fixed(r.vermeer.wall_seconds, 3) : "") +
            "</td><td>" + (ratio > 0 ? fixed(ratio, 2) : "") + "</td></tr>\n";
   }
@@ -153,33 +156,56 @@ int run_compare_corpus(const fs::path& corpus, const CompareRequest& settings, c
   const fs::path out = settings.output_dir.empty() ? fs::path("corpus-compare") : settings.output_dir;
   fs::create_directories(out);
 
-  std::vector<Row> rows;
+  std::vector<Row> rows(scenes.size());
+  for (size_t i = 0; i < scenes.size(); ++i) {
+    const fs::path relative = fs::relative(scenes[i], corpus);
+    rows[i].scene = relative.string();
+    rows[i].folder = relative.has_parent_path() ? relative.begin()->string() : std::string(".");
+    rows[i].report = fs::path(relative).replace_extension("").string();
+  }
+
+  // Scenes are independent: `jobs` workers take the next one as they come
+  // free. Each renderer still uses every core, so with more than one job
+  // the timings are shared-machine timings (the report says how many).
+  std::atomic<size_t> next{0}, done{0};
+  std::atomic<bool> write_failed{false};
+  std::mutex console;
+  auto worker = [&] {
+    for (size_t i; (i = next++) < scenes.size() && !write_failed;) {
+      Row& row = rows[i];
+      CompareRequest request = settings;
+      request.scene = scenes[i];
+      request.output_dir = out / row.report;
+      // A corpus needs a notion of "matches" even when no bound is given.
+      if (!request.min_psnr) request.min_psnr = 30.0;
+      if (!request.min_ssim) request.min_ssim = 0.95;
+      if (!compare_scene(request, context, row.result)) {
+        write_failed = true;
+        return;
+      }
+      row.status = classify(row.result);
+      const std::lock_guard lock(console);
+      std::fprintf(stderr, "[%zu/%zu] %s: %s\n", ++done, scenes.size(), row.scene.c_str(), to_string(row.status));
+    }
+  };
+  const int jobs = std::clamp<int>(settings.jobs, 1, static_cast<int>(std::max<size_t>(1, scenes.size())));
+  std::vector<std::thread> workers;
+  for (int j = 1; j < jobs; ++j) workers.emplace_back(worker);
+  worker();
+  for (auto& w : workers) w.join();
+  if (write_failed) return kExitSceneError;
+
   std::map<std::string, std::map<Status, int>> totals;
   nlohmann::json all = nlohmann::json::array();
   bool all_within = true;
-  for (size_t i = 0; i < scenes.size(); ++i) {
-    Row row;
-    const fs::path relative = fs::relative(scenes[i], corpus);
-    row.scene = relative.string();
-    row.folder = relative.has_parent_path() ? relative.begin()->string() : std::string(".");
-    row.report = fs::path(relative).replace_extension("").string();
-    CompareRequest request = settings;
-    request.scene = scenes[i];
-    request.output_dir = out / row.report;
-    // A corpus needs a notion of "matches" even when no bound is given.
-    if (!request.min_psnr) request.min_psnr = 30.0;
-    if (!request.min_ssim) request.min_ssim = 0.95;
-    std::fprintf(stderr, "[%zu/%zu] ", i + 1, scenes.size());
-    if (!compare_scene(request, context, row.result)) return kExitSceneError;
-    row.status = classify(row.result);
-    std::fprintf(stderr, "%s: %s\n", row.scene.c_str(), to_string(row.status));
+  for (const Row& row : rows) {
     if (row.status == Status::Differs || row.status == Status::Unsupported) all_within = false;
     ++totals[row.folder][row.status];
     nlohmann::json j = to_json(row.result);
     j["scene"] = row.scene;
     j["status"] = to_string(row.status);
+    j["jobs"] = jobs;
     all.push_back(j);
-    rows.push_back(std::move(row));
   }
   std::ofstream(out / "corpus.json") << all.dump(2) << "\n";
   std::ofstream(out / "index.html") << index_html(rows, totals);

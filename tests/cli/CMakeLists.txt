@@ -1,5 +1,5 @@
 vermeer_add_test(cli_options_test SOURCES test_povray_options.cpp LIBS vermeer_cli_lib)
-vermeer_add_test(image_metrics_test SOURCES test_image_metrics.cpp LIBS vermeer_cli_lib)
+vermeer_add_test(image_metrics_test SOURCES test_image_metrics.cpp test_flip.cpp LIBS vermeer_cli_lib)
 vermeer_add_test(command_line_test SOURCES test_command_line.cpp LIBS vermeer_cli_lib)
 target_compile_definitions(command_line_test PRIVATE VERMEER_EXECUTABLE="$<TARGET_FILE:vermeer>")
 add_dependencies(command_line_test vermeer)

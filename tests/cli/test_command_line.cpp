@@ -7,7 +7,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 
 namespace fs = std::filesystem;
@@ -23,6 +25,9 @@ class CommandLine : public ::testing::Test {
     dir_ = fs::temp_directory_path() / ("vermeer-cli-" + std::string(info->name()) + "-" + std::to_string(getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
+    // `vermeer compare` keeps POV-Ray's renders in the user's cache; a
+    // test keeps its own, so runs never see each other's.
+    setenv("XDG_CACHE_HOME", (dir_ / "cache").c_str(), 1);
   }
   void TearDown() override { fs::remove_all(dir_); }
 
@@ -202,7 +207,7 @@ TEST_F(CommandLine, CompareWritesAReportAndHonoursBounds) {
   // the images are close but not identical.
   auto r = vermeer({"compare", "s.pov", "+W32", "+H24", "+A0.3", "-o", "report", "--min-psnr", "25", "--min-ssim", "0.8"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  for (const char* f : {"povray.png", "vermeer.png", "difference.png", "index.html", "report.json"})
+  for (const char* f : {"povray.png", "vermeer.png", "difference.png", "flip.png", "index.html", "report.json"})
     EXPECT_TRUE(fs::exists(dir_ / "report" / f)) << f;
   const auto report = nlohmann::json::parse(read(dir_ / "report" / "report.json"));
   EXPECT_TRUE(report["compared"].get<bool>());
@@ -211,6 +216,9 @@ TEST_F(CommandLine, CompareWritesAReportAndHonoursBounds) {
   EXPECT_TRUE(report["vermeer"]["ok"].get<bool>());
   EXPECT_GT(report["povray"]["peak_memory_kib"].get<long>(), 0);
   EXPECT_GE(report["psnr"].get<double>(), 25.0);
+  // Jittered edges differ a little; a viewer sees almost nothing.
+  EXPECT_GT(report["flip"].get<double>(), 0.0);
+  EXPECT_LT(report["flip"].get<double>(), 0.1);
   EXPECT_TRUE(report["within_bounds"].get<bool>());
   EXPECT_NE(read(dir_ / "report" / "index.html").find("<img src=\"difference.png\""), std::string::npos);
 
@@ -218,6 +226,50 @@ TEST_F(CommandLine, CompareWritesAReportAndHonoursBounds) {
   r = vermeer({"compare", "s.pov", "+W32", "+H24", "+A0.3", "-o", "strict", "--min-psnr", "500"});
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_FALSE(nlohmann::json::parse(read(dir_ / "strict" / "report.json"))["within_bounds"].get<bool>());
+
+  // The FLIP bound counts too.
+  r = vermeer({"compare", "s.pov", "+W32", "+H24", "+A0.3", "-o", "flip", "--max-flip", "1e-9"});
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+}
+
+TEST_F(CommandLine, CompareReusesPovraysRenderWhileNothingChanged) {
+  write("s.pov", kValidScene);
+  // A POV-Ray that counts its runs (outside the scene's folder: a file
+  // that changes beside the scene is rightly a reason to render again).
+  fs::create_directories(dir_ / "tools");
+  const fs::path counter = dir_ / "tools" / "runs";
+  const fs::path fake = write("tools/counting-povray", "#!/bin/sh\necho run >> '" + counter.string() + "'\nexec povray \"$@\"\n");
+  fs::permissions(fake, fs::perms::owner_all);
+  auto runs = [&] {
+    std::ifstream in(counter);
+    return static_cast<int>(std::count(std::istreambuf_iterator<char>(in), {}, '\n'));
+  };
+  auto compare = [&](std::vector<std::string> extra = {}) {
+    std::vector<std::string> args = {"compare", "s.pov", "+W16", "+H12", "--povray", fake.string(), "-o", "report"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const auto r = vermeer(args);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return nlohmann::json::parse(read(dir_ / "report" / "report.json"));
+  };
+  EXPECT_FALSE(compare()["povray"]["cached"].get<bool>());
+  EXPECT_EQ(runs(), 1);
+  const auto again = compare();
+  EXPECT_TRUE(again["povray"]["cached"].get<bool>());
+  EXPECT_TRUE(again["compared"].get<bool>());
+  EXPECT_EQ(runs(), 1);
+  EXPECT_GT(again["povray"]["seconds"].get<double>(), 0.0);  // the first run's time
+
+  compare({"+A0.3"});  // other switches
+  EXPECT_EQ(runs(), 2);
+  write("s.pov", std::string(kValidScene) + "// edited\n");  // the scene changed
+  compare();
+  EXPECT_EQ(runs(), 3);
+  write("extra.inc", "#declare A = 1;\n");  // a file beside it changed
+  compare();
+  EXPECT_EQ(runs(), 4);
+  compare({"--no-cache"});
+  EXPECT_EQ(runs(), 5);
+  EXPECT_TRUE(fs::exists(dir_ / "cache" / "vermeer" / "povray"));
 }
 
 TEST_F(CommandLine, CompareReportsAFailingPovray) {
@@ -262,14 +314,19 @@ TEST_F(CommandLine, CompareCorpusIndexesEveryScene) {
   fs::create_directories(dir_ / "corpus" / "sub");
   write("corpus/good.pov", kValidScene);
   write("corpus/sub/broken.pov", "sphere { 0, 1\n");  // both renderers reject it
-  const auto r = vermeer({"compare", "--corpus", "corpus", "+W16", "+H12", "-o", "out"});
+  write("corpus/sub/also_good.pov", kValidScene);
+  // Two scenes at once; the rows still come in name order.
+  const auto r = vermeer({"compare", "--corpus", "corpus", "+W16", "+H12", "-o", "out", "--jobs", "2"});
   EXPECT_EQ(r.exit_code, 0) << r.err;  // nothing that rendered differed
   const auto all = nlohmann::json::parse(read(dir_ / "out" / "corpus.json"));
-  ASSERT_EQ(all.size(), 2u);
+  ASSERT_EQ(all.size(), 3u);
   EXPECT_EQ(all[0]["scene"], "good.pov");
   EXPECT_EQ(all[0]["status"], "matches");
-  EXPECT_EQ(all[1]["scene"], "sub/broken.pov");
-  EXPECT_EQ(all[1]["status"], "POV-Ray failed");
+  EXPECT_EQ(all[0]["jobs"], 2);
+  EXPECT_EQ(all[1]["scene"], "sub/also_good.pov");
+  EXPECT_EQ(all[1]["status"], "matches");
+  EXPECT_EQ(all[2]["scene"], "sub/broken.pov");
+  EXPECT_EQ(all[2]["status"], "POV-Ray failed");
   const std::string index = read(dir_ / "out" / "index.html");
   EXPECT_NE(index.find("<a href=\"good/index.html\">good.pov</a>"), std::string::npos);
   EXPECT_NE(index.find("<a href=\"sub/broken/index.html\">sub/broken.pov</a>"), std::string::npos);
