@@ -22,6 +22,10 @@ packages=(
   libcli11-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev libopenmesh-dev
   povray povray-includes povray-examples
 )
+# Only the test suite needs a browser (it opens the compare reports headless).
+if [ "$mode" = test ]; then
+  packages+=(chromium)
+fi
 
 missing=()
 for p in "${packages[@]}"; do

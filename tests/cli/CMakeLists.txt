@@ -6,3 +6,7 @@ add_dependencies(command_line_test vermeer)
 vermeer_add_test(scene_errors_test SOURCES test_scene_errors.cpp LIBS vermeer_cli_lib)
 target_compile_definitions(scene_errors_test PRIVATE VERMEER_EXECUTABLE="$<TARGET_FILE:vermeer>")
 add_dependencies(scene_errors_test vermeer)
+vermeer_add_test(report_in_browser_test SOURCES test_report_in_browser.cpp LIBS vermeer_cli_lib)
+target_compile_definitions(report_in_browser_test PRIVATE VERMEER_EXECUTABLE="$<TARGET_FILE:vermeer>"
+  VERMEER_ARTIFACT_DIR="${CMAKE_BINARY_DIR}/test-artifacts")
+add_dependencies(report_in_browser_test vermeer)
