@@ -99,6 +99,8 @@ int run_subcommands(int argc, char** argv, const PipelineContext& context) {
   compare->add_option("--cache", cache_dir, "folder of POV-Ray's renders reused while scene and settings are unchanged")
       ->default_str("$XDG_CACHE_HOME/vermeer/povray");
   compare->add_flag("--no-cache", no_cache, "always render with POV-Ray");
+  compare->add_option("--expect", compare_request.expectations,
+                      "with --corpus: compare only the scenes this file lists, failing when one that matched stops matching");
   compare_request.jobs = std::max(1u, std::thread::hardware_concurrency() / 2);
   compare->add_option("--jobs", compare_request.jobs,
                       "scenes compared at once with --corpus (default: half the cores; 1 for the steadiest timings)")

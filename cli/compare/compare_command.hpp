@@ -24,6 +24,7 @@ struct CompareRequest {
   int timeout_seconds = 600;          ///< per renderer
   std::filesystem::path cache;        ///< POV-Ray's renders kept here (povray_cache.hpp); empty: none
   int jobs = 1;                       ///< scenes compared at once by --corpus
+  std::filesystem::path expectations; ///< --corpus --expect FILE: the scenes to compare and their last statuses
 };
 
 struct CompareReport;

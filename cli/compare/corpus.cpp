@@ -12,6 +12,7 @@
 #include <fstream>
 #include <map>
 #include <mutex>
+#include <stdexcept>
 #include <thread>
 
 namespace fs = std::filesystem;
@@ -142,6 +143,34 @@ document.getElementById('filter').addEventListener('change', (event) => {
   return out;
 }
 
+/// `--expect FILE`: one scene per line, its path relative to the corpus and
+/// the status it had when the file was written ("matches", "differs", …);
+/// `#` starts a comment. Throws std::runtime_error with the line at fault.
+std::map<std::string, std::string> read_expectations(const fs::path& file) {
+  std::ifstream in(file);
+  if (!in) throw std::runtime_error("cannot open '" + file.string() + "'");
+  std::map<std::string, std::string> expected;
+  int number = 0;
+  for (std::string line; std::getline(in, line);) {
+    ++number;
+    line = line.substr(0, line.find('#'));
+    const size_t begin = line.find_first_not_of(" \t");
+    if (begin == std::string::npos) continue;
+    const size_t end = line.find_first_of(" \t", begin);
+    const size_t status = end == std::string::npos ? end : line.find_first_not_of(" \t", end);
+    std::string status_text = status == std::string::npos ? "" : line.substr(status);
+    while (!status_text.empty() && (status_text.back() == ' ' || status_text.back() == '\t' || status_text.back() == '\r'))
+      status_text.pop_back();
+    bool known = false;
+    for (int s = 0; s <= static_cast<int>(Status::VermeerFailed); ++s) known |= status_text == to_string(static_cast<Status>(s));
+    if (!known)
+      throw std::runtime_error(file.string() + ":" + std::to_string(number) + ": expected a scene and a status (" +
+                               "matches, differs, unsupported features, POV-Ray failed, vermeer failed)");
+    expected[line.substr(begin, end - begin)] = status_text;
+  }
+  return expected;
+}
+
 }  // namespace
 
 int run_compare_corpus(const fs::path& corpus, const CompareRequest& settings, const PipelineContext& context) {
@@ -153,6 +182,23 @@ int run_compare_corpus(const fs::path& corpus, const CompareRequest& settings, c
   for (const auto& entry : fs::recursive_directory_iterator(corpus))
     if (entry.is_regular_file() && entry.path().extension() == ".pov") scenes.push_back(entry.path());
   std::sort(scenes.begin(), scenes.end());
+
+  std::map<std::string, std::string> expected;
+  if (!settings.expectations.empty()) {
+    try {
+      expected = read_expectations(settings.expectations);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "vermeer: error: %s\n", e.what());
+      return kExitUsage;
+    }
+    for (const auto& [scene, status] : expected)
+      if (!fs::is_regular_file(corpus / scene)) {
+        std::fprintf(stderr, "vermeer: error: %s lists '%s', which is not in '%s'\n", settings.expectations.string().c_str(),
+                     scene.c_str(), corpus.string().c_str());
+        return kExitUsage;
+      }
+    std::erase_if(scenes, [&](const fs::path& p) { return !expected.count(fs::relative(p, corpus).string()); });
+  }
   const fs::path out = settings.output_dir.empty() ? fs::path("corpus-compare") : settings.output_dir;
   fs::create_directories(out);
 
@@ -215,7 +261,21 @@ int run_compare_corpus(const fs::path& corpus, const CompareRequest& settings, c
   std::fprintf(stderr, "%zu scenes:", scenes.size());
   for (const auto& [status, n] : sum) std::fprintf(stderr, " %d %s;", n, to_string(status));
   std::fprintf(stderr, "\nIndex: %s\n", (out / "index.html").string().c_str());
-  return all_within ? kExitOk : kExitSceneError;
+  if (expected.empty()) return all_within ? kExitOk : kExitSceneError;
+
+  // With expectations, only a scene that matched and no longer does fails
+  // the run; other changes are news to write into the file.
+  bool regressed = false;
+  for (const Row& row : rows) {
+    const std::string& was = expected[row.scene];
+    const std::string now = to_string(row.status);
+    if (was == now) continue;
+    const bool lost_match = was == to_string(Status::Matches);
+    regressed |= lost_match;
+    std::fprintf(stderr, "%s: %s: expected '%s', now '%s'%s\n", lost_match ? "REGRESSED" : "changed", row.scene.c_str(),
+                 was.c_str(), now.c_str(), lost_match ? "" : " (update the expectations)");
+  }
+  return regressed ? kExitSceneError : kExitOk;
 }
 
 }  // namespace vermeer::cli

@@ -332,3 +332,35 @@ TEST_F(CommandLine, CompareCorpusIndexesEveryScene) {
   EXPECT_NE(index.find("<a href=\"sub/broken/index.html\">sub/broken.pov</a>"), std::string::npos);
   EXPECT_TRUE(fs::exists(dir_ / "out" / "good" / "difference.png"));
 }
+
+TEST_F(CommandLine, CompareCorpusHoldsScenesToTheirExpectedStatus) {
+  fs::create_directories(dir_ / "corpus" / "sub");
+  write("corpus/good.pov", kValidScene);
+  write("corpus/unlisted.pov", kValidScene);
+  write("corpus/sub/broken.pov", "sphere { 0, 1\n");
+  write("expect.txt", "# scene  status\ngood.pov matches\nsub/broken.pov   POV-Ray failed  # both reject it\n");
+  auto r = vermeer({"compare", "--corpus", "corpus", "--expect", "expect.txt", "+W16", "+H12", "-o", "out"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  const auto all = nlohmann::json::parse(read(dir_ / "out" / "corpus.json"));
+  ASSERT_EQ(all.size(), 2u);  // only the listed scenes
+  EXPECT_EQ(all[0]["scene"], "good.pov");
+
+  // A scene listed as matching that does not match fails the run.
+  write("expect.txt", "good.pov matches\nsub/broken.pov matches\n");
+  r = vermeer({"compare", "--corpus", "corpus", "--expect", "expect.txt", "+W16", "+H12", "-o", "out"});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("REGRESSED: sub/broken.pov: expected 'matches', now 'POV-Ray failed'"), std::string::npos) << r.err;
+
+  // One that does better than expected is news, not a failure.
+  write("expect.txt", "good.pov differs\n");
+  r = vermeer({"compare", "--corpus", "corpus", "--expect", "expect.txt", "+W16", "+H12", "-o", "out"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("changed: good.pov: expected 'differs', now 'matches' (update the expectations)"), std::string::npos) << r.err;
+
+  write("expect.txt", "missing.pov matches\n");
+  EXPECT_EQ(vermeer({"compare", "--corpus", "corpus", "--expect", "expect.txt", "-o", "out"}).exit_code, 2);
+  write("expect.txt", "good.pov splendid\n");
+  r = vermeer({"compare", "--corpus", "corpus", "--expect", "expect.txt", "-o", "out"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("expect.txt:1: expected a scene and a status"), std::string::npos) << r.err;
+}
