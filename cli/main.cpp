@@ -59,6 +59,12 @@ int run_subcommands(int argc, char** argv, const PipelineContext& context) {
     command->add_option("--max-nesting", request.limits.nesting_depth,
                         "braces, parentheses and directives nested deeper than this are an error (default 1000)")
         ->check(CLI::PositiveNumber);
+    command->add_option("--max-parse-seconds", request.limits.parse_seconds,
+                        "evaluating the scene for longer than this is an error (default 3600)")
+        ->check(CLI::PositiveNumber);
+    command->add_option("--max-image-pixels", request.max_image_pixels,
+                        "a larger image (+W times +H) is refused (default 67108864)")
+        ->check(CLI::PositiveNumber);
     command->allow_extras();
   };
 

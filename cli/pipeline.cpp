@@ -98,6 +98,14 @@ int run_pipeline(const RenderRequest& request, PipelineMode mode, const Pipeline
     std::fputs("vermeer: error: no scene file given\n", stderr);
     return kExitUsage;
   }
+  if (mode == PipelineMode::Render &&
+      static_cast<std::uint64_t>(request.width) * static_cast<std::uint64_t>(request.height) > request.max_image_pixels) {
+    std::fprintf(stderr,
+                 "vermeer: error: an image of %d x %d pixels is larger than the limit of %llu pixels "
+                 "(raise it with --max-image-pixels)\n",
+                 request.width, request.height, static_cast<unsigned long long>(request.max_image_pixels));
+    return kExitUsage;
+  }
   for (const auto& warning : request.warnings) print_warning(warning);
 
   RunStatistics stats;

@@ -33,8 +33,12 @@ struct RenderRequest {
   double file_gamma = 0.0;  ///< <= 0: sRGB
   bool quiet = false;
   std::optional<std::filesystem::path> stats_json;
-  /// --max-include-depth, --max-macro-depth, --max-loop-iterations, --max-nesting.
+  /// --max-include-depth, --max-macro-depth, --max-loop-iterations,
+  /// --max-nesting, --max-parse-seconds.
   lang::Limits limits;
+  /// --max-image-pixels: a larger +W x +H is refused before anything is
+  /// allocated (the film keeps about 100 bytes a pixel).
+  std::uint64_t max_image_pixels = std::uint64_t{1} << 26;
   /// Switches and ini settings that were understood but are not supported
   /// yet; each becomes a warning, never a silent no-op.
   std::vector<std::string> warnings;

@@ -46,6 +46,7 @@ template <> inline constexpr const char* error_message<range_bounds> = "expected
 template <> inline constexpr const char* error_message<for_head> = "expected '(' identifier, start, end [, step] ')'";
 template <> inline constexpr const char* error_message<macro_parameters> = "expected '(' parameter names ')'";
 template <> inline constexpr const char* error_message<string_body> = "unterminated string";
+template <> inline constexpr const char* error_message<valid_utf8> = "invalid UTF-8 in a string";
 template <> inline constexpr const char* error_message<comma> = "expected ','";
 template <> inline constexpr const char* error_message<open_mode> = "expected 'read', 'write' or 'append'";
 template <> inline constexpr const char* error_message<write_item> = "expected a value to write";

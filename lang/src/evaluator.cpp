@@ -3,7 +3,9 @@
 #include "parser.hpp"
 #include "transforms.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <iostream>
 
 namespace vermeer::lang {
@@ -22,6 +24,10 @@ struct Evaluator::TopLevel : Sink {
 Evaluator::Evaluator(const LoadOptions& options, SourceFiles& files, const KeywordTable& keywords,
                      Reporter& reporter, SceneBuilder& builder)
     : options_(options), files_(files), keywords_(keywords), reporter_(reporter), builder_(builder) {
+  // Capped at a year so that a huge limit cannot overflow the clock.
+  const double seconds = std::clamp(options.limits.parse_seconds, 0.0, 3.2e7);
+  deadline_ = std::chrono::steady_clock::now() +
+              std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(seconds));
   scopes_.emplace_back();
   // Declare=NAME=FLOAT options come before the scene (POV-Ray 3.7
   // documentation, "Declare=IDENTIFIER=FLOAT").
@@ -346,6 +352,7 @@ Evaluator::Flow Evaluator::run_directive(const ast::Directive& d, Sink& sink) {
     case K::While: {
       uint64_t n = 0;
       while (truth(d.exprs.at(0))) {
+        check_parse_time(d.where);
         if (++n > options_.limits.loop_iterations)
           reporter_.fail(d.where, "#while loop ran more than " + std::to_string(options_.limits.loop_iterations) +
                                       " iterations");
@@ -368,6 +375,7 @@ Evaluator::Flow Evaluator::run_directive(const ast::Directive& d, Sink& sink) {
         if (s && !std::holds_alternative<Value>(*s)) cur = nullptr;
         i = cur ? *cur : i;
         if (step > 0 ? i > end + 1e-10 * std::abs(end) : i < end - 1e-10 * std::abs(end)) break;
+        check_parse_time(d.where);
         if (++n > options_.limits.loop_iterations)
           reporter_.fail(d.where, "#for loop ran more than " + std::to_string(options_.limits.loop_iterations) +
                                       " iterations");
@@ -421,6 +429,17 @@ void Evaluator::include(const ast::Directive& d, Sink& sink) {
   const auto found = SourceFiles::find_include(name, folders_.empty() ? scene_folder_ : folders_.back(),
                                                scene_folder_, library);
   if (!found) reporter_.fail(d.exprs.at(0).where, "cannot open include file '" + name + "'");
+  // A scene is data from anywhere: it may include from its own folder, the
+  // library folders and the output folder, not from ../../etc or /home.
+  {
+    std::error_code ec;
+    bool permitted = SourceFiles::inside_folder(*found, scene_folder_.empty() ? std::filesystem::current_path(ec) : scene_folder_);
+    for (const auto& folder : library) permitted = permitted || SourceFiles::inside_folder(*found, folder);
+    if (!permitted)
+      reporter_.fail(d.exprs.at(0).where, "'" + name +
+                                              "' is outside the scene's folder and the library folders; "
+                                              "add its folder with +L to include it");
+  }
   const std::string key = found->lexically_normal().string();
   int file;
   if (auto it = loaded_.find(key); it != loaded_.end()) {
@@ -444,7 +463,17 @@ void Evaluator::include(const ast::Directive& d, Sink& sink) {
   reporter_.stack.pop_back();
 }
 
+void Evaluator::check_parse_time(const SourceLocation& where) const {
+  if (std::chrono::steady_clock::now() > deadline_) {
+    char seconds[32];
+    std::snprintf(seconds, sizeof seconds, "%g", options_.limits.parse_seconds);
+    reporter_.fail(where, std::string("parsing took longer than ") + seconds +
+                              " s (raise the limit with --max-parse-seconds)");
+  }
+}
+
 void Evaluator::invoke(const Macro& m, const ast::Expr& call, Sink& sink) {
+  check_parse_time(call.where);
   if (call.operands.size() != m.params.size())
     reporter_.fail(call.where, "macro '" + m.name + "' takes " + std::to_string(m.params.size()) +
                                    " parameter(s), " + std::to_string(call.operands.size()) + " given");

@@ -14,6 +14,7 @@
 
 #include <vermeer/lang/load.hpp>
 
+#include <chrono>
 #include <deque>
 #include <fstream>
 #include <map>
@@ -137,6 +138,10 @@ class Evaluator {
   int next_file_ = 0;
   int include_depth_ = 0;
   int macro_depth_ = 0;
+  /// When evaluation must stop (Limits::parse_seconds); checked at each
+  /// loop iteration and macro call, the only ways a scene can run long.
+  std::chrono::steady_clock::time_point deadline_;
+  void check_parse_time(const SourceLocation& where) const;
   double version_ = 3.7;
   bool version_given_ = false;
   SourceLocation version_where_;

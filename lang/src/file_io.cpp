@@ -13,21 +13,6 @@ namespace vermeer::lang {
 
 namespace {
 
-bool inside_folder(const std::filesystem::path& file, const std::filesystem::path& folder) {
-  if (folder.empty()) return false;
-  std::error_code ec;
-  const auto f = std::filesystem::weakly_canonical(file, ec);
-  if (ec) return false;
-  const auto d = std::filesystem::weakly_canonical(folder, ec);
-  if (ec) return false;
-  auto fi = f.begin();
-  for (auto di = d.begin(); di != d.end(); ++di, ++fi) {
-    if (di->empty()) continue;  // a trailing separator
-    if (fi == f.end() || *fi != *di) return false;
-  }
-  return true;
-}
-
 std::string format_float(double v) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%g", v);
@@ -51,13 +36,13 @@ std::filesystem::path Evaluator::confined_path(const std::string& name, bool wri
   }
   std::error_code ec;
   for (const auto& c : candidates) {
-    if (!inside_folder(c, scene_folder_.empty() ? std::filesystem::current_path(ec) : scene_folder_) &&
-        !inside_folder(c, out))
+    if (!SourceFiles::inside_folder(c, scene_folder_.empty() ? std::filesystem::current_path(ec) : scene_folder_) &&
+        !SourceFiles::inside_folder(c, out))
       continue;
     if (writing || std::filesystem::exists(c, ec)) return c;
   }
   for (const auto& c : candidates)
-    if (inside_folder(c, scene_folder_.empty() ? std::filesystem::current_path(ec) : scene_folder_) || inside_folder(c, out))
+    if (SourceFiles::inside_folder(c, scene_folder_.empty() ? std::filesystem::current_path(ec) : scene_folder_) || SourceFiles::inside_folder(c, out))
       reporter_.fail(where, "cannot open '" + name + "' for reading");
   reporter_.fail(where, "'" + name + "' is outside the scene's folder and the output folder; " +
                             "#fopen may only use files there");

@@ -107,9 +107,13 @@ struct number : seq<sor<seq<digits, opt<one<'.'>, star<digit>>>, seq<one<'.'>, d
 
 /// `"text"` with backslash escapes ("String Literals", 3.2.1.7.1).
 struct escaped : seq<one<'\\'>, not_one<'\r', '\n'>> {};
-struct string_char : sor<escaped, not_one<'\r', '\n', '"'>> {};
+/// Strings are UTF-8, POV-Ray 3.7's default charset: a byte that begins no
+/// valid UTF-8 sequence is an error at that byte rather than garbled text.
+struct string_char : sor<escaped, utf8::not_one<'\r', '\n', '"'>> {};
 struct string_end : one<'"'> {};
-struct string_body : seq<star<string_char>, string_end> {};
+struct valid_utf8 : failure {};  // reached only through must<>, for its message
+struct string_body
+    : seq<star<string_char>, sor<string_end, seq<not_at<one<'\r', '\n'>>, not_at<eof>, must<valid_utf8>>>> {};
 struct string_literal : seq<one<'"'>, must<string_body>> {};
 
 // ---------------------------------------------------------------- expressions

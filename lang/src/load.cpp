@@ -108,6 +108,16 @@ LoadResult load_scene(const std::filesystem::path& file, const LoadOptions& opti
     result.diagnostics.push_back(d);
     return result;
   }
+  // POV-Ray renders an empty file as a black image with a warning; a file
+  // with nothing in it is far more often a failed download or a wrong name.
+  if (text->find_first_not_of(" \t\r\n") == std::string::npos) {
+    LoadResult result;
+    Diagnostic d;
+    d.message = "the scene file is empty";
+    d.where = {file.string(), 1, 1};
+    result.diagnostics.push_back(d);
+    return result;
+  }
   return load_on_large_stack(std::move(*text), file.string(), file, options);
 }
 

@@ -6,6 +6,7 @@
 #include <tao/pegtl/contrib/analyze.hpp>
 #include <tao/pegtl/contrib/parse_tree.hpp>
 
+#include <cmath>
 #include <cstdlib>
 
 namespace vermeer::lang {
@@ -280,6 +281,10 @@ class Converter {
     if (n.is_type<g::number>()) {
       e.kind = K::Number;
       e.number = std::strtod(n.string().c_str(), nullptr);
+      // 1e400 would become infinity and surface later as a puzzling
+      // "radius must be positive"; say what is wrong where it is written.
+      if (!std::isfinite(e.number))
+        throw ParseFailure{"the number '" + n.string() + "' is too large for a double", where(n)};
     } else if (n.is_type<g::string_literal>()) {
       e.kind = K::String;
       e.text = unescape(n.string_view());

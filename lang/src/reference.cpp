@@ -39,8 +39,8 @@ std::string language_reference_markdown(const PluginCatalog* plugins) {
       "user functions; every declared value kind, copied on use and modifiable. Commas are\n"
       "optional where POV-Ray's parser makes them so. Errors are `file:line:column: error:`\n"
       "with the source line, a caret and the include and macro stack; include depth, macro\n"
-      "depth, loop iterations and nesting have limits (`--max-include-depth`,\n"
-      "`--max-macro-depth`, `--max-loop-iterations`, `--max-nesting`).\n\n"
+      "depth, loop iterations, nesting and parse time have limits (`--max-include-depth`,\n"
+      "`--max-macro-depth`, `--max-loop-iterations`, `--max-nesting`, `--max-parse-seconds`).\n\n"
       "How many of POV-Ray's example scenes load is measured in "
       "[language-corpus.md](language-corpus.md).\n";
   std::map<std::string, const PluginDeclaration*> provided;

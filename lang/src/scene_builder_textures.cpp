@@ -104,8 +104,11 @@ description::Pigment SceneBuilder::pigment(const EItem& block, description::Pigm
         map_given = base.patterned();
         continue;
       }
+      // A bare float or vector is not a colour here: POV-Ray 3.7 rejects
+      // `pigment { 3 }` and `pigment { <1,0,0> }` (only `color 3` promotes).
       Color5 c;
-      if (!to_color(v, c)) reporter_.fail(item.where, "expected a colour in 'pigment', found " + type_name(v));
+      if (!std::holds_alternative<Color5>(v) || !to_color(v, c))
+        reporter_.fail(item.where, "expected a colour in 'pigment', found " + type_name(v));
       base.pattern = Pattern::Plain;
       base.color = c;
       continue;

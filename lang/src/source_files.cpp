@@ -60,4 +60,19 @@ std::optional<std::filesystem::path> SourceFiles::find_include(
   return std::nullopt;
 }
 
+bool SourceFiles::inside_folder(const std::filesystem::path& file, const std::filesystem::path& folder) {
+  if (folder.empty()) return false;
+  std::error_code ec;
+  const auto f = std::filesystem::weakly_canonical(file, ec);
+  if (ec) return false;
+  const auto d = std::filesystem::weakly_canonical(folder, ec);
+  if (ec) return false;
+  auto fi = f.begin();
+  for (auto di = d.begin(); di != d.end(); ++di, ++fi) {
+    if (di->empty()) continue;  // a trailing separator
+    if (fi == f.end() || *fi != *di) return false;
+  }
+  return true;
+}
+
 }  // namespace vermeer::lang

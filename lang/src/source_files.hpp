@@ -34,6 +34,9 @@ class SourceFiles {
   static std::optional<std::filesystem::path> find_include(
       const std::string& name, const std::filesystem::path& including_folder,
       const std::filesystem::path& scene_folder, const std::vector<std::filesystem::path>& library);
+  /// Whether `file` (resolved, with symbolic links followed) lies in `folder`
+  /// or below it. False for an empty folder.
+  static bool inside_folder(const std::filesystem::path& file, const std::filesystem::path& folder);
 
  private:
   std::deque<SourceFile> files_;

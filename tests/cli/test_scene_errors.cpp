@@ -1,89 +1,141 @@
-// Malformed scenes through the `vermeer` command: the exact message and
-// position, the source line with a caret, exit code 1, and no output file.
+// Malformed and hostile scenes through the `vermeer` command: the exact
+// message and position, the source line with a caret, the exit code, a
+// time limit, and no file written. The corpus is tests/bad/ (see its
+// README); cases too large to keep as files are generated here.
 
 #include "process.hpp"
 
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <functional>
+#include <sstream>
 
 namespace fs = std::filesystem;
 
 namespace {
 
 struct BadScene {
-  const char* name;
-  const char* text;
-  const char* first_line;  ///< the whole first line of stderr
-  const char* caret_line;  ///< the line after the source line ("" when none is shown)
+  std::string name;
+  std::function<std::string()> text;  ///< the scene's bytes
+  int exit_code = 1;
+  std::string first_line;  ///< the whole first line of stderr
+  std::string caret_line;  ///< the line after the source line ("" when not checked)
+  std::vector<std::string> args;
 };
 
 void PrintTo(const BadScene& s, std::ostream* os) { *os << s.name; }
 
-const BadScene kBadScenes[] = {
-    {"unclosed_brace", "sphere { 0, 1 pigment { color rgb 1 }\n",
-     "unclosed_brace.pov:2:1: error: expected '}' to close 'sphere' opened at 1:1, found end of file", ""},
-    {"missing_value", "sphere { 0, 1\n  finish { phong }\n}\n",
-     "missing_value.pov:2:18: error: expected a float after 'phong', found '}'", "                     ^"},
-    {"undeclared_identifier", "sphere { 0, 1 pigment { color Redd } }\n",
-     "undeclared_identifier.pov:1:31: error: undeclared identifier 'Redd'", "                                  ^"},
-    {"missing_include", "#include \"nothere.inc\"\n",
-     "missing_include.pov:1:10: error: cannot open include file 'nothere.inc'", "             ^"},
-    {"wrong_type", "sphere { 0, \"big\" }\n",
-     "wrong_type.pov:1:13: error: expected a float for 'radius' of 'sphere', found a string", "                ^"},
-    {"too_many_values", "sphere { 0, 1, 2 }\n",
-     "too_many_values.pov:1:16: error: too many values in 'sphere': it takes 2 (center, radius)",
-     "                   ^"},
-    {"missing_parameter", "sphere { <0,0,0> }\n",
-     "missing_parameter.pov:1:1: error: sphere: missing required parameter 'radius'", "    ^"},
-    {"missing_parenthesis", "#declare A = (1 + 2;\nsphere { 0, A }\n",
-     "missing_parenthesis.pov:1:20: error: expected ')', found ';'", "                       ^"},
-    {"division_by_zero", "#declare A = 1/0;\n", "division_by_zero.pov:1:16: error: division by zero",
-     "                   ^"},
-    {"unterminated_string", "#declare S = \"abc;\n",
-     "unterminated_string.pov:1:19: error: unterminated string, found byte 0x0a", "                      ^"},
-    {"binary_garbage", "\x01\x02\xff\xfe sphere", "binary_garbage.pov:1:1: error: unexpected byte 0x01", "    ^"},
-};
+std::string read(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+const fs::path kCorpus = fs::path(VERMEER_SOURCE_DIR) / "tests" / "bad";
+
+/// Every <name>.pov of tests/bad with its <name>.expect.
+std::vector<BadScene> corpus() {
+  std::vector<BadScene> cases;
+  for (const auto& entry : fs::directory_iterator(kCorpus)) {
+    if (entry.path().extension() != ".pov") continue;
+    BadScene c;
+    c.name = entry.path().stem().string();
+    const fs::path scene = entry.path();
+    c.text = [scene] { return read(scene); };
+    std::istringstream expect(read(fs::path(scene).replace_extension(".expect")));
+    for (std::string line; std::getline(expect, line);) {
+      const auto colon = line.find(": ");
+      if (colon == std::string::npos) continue;
+      const std::string key = line.substr(0, colon), value = line.substr(colon + 2);
+      if (key == "exit") c.exit_code = std::stoi(value);
+      else if (key == "error") c.first_line = value;
+      else if (key == "caret") c.caret_line = value;
+      else if (key == "args") {
+        std::istringstream words(value);
+        for (std::string w; words >> w;) c.args.push_back(w);
+      }
+    }
+    cases.push_back(std::move(c));
+  }
+  std::sort(cases.begin(), cases.end(), [](const BadScene& a, const BadScene& b) { return a.name < b.name; });
+  return cases;
+}
+
+std::vector<BadScene> generated() {
+  std::vector<BadScene> cases;
+  cases.push_back({"nested_braces_100000", [] {
+                     std::string text;
+                     for (int i = 0; i < 100000; ++i) text += "union { ";
+                     return text;
+                   }, 1,
+                   "nested_braces_100000.pov:1:8001: error: nesting deeper than 1000 levels (braces, parentheses, "
+                   "operators or directives)",
+                   "", {}});
+  cases.push_back({"line_of_10_megabytes", [] { return "#declare S = \"" + std::string(10 << 20, 'x') + "\"\n#declare T = ;\n"; },
+                   1, "line_of_10_megabytes.pov:2:14: error: expected a value, found ';'", "", {}});
+  cases.push_back({"image_too_large", [] { return std::string("sphere { 0, 1 }\n"); }, 2,
+                   "vermeer: error: an image of 100000 x 100000 pixels is larger than the limit of 67108864 pixels "
+                   "(raise it with --max-image-pixels)",
+                   "", {"+W100000", "+H100000"}});
+  return cases;
+}
+
+std::vector<BadScene> all_cases() {
+  auto cases = corpus();
+  for (auto& c : generated()) cases.push_back(std::move(c));
+  return cases;
+}
 
 class SceneErrors : public ::testing::TestWithParam<BadScene> {};
 
 std::vector<std::string> lines(const std::string& text) {
   std::vector<std::string> out;
-  size_t start = 0;
-  while (start < text.size()) {
-    const size_t end = text.find('\n', start);
-    out.push_back(text.substr(start, end == std::string::npos ? std::string::npos : end - start));
-    if (end == std::string::npos) break;
-    start = end + 1;
-  }
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) out.push_back(line);
   return out;
+}
+
+TEST(SceneErrorCorpus, EveryCaseHasItsExpectations) {
+  const auto cases = corpus();
+  EXPECT_GE(cases.size(), 25u);
+  for (const auto& c : cases) {
+    EXPECT_FALSE(c.first_line.empty()) << c.name << ".expect gives no error line";
+    EXPECT_TRUE(fs::exists(kCorpus / (c.name + ".expect"))) << c.name;
+  }
 }
 
 TEST_P(SceneErrors, ReportedAtTheirPositionWithNoOutput) {
   const BadScene& scene = GetParam();
-  const fs::path dir = fs::temp_directory_path() / ("vermeer-bad-" + std::string(scene.name) + "-" + std::to_string(getpid()));
-  fs::remove_all(dir);
+  // A folder of its own inside a folder of its own, so that a file written
+  // beside the scene's folder ("../x") would be seen.
+  const fs::path outer = fs::temp_directory_path() / ("vermeer-bad-" + scene.name + "-" + std::to_string(getpid()));
+  const fs::path dir = outer / "scene";
+  fs::remove_all(outer);
   fs::create_directories(dir);
-  const std::string file = std::string(scene.name) + ".pov";
-  std::ofstream(dir / file, std::ios::binary) << scene.text;
+  const std::string file = scene.name + ".pov";
+  std::ofstream(dir / file, std::ios::binary) << scene.text();
 
-  const auto r = vermeer::cli::run_process({VERMEER_EXECUTABLE, "+I" + file, "+W8", "+H8", "-D"}, dir,
-                                                    std::chrono::seconds(30));
-  EXPECT_FALSE(r.timed_out);
-  EXPECT_EQ(r.exit_code, 1) << r.err;
+  std::vector<std::string> argv = {VERMEER_EXECUTABLE, "render", file, "+W8", "+H8"};
+  argv.insert(argv.end(), scene.args.begin(), scene.args.end());
+  const auto r = vermeer::cli::run_process(argv, dir, std::chrono::seconds(60));
+  EXPECT_FALSE(r.timed_out) << "no answer within 60 s";
+  EXPECT_EQ(r.exit_code, scene.exit_code) << r.err.substr(0, 2000);
   const auto err = lines(r.err);
   ASSERT_FALSE(err.empty());
   EXPECT_EQ(err[0], scene.first_line);
-  if (*scene.caret_line) {
+  if (!scene.caret_line.empty()) {
     ASSERT_GE(err.size(), 3u) << r.err;
     EXPECT_EQ(err[2], scene.caret_line) << r.err;
   }
-  EXPECT_FALSE(fs::exists(dir / (std::string(scene.name) + ".png")));
   EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1) << "a file was written";
-  fs::remove_all(dir);
+  EXPECT_EQ(std::distance(fs::directory_iterator(outer), fs::directory_iterator()), 1)
+      << "a file was written beside the scene's folder";
+  fs::remove_all(outer);
 }
 
-INSTANTIATE_TEST_SUITE_P(Bad, SceneErrors, ::testing::ValuesIn(kBadScenes),
-                         [](const ::testing::TestParamInfo<BadScene>& info) { return std::string(info.param.name); });
+INSTANTIATE_TEST_SUITE_P(Bad, SceneErrors, ::testing::ValuesIn(all_cases()),
+                         [](const ::testing::TestParamInfo<BadScene>& info) { return info.param.name; });
 
 }  // namespace

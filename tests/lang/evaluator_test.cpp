@@ -143,7 +143,9 @@ TEST(Evaluator, ColourExpressions) {
   EXPECT_EQ(eval_color("colour rgb <0, 0, 1> filter 0.5"), (Color5{0, 0, 1, 0.5, 0}));
   EXPECT_EQ(eval_color("C * 0.5", "#declare C = rgb <1, 1, 0>;"), (Color5{0.5, 0.5, 0, 0, 0}));
   EXPECT_EQ(eval_color("color C transmit 0.3", "#declare C = rgb <1, 1, 0>;"), (Color5{1, 1, 0, 0, 0.3}));
-  EXPECT_EQ(eval_color("<0.2, 0.4, 0.6>"), (Color5{0.2, 0.4, 0.6, 0, 0}));  // vector promoted to rgb
+  // A vector after `color` is promoted to rgb; a bare one in a pigment is an
+  // error, as in POV-Ray 3.7 (tests/bad/float_for_pigment).
+  EXPECT_EQ(eval_color("color <0.2, 0.4, 0.6>"), (Color5{0.2, 0.4, 0.6, 0, 0}));
   EXPECT_EQ(eval_color("rgb 1 + <1, 0, 0>"), (Color5{2, 1, 1, 0, 0}));
   EXPECT_NEAR(eval_color("srgb 0.5").red, 0.214041, 1e-6);
   EXPECT_DOUBLE_EQ(eval_float("C.red + C.green * 10 + C.filter * 100", "#declare C = rgbf <1, 2, 0, 3>;"), 321.0);

@@ -23,6 +23,7 @@ struct Limits {
   int macro_depth = 1000;
   uint64_t loop_iterations = 10'000'000;  ///< per #while/#for loop
   int nesting_depth = 1000;               ///< braces, parentheses, blocks
+  double parse_seconds = 3600;            ///< wall time for evaluating the scene
 };
 
 /// Where `trace` hits an object: the point and the surface normal there.

@@ -1,0 +1,2 @@
+#declare A = array[3];
+#declare A[3] = 1;

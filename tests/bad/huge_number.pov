@@ -1,0 +1,2 @@
+#declare A = 1e400;
+sphere { 0, A }

@@ -1,0 +1,2 @@
+#declare A = (1 + 2;
+sphere { 0, A }

@@ -1,0 +1,3 @@
+sphere { 0, 1
+  finish { phong }
+}

@@ -1,0 +1,4 @@
+#declare I = 0;
+#while (I < 1)
+  #declare J = sin(I) * cos(I);
+#end

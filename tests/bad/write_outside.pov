@@ -1,0 +1,2 @@
+#fopen F "../written.txt" write
+#write (F, "x")
