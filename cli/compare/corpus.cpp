@@ -12,6 +12,7 @@
 #include <fstream>
 #include <map>
 #include <mutex>
+#include <set>
 #include <stdexcept>
 #include <thread>
 
@@ -171,6 +172,69 @@ std::map<std::string, std::string> read_expectations(const fs::path& file) {
   return expected;
 }
 
+/// What a "not rendered yet" warning names: the text between the first
+/// quotes after "warning: ", or the whole message.
+std::string feature_of(const std::string& warning) {
+  const size_t w = warning.find("warning: ");
+  const std::string message = w == std::string::npos ? warning : warning.substr(w + 9);
+  const size_t open = message.find('\'');
+  const size_t close = open == std::string::npos ? open : message.find('\'', open + 1);
+  if (close != std::string::npos) return message.substr(open + 1, close - open - 1);
+  return message.substr(0, message.find(" is not rendered"));
+}
+
+/// The figures for docs/fidelity.md: totals per folder, the features that
+/// most often keep a scene from matching, and the ten worst matches by FLIP.
+std::string summary_markdown(const std::vector<Row>& rows, const std::map<std::string, std::map<Status, int>>& totals) {
+  std::string out = "| folder | scenes | matches | differs | unsupported features | POV-Ray failed | vermeer failed |\n"
+                    "|---|---:|---:|---:|---:|---:|---:|\n";
+  std::map<Status, int> sum;
+  auto line = [&](const std::string& name, const std::map<Status, int>& counts) {
+    int all = 0;
+    std::string cells;
+    for (int s = 0; s <= static_cast<int>(Status::VermeerFailed); ++s) {
+      const auto it = counts.find(static_cast<Status>(s));
+      const int n = it == counts.end() ? 0 : it->second;
+      all += n;
+      cells += ' ';
+      cells += std::to_string(n);
+      cells += " |";
+    }
+    out += "| " + name + " | " + std::to_string(all) + " |" + cells + "\n";
+  };
+  for (const auto& [folder, counts] : totals) {
+    line(folder, counts);
+    for (const auto& [s, n] : counts) sum[s] += n;
+  }
+  line("**all**", sum);
+
+  std::map<std::string, int> blockers;
+  for (const Row& row : rows) {
+    std::set<std::string> seen;
+    for (const auto& w : row.result.not_rendered) seen.insert(feature_of(w));
+    for (const auto& f : seen) ++blockers[f];
+  }
+  std::vector<std::pair<int, std::string>> ranked;
+  for (const auto& [f, n] : blockers) ranked.emplace_back(-n, f);
+  std::sort(ranked.begin(), ranked.end());
+  out += "\nWhat vermeer does not render yet, by the number of scenes that use it:\n\n| feature | scenes |\n|---|---:|\n";
+  for (size_t i = 0; i < ranked.size() && i < 15; ++i)
+    out += "| `" + ranked[i].second + "` | " + std::to_string(-ranked[i].first) + " |\n";
+
+  std::vector<const Row*> compared;
+  for (const Row& row : rows)
+    if (row.result.compared) compared.push_back(&row);
+  std::sort(compared.begin(), compared.end(), [](const Row* a, const Row* b) { return a->result.flip > b->result.flip; });
+  out += "\nThe ten largest differences among the scenes both rendered (by mean FLIP):\n\n"
+         "| scene | status | PSNR (dB) | SSIM | FLIP |\n|---|---|---:|---:|---:|\n";
+  for (size_t i = 0; i < compared.size() && i < 10; ++i) {
+    const CompareReport& r = compared[i]->result;
+    out += "| " + compared[i]->scene + " | " + to_string(compared[i]->status) + " | " + fixed(r.psnr, 1) + " | " +
+           fixed(r.ssim, 4) + " | " + fixed(r.flip, 4) + " |\n";
+  }
+  return out;
+}
+
 }  // namespace
 
 int run_compare_corpus(const fs::path& corpus, const CompareRequest& settings, const PipelineContext& context) {
@@ -255,6 +319,7 @@ int run_compare_corpus(const fs::path& corpus, const CompareRequest& settings, c
   }
   std::ofstream(out / "corpus.json") << all.dump(2) << "\n";
   std::ofstream(out / "index.html") << index_html(rows, totals);
+  std::ofstream(out / "summary.md") << summary_markdown(rows, totals);
   std::map<Status, int> sum;
   for (const auto& [folder, counts] : totals)
     for (const auto& [status, n] : counts) sum[status] += n;

@@ -331,6 +331,9 @@ TEST_F(CommandLine, CompareCorpusIndexesEveryScene) {
   EXPECT_NE(index.find("<a href=\"good/index.html\">good.pov</a>"), std::string::npos);
   EXPECT_NE(index.find("<a href=\"sub/broken/index.html\">sub/broken.pov</a>"), std::string::npos);
   EXPECT_TRUE(fs::exists(dir_ / "out" / "good" / "difference.png"));
+  const std::string summary = read(dir_ / "out" / "summary.md");
+  EXPECT_NE(summary.find("| sub | 2 | 1 | 0 | 0 | 1 | 0 |"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("| **all** | 3 | 2 | 0 | 0 | 1 | 0 |"), std::string::npos) << summary;
 }
 
 TEST_F(CommandLine, CompareCorpusHoldsScenesToTheirExpectedStatus) {
