@@ -5,6 +5,7 @@ add_library(vermeer_lang STATIC
   src/builtins.cpp
   src/callables.cpp
   src/splines.cpp
+  src/deferred.cpp
   src/diagnostic.cpp
   src/evaluator.cpp
   src/expressions.cpp
@@ -17,6 +18,7 @@ add_library(vermeer_lang STATIC
   src/scene_builder_camera_light.cpp
   src/scene_builder_textures.cpp
   src/source_files.cpp
+  src/token_conditionals.cpp
   src/transforms.cpp
   src/values.cpp)
 add_library(vermeer::lang ALIAS vermeer_lang)

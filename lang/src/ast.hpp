@@ -56,8 +56,20 @@ struct SourceSpan {
 
 struct Directive;
 
+/// The rest of a text from the item that holds a conditional opening or
+/// closing a block (token_conditionals.hpp): parsed again, with the branch
+/// chosen, when evaluation reaches it.
+struct DeferredText {
+  std::string text;        ///< from the item's first byte to the end of the parsed text
+  std::string name;        ///< file name for positions
+  int file = -1;           ///< index in SourceFiles
+  std::size_t byte = 0;    ///< where text starts in its file
+  std::size_t line = 1, column = 1;
+  std::size_t trigger = 0; ///< offset in text of the conditional the parser met
+};
+
 struct Item {
-  enum class Kind { Block, Keyword, Value, Bracket, Directive, Literals };
+  enum class Kind { Block, Keyword, Value, Bracket, Directive, Literals, Deferred };
   Kind kind = Kind::Value;
   SourceLocation where;
   std::string keyword;       ///< Block, Keyword
@@ -74,6 +86,7 @@ struct Item {
   std::vector<double> numbers;
   std::vector<unsigned char> sizes;
   std::vector<std::pair<int, int>> positions;
+  std::shared_ptr<const DeferredText> deferred;  ///< Deferred
 };
 
 using ItemList = std::vector<Item>;

@@ -182,7 +182,39 @@ Evaluator::Flow Evaluator::run_item(const ast::Item& item, Sink& sink) {
       out.where = item.where;
       out.after = item.after;
       out.found = item.found;
+      std::vector<EItem> after;  // items a macro among the arguments gave
       for (const auto& a : item.args) {
+        if (!after.empty()) {
+          // Past a macro that gave items: the rest are items of their own.
+          EItem v;
+          v.kind = EItem::Kind::Value;
+          v.where = a.where;
+          v.args.push_back(eval(a));
+          v.arg_where.push_back(a.where);
+          after.push_back(std::move(v));
+          continue;
+        }
+        if (!out.args.empty() && a.kind == ast::Expr::Kind::MacroCall) {
+          // `translate y*R Point_At_Trans(B - A)` (shapes.inc): POV-Ray's
+          // keyword takes its values, and the macro after them expands to
+          // items of the enclosing block. A macro that gives one value is
+          // an argument like any other.
+          const Symbol* s = lookup(a.text);
+          if (const Macro* m = s ? std::get_if<Macro>(s) : nullptr) {
+            const Macro copy = *m;
+            Collect expanded;
+            invoke(copy, a, expanded);
+            if (expanded.items.size() == 1 && expanded.items[0].kind == EItem::Kind::Value) {
+              out.args.push_back(std::move(expanded.items[0].args.front()));
+              out.arg_where.push_back(a.where);
+            } else if (expanded.items.empty()) {
+              reporter_.fail(a.where, "macro '" + a.text + "' gave nothing where a value or an item was expected");
+            } else {
+              after = std::move(expanded.items);
+            }
+            continue;
+          }
+        }
         if (item.keyword == "matrix" && a.kind == ast::Expr::Kind::Vector && a.operands.size() == 12) {
           // `matrix <m00, ..., m32>`: the one 12-component "vector".
           double m[12];
@@ -194,6 +226,7 @@ Evaluator::Flow Evaluator::run_item(const ast::Item& item, Sink& sink) {
         out.arg_where.push_back(a.where);
       }
       sink.take(std::move(out));
+      for (auto& e : after) sink.take(std::move(e));
       return Flow::Normal;
     }
     case ast::Item::Kind::Value: {
@@ -237,6 +270,8 @@ Evaluator::Flow Evaluator::run_item(const ast::Item& item, Sink& sink) {
     }
     case ast::Item::Kind::Directive:
       return run_directive(*item.directive, sink);
+    case ast::Item::Kind::Deferred:
+      return run_deferred(*item.deferred, sink);
     case ast::Item::Kind::Literals: {
       std::size_t k = 0;
       for (std::size_t i = 0; i < item.sizes.size(); ++i) {
@@ -295,48 +330,16 @@ Evaluator::Flow Evaluator::run_directive(const ast::Directive& d, Sink& sink) {
       return Flow::Normal;
     }
     case K::If:
-      for (const auto& c : d.clauses)
-        if (c.kind == ast::Clause::Kind::Else || truth(c.exprs.at(0))) return run_items(c.items, sink);
-      return Flow::Normal;
     case K::Ifdef:
     case K::Ifndef: {
-      bool defined = lookup(d.name) != nullptr;
-      if (defined && !d.indices.empty()) {
-        // #ifdef (A[i]): whether that element has a value.
-        const Value* v = std::get_if<Value>(lookup(d.name));
-        for (std::size_t k = 0; defined && k < d.indices.size();) {
-          const auto* a = v ? std::get_if<ArrayValue>(v) : nullptr;
-          if (!a || d.indices.size() - k < a->sizes.size()) { defined = false; break; }
-          std::vector<double> idx;
-          for (std::size_t j = 0; j < a->sizes.size(); ++j) idx.push_back(eval_float(d.indices[k + j], "an array index"));
-          const auto& el = a->data->elements[flat_index(*a, idx, d.indices[k].where)];
-          k += a->sizes.size();
-          defined = el.has_value();
-          v = defined ? &*el : nullptr;
-        }
-      }
-      const bool take = (d.kind == K::Ifdef) == defined;
-      if (take) return run_items(d.clauses.at(0).items, sink);
-      if (d.clauses.size() > 1) return run_items(d.clauses[1].items, sink);
-      return Flow::Normal;
+      const std::size_t c = chosen_clause(d);
+      return c == kNoOffset ? Flow::Normal : run_items(d.clauses[c].items, sink);
     }
     case K::Switch: {
       // "The #switch, #case, #range and #break Directives" (3.3.2.5): the
       // first clause that matches runs, and on into the next ones until
       // #break.
-      const double v = eval_float(d.exprs.at(0), "#switch");
-      std::size_t first = d.clauses.size();
-      for (std::size_t i = 0; i < d.clauses.size() && first == d.clauses.size(); ++i) {
-        const auto& c = d.clauses[i];
-        if (c.kind == ast::Clause::Kind::Case) {
-          if (std::abs(v - eval_float(c.exprs.at(0), "#case")) < 1e-10) first = i;
-        } else if (c.kind == ast::Clause::Kind::Range) {
-          const double lo = eval_float(c.exprs.at(0), "#range"), hi = eval_float(c.exprs.at(1), "#range");
-          if (v >= lo && v <= hi) first = i;
-        } else {
-          first = i;
-        }
-      }
+      const std::size_t first = chosen_clause(d);
       for (std::size_t i = first; i < d.clauses.size(); ++i)
         if (run_items(d.clauses[i].items, sink) == Flow::Break) break;
       return Flow::Normal;
@@ -408,6 +411,53 @@ Evaluator::Flow Evaluator::run_directive(const ast::Directive& d, Sink& sink) {
     }
   }
   return Flow::Normal;
+}
+
+std::size_t Evaluator::chosen_clause(const ast::Directive& d) {
+  using K = ast::Directive::Kind;
+  switch (d.kind) {
+    case K::If:
+      for (std::size_t i = 0; i < d.clauses.size(); ++i)
+        if (d.clauses[i].kind == ast::Clause::Kind::Else || truth(d.clauses[i].exprs.at(0))) return i;
+      return kNoOffset;
+    case K::Ifdef:
+    case K::Ifndef: {
+      bool defined = lookup(d.name) != nullptr;
+      if (defined && !d.indices.empty()) {
+        // #ifdef (A[i]): whether that element has a value.
+        const Value* v = std::get_if<Value>(lookup(d.name));
+        for (std::size_t k = 0; defined && k < d.indices.size();) {
+          const auto* a = v ? std::get_if<ArrayValue>(v) : nullptr;
+          if (!a || d.indices.size() - k < a->sizes.size()) { defined = false; break; }
+          std::vector<double> idx;
+          for (std::size_t j = 0; j < a->sizes.size(); ++j) idx.push_back(eval_float(d.indices[k + j], "an array index"));
+          const auto& el = a->data->elements[flat_index(*a, idx, d.indices[k].where)];
+          k += a->sizes.size();
+          defined = el.has_value();
+          v = defined ? &*el : nullptr;
+        }
+      }
+      if ((d.kind == K::Ifdef) == defined) return 0;
+      return d.clauses.size() > 1 ? 1 : kNoOffset;
+    }
+    case K::Switch: {
+      const double v = eval_float(d.exprs.at(0), "#switch");
+      for (std::size_t i = 0; i < d.clauses.size(); ++i) {
+        const auto& c = d.clauses[i];
+        if (c.kind == ast::Clause::Kind::Case) {
+          if (std::abs(v - eval_float(c.exprs.at(0), "#case")) < 1e-10) return i;
+        } else if (c.kind == ast::Clause::Kind::Range) {
+          const double lo = eval_float(c.exprs.at(0), "#range"), hi = eval_float(c.exprs.at(1), "#range");
+          if (v >= lo && v <= hi) return i;
+        } else {
+          return i;
+        }
+      }
+      return d.clauses.size();
+    }
+    default:
+      return kNoOffset;
+  }
 }
 
 void Evaluator::include(const ast::Directive& d, Sink& sink) {

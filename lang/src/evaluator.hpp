@@ -11,6 +11,7 @@
 #include "reporter.hpp"
 #include "scene_builder.hpp"
 #include "source_files.hpp"
+#include "token_conditionals.hpp"
 
 #include <vermeer/lang/load.hpp>
 
@@ -68,6 +69,12 @@ class Evaluator {
   Flow run_items(const ast::ItemList& items, Sink& sink);
   Flow run_item(const ast::Item& item, Sink& sink);
   Flow run_directive(const ast::Directive& d, Sink& sink);
+  /// The clause of an #if/#ifdef/#ifndef that runs, or the first that
+  /// matches in a #switch; kNoOffset (#switch: the clause count) for none.
+  std::size_t chosen_clause(const ast::Directive& d);
+  /// A text deferred at a conditional that opens or closes a block
+  /// (token_conditionals.hpp): chooses the branch, parses again, runs.
+  Flow run_deferred(const ast::DeferredText& deferred, Sink& sink);
   EItem evaluate_block(const ast::Item& item);
   void include(const ast::Directive& d, Sink& sink);
   // File directives (file_io.cpp).
@@ -130,6 +137,8 @@ class Evaluator {
   /// Parameters of the user functions being evaluated, innermost last.
   std::vector<std::unordered_map<std::string, double>> function_frames_;
   std::map<std::tuple<int, std::size_t, std::size_t>, std::shared_ptr<const ast::ItemList>> parsed_;
+  /// Deferred texts parsed with a branch chosen.
+  std::map<std::pair<const ast::DeferredText*, std::size_t>, std::shared_ptr<const ast::ItemList>> resolved_;
   std::map<std::string, int> loaded_;  ///< include path -> file index
   std::vector<std::filesystem::path> folders_;  ///< the folder of each file being run
   std::filesystem::path scene_folder_;

@@ -10,6 +10,7 @@
 // Language" (3.2 "Language Basics", 3.3 "Language Directives").
 
 #include "parse_context.hpp"
+#include "token_conditionals.hpp"
 
 #include <tao/pegtl.hpp>
 #include <tao/pegtl/contrib/analyze_traits.hpp>
@@ -423,8 +424,31 @@ struct d_default : seq<directive_word<default_word>, must<brace_open>, block_bod
 struct directive_body : sor<d_declare, d_local, d_undef, d_include, d_version, d_ifdef, d_ifndef, d_if,
                             d_switch, d_break, d_while, d_for, d_macro, d_debug, d_warning, d_error,
                             d_default, d_fopen, d_fclose, d_read, d_write> {};
+/// Thrown where a conditional opens or closes a block (`#if (A) merge {
+/// #else union { #end`): the parser defers the rest of the text from the
+/// current top-level item (token_conditionals.hpp).
+struct DeferredConditional {
+  std::size_t offset;  ///< of the conditional's '#' in the parsed text
+};
+/// Consumes nothing; throws DeferredConditional before such a conditional.
+struct conditional_guard {
+  using rule_t = conditional_guard;
+  using subs_t = empty_list;
+  template <apply_mode, rewind_mode, template <class...> class, template <class...> class,
+            class Input, class... States>
+  static bool match(Input& in, States&&... st) {
+    if (in.empty() || in.peek_char(0) != '#') return true;
+    ParseContext& ctx = find_context(st...);
+    const auto offset = static_cast<std::size_t>(in.current() - ctx.text.data());
+    if (ctx.balanced_conditionals.count(offset)) return true;
+    const auto layout = scan_conditional(ctx.text, offset);
+    if (layout && layout->unbalanced()) throw DeferredConditional{offset};
+    ctx.balanced_conditionals.insert(offset);
+    return true;
+  }
+};
 /// Guarded by the nesting limit: `#if` inside `#if` recurses.
-struct directive : seq<hash, directive_body> {};
+struct directive : seq<conditional_guard, hash, directive_body> {};
 
 /// A run of literal numbers and vectors (`<1, 2, 3>, <4, 5, 6>, ...`), the
 /// bulk of mesh2, polygon and prism bodies: matched by a scanner into one
@@ -521,8 +545,26 @@ struct literal_run {
   }
 };
 
-struct item : sor<directive, function_block, block, keyword_item, bracket_group, seq<literal_run, sp>, value_item, comma,
-                  semicolon> {};
+/// Consumes nothing; notes where a top-level item begins (depth 0), where
+/// a deferred conditional's text starts.
+struct item_marker {
+  using rule_t = item_marker;
+  using subs_t = empty_list;
+  template <apply_mode, rewind_mode, template <class...> class, template <class...> class,
+            class Input, class... States>
+  static bool match(Input& in, States&&... st) {
+    ParseContext& ctx = find_context(st...);
+    if (ctx.depth == 0) {
+      ctx.item_begin = static_cast<std::size_t>(in.current() - ctx.text.data());
+      ctx.item_line = in.line();
+      ctx.item_column = in.column();
+    }
+    return true;
+  }
+};
+
+struct item : seq<item_marker, sor<directive, function_block, block, keyword_item, bracket_group, seq<literal_run, sp>,
+                                   value_item, comma, semicolon>> {};
 
 struct file_end : eof {};
 /// A whole file, an included file, or a macro body used as statements.
@@ -543,4 +585,8 @@ template <class Name>
 struct analyze_traits<Name, vermeer::lang::grammar::default_word> : analyze_any_traits<> {};
 template <class Name>
 struct analyze_traits<Name, vermeer::lang::grammar::literal_run> : analyze_any_traits<> {};
+template <class Name>
+struct analyze_traits<Name, vermeer::lang::grammar::conditional_guard> : analyze_opt_traits<> {};
+template <class Name>
+struct analyze_traits<Name, vermeer::lang::grammar::item_marker> : analyze_opt_traits<> {};
 }  // namespace tao::pegtl

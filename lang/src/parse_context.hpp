@@ -6,6 +6,8 @@
 
 #include <cstddef>
 #include <string>
+#include <string_view>
+#include <unordered_set>
 #include <vector>
 
 namespace vermeer::lang {
@@ -22,6 +24,12 @@ struct ParseContext {
   std::string last_word;  ///< the last statement keyword matched, for messages
   std::size_t last_line = 0, last_column = 0;
   std::vector<OpenBlock> open_blocks;
+  /// The text being parsed, and where its current top-level item began
+  /// (for a deferred conditional, token_conditionals.hpp).
+  std::string_view text;
+  std::size_t item_begin = 0, item_line = 1, item_column = 1;
+  /// Offsets of conditionals already found balanced (backtracking may try one again).
+  std::unordered_set<std::size_t> balanced_conditionals;
 };
 
 /// Finds the ParseContext among a rule's states (PEGTL passes its own

@@ -485,6 +485,7 @@ std::shared_ptr<const ast::ItemList> parse_items(const ParseInput& input, const 
   ParseContext ctx;
   ctx.keywords = &keywords;
   ctx.max_depth = max_depth;
+  ctx.text = input.text;
   const tao::pegtl::internal::iterator start(input.text.data(), input.byte, input.line, input.column);
   tao::pegtl::memory_input<> in(start, input.text.data() + input.text.size(), input.name);
   try {
@@ -492,6 +493,27 @@ std::shared_ptr<const ast::ItemList> parse_items(const ParseInput& input, const 
     if (!root) throw ParseFailure{"syntax error", {input.name, 1, 1}};
     splice(*root);
     return std::make_shared<const ast::ItemList>(Converter(input).items(*root));
+  } catch (const grammar::DeferredConditional& d) {
+    // A conditional opens or closes a block: the items before the one that
+    // holds it parse as usual; the rest waits for evaluation, which chooses
+    // the branch (token_conditionals.hpp).
+    ParseInput prefix = input;
+    prefix.text = input.text.substr(0, ctx.item_begin);
+    auto items = std::make_shared<ast::ItemList>(*parse_items(prefix, keywords, max_depth));
+    auto rest = std::make_shared<ast::DeferredText>();
+    rest->text = std::string(input.text.substr(ctx.item_begin));
+    rest->name = input.name;
+    rest->file = input.file;
+    rest->byte = input.byte + ctx.item_begin;
+    rest->line = ctx.item_line;
+    rest->column = ctx.item_column;
+    rest->trigger = d.offset - ctx.item_begin;
+    ast::Item item;
+    item.kind = ast::Item::Kind::Deferred;
+    item.where = {input.name, static_cast<int>(ctx.item_line), static_cast<int>(ctx.item_column)};
+    item.deferred = std::move(rest);
+    items->push_back(std::move(item));
+    return items;
   } catch (const tao::pegtl::parse_error& e) {
     const auto& p = e.positions().front();
     throw ParseFailure{std::string(e.message()),

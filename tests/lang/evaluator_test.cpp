@@ -194,5 +194,19 @@ TEST(Evaluator, DefaultFinish) {
   EXPECT_EQ(s.objects[1].texture.finish.ambient, Rgb(0.3));
 }
 
+TEST(Evaluator, AMacroAfterAKeywordsValuesGivesItemsOfTheBlock) {
+  // shapes.inc: `translate y*R Point_At_Trans(B - A)`; stackerday.pov:
+  // `rotate y*90 txtBox(COL)`. A macro that gives one value stays an argument.
+  auto s = scene(R"(
+#macro Up() translate y #end
+sphere { 0, 1 translate x Up() }
+)");
+  ASSERT_EQ(s.objects.size(), 1u);
+  EXPECT_EQ(s.objects[0].transform[3][0], 1.0);
+  EXPECT_EQ(s.objects[0].transform[3][1], 1.0);
+  auto r = load("#macro Two() 2 #end\nsphere { 0, 1 scale 1 Two() }");
+  EXPECT_NE(error_of(r).message.find("too many values after 'scale'"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace vermeer::lang::test
