@@ -1,17 +1,16 @@
 #include "geometry_queries.hpp"
 
 #include <vermeer/kernel/error.hpp>
+#include <vermeer/kernel/object_query.hpp>
 #include <vermeer/primitive.hpp>
 
 namespace vermeer::cli {
 namespace {
 
 Vec3 apply_point(const Mat4& m, const Vec3& p) { return Vec3(m * Vec4(p, 1.0)); }
-Vec3 apply_vector(const Mat4& m, const Vec3& v) { return Vec3(m * Vec4(v, 0.0)); }
 
-/// The primitives of an object tree with their world transforms. A CSG is
-/// answered as the union of its leaves: exact for unions and merges, an
-/// approximation for intersections and differences (noted in docs).
+/// The primitives of an object tree with their world transforms, for the
+/// extents (POV-Ray's bounding boxes, which are the leaves' too).
 struct Leaf {
   const description::Object* object;
   Mat4 transform;
@@ -36,36 +35,15 @@ std::vector<Leaf> leaves(const std::vector<description::Object>& objects) {
 
 std::optional<lang::GeometryHit> KernelGeometryQueries::trace(const std::vector<description::Object>& object,
                                                               const Vec3& origin, const Vec3& direction) const {
-  // The ray is taken into each part's object space unnormalised, so t is
-  // the same parameter in every part and the nearest hit wins.
-  std::optional<lang::GeometryHit> best;
-  double best_t = kInfinity;
-  for (const Leaf& part : leaves(object)) {
-    auto primitive = registry_.create_primitive(part.object->shape);
-    const Mat4 inverse = glm::inverse(part.transform);
-    Ray ray;
-    ray.origin = apply_point(inverse, origin);
-    ray.direction = apply_vector(inverse, direction);
-    SurfaceHit hit;
-    if (!primitive->intersect(ray, 0.0, best_t, hit)) continue;
-    best_t = hit.t;
-    lang::GeometryHit h;
-    h.point = apply_point(part.transform, hit.point);
-    // Normals transform with the inverse transpose.
-    const Vec3 n = Vec3(glm::transpose(inverse) * Vec4(hit.normal, 0.0));
-    h.normal = glm::length(n) > 0 ? glm::normalize(n) : n;
-    best = h;
-  }
-  return best;
+  // Built as a render builds it, so CSG is exact (object_query.hpp).
+  const ObjectQuery query(object, registry_);
+  const auto hit = query.trace(origin, direction);
+  if (!hit) return std::nullopt;
+  return lang::GeometryHit{hit->point, hit->normal};
 }
 
 bool KernelGeometryQueries::inside(const std::vector<description::Object>& object, const Vec3& point) const {
-  for (const Leaf& part : leaves(object)) {
-    auto primitive = registry_.create_primitive(part.object->shape);
-    const bool in = primitive->inside(apply_point(glm::inverse(part.transform), point));
-    if (in != part.inverse) return true;
-  }
-  return false;
+  return ObjectQuery(object, registry_).inside(point);
 }
 
 std::pair<Vec3, Vec3> KernelGeometryQueries::bounds(const std::vector<description::Object>& object) const {
