@@ -291,6 +291,7 @@ bool SceneBuilder::object_modifier(ObjectValue& object, const EItem& item, bool 
     // Transforms after a texture move it too: the pigment's transform is
     // kept relative to the object, so it follows the object's.
     for (auto& part : object.parts) part.object.transform = *m * part.object.transform;
+    for (auto& light : object.lights) light.transform = *m * light.transform;
     return true;
   }
   if (item.kind == EItem::Kind::Block && (k == "pigment" || k == "finish" || k == "texture")) {
@@ -430,6 +431,13 @@ ObjectValue SceneBuilder::object(const EItem& block) {
   bool have = false;
   for (const auto& item : block.children) {
     if (item.kind == EItem::Kind::Value && !have) {
+      if (const auto* l = std::get_if<LightValue>(&item.args[0])) {
+        // `object { Light }`: a light source is an object in POV-Ray, so it
+        // may be placed (and moved) this way.
+        out.lights.push_back(l->light);
+        have = true;
+        continue;
+      }
       const auto* o = std::get_if<ObjectValue>(&item.args[0]);
       if (!o) reporter_.fail(item.where, "expected a declared object in 'object', found " + type_name(item.args[0]));
       out = *o;
@@ -439,6 +447,7 @@ ObjectValue SceneBuilder::object(const EItem& block) {
     if (item.kind == EItem::Kind::Block && !have && makes_value(item.keyword)) {
       auto v = value_of(item);
       if (v && std::holds_alternative<ObjectValue>(*v)) { out = std::get<ObjectValue>(*v); have = true; continue; }
+      if (v && std::holds_alternative<LightValue>(*v)) { out.lights.push_back(std::get<LightValue>(*v).light); have = true; continue; }
     }
     if (!have) reporter_.fail(item.where, "expected an object first in 'object'");
     if (object_modifier(out, item)) continue;
@@ -459,6 +468,7 @@ ObjectValue SceneBuilder::csg(const EItem& block) {
   node.object.shape.where = block.where;
   node.object.texture = default_texture_;
   std::vector<const EItem*> modifiers;
+  std::vector<description::Light> lights;
   for (const auto& item : block.children) {
     const bool is_object =
         item.kind == EItem::Kind::Value ||
@@ -468,8 +478,9 @@ ObjectValue SceneBuilder::csg(const EItem& block) {
     const bool is_light = (item.kind == EItem::Kind::Block && item.keyword == "light_source") ||
                           (item.kind == EItem::Kind::Value && std::holds_alternative<LightValue>(item.args[0]));
     if (is_light) {
-      // POV-Ray moves a light in a CSG with it; not modelled yet.
-      reporter_.unsupported("'light_source' inside '" + block.keyword + "'", item.where);
+      // A light in a CSG is no child of it (it has no surface); it moves
+      // with the CSG's transforms (POV-Ray 3.7, "Light Sources").
+      lights.push_back(item.kind == EItem::Kind::Block ? light(item) : std::get<LightValue>(item.args[0]).light);
       continue;
     }
     if (!is_object) {
@@ -478,14 +489,20 @@ ObjectValue SceneBuilder::csg(const EItem& block) {
     }
     ObjectValue child = child_object(item, block.keyword);
     for (auto& p : child.parts) node.object.children.push_back(std::move(p.object));
-  }
-  // POV-Ray accepts a CSG with fewer than two objects (with a warning); one
-  // whose objects are all not rendered yet renders as nothing.
-  if (node.object.children.empty()) {
-    reporter_.unsupported("'" + block.keyword + "' with no object that renders", block.where);
-    return {};
+    for (auto& l : child.lights) lights.push_back(std::move(l));
   }
   ObjectValue out;
+  out.lights = std::move(lights);
+  // POV-Ray accepts a CSG with fewer than two objects (with a warning); one
+  // whose objects are all not rendered yet renders as nothing (its lights
+  // still shine).
+  if (node.object.children.empty()) {
+    if (out.lights.empty()) reporter_.unsupported("'" + block.keyword + "' with no object that renders", block.where);
+    for (const EItem* m : modifiers)
+      if (auto t = transform_item(*m))
+        for (auto& l : out.lights) l.transform = *t * l.transform;
+    return out;
+  }
   out.parts.push_back(std::move(node));
   for (const EItem* m : modifiers) {
     if (!object_modifier(out, *m, true)) reporter_.fail(m->where, "'" + m->keyword + "' is not allowed in '" + block.keyword + "'");
@@ -595,6 +612,7 @@ void SceneBuilder::add(const EItem& item) {
   if (!v) return;
   if (auto* o = std::get_if<ObjectValue>(&*v)) {
     for (auto& part : o->parts) scene_.objects.push_back(std::move(part.object));
+    for (auto& light : o->lights) scene_.lights.push_back(std::move(light));
     return;
   }
   if (ignored_statement(k)) {

@@ -32,8 +32,12 @@ struct ObjectPart {
 };
 
 /// A declared object: one primitive, or the flattened children of a union.
+/// `lights`: light sources written inside it (POV-Ray 3.7, "Light
+/// Sources": a light in a CSG moves with it), placed in the scene with the
+/// object, its transforms applied to them.
 struct ObjectValue {
   std::vector<ObjectPart> parts;
+  std::vector<description::Light> lights;
 };
 
 struct TransformValue {

@@ -65,6 +65,32 @@ TEST(Csg, ClippedByBoundedByReusesTheBounds) {
   EXPECT_NE(error_of(r).message.find("needs a bounded_by"), std::string::npos);
 }
 
+TEST(Csg, ALightInACsgMovesWithIt) {
+  // POV-Ray 3.7, "Light Sources": a light source in a CSG is transformed
+  // with it; it is no child (it has no surface).
+  auto s = scene(R"(
+#declare Lamp = union {
+  light_source { <0, 1, 0> color rgb 1 }
+  sphere { 0, 0.5 }
+  translate x
+}
+object { Lamp translate 2*z }
+object { Lamp }
+#declare L = light_source { <0, 0, 0> color rgb 1 }
+object { L translate 3*y }
+union { light_source { 0 color rgb 1 } scale 2 translate -x }
+)");
+  ASSERT_EQ(s.objects.size(), 2u);
+  EXPECT_EQ(s.objects[0].children.size(), 1u);
+  ASSERT_EQ(s.lights.size(), 4u);
+  const auto moved = [](const description::Light& l) { return Vec3(l.transform * Vec4(0, 0, 0, 1)); };
+  EXPECT_EQ(moved(s.lights[0]), Vec3(1, 0, 2));
+  EXPECT_EQ(moved(s.lights[1]), Vec3(1, 0, 0));
+  EXPECT_EQ(moved(s.lights[2]), Vec3(0, 3, 0));
+  EXPECT_EQ(moved(s.lights[3]), Vec3(-1, 0, 0));
+  EXPECT_EQ(s.lights[3].transform[0][0], 2.0);
+}
+
 TEST(Csg, EmptyCsgIsAWarningAndNonObjectsAreErrorsAtTheirPosition) {
   // POV-Ray accepts a CSG with fewer than two objects, with a warning; one
   // whose objects no plugin renders (teapot.inc's bicubic patches) draws nothing.
