@@ -33,7 +33,7 @@ const fs::path kExamples = "/usr/share/doc/povray/examples";
 
 /// Scenes of povray-examples that load without a language error. Raise it
 /// when failures are fixed; it must never fall.
-constexpr std::size_t kFloor = 379;
+constexpr std::size_t kFloor = 387;
 
 PluginRegistry& registry() {
   static PluginRegistry r;
@@ -102,6 +102,44 @@ void apply_ini(const fs::path& scene, LoadOptions& o) {
     o.frame_number = o.initial_frame;
     o.clock = o.initial_clock;
   }
+}
+
+TEST(GeometryQueries, TraceAndInsideAreExactOverIntersectionAndDifference) {
+  // A box with a spherical bite out of its front, and a lens (two spheres'
+  // intersection): trace meets the bite's surface, not the box's, with the
+  // normal pointing out of the solid (into the bite); inside follows the CSG.
+  const fs::path out = scratch_folder("geometry_csg");
+  const LoadOptions o = corpus_options(out);
+  const LoadResult r = load_scene_text(
+      "#declare D = difference { box { -1, 1 } sphere { <0, 0, -1>, 0.5 } }\n"
+      "#declare P = trace(D, <0, 0, -10>, z, N);\n"
+      "#declare Lens = intersection { sphere { <-0.5, 0, 0>, 1 } sphere { <0.5, 0, 0>, 1 } }\n"
+      "#declare Q = trace(Lens, <-10, 0, 0>, x, M);\n"
+      "sphere { P, 1 }\n"
+      "sphere { N, 1 }\n"
+      "sphere { Q, 1 }\n"
+      "sphere { <inside(D, <0, 0, -0.9>), inside(D, <0, 0, 0.9>), inside(Lens, <-1.2, 0, 0>)>, "
+      "1 + inside(Lens, <0, 0, 0>) }\n",
+      "geometry_csg.pov", o);
+  ASSERT_TRUE(r.ok()) << (r.diagnostics.empty() ? "" : r.diagnostics.front().message);
+  const auto& objects = r.scene->objects;
+  ASSERT_EQ(objects.size(), 4u);
+  auto param = [&](std::size_t i, const char* name) -> const ParameterValue& {
+    for (const auto& p : objects[i].shape.parameters)
+      if (p.name == name) return p.value;
+    static const ParameterValue none = -99.0;
+    return none;
+  };
+  const Vec3 p = std::get<Vec3>(param(0, "center"));
+  EXPECT_NEAR(p.z, -0.5, 1e-9);  // the bottom of the bite, not the box's face at -1
+  const Vec3 n = std::get<Vec3>(param(1, "center"));
+  EXPECT_NEAR(n.z, -1.0, 1e-9);  // out of the solid: back towards the ray
+  const Vec3 q = std::get<Vec3>(param(2, "center"));
+  EXPECT_NEAR(q.x, -0.5, 1e-9);  // the lens's left edge is the right sphere's surface
+  const Vec3 flags = std::get<Vec3>(param(3, "center"));
+  EXPECT_EQ(flags, Vec3(0, 1, 0));
+  EXPECT_EQ(std::get<double>(param(3, "radius")), 2.0);
+  fs::remove_all(out);
 }
 
 TEST(GeometryQueries, TraceInsideAndExtentsOverTheKernel) {
