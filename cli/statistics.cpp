@@ -72,7 +72,8 @@ nlohmann::json to_json(const RunStatistics& s) {
         {"reflection", r.reflection},
         {"refraction", r.refraction},
         {"bailed_out", r.bailed_out},
-        {"depth_limited", r.depth_limited}}},
+        {"depth_limited", r.depth_limited},
+        {"lens", r.lens}}},
       {"samples", r.samples},
       {"estimated_error",
        {{"rmse", s.error.rmse}, {"pixels_estimated", s.error.pixels_estimated}, {"pixels", s.error.pixels}}},
@@ -99,6 +100,7 @@ std::string to_text(const RunStatistics& s) {
   line("  Rays         camera %llu, shadow %llu, reflection %llu, refraction %llu\n",
        static_cast<unsigned long long>(r.camera), static_cast<unsigned long long>(r.shadow),
        static_cast<unsigned long long>(r.reflection), static_cast<unsigned long long>(r.refraction));
+  if (r.lens > 0) line("  Lens rays    %llu (focal blur)\n", static_cast<unsigned long long>(r.lens));
   line("  Not traced   %llu below adc_bailout, %llu at max_trace_level\n",
        static_cast<unsigned long long>(r.bailed_out), static_cast<unsigned long long>(r.depth_limited));
   if (s.error.pixels_estimated > 0)

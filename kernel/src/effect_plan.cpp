@@ -8,6 +8,8 @@
 //    transmitted ray refracts by the interiors' ior ratio, or continues
 //    straight on where that is 1 ("Filter and Transmit", "Interior").
 //  - Antialiasing: the options ask for it (+A).
+//  - Depth of field: the camera has a non-zero aperture and blur samples
+//    ("Focal Blur"); otherwise no lens sample is drawn.
 #include "effect_planner.hpp"
 
 namespace vermeer {
@@ -18,6 +20,7 @@ const char* to_string(Effect effect) {
     case Effect::Reflection: return "reflection";
     case Effect::Refraction: return "refraction";
     case Effect::Antialiasing: return "antialiasing";
+    case Effect::DepthOfField: return "depth of field";
   }
   return "?";
 }
@@ -73,6 +76,20 @@ EffectDecision refraction(const description::Scene& scene) {
   return d;
 }
 
+EffectDecision depth_of_field(const description::Scene& scene, const BuiltScene& built) {
+  EffectDecision d{Effect::DepthOfField};
+  d.enabled = built.camera.camera && built.camera.camera->uses_lens();
+  if (d.enabled) {
+    const LensSampling lens = built.camera.camera->lens_sampling();
+    d.reason = "the camera has an aperture: " + std::to_string(lens.min_samples) + " to " +
+               std::to_string(lens.max_samples) + " lens samples per camera sample";
+    d.cause.push_back(scene.camera.projection.where);
+  } else {
+    d.reason = "the camera has no aperture or no blur samples";
+  }
+  return d;
+}
+
 }  // namespace
 
 EffectPlan plan_effects(const description::Scene& scene, const BuiltScene& built, bool antialias) {
@@ -84,6 +101,7 @@ EffectPlan plan_effects(const description::Scene& scene, const BuiltScene& built
   aa.enabled = antialias;
   aa.reason = antialias ? "antialiasing requested (+A)" : "antialiasing not requested";
   plan.decisions.push_back(aa);
+  plan.decisions.push_back(depth_of_field(scene, built));
   return plan;
 }
 

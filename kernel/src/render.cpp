@@ -10,9 +10,16 @@
 // by at least the threshold - the sum of the absolute differences of red,
 // green, blue and transmit after the antialiasing gamma 2.5 - gets
 // depth x depth more rays on a jittered grid, averaged with the centre.
+//
+// With focal blur each of those samples is itself POV-Ray's adaptive
+// average of lens samples (TraceRayWithFocalBlur): each lens ray jittered
+// within a pixel around the sample's position, its lens point from the
+// stratified sequence of lens_sampler.hpp, until the confidence test says
+// the mean is good enough.
 #include "antialiasing.hpp"
 #include "effect_planner.hpp"
 #include "embree_scene.hpp"
+#include "lens_sampler.hpp"
 #include "sampler.hpp"
 #include "scene_builder.hpp"
 #include "whitted_integrator.hpp"
@@ -25,9 +32,11 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <optional>
 
 namespace vermeer {
 namespace {
@@ -44,6 +53,7 @@ class RenderedScene final : public KernelScene {
     accel_ = std::make_unique<EmbreeScene>(built_, built_.camera.position);
     plan_ = plan_effects(scene, built_, options.antialias);
     integrator_ = make_whitted_integrator(built_, *accel_, plan_);
+    if (plan_.enabled(Effect::DepthOfField)) focal_blur_.emplace(built_.camera.camera->lens_sampling());
     stats_.objects = built_.objects.size();
     stats_.lights = built_.lights.size();
     stats_.unbounded_objects = accel_->unbounded_count();
@@ -55,10 +65,55 @@ class RenderedScene final : public KernelScene {
   Film render(const RenderOptions& options, RenderStatistics& stats) const override;
 
  private:
-  /// One camera sample at film position (fx, fy) in pixels from the top-left.
-  TraceResult sample(double fx, double fy, int width, int height, RayCounters& counters) const noexcept {
+  /// One camera sample of pixel (x, y), the `index`th the sampler draws
+  /// for it, at film position (fx, fy) in pixels from the top-left.
+  TraceResult sample(const Sampler& sampler, int x, int y, uint32_t index, double fx, double fy, int width,
+                     int height, RayCounters& counters) const noexcept {
+    if (!focal_blur_) return trace(fx, fy, Vec2{0.5}, width, height, counters);
+    return blurred(sampler, x, y, index, fx, fy, width, height, counters);
+  }
+
+  /// POV-Ray's TraceRayWithFocalBlur: lens samples in batches until the
+  /// confidence test passes or the most are taken.
+  TraceResult blurred(const Sampler& sampler, int x, int y, uint32_t index, double fx, double fy, int width,
+                      int height, RayCounters& counters) const noexcept {
+    // Dimensions of the deterministic sampler: 0-1 are the antialiasing
+    // jitter, 2 + 2n the film jitter of lens sample n, and these two the
+    // digital shift of the lens sequence.
+    constexpr uint32_t kShiftDimension = 0xfffffff0u;
+    const auto ux = static_cast<uint32_t>(x), uy = static_cast<uint32_t>(y);
+    const auto shift_x = static_cast<uint32_t>(sampler.get_1d(ux, uy, index, kShiftDimension) * 0x1.0p32);
+    const auto shift_y = static_cast<uint32_t>(sampler.get_1d(ux, uy, index, kShiftDimension + 1) * 0x1.0p32);
+    const FocalBlurSchedule& schedule = *focal_blur_;
+    std::array<double, 4> sum{}, sum_squares{};
+    int n = 0;
+    for (int level = 0; n < schedule.max_samples(); ++level) {
+      for (int i = schedule.batch(level); i > 0 && n < schedule.max_samples(); --i, ++n) {
+        const Vec2 jitter = sampler.get_2d(ux, uy, index, 2 + 2 * static_cast<uint32_t>(n));
+        const TraceResult r = trace(fx + jitter.x - 0.5, fy + jitter.y - 0.5,
+                                    sobol_2d(static_cast<uint32_t>(n), shift_x, shift_y), width, height, counters);
+        ++counters.lens;
+        const std::array<double, 4> c{r.color.x, r.color.y, r.color.z, r.transmit};
+        for (size_t k = 0; k < 4; ++k) {
+          sum[k] += c[k];
+          sum_squares[k] += c[k] * c[k];
+        }
+      }
+      if (schedule.good_enough(n, sum, sum_squares)) break;
+    }
+    TraceResult mean;
+    mean.color = Rgb{sum[0], sum[1], sum[2]} / static_cast<double>(n);
+    mean.transmit = sum[3] / n;
+    return mean;
+  }
+
+  /// One camera ray at film position (fx, fy) in pixels, through the lens
+  /// point (in [0,1)^2; the centre for a pinhole).
+  TraceResult trace(double fx, double fy, const Vec2& lens, int width, int height,
+                    RayCounters& counters) const noexcept {
     CameraSample cs;
     cs.film = Vec2{fx / width, fy / height};
+    cs.lens = lens;
     Ray ray;
     if (!built_.camera.camera->generate_ray(cs, ray)) {
       // No ray for this position (outside a fisheye's circle): black and
@@ -88,6 +143,7 @@ class RenderedScene final : public KernelScene {
   std::unique_ptr<EmbreeScene> accel_;
   EffectPlan plan_;
   std::unique_ptr<Integrator> integrator_;
+  std::optional<FocalBlurSchedule> focal_blur_;  ///< set when the plan has depth of field
   BuildStatistics stats_;
 };
 
@@ -128,7 +184,7 @@ Film RenderedScene::render(const RenderOptions& options, RenderStatistics& stats
 
   auto run = [&] {
     for_each_tile([&](int x, int y, RayCounters& local) {
-      const TraceResult r = sample(x + 0.5, y + 0.5, width, height, local);
+      const TraceResult r = sample(sampler, x, y, 0, x + 0.5, y + 0.5, width, height, local);
       deposit(film, x, y, r, local);
       if (antialias) centres[static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x)] = r;
     });
@@ -148,7 +204,7 @@ Film RenderedScene::render(const RenderOptions& options, RenderStatistics& stats
           const Vec2 u = sampler.get_2d(static_cast<uint32_t>(x), static_cast<uint32_t>(y), index, 0);
           const double fx = x + (i + 0.5 + jitter * (u.x - 0.5)) * step;
           const double fy = y + (j + 0.5 + jitter * (u.y - 0.5)) * step;
-          deposit(film, x, y, sample(fx, fy, width, height, local), local);
+          deposit(film, x, y, sample(sampler, x, y, index, fx, fy, width, height, local), local);
         }
     });
   };

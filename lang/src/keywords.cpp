@@ -122,6 +122,8 @@ constexpr Group kGroups[] = {
     {"Scene", WordKind::Statement, KeywordStatus::Works, "",
      "assumed_gamma max_trace_level adc_bailout ambient_light location look_at right up direction angle sky "
      "perspective"},
+    {"Scene", WordKind::Statement, KeywordStatus::Works, "focal blur of the perspective camera",
+     "aperture focal_point blur_samples confidence variance"},
 };
 
 std::vector<std::string> split(const char* words) {

@@ -43,9 +43,14 @@ std::string language_reference_markdown(const PluginCatalog* plugins) {
       "`--max-macro-depth`, `--max-loop-iterations`, `--max-nesting`).\n\n"
       "How many of POV-Ray's example scenes load is measured in "
       "[language-corpus.md](language-corpus.md).\n";
-  std::map<std::string, const PluginDeclaration*> provided;
+  // A keyword may name plugins of several kinds (`cylinder`: a primitive
+  // and a camera).
+  std::map<std::string, std::string> provided;
   if (plugins)
-    for (const auto& p : plugins->plugins) provided[p.keyword] = &p;
+    for (const auto& p : plugins->plugins) {
+      std::string& note = provided[p.keyword];
+      note += std::string(note.empty() ? "" : "; ") + "the `" + p.keyword + "` " + to_string(p.kind) + " plugin";
+    }
   std::vector<std::string> groups;
   std::map<std::string, std::vector<const KeywordInfo*>> by_group;
   for (const auto& k : language_keywords()) {
@@ -59,7 +64,7 @@ std::string language_reference_markdown(const PluginCatalog* plugins) {
       std::string note = k->note;
       if (auto it = provided.find(k->word); it != provided.end()) {
         status = "works";
-        note = std::string("the `") + k->word + "` " + to_string(it->second->kind) + " plugin";
+        note = it->second;
       }
       out += "| `" + k->word + "` | " + status + " | " + note + " |\n";
     }

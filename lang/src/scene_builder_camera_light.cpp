@@ -23,11 +23,24 @@ description::Camera SceneBuilder::camera(const EItem& block) {
       reporter_.fail(item.where, "expected a camera keyword in 'camera', found " + type_name(item.args[0]));
     }
     const std::string& k = item.keyword;
-    if (item.kind == EItem::Kind::Keyword && item.args.empty()) {
+    if (item.kind == EItem::Kind::Keyword) {
       const PluginDeclaration* type = plugins_ ? plugins_->find(VM_PLUGIN_CAMERA, k) : nullptr;
-      if (type || k == "perspective") {
+      if (type || (k == "perspective" && item.args.empty())) {
         cam.projection.keyword = k;
         decl = type;
+        // Camera type values (`cylinder 1`): the plugin's positional
+        // parameters, in order.
+        std::vector<const ParameterDeclaration*> positionals;
+        if (type)
+          for (const auto& p : type->parameters)
+            if (p.positional) positionals.push_back(&p);
+        if (item.args.size() > positionals.size())
+          reporter_.fail(item.arg_where[positionals.size()], "too many values after camera type '" + k + "'");
+        for (std::size_t i = 0; i < item.args.size(); ++i)
+          add_parameter(cam.projection, positional(*positionals[i], k, item.args[i], item.arg_where[i]));
+        if (item.args.size() < positionals.size())
+          reporter_.fail(item.after, "expected a value for '" + positionals[item.args.size()]->name + "' after '" + k +
+                                         "', found " + item.found);
         continue;
       }
     }
@@ -46,6 +59,17 @@ description::Camera SceneBuilder::camera(const EItem& block) {
     }
     if (decl) {
       if (const ParameterDeclaration* p = decl->find(k); p && !p->positional && item.kind == EItem::Kind::Keyword) {
+        // `angle H, V`, `blur_samples MIN, MAX`: a second value goes to the
+        // parameter the plugin declares as `<keyword>_2`.
+        const ParameterDeclaration* second = decl->find(k + "_2");
+        if (second && item.args.size() == 2) {
+          EItem first = item;
+          first.args.resize(1);
+          first.arg_where.resize(1);
+          add_parameter(cam.projection, parameter(*p, cam.projection.keyword, first));
+          add_parameter(cam.projection, positional(*second, cam.projection.keyword, item.args[1], item.arg_where[1]));
+          continue;
+        }
         add_parameter(cam.projection, parameter(*p, cam.projection.keyword, item));
         continue;
       }

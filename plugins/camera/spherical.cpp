@@ -1,14 +1,25 @@
 /// @plugin spherical
 /// POV-Ray's spherical camera (POV-Ray 3.7 documentation, "Spherical
 /// projection"): longitude across the width, latitude across the height,
-/// `angle` degrees horizontally (default 360) and half that vertically.
-/// (POV-Ray's second angle value, `angle H, V`, is not accepted yet.)
+/// `angle H` degrees horizontally (default 360) and half that vertically,
+/// or `angle H, V` for both (POV-Ray's H_Angle and V_Angle; the scene
+/// language hands a keyword's second value to the parameter `angle_2`).
 #include "povray_camera.hpp"
+
+#include <iterator>
 
 namespace {
 
 using namespace vermeer;
 using namespace vermeer::povray_camera;
+
+constexpr vm_param_decl kParameters[] = {
+    kCommonParameters[0], kCommonParameters[1], kCommonParameters[2], kCommonParameters[3],
+    kCommonParameters[4], kCommonParameters[5], kCommonParameters[6],
+    with_default("angle_2", 180.0, "vertical field of view in degrees, the second value of `angle H, V` "
+                                   "(default half the horizontal angle)"),
+};
+static_assert(std::size(kCommonParameters) == 7, "spherical repeats every common camera parameter");
 
 /// Rodrigues' rotation of v about the unit axis a by angle t.
 Vec3 rotate_about(const Vec3& v, const Vec3& a, double t) {
@@ -19,7 +30,8 @@ class Spherical final : public Camera {
  public:
   explicit Spherical(const ParameterMap& p) : f_(make_frame(p, AngleSetsDirection::No)) {
     h_angle_ = p.given("angle") ? f_.angle : 360.0;
-    v_angle_ = h_angle_ * 0.5;
+    v_angle_ = p.given("angle_2") ? p.get_float("angle_2") : h_angle_ * 0.5;
+    if (v_angle_ < 0.0) throw ParameterError("negative vertical angle not allowed", p.where("angle_2"));
     right_axis_ = glm::normalize(f_.right);
     up_axis_ = glm::normalize(f_.up);
   }
@@ -41,4 +53,4 @@ class Spherical final : public Camera {
 
 }  // namespace
 
-VERMEER_CAMERA_PLUGIN(Spherical, "spherical", "POV-Ray's spherical camera", kCommonParameters)
+VERMEER_CAMERA_PLUGIN(Spherical, "spherical", "POV-Ray's spherical camera", kParameters)

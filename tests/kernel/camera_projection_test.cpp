@@ -110,5 +110,79 @@ TEST(CameraProjections, OmnimaxSeesNoLowerThan45DegreesBelowItsAxis) {
   EXPECT_TRUE(ray_at(*cam, 0.5, 0.6, r)) << "a little below the axis";
 }
 
+TEST(CameraProjections, SphericalSecondAngleIsTheVerticalField) {
+  // angle 360, 90: a quarter of the height up is 22.5 degrees, not 45.
+  auto cam = camera("spherical", {param("angle", 360.0), param("angle_2", 90.0)});
+  expect_direction(*cam, 0.5, 0.25, Vec3{0, std::sin(22.5 * kDeg), std::cos(22.5 * kDeg)});
+  expect_direction(*cam, 0.75, 0.5, Vec3{-1, 0, 0});  // the horizontal angle is unchanged
+  EXPECT_THROW(camera("spherical", {param("angle_2", -1.0)}), KernelError);
+}
+
+TEST(CameraProjections, CylinderOneTurnsAboutUpAcrossTheWidth) {
+  auto cam = camera("cylinder", {param("type", 1.0), param("angle", 180.0), param("up", Vec3{0, 2, 0})});
+  expect_direction(*cam, 1.0, 0.5, Vec3{1, 0, 0});  // half of 180 degrees to the right
+  expect_direction(*cam, 0.75, 0.5, Vec3{std::sin(45 * kDeg), 0, std::cos(45 * kDeg)});
+  // Vertically linear: a quarter up is y0 = 0.25 times |up| = 0.5.
+  expect_direction(*cam, 0.5, 0.25, Vec3{0, 0.5, 1});
+}
+
+TEST(CameraProjections, CylinderTwoTurnsAboutRightUpTheHeight) {
+  auto cam = camera("cylinder", {param("type", 2.0), param("angle", 180.0), param("right", Vec3{2, 0, 0})});
+  expect_direction(*cam, 0.5, 0.0, Vec3{0, 1, 0});  // the top edge: 90 degrees up
+  expect_direction(*cam, 0.75, 0.5, Vec3{0.5, 0, 1});  // linear across: 0.25 times |right| = 0.5
+}
+
+TEST(CameraProjections, CylinderThreeAndFourAreParallelAlongTheirAxis) {
+  Ray a, b;
+  auto three = camera("cylinder", {param("type", 3.0), param("location", Vec3{0, 1, 0})});
+  ASSERT_TRUE(ray_at(*three, 0.5, 0.0, a));
+  ASSERT_TRUE(ray_at(*three, 0.5, 1.0, b));
+  EXPECT_EQ(a.direction, b.direction);
+  EXPECT_NEAR(a.origin.y - b.origin.y, 1.0, 1e-12) << "the origin moves by |up| over the height";
+  expect_direction(*three, 0.75, 0.2, Vec3{std::sin(22.5 * kDeg), 0, std::cos(22.5 * kDeg)});
+  auto four = camera("cylinder", {param("type", 4.0)});
+  ASSERT_TRUE(ray_at(*four, 0.0, 0.5, a));
+  ASSERT_TRUE(ray_at(*four, 1.0, 0.5, b));
+  EXPECT_EQ(a.direction, b.direction);
+  EXPECT_NEAR(b.origin.x - a.origin.x, 1.33, 1e-12) << "the origin moves by |right| over the width";
+}
+
+TEST(CameraProjections, CylinderRefusesTypesOtherThanOneToFour) {
+  EXPECT_THROW(camera("cylinder", {param("type", 5.0)}), KernelError);
+  EXPECT_THROW(camera("cylinder", {param("type", 0.0)}), KernelError);
+}
+
+TEST(CameraProjections, FourCornerRectangleEqualsThePerspectiveCamera) {
+  // A perspective camera off the axes, and the rectangle its image plane is.
+  const Vec3 location{1, 2, -3}, direction{0.3, -0.2, 1.5}, right{1.6, 0, -0.32}, up{0.05, 1.2, 0.0};
+  auto persp = camera("perspective", {param("location", location), param("direction", direction),
+                                      param("right", right), param("up", up)});
+  const Vec3 centre = location + direction;
+  auto corners = camera("four_corner", {param("location", location),
+                                        param("lower_left", centre - 0.5 * right - 0.5 * up),
+                                        param("lower_right", centre + 0.5 * right - 0.5 * up),
+                                        param("upper_left", centre - 0.5 * right + 0.5 * up),
+                                        param("upper_right", centre + 0.5 * right + 0.5 * up)});
+  for (double u : {0.0, 0.13, 0.5, 0.77, 1.0})
+    for (double v : {0.0, 0.31, 0.5, 0.9, 1.0}) {
+      Ray a, b;
+      ASSERT_TRUE(ray_at(*persp, u, v, a));
+      ASSERT_TRUE(ray_at(*corners, u, v, b));
+      for (int k = 0; k < 3; ++k) {
+        EXPECT_NEAR(a.origin[k], b.origin[k], 1e-12);
+        EXPECT_NEAR(a.direction[k], b.direction[k], 1e-12) << u << ", " << v;
+      }
+    }
+}
+
+TEST(CameraProjections, FourCornerInterpolatesAKeystone) {
+  // A trapezoid: the top edge half as wide as the bottom.
+  auto cam = camera("four_corner", {param("lower_left", Vec3{-1, -1, 1}), param("lower_right", Vec3{1, -1, 1}),
+                                    param("upper_left", Vec3{-0.5, 1, 1}), param("upper_right", Vec3{0.5, 1, 1})});
+  expect_direction(*cam, 1.0, 0.0, Vec3{0.5, 1, 1});
+  expect_direction(*cam, 1.0, 1.0, Vec3{1, -1, 1});
+  expect_direction(*cam, 1.0, 0.5, Vec3{0.75, 0, 1});  // halfway down the slanted right edge
+}
+
 }  // namespace
 }  // namespace vermeer

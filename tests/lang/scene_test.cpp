@@ -29,6 +29,32 @@ TEST(Scene, CameraWithNamedParametersAndTransform) {
   EXPECT_EQ(apply(cam.transform, Vec3(1, 0, 0)).x, 1.0 + apply(rotate_matrix({0, 90, 0}), Vec3(1, 0, 0)).x);
 }
 
+TEST(Scene, CameraTypeValuesAreThePluginsPositionals) {
+  // `cylinder N`: the type keyword's value fills the plugin's positional parameter.
+  auto s = scene("camera { cylinder 3 angle 120 }");
+  EXPECT_EQ(s.camera.projection.keyword, "cylinder");
+  const Parameter* type = find(s.camera.projection, "type");
+  ASSERT_NE(type, nullptr);
+  EXPECT_DOUBLE_EQ(std::get<double>(type->value), 3.0);
+  EXPECT_EQ(type->where.column, 19);
+  const LoadResult missing = load("camera { cylinder angle 120 }");
+  EXPECT_FALSE(missing.ok());
+  EXPECT_NE(all_diagnostics(missing).find("expected a value for 'type' after 'cylinder'"), std::string::npos)
+      << all_diagnostics(missing);
+}
+
+TEST(Scene, ASecondCameraValueGoesToTheUnderscoreTwoParameter) {
+  // spherical `angle H, V`: V is the plugin's angle_2.
+  auto s = scene("camera { spherical angle 200, 80 }");
+  ASSERT_NE(find(s.camera.projection, "angle_2"), nullptr);
+  EXPECT_DOUBLE_EQ(std::get<double>(find(s.camera.projection, "angle")->value), 200.0);
+  EXPECT_DOUBLE_EQ(std::get<double>(find(s.camera.projection, "angle_2")->value), 80.0);
+  // A plugin without `angle_2` refuses the second value.
+  const LoadResult r = load("camera { cylinder 1 angle 200, 80 }");
+  EXPECT_FALSE(r.ok());
+  EXPECT_NE(all_diagnostics(r).find("too many values after 'angle'"), std::string::npos) << all_diagnostics(r);
+}
+
 TEST(Scene, DefaultCameraIsPerspective) {
   auto s = scene("sphere { 0, 1 }");
   EXPECT_EQ(s.camera.projection.keyword, "perspective");

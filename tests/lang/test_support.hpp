@@ -39,6 +39,8 @@ inline const PluginCatalog& catalog() {
                                           param("right", VM_PARAM_VECTOR, false), param("up", VM_PARAM_VECTOR, false),
                                           param("direction", VM_PARAM_VECTOR, false), param("angle", VM_PARAM_FLOAT, false),
                                           param("sky", VM_PARAM_VECTOR, false)});
+    add(VM_PLUGIN_CAMERA, "cylinder", {param("type", VM_PARAM_INT, true, true), param("angle", VM_PARAM_FLOAT, false)});
+    add(VM_PLUGIN_CAMERA, "spherical", {param("angle", VM_PARAM_FLOAT, false), param("angle_2", VM_PARAM_FLOAT, false)});
     add(VM_PLUGIN_LIGHT, "point", {param("location", VM_PARAM_VECTOR, true, true), param("color", VM_PARAM_COLOR, true),
                                    param("shadowless", VM_PARAM_BOOL, false)});
     return c;

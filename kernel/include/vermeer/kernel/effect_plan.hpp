@@ -10,7 +10,7 @@
 
 namespace vermeer {
 
-enum class Effect { Shadows, Reflection, Refraction, Antialiasing };
+enum class Effect { Shadows, Reflection, Refraction, Antialiasing, DepthOfField };
 
 struct EffectDecision {
   Effect effect;
