@@ -7,7 +7,9 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <set>
 #include <string>
 #include <vector>
@@ -47,15 +49,39 @@ int run_subcommands(int argc, char** argv, const PipelineContext& context) {
     command->add_option("--height", request.height, "image height in pixels")->check(CLI::PositiveNumber);
     // The scene language's guards against runaway scenes (lang::Limits).
     command->add_option("--max-include-depth", request.limits.include_depth, "#include files nested deeper than this are an error (default 64)")
-        ->check(CLI::PositiveNumber);
+        ->check(CLI::Validator(
+          [](std::string& value) -> std::string {
+            const long n = std::strtol(value.c_str(), nullptr, 10);
+            const long k = std::lround(std::sqrt(static_cast<double>(n)));
+            return n >= 1 && k * k == n ? "" : "--spp must be a square number (1, 4, 9, 16, ...), got " + value;
+          },
+          "SQUARE"));
     command->add_option("--max-macro-depth", request.limits.macro_depth, "macro calls nested deeper than this are an error (default 1000)")
-        ->check(CLI::PositiveNumber);
+        ->check(CLI::Validator(
+          [](std::string& value) -> std::string {
+            const long n = std::strtol(value.c_str(), nullptr, 10);
+            const long k = std::lround(std::sqrt(static_cast<double>(n)));
+            return n >= 1 && k * k == n ? "" : "--spp must be a square number (1, 4, 9, 16, ...), got " + value;
+          },
+          "SQUARE"));
     command->add_option("--max-loop-iterations", request.limits.loop_iterations,
                         "a #while or #for loop running more often than this is an error (default 10000000)")
-        ->check(CLI::PositiveNumber);
+        ->check(CLI::Validator(
+          [](std::string& value) -> std::string {
+            const long n = std::strtol(value.c_str(), nullptr, 10);
+            const long k = std::lround(std::sqrt(static_cast<double>(n)));
+            return n >= 1 && k * k == n ? "" : "--spp must be a square number (1, 4, 9, 16, ...), got " + value;
+          },
+          "SQUARE"));
     command->add_option("--max-nesting", request.limits.nesting_depth,
                         "braces, parentheses and directives nested deeper than this are an error (default 1000)")
-        ->check(CLI::PositiveNumber);
+        ->check(CLI::Validator(
+          [](std::string& value) -> std::string {
+            const long n = std::strtol(value.c_str(), nullptr, 10);
+            const long k = std::lround(std::sqrt(static_cast<double>(n)));
+            return n >= 1 && k * k == n ? "" : "--spp must be a square number (1, 4, 9, 16, ...), got " + value;
+          },
+          "SQUARE"));
     command->allow_extras();
   };
 
@@ -65,6 +91,16 @@ int run_subcommands(int argc, char** argv, const PipelineContext& context) {
   render->add_option("--threads", request.threads, "render threads (default: all cores)")->check(CLI::NonNegativeNumber);
   render->add_option("--stats", stats, "write the render statistics as JSON");
   render->add_flag("--quiet,-q", request.quiet, "no progress bar and no summary");
+  render->add_option("--spp", request.samples_per_pixel,
+                     "N samples per pixel on a sqrt(N) x sqrt(N) stratified jittered grid (N a square: 1, 4, 9, 16, ...) "
+                     "instead of POV-Ray's antialiasing; -J takes the cell centres")
+      ->check(CLI::Validator(
+          [](std::string& value) -> std::string {
+            const long n = std::strtol(value.c_str(), nullptr, 10);
+            const long k = std::lround(std::sqrt(static_cast<double>(n)));
+            return n >= 1 && k * k == n ? "" : "--spp must be a square number (1, 4, 9, 16, ...), got " + value;
+          },
+          "SQUARE"));
 
   CLI::App* check = app.add_subcommand("check", "parse, evaluate and build a scene without rendering (exit 0 when valid)");
   add_common(check);

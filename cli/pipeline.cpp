@@ -136,6 +136,8 @@ int run_pipeline(const RenderRequest& request, PipelineMode mode, const Pipeline
   options.antialias_threshold = request.antialias_threshold;
   options.antialias_depth = request.antialias_depth;
   options.antialias_jitter = request.antialias_jitter;
+  options.antialias_method = request.antialias_method;
+  options.samples_per_pixel = request.samples_per_pixel;
 
   std::unique_ptr<KernelScene> scene;
   const auto build_start = Clock::now();

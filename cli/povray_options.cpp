@@ -113,8 +113,9 @@ void apply_switch(const std::string& argument, RenderRequest& request) {
   if (starts_with(key, "WL")) return;  // warning level: ours are always shown
   if (starts_with(key, "AM")) {
     const std::string method = body.substr(2);
-    if (!method.empty() && method != "1")
-      request.warnings.push_back("antialiasing method " + method + " is not supported yet; using method 1");
+    if (method == "2") request.antialias_method = 2;
+    else if (method.empty() || method == "1") request.antialias_method = 1;
+    else request.warnings.push_back("antialiasing method " + method + " is not supported yet; using method 1");
     return;
   }
   if (starts_with(key, "AG")) { unsupported(request, "antialias gamma (+AG)"); return; }

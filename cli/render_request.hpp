@@ -24,6 +24,8 @@ struct RenderRequest {
   double antialias_threshold = 0.3;
   int antialias_depth = 3;
   double antialias_jitter = 1.0;  ///< POV-Ray's default: jitter on, amount 1 (+J / -J)
+  int antialias_method = 1;       ///< +AM1 / +AM2
+  int samples_per_pixel = 0;      ///< --spp N (a square); 0: POV-Ray's sampling
   int threads = 0;  ///< 0: all cores
   std::vector<std::filesystem::path> library_paths;
   std::vector<std::filesystem::path> plugin_paths;

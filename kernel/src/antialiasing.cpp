@@ -29,6 +29,10 @@ double distance(const TraceResult& a, const TraceResult& b) {
 
 }  // namespace
 
+double antialias_distance(const TraceResult& a, const TraceResult& b, double assumed_gamma) {
+  return distance(encode(a, assumed_gamma), encode(b, assumed_gamma));
+}
+
 AntialiasDecision::AntialiasDecision(const std::vector<TraceResult>& centres, int width, int height,
                                      double threshold, double assumed_gamma)
     : width_(width), flags_(centres.size(), 0) {

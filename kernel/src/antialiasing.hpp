@@ -11,6 +11,11 @@
 
 namespace vermeer {
 
+/// POV-Ray's colour distance for antialiasing: the sum of the absolute
+/// differences of red, green, blue and transmit after the antialiasing
+/// gamma.
+double antialias_distance(const TraceResult& a, const TraceResult& b, double assumed_gamma);
+
 class AntialiasDecision {
  public:
   AntialiasDecision(const std::vector<TraceResult>& centres, int width, int height, double threshold,

@@ -7,7 +7,8 @@
 //  - Refraction: some pigment has filter or transmit above zero; the
 //    transmitted ray refracts by the interiors' ior ratio, or continues
 //    straight on where that is 1 ("Filter and Transmit", "Interior").
-//  - Antialiasing: the options ask for it (+A).
+//  - Antialiasing: the options ask for it (+A, with method +AM1 or +AM2),
+//    or for more than one stratified sample per pixel (--spp).
 //  - Depth of field: the camera has a non-zero aperture and blur samples
 //    ("Focal Blur"); otherwise no lens sample is drawn.
 #include "effect_planner.hpp"
@@ -92,14 +93,21 @@ EffectDecision depth_of_field(const description::Scene& scene, const BuiltScene&
 
 }  // namespace
 
-EffectPlan plan_effects(const description::Scene& scene, const BuiltScene& built, bool antialias) {
+EffectPlan plan_effects(const description::Scene& scene, const BuiltScene& built, const RenderOptions& options) {
   EffectPlan plan;
   plan.decisions.push_back(shadows(scene, built));
   plan.decisions.push_back(reflection(scene));
   plan.decisions.push_back(refraction(scene));
   EffectDecision aa{Effect::Antialiasing};
-  aa.enabled = antialias;
-  aa.reason = antialias ? "antialiasing requested (+A)" : "antialiasing not requested";
+  if (options.samples_per_pixel > 0) {
+    aa.enabled = options.samples_per_pixel > 1;
+    aa.reason = std::to_string(options.samples_per_pixel) + " stratified sample(s) per pixel (--spp)";
+  } else {
+    aa.enabled = options.antialias;
+    aa.reason = !options.antialias              ? "antialiasing not requested"
+                : options.antialias_method == 2 ? "antialiasing requested (+A, adaptive recursive +AM2)"
+                                                : "antialiasing requested (+A)";
+  }
   plan.decisions.push_back(aa);
   plan.decisions.push_back(depth_of_field(scene, built));
   return plan;

@@ -10,16 +10,22 @@
 // by at least the threshold - the sum of the absolute differences of red,
 // green, blue and transmit after the antialiasing gamma 2.5 - gets
 // depth x depth more rays on a jittered grid, averaged with the centre.
+// With +AM2 (method 2) every pixel corner is traced and a pixel subdivided
+// where its corners differ (adaptive_subdivision.hpp). With --spp N every
+// pixel takes N samples on a jittered sqrt(N) x sqrt(N) grid
+// (pixel_sampling.hpp).
 //
 // With focal blur each of those samples is itself POV-Ray's adaptive
 // average of lens samples (TraceRayWithFocalBlur): each lens ray jittered
 // within a pixel around the sample's position, its lens point from the
 // stratified sequence of lens_sampler.hpp, until the confidence test says
 // the mean is good enough.
+#include "adaptive_subdivision.hpp"
 #include "antialiasing.hpp"
 #include "effect_planner.hpp"
 #include "embree_scene.hpp"
 #include "lens_sampler.hpp"
+#include "pixel_sampling.hpp"
 #include "sampler.hpp"
 #include "scene_builder.hpp"
 #include "whitted_integrator.hpp"
@@ -51,7 +57,7 @@ class RenderedScene final : public KernelScene {
     const auto start = std::chrono::steady_clock::now();
     built_ = build_kernel_scene(scene, plugins);
     accel_ = std::make_unique<EmbreeScene>(built_, built_.camera.position);
-    plan_ = plan_effects(scene, built_, options.antialias);
+    plan_ = plan_effects(scene, built_, options);
     integrator_ = make_whitted_integrator(built_, *accel_, plan_);
     if (plan_.enabled(Effect::DepthOfField)) focal_blur_.emplace(built_.camera.camera->lens_sampling());
     stats_.objects = built_.objects.size();
@@ -129,14 +135,15 @@ class RenderedScene final : public KernelScene {
   }
 
   /// Adds a sample to the film unless it is not finite (counted, dropped).
-  static void deposit(Film& film, int x, int y, const TraceResult& r, RayCounters& counters) {
+  static bool deposit(Film& film, int x, int y, const TraceResult& r, RayCounters& counters) {
     if (!std::isfinite(r.color.x) || !std::isfinite(r.color.y) || !std::isfinite(r.color.z) ||
         !std::isfinite(r.transmit)) {
       ++counters.non_finite;
-      return;
+      return false;
     }
     film.add_sample(x, y, r.color, std::clamp(1.0 - r.transmit, 0.0, 1.0));
     ++counters.samples;
+    return true;
   }
 
   BuiltScene built_;
@@ -154,15 +161,18 @@ Film RenderedScene::render(const RenderOptions& options, RenderStatistics& stats
   const int tile = std::max(options.tile_size, 1);
   const int tiles_x = (width + tile - 1) / tile, tiles_y = (height + tile - 1) / tile;
   const int tile_count = tiles_x * tiles_y;
-  const bool antialias = plan_.enabled(Effect::Antialiasing);
+  const bool antialias = plan_.enabled(Effect::Antialiasing) && options.samples_per_pixel == 0;
+  if (options.samples_per_pixel > 0) stratified_grid_side(options.samples_per_pixel);  // refuses a non-square count
   const int passes = antialias ? 2 : 1;
   const Sampler sampler(options.seed);
 
   tbb::enumerable_thread_specific<RayCounters> counters;
   std::atomic<int> tiles_done{0};
   std::atomic<bool> cancelled{false};
-  // Centre samples, kept for the antialiasing decision of the second pass.
-  std::vector<TraceResult> centres(antialias ? static_cast<size_t>(width) * static_cast<size_t>(height) : 0);
+  // Centre samples, kept for the antialiasing decision of method 1's second pass.
+  std::vector<TraceResult> centres(antialias && options.antialias_method != 2 && options.samples_per_pixel == 0
+                                       ? static_cast<size_t>(width) * static_cast<size_t>(height)
+                                       : 0);
 
   auto for_each_tile = [&](auto&& body) {
     tbb::parallel_for(tbb::blocked_range<int>(0, tile_count), [&](const tbb::blocked_range<int>& range) {
@@ -182,7 +192,58 @@ Film RenderedScene::render(const RenderOptions& options, RenderStatistics& stats
     });
   };
 
-  auto run = [&] {
+  const double jitter = std::clamp(options.antialias_jitter, 0.0, 1.0);
+  const int depth = std::clamp(options.antialias_depth, 1, 9);
+
+  // --spp: every pixel a k x k grid of jittered strata, no adaptive test.
+  auto run_stratified = [&] {
+    const int k = stratified_grid_side(options.samples_per_pixel);
+    for_each_tile([&](int x, int y, RayCounters& local) {
+      for (int j = 0; j < k; ++j)
+        for (int i = 0; i < k; ++i) {
+          const auto index = static_cast<uint32_t>(j * k + i);
+          const Vec2 o = stratified_offset(sampler, x, y, index, i, j, k, jitter);
+          deposit(film, x, y, sample(sampler, x, y, index, x + o.x, y + o.y, width, height, local), local);
+        }
+    });
+  };
+
+  // +AM2: the corners of every pixel, then each pixel subdivided.
+  auto run_recursive = [&] {
+    const size_t corners_x = static_cast<size_t>(width) + 1;
+    std::vector<TraceResult> corners(corners_x * (static_cast<size_t>(height) + 1));
+    auto corner = [&](int cx, int cy) -> TraceResult& {
+      return corners[static_cast<size_t>(cy) * corners_x + static_cast<size_t>(cx)];
+    };
+    // Pixel (x, y) traces its upper-left corner, the last column and row
+    // the corners beyond them too. Corners are not jittered (POV-Ray's
+    // AdaptiveSupersamplingM2); they are counted once each as samples.
+    for_each_tile([&](int x, int y, RayCounters& local) {
+      for (int dy = 0; dy <= (y + 1 == height ? 1 : 0); ++dy)
+        for (int dx = 0; dx <= (x + 1 == width ? 1 : 0); ++dx) {
+          corner(x + dx, y + dy) = sample(sampler, x + dx, y + dy, 0, x + dx, y + dy, width, height, local);
+          ++local.samples;
+        }
+    });
+    if (cancelled.load()) return;
+    const double jitter_scale = jitter / ((1 << depth) + 1);
+    for_each_tile([&](int x, int y, RayCounters& local) {
+      auto trace = [&](double fx, double fy, uint32_t index) {
+        const Vec2 u = sampler.get_2d(static_cast<uint32_t>(x), static_cast<uint32_t>(y), index, 0);
+        ++local.samples;
+        return sample(sampler, x, y, index, fx + (u.x - 0.5) * jitter_scale, fy + (u.y - 0.5) * jitter_scale, width,
+                      height, local);
+      };
+      PixelSubdivision<decltype(trace)> pixel(depth, options.antialias_threshold, built_.globals.assumed_gamma, trace);
+      const TraceResult r = pixel.run(x, y, corner(x, y), corner(x + 1, y), corner(x, y + 1), corner(x + 1, y + 1));
+      // The pixel's value is the subdivision's weighted mean: one film sample.
+      if (deposit(film, x, y, r, local)) --local.samples;
+    });
+  };
+
+  // POV-Ray's default: the pixel centre, and with +A (method 1) a
+  // depth x depth grid where neighbours differ.
+  auto run_centres = [&] {
     for_each_tile([&](int x, int y, RayCounters& local) {
       const TraceResult r = sample(sampler, x, y, 0, x + 0.5, y + 0.5, width, height, local);
       deposit(film, x, y, r, local);
@@ -191,22 +252,23 @@ Film RenderedScene::render(const RenderOptions& options, RenderStatistics& stats
     if (!antialias || cancelled.load()) return;
     const AntialiasDecision decide(centres, width, height, options.antialias_threshold,
                                    built_.globals.assumed_gamma);
-    const int depth = std::clamp(options.antialias_depth, 1, 9);
-    const double jitter = std::clamp(options.antialias_jitter, 0.0, 1.0);
     for_each_tile([&](int x, int y, RayCounters& local) {
       if (!decide.supersample(x, y)) return;
-      const double step = 1.0 / depth;
       for (int j = 0; j < depth; ++j)
         for (int i = 0; i < depth; ++i) {
           // Grid cell centres, jittered within the cell (POV-Ray's
           // default jitter 1.0), from the deterministic sampler.
-          const uint32_t index = static_cast<uint32_t>(j * depth + i + 1);
-          const Vec2 u = sampler.get_2d(static_cast<uint32_t>(x), static_cast<uint32_t>(y), index, 0);
-          const double fx = x + (i + 0.5 + jitter * (u.x - 0.5)) * step;
-          const double fy = y + (j + 0.5 + jitter * (u.y - 0.5)) * step;
-          deposit(film, x, y, sample(sampler, x, y, index, fx, fy, width, height, local), local);
+          const auto index = static_cast<uint32_t>(j * depth + i + 1);
+          const Vec2 o = stratified_offset(sampler, x, y, index, i, j, depth, jitter);
+          deposit(film, x, y, sample(sampler, x, y, index, x + o.x, y + o.y, width, height, local), local);
         }
     });
+  };
+
+  auto run = [&] {
+    if (options.samples_per_pixel > 0) run_stratified();
+    else if (antialias && options.antialias_method == 2) run_recursive();
+    else run_centres();
   };
 
   if (options.threads > 0) {

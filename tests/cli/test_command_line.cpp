@@ -112,6 +112,19 @@ TEST_F(CommandLine, RenderSubcommandWithStatsJson) {
   EXPECT_TRUE(stats["seconds"].contains("render"));
 }
 
+TEST_F(CommandLine, SamplesPerPixelTakesASquareCount) {
+  write("s.pov", kValidScene);
+  const auto r = vermeer({"render", "s.pov", "-o", "x.png", "--width", "16", "--height", "12", "--spp", "4",
+                          "--stats", "stats.json", "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto stats = nlohmann::json::parse(read(dir_ / "stats.json"));
+  EXPECT_EQ(stats["rays"]["camera"], 4 * 16 * 12);
+  const auto bad = vermeer({"render", "s.pov", "-o", "y.png", "--spp", "5"});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("--spp must be a square number"), std::string::npos) << bad.err;
+  EXPECT_FALSE(fs::exists(dir_ / "y.png"));
+}
+
 TEST_F(CommandLine, CheckValidatesWithoutRendering) {
   write("s.pov", kValidScene);
   const auto r = vermeer({"check", "s.pov"});

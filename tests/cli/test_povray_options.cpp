@@ -28,6 +28,16 @@ TEST(PovrayOptions, SizeInputOutput) {
   EXPECT_TRUE(r.warnings.empty());
 }
 
+TEST(PovrayOptions, AntialiasingMethodOneOrTwo) {
+  EXPECT_EQ(parse({"+A0.1", "+AM2", "s.pov"}).antialias_method, 2);
+  EXPECT_EQ(parse({"+A0.1", "+AM1", "s.pov"}).antialias_method, 1);
+  EXPECT_EQ(parse({"Sampling_Method=2", "s.pov"}).antialias_method, 2);
+  EXPECT_TRUE(parse({"+AM2", "s.pov"}).warnings.empty());
+  const auto r = parse({"+AM3", "s.pov"});
+  EXPECT_EQ(r.antialias_method, 1);
+  EXPECT_FALSE(r.warnings.empty()) << "an unknown method is warned about";
+}
+
 TEST(PovrayOptions, SwitchesAreCaseInsensitiveAndMinusSetsNumbersToo) {
   const auto r = parse({"-w100", "+h50", "scene.pov"});
   EXPECT_EQ(r.width, 100);

@@ -25,6 +25,12 @@ struct RenderOptions {
   /// POV-Ray +J: how far (in cells, 0..1) supersamples are jittered from
   /// their grid cell's centre; 0 is POV-Ray's -J.
   double antialias_jitter = 1.0;
+  /// POV-Ray +AM: 1 supersamples where neighbouring centres differ, 2 is
+  /// adaptive recursive subdivision from the pixel corners.
+  int antialias_method = 1;
+  /// --spp N: every pixel N samples on a sqrt(N) x sqrt(N) jittered grid
+  /// (N a square), instead of POV-Ray's sampling; 0: POV-Ray's sampling.
+  int samples_per_pixel = 0;
   uint64_t seed = 0;
   /// Called now and then from render threads with the finished fraction.
   std::function<void(double)> progress;
