@@ -90,6 +90,16 @@ int run_subcommands(int argc, char** argv, const PipelineContext& context) {
   render->add_option("-o,--output", output, "output image (PNG, EXR, TIFF, JPEG by extension)");
   render->add_option("--threads", request.threads, "render threads (default: all cores)")->check(CLI::NonNegativeNumber);
   render->add_option("--stats", stats, "write the render statistics as JSON");
+  std::string variance;
+  render->add_option("--variance", variance, "write each pixel's variance of the mean as an image (EXR keeps it linear)");
+  render->add_option("--target-error", request.target_error,
+                     "render progressively until the estimated RMSE is at most this, sampling where the variance is")
+      ->check(CLI::PositiveNumber);
+  render->add_option("--time-budget", request.time_budget, "with --target-error: no new round after this many seconds")
+      ->check(CLI::PositiveNumber);
+  render->add_option("--max-spp", request.max_samples_per_pixel,
+                     "with --target-error: the most samples a pixel takes (default 1024)")
+      ->check(CLI::PositiveNumber);
   render->add_flag("--quiet,-q", request.quiet, "no progress bar and no summary");
   render->add_option("--spp", request.samples_per_pixel,
                      "N samples per pixel on a sqrt(N) x sqrt(N) stratified jittered grid (N a square: 1, 4, 9, 16, ...) "
@@ -171,6 +181,7 @@ int run_subcommands(int argc, char** argv, const PipelineContext& context) {
   if (command->count("--height")) request.height = height;
   if (!output.empty()) request.output = output;
   if (!stats.empty()) request.stats_json = stats;
+  if (!variance.empty()) request.variance_image = variance;
   const PipelineMode mode = render->parsed() ? PipelineMode::Render : plan->parsed() ? PipelineMode::Plan : PipelineMode::Check;
   return run_pipeline(request, mode, context);
 }

@@ -138,6 +138,9 @@ int run_pipeline(const RenderRequest& request, PipelineMode mode, const Pipeline
   options.antialias_jitter = request.antialias_jitter;
   options.antialias_method = request.antialias_method;
   options.samples_per_pixel = request.samples_per_pixel;
+  options.target_error = request.target_error;
+  options.time_budget = request.time_budget;
+  options.max_samples_per_pixel = request.max_samples_per_pixel;
 
   std::unique_ptr<KernelScene> scene;
   const auto build_start = Clock::now();
@@ -199,6 +202,20 @@ int run_pipeline(const RenderRequest& request, PipelineMode mode, const Pipeline
       return kExitSceneError;
     }
     stats.write_seconds = seconds_since(write_start);
+  }
+  if (request.variance_image) {
+    // Each pixel's variance of the mean per channel, written as it is.
+    Film variance(film.width(), film.height());
+    for (int y = 0; y < film.height(); ++y)
+      for (int x = 0; x < film.width(); ++x) variance.add_sample(x, y, film.variance_of_mean(x, y));
+    OutputOptions linear;
+    linear.gamma_correction = false;
+    try {
+      write_image(variance, *request.variance_image, linear);
+    } catch (const KernelError& e) {
+      std::fputs(format_error(e.what(), e.where()).c_str(), stderr);
+      return kExitSceneError;
+    }
   }
 
   if (!request.quiet) std::fputs(to_text(stats).c_str(), stderr);

@@ -35,6 +35,10 @@ struct RenderRequest {
   double file_gamma = 0.0;  ///< <= 0: sRGB
   bool quiet = false;
   std::optional<std::filesystem::path> stats_json;
+  double target_error = 0;   ///< --target-error E; 0: off
+  double time_budget = 0;    ///< --time-budget S; 0: none
+  int max_samples_per_pixel = 1024;  ///< --max-spp, for --target-error
+  std::optional<std::filesystem::path> variance_image;  ///< --variance FILE
   /// --max-include-depth, --max-macro-depth, --max-loop-iterations, --max-nesting.
   lang::Limits limits;
   /// Switches and ini settings that were understood but are not supported

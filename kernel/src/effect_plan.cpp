@@ -8,7 +8,8 @@
 //    transmitted ray refracts by the interiors' ior ratio, or continues
 //    straight on where that is 1 ("Filter and Transmit", "Interior").
 //  - Antialiasing: the options ask for it (+A, with method +AM1 or +AM2),
-//    or for more than one stratified sample per pixel (--spp).
+//    or for more than one stratified sample per pixel (--spp), or for
+//    progressive sampling to a target error (--target-error).
 //  - Depth of field: the camera has a non-zero aperture and blur samples
 //    ("Focal Blur"); otherwise no lens sample is drawn.
 #include "effect_planner.hpp"
@@ -99,7 +100,11 @@ EffectPlan plan_effects(const description::Scene& scene, const BuiltScene& built
   plan.decisions.push_back(reflection(scene));
   plan.decisions.push_back(refraction(scene));
   EffectDecision aa{Effect::Antialiasing};
-  if (options.samples_per_pixel > 0) {
+  if (options.target_error > 0) {
+    aa.enabled = true;
+    aa.reason = "progressive stratified sampling to an estimated RMSE of " + std::to_string(options.target_error) +
+                " (--target-error)";
+  } else if (options.samples_per_pixel > 0) {
     aa.enabled = options.samples_per_pixel > 1;
     aa.reason = std::to_string(options.samples_per_pixel) + " stratified sample(s) per pixel (--spp)";
   } else {

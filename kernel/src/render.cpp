@@ -13,7 +13,11 @@
 // With +AM2 (method 2) every pixel corner is traced and a pixel subdivided
 // where its corners differ (adaptive_subdivision.hpp). With --spp N every
 // pixel takes N samples on a jittered sqrt(N) x sqrt(N) grid
-// (pixel_sampling.hpp).
+// (pixel_sampling.hpp). With --target-error E rounds of 2 x 2 strata go
+// on where each pixel's variance of the mean is highest until the
+// estimated RMSE is at most E (Mitchell, "Generating antialiased images at
+// low sampling densities", SIGGRAPH 1987, for the idea of refining where
+// the samples disagree).
 //
 // With focal blur each of those samples is itself POV-Ray's adaptive
 // average of lens samples (TraceRayWithFocalBlur): each lens ray jittered
@@ -42,6 +46,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <algorithm>
 #include <optional>
 
 namespace vermeer {
@@ -161,7 +166,9 @@ Film RenderedScene::render(const RenderOptions& options, RenderStatistics& stats
   const int tile = std::max(options.tile_size, 1);
   const int tiles_x = (width + tile - 1) / tile, tiles_y = (height + tile - 1) / tile;
   const int tile_count = tiles_x * tiles_y;
-  const bool antialias = plan_.enabled(Effect::Antialiasing) && options.samples_per_pixel == 0;
+  // POV-Ray's antialiasing, unless --spp or --target-error replaces it.
+  const bool antialias =
+      plan_.enabled(Effect::Antialiasing) && options.samples_per_pixel == 0 && options.target_error <= 0;
   if (options.samples_per_pixel > 0) stratified_grid_side(options.samples_per_pixel);  // refuses a non-square count
   const int passes = antialias ? 2 : 1;
   const Sampler sampler(options.seed);
@@ -170,7 +177,7 @@ Film RenderedScene::render(const RenderOptions& options, RenderStatistics& stats
   std::atomic<int> tiles_done{0};
   std::atomic<bool> cancelled{false};
   // Centre samples, kept for the antialiasing decision of method 1's second pass.
-  std::vector<TraceResult> centres(antialias && options.antialias_method != 2 && options.samples_per_pixel == 0
+  std::vector<TraceResult> centres(antialias && options.antialias_method != 2
                                        ? static_cast<size_t>(width) * static_cast<size_t>(height)
                                        : 0);
 
@@ -265,8 +272,56 @@ Film RenderedScene::render(const RenderOptions& options, RenderStatistics& stats
     });
   };
 
+  // --target-error: rounds of 2 x 2 strata until the estimate is good enough.
+  auto run_progressive = [&] {
+    const double target_variance = options.target_error * options.target_error;
+    const auto max_samples = static_cast<uint32_t>(std::max(options.max_samples_per_pixel, 4));
+    std::vector<uint32_t> wanted(static_cast<size_t>(width) * static_cast<size_t>(height), 4);
+    auto pixel_variance = [&](int x, int y) {
+      const Rgb v = film.variance_of_mean(x, y);
+      return (v.x + v.y + v.z) / 3.0;
+    };
+    while (true) {
+      // Take each pixel up to its wanted count, four strata at a time.
+      for_each_tile([&](int x, int y, RayCounters& local) {
+        const size_t p = static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x);
+        for (uint32_t n = film.sample_count(x, y); n < wanted[p]; n += 4)
+          for (int j = 0; j < 2; ++j)
+            for (int i = 0; i < 2; ++i) {
+              const uint32_t index = n + static_cast<uint32_t>(j * 2 + i);
+              const Vec2 o = stratified_offset(sampler, x, y, index, i, j, 2, jitter);
+              deposit(film, x, y, sample(sampler, x, y, index, x + o.x, y + o.y, width, height, local), local);
+            }
+      });
+      if (cancelled.load()) return;
+      double sum = 0;
+      for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x) sum += pixel_variance(x, y);
+      const double mean_variance = sum / (static_cast<double>(width) * height);
+      if (options.progress) options.progress(std::min(1.0, target_variance / std::max(mean_variance, 1e-300)));
+      if (mean_variance <= target_variance) return;
+      if (options.time_budget > 0 && seconds_since(start) >= options.time_budget) return;
+      // The variance of a mean falls as 1/n: a pixel above the target
+      // wants n v / E^2 samples, at most twice what it has per round.
+      bool more = false;
+      for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x) {
+          const size_t p = static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x);
+          const double v = pixel_variance(x, y);
+          const uint32_t n = film.sample_count(x, y);
+          if (v <= target_variance || n >= max_samples) continue;
+          const double need = std::ceil(n * v / target_variance);
+          const auto next = static_cast<uint32_t>(std::min({need, 2.0 * n, static_cast<double>(max_samples)}));
+          wanted[p] = std::max(n + 4, (next + 3) / 4 * 4);
+          more = true;
+        }
+      if (!more) return;
+    }
+  };
+
   auto run = [&] {
-    if (options.samples_per_pixel > 0) run_stratified();
+    if (options.target_error > 0) run_progressive();
+    else if (options.samples_per_pixel > 0) run_stratified();
     else if (antialias && options.antialias_method == 2) run_recursive();
     else run_centres();
   };

@@ -125,6 +125,17 @@ TEST_F(CommandLine, SamplesPerPixelTakesASquareCount) {
   EXPECT_FALSE(fs::exists(dir_ / "y.png"));
 }
 
+TEST_F(CommandLine, TargetErrorRendersProgressivelyAndWritesAVarianceImage) {
+  write("s.pov", kValidScene);
+  const auto r = vermeer({"render", "s.pov", "-o", "x.png", "--width", "16", "--height", "12", "--target-error",
+                          "0.01", "--variance", "v.exr", "--stats", "stats.json", "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(dir_ / "v.exr"));
+  const auto stats = nlohmann::json::parse(read(dir_ / "stats.json"));
+  EXPECT_LE(stats["estimated_error"]["rmse"].get<double>(), 0.01);
+  EXPECT_GE(stats["rays"]["camera"].get<int>(), 4 * 16 * 12) << "at least the first round of 2 x 2 strata";
+}
+
 TEST_F(CommandLine, CheckValidatesWithoutRendering) {
   write("s.pov", kValidScene);
   const auto r = vermeer({"check", "s.pov"});

@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <set>
 
 namespace vermeer {
@@ -155,6 +156,85 @@ TEST(RecursiveAntialiasing, EdgesAreSubdividedAndTheImageIsDeterministic) {
   EXPECT_EQ(a.stats.rays.camera, b.stats.rays.camera);
   for (int y = 0; y < 30; ++y)
     for (int x = 0; x < 40; ++x) ASSERT_EQ(a.film.mean(x, y), b.film.mean(x, y)) << x << "," << y;
+}
+
+}  // namespace
+}  // namespace vermeer
+
+namespace vermeer {
+namespace {
+
+double estimated_rmse(const Film& f) {
+  double sum = 0;
+  for (int y = 0; y < f.height(); ++y)
+    for (int x = 0; x < f.width(); ++x) {
+      const Rgb v = f.variance_of_mean(x, y);
+      sum += (v.x + v.y + v.z) / 3.0;
+    }
+  return std::sqrt(sum / (f.width() * f.height()));
+}
+
+double true_rmse(const Film& f, const Film& reference) {
+  double sum = 0;
+  for (int y = 0; y < f.height(); ++y)
+    for (int x = 0; x < f.width(); ++x) {
+      const Rgb d = f.mean(x, y) - reference.mean(x, y);
+      sum += glm::dot(d, d) / 3.0;
+    }
+  return std::sqrt(sum / (f.width() * f.height()));
+}
+
+RenderOptions progressive(double target, int threads = 0, int tile = 16) {
+  RenderOptions o;
+  o.target_error = target;
+  o.threads = threads;
+  o.tile_size = tile;
+  return o;
+}
+
+TEST(ProgressiveSampling, StopsWhenTheEstimatedErrorReachesTheTarget) {
+  const Rendered r = render(scene(), progressive(0.004));
+  EXPECT_TRUE(r.antialias_planned);
+  EXPECT_LE(estimated_rmse(r.film), 0.004);
+  // Samples went where the variance is: flat background pixels keep the
+  // first four, the spheres' edges took more.
+  uint32_t least = ~0u, most = 0;
+  for (int y = 0; y < 30; ++y)
+    for (int x = 0; x < 40; ++x) {
+      least = std::min(least, r.film.sample_count(x, y));
+      most = std::max(most, r.film.sample_count(x, y));
+    }
+  EXPECT_EQ(least, 4u);
+  EXPECT_GT(most, 16u);
+  EXPECT_LT(r.stats.rays.camera, 40u * 30u * 16u) << "fewer samples than a uniform 16 per pixel";
+}
+
+TEST(ProgressiveSampling, SameImageWhateverTheThreadCount) {
+  const Rendered a = render(scene(), progressive(0.005, 1, 16)), b = render(scene(), progressive(0.005, 2, 5));
+  EXPECT_EQ(a.stats.rays.camera, b.stats.rays.camera);
+  for (int y = 0; y < 30; ++y)
+    for (int x = 0; x < 40; ++x) ASSERT_EQ(a.film.mean(x, y), b.film.mean(x, y)) << x << "," << y;
+}
+
+TEST(ErrorEstimate, FallsWithSamplesAndTracksTheTrueError) {
+  const Film reference = render(scene(), spp(1024)).film;
+  double previous = 1e9;
+  for (int n : {4, 16, 64}) {
+    const Film f = render(scene(), spp(n)).film;
+    const double truth = true_rmse(f, reference), estimate = estimated_rmse(f);
+    SCOPED_TRACE(n);
+    std::printf("[error] spp %d: true RMSE %.6f, estimated %.6f\n", n, truth, estimate);
+    // Independent samples: error ~ N^-1/2, a factor 2 per 4x samples;
+    // strata do better on this smooth-but-for-edges image (measured: 3.2x
+    // from 4 to 16, 3.0x from 16 to 64).
+    EXPECT_LT(truth, previous / 2.5);
+    previous = truth;
+    // The estimate treats the samples as independent, so over stratified
+    // samples it errs high, more so as strata shrink (measured 1.9x, 2.7x,
+    // 4.0x): an upper bound within a factor 5.
+    EXPECT_GE(estimate, truth);
+    EXPECT_LT(estimate, truth * 5);
+  }
 }
 
 }  // namespace

@@ -31,6 +31,16 @@ struct RenderOptions {
   /// --spp N: every pixel N samples on a sqrt(N) x sqrt(N) jittered grid
   /// (N a square), instead of POV-Ray's sampling; 0: POV-Ray's sampling.
   int samples_per_pixel = 0;
+  /// --target-error E: progressive rendering in stratified rounds (2 x 2
+  /// jittered per round) until the film's own estimated RMSE - the root
+  /// mean over pixels of the variance of each pixel's mean - is at most E,
+  /// each round giving more samples to the pixels whose variance is
+  /// highest; 0: off.
+  double target_error = 0;
+  /// --time-budget S: no new progressive round after S seconds (0: none).
+  double time_budget = 0;
+  /// The most samples a pixel takes in progressive rendering.
+  int max_samples_per_pixel = 1024;
   uint64_t seed = 0;
   /// Called now and then from render threads with the finished fraction.
   std::function<void(double)> progress;
