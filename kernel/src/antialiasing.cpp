@@ -33,23 +33,4 @@ double antialias_distance(const TraceResult& a, const TraceResult& b, double ass
   return distance(encode(a, assumed_gamma), encode(b, assumed_gamma));
 }
 
-AntialiasDecision::AntialiasDecision(const std::vector<TraceResult>& centres, int width, int height,
-                                     double threshold, double assumed_gamma)
-    : width_(width), flags_(centres.size(), 0) {
-  std::vector<TraceResult> encoded(centres.size());
-  for (size_t i = 0; i < centres.size(); ++i) encoded[i] = encode(centres[i], assumed_gamma);
-  auto at = [&](int x, int y) -> const TraceResult& {
-    return encoded[static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x)];
-  };
-  for (int y = 0; y < height; ++y)
-    for (int x = 0; x < width; ++x) {
-      const TraceResult& c = at(x, y);
-      const bool differs = (x > 0 && distance(c, at(x - 1, y)) >= threshold) ||
-                           (y > 0 && distance(c, at(x, y - 1)) >= threshold) ||
-                           (x + 1 < width && distance(c, at(x + 1, y)) >= threshold) ||
-                           (y + 1 < height && distance(c, at(x, y + 1)) >= threshold);
-      flags_[static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x)] = differs ? 1 : 0;
-    }
-}
-
 }  // namespace vermeer

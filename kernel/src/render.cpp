@@ -6,10 +6,11 @@
 //
 // Sampling follows POV-Ray 3.7: without antialiasing one ray through each
 // pixel centre. With +A (POV-Ray's sampling method 1, documentation
-// "Anti-Aliasing Options") a pixel whose colour differs from a neighbour's
-// by at least the threshold - the sum of the absolute differences of red,
-// green, blue and transmit after the antialiasing gamma 2.5 - gets
-// depth x depth more rays on a jittered grid, averaged with the centre.
+// "Anti-Aliasing Options") a pixel whose colour differs from its left or
+// upper neighbour's by at least the threshold - the sum of the absolute
+// differences of red, green, blue and transmit after the antialiasing
+// gamma 2.5 - gets depth x depth more rays on a jittered grid, averaged
+// with the centre, in POV-Ray's order (run_method1).
 // With +AM2 (method 2) every pixel corner is traced and a pixel subdivided
 // where its corners differ (adaptive_subdivision.hpp). With --spp N every
 // pixel takes N samples on a jittered sqrt(N) x sqrt(N) grid
@@ -170,17 +171,12 @@ Film RenderedScene::render(const RenderOptions& options, RenderStatistics& stats
   const bool antialias =
       plan_.enabled(Effect::Antialiasing) && options.samples_per_pixel == 0 && options.target_error <= 0;
   if (options.samples_per_pixel > 0) stratified_grid_side(options.samples_per_pixel);  // refuses a non-square count
-  const int passes = antialias ? 2 : 1;
+  const int passes = antialias && options.antialias_method == 2 ? 2 : 1;  // tile passes, for progress
   const Sampler sampler(options.seed);
 
   tbb::enumerable_thread_specific<RayCounters> counters;
   std::atomic<int> tiles_done{0};
   std::atomic<bool> cancelled{false};
-  // Centre samples, kept for the antialiasing decision of method 1's second pass.
-  std::vector<TraceResult> centres(antialias && options.antialias_method != 2
-                                       ? static_cast<size_t>(width) * static_cast<size_t>(height)
-                                       : 0);
-
   auto for_each_tile = [&](auto&& body) {
     tbb::parallel_for(tbb::blocked_range<int>(0, tile_count), [&](const tbb::blocked_range<int>& range) {
       RayCounters& local = counters.local();
@@ -248,27 +244,76 @@ Film RenderedScene::render(const RenderOptions& options, RenderStatistics& stats
     });
   };
 
-  // POV-Ray's default: the pixel centre, and with +A (method 1) a
-  // depth x depth grid where neighbours differ.
+  // POV-Ray's default: one ray through each pixel centre.
   auto run_centres = [&] {
     for_each_tile([&](int x, int y, RayCounters& local) {
-      const TraceResult r = sample(sampler, x, y, 0, x + 0.5, y + 0.5, width, height, local);
-      deposit(film, x, y, r, local);
-      if (antialias) centres[static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x)] = r;
+      deposit(film, x, y, sample(sampler, x, y, 0, x + 0.5, y + 0.5, width, height, local), local);
     });
-    if (!antialias || cancelled.load()) return;
-    const AntialiasDecision decide(centres, width, height, options.antialias_threshold,
-                                   built_.globals.assumed_gamma);
-    for_each_tile([&](int x, int y, RayCounters& local) {
-      if (!decide.supersample(x, y)) return;
-      for (int j = 0; j < depth; ++j)
-        for (int i = 0; i < depth; ++i) {
-          // Grid cell centres, jittered within the cell (POV-Ray's
-          // default jitter 1.0), from the deterministic sampler.
-          const auto index = static_cast<uint32_t>(j * depth + i + 1);
-          const Vec2 o = stratified_offset(sampler, x, y, index, i, j, depth, jitter);
-          deposit(film, x, y, sample(sampler, x, y, index, x + o.x, y + o.y, width, height, local), local);
+  };
+
+  // +A, method 1, as POV-Ray's NonAdaptiveSupersamplingM1 does it: in
+  // blocks of 32 x 32 pixels (its default Render_Block_Size), each in scan
+  // order. A pixel is compared with its left and upper neighbours as they
+  // are by then - already supersampled, perhaps; a neighbour that differs
+  // and is not supersampled yet is supersampled too, and so is the pixel.
+  // The row above a block and the column left of it are traced again as
+  // centres and never supersampled from this block, so every block is
+  // independent of the others and of the order they are rendered in.
+  auto run_method1 = [&] {
+    const int block = std::min(32, std::max(width, height));
+    const int blocks_x = (width + block - 1) / block, blocks_y = (height + block - 1) / block;
+    const double gamma = built_.globals.assumed_gamma;
+    tbb::parallel_for(tbb::blocked_range<int>(0, blocks_x * blocks_y), [&](const tbb::blocked_range<int>& range) {
+      RayCounters& local = counters.local();
+      for (int b = range.begin(); b != range.end(); ++b) {
+        if (options.cancel && options.cancel->load(std::memory_order_relaxed)) {
+          cancelled.store(true, std::memory_order_relaxed);
+          return;
         }
+        const int x0 = (b % blocks_x) * block, y0 = (b / blocks_x) * block;
+        const int x1 = std::min(x0 + block, width), y1 = std::min(y0 + block, height);
+        // The block with its border: local (0, 0) is pixel (x0 - 1, y0 - 1).
+        const int bw = x1 - x0 + 1;
+        std::vector<TraceResult> colour(static_cast<size_t>(bw) * static_cast<size_t>(y1 - y0 + 1));
+        std::vector<char> done(colour.size(), 0);
+        auto at = [&](int x, int y) { return static_cast<size_t>(y - y0 + 1) * static_cast<size_t>(bw) + static_cast<size_t>(x - x0 + 1); };
+        auto supersample = [&](int x, int y) {
+          TraceResult& c = colour[at(x, y)];
+          TraceResult sum = c;
+          for (int j = 0; j < depth; ++j)
+            for (int i = 0; i < depth; ++i) {
+              const auto index = static_cast<uint32_t>(j * depth + i + 1);
+              const Vec2 o = stratified_offset(sampler, x, y, index, i, j, depth, jitter);
+              const TraceResult r = sample(sampler, x, y, index, x + o.x, y + o.y, width, height, local);
+              deposit(film, x, y, r, local);
+              sum.color += r.color;
+              sum.transmit += r.transmit;
+            }
+          c.color = sum.color / static_cast<double>(depth * depth + 1);
+          c.transmit = sum.transmit / (depth * depth + 1);
+          done[at(x, y)] = 1;
+        };
+        auto border = [&](int x, int y) {
+          colour[at(x, y)] = sample(sampler, x, y, 0, x + 0.5, y + 0.5, width, height, local);
+          done[at(x, y)] = 1;
+        };
+        for (int x = x0; x < x1; ++x) border(x, y0 - 1);
+        for (int y = y0; y < y1; ++y) {
+          border(x0 - 1, y);
+          for (int x = x0; x < x1; ++x) {
+            const TraceResult r = sample(sampler, x, y, 0, x + 0.5, y + 0.5, width, height, local);
+            deposit(film, x, y, r, local);
+            colour[at(x, y)] = r;
+            const bool left_differs = antialias_distance(colour[at(x - 1, y)], r, gamma) >= options.antialias_threshold;
+            const bool top_differs = antialias_distance(colour[at(x, y - 1)], r, gamma) >= options.antialias_threshold;
+            if (left_differs && !done[at(x - 1, y)]) supersample(x - 1, y);
+            if (top_differs && !done[at(x, y - 1)]) supersample(x, y - 1);
+            if (left_differs || top_differs) supersample(x, y);
+          }
+        }
+        const int finished = ++tiles_done;
+        if (options.progress) options.progress(static_cast<double>(finished) / (blocks_x * blocks_y));
+      }
     });
   };
 
@@ -323,6 +368,7 @@ Film RenderedScene::render(const RenderOptions& options, RenderStatistics& stats
     if (options.target_error > 0) run_progressive();
     else if (options.samples_per_pixel > 0) run_stratified();
     else if (antialias && options.antialias_method == 2) run_recursive();
+    else if (antialias) run_method1();
     else run_centres();
   };
 

@@ -1,4 +1,4 @@
-// reference: psnr 50 ssim 0.999 args +A0.3 -J
+// reference: psnr 90 ssim 0.9999 args +A0.3 -J
 // Adaptive antialiasing (POV-Ray's method 1) without jitter, so both
 // renderers take the same supersamples.
 #version 3.7;
