@@ -24,6 +24,8 @@ struct RenderRequest {
   double antialias_threshold = 0.3;
   int antialias_depth = 3;
   double antialias_jitter = 1.0;  ///< POV-Ray's default: jitter on, amount 1 (+J / -J)
+  int antialias_method = 1;       ///< +AM1 / +AM2
+  int samples_per_pixel = 0;      ///< --spp N (a square); 0: POV-Ray's sampling
   int threads = 0;  ///< 0: all cores
   std::vector<std::filesystem::path> library_paths;
   std::vector<std::filesystem::path> plugin_paths;
@@ -33,6 +35,10 @@ struct RenderRequest {
   double file_gamma = 0.0;  ///< <= 0: sRGB
   bool quiet = false;
   std::optional<std::filesystem::path> stats_json;
+  double target_error = 0;   ///< --target-error E; 0: off
+  double time_budget = 0;    ///< --time-budget S; 0: none
+  int max_samples_per_pixel = 1024;  ///< --max-spp, for --target-error
+  std::optional<std::filesystem::path> variance_image;  ///< --variance FILE
   /// --max-include-depth, --max-macro-depth, --max-loop-iterations,
   /// --max-nesting, --max-parse-seconds.
   lang::Limits limits;

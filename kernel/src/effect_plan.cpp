@@ -7,7 +7,11 @@
 //  - Refraction: some pigment has filter or transmit above zero; the
 //    transmitted ray refracts by the interiors' ior ratio, or continues
 //    straight on where that is 1 ("Filter and Transmit", "Interior").
-//  - Antialiasing: the options ask for it (+A).
+//  - Antialiasing: the options ask for it (+A, with method +AM1 or +AM2),
+//    or for more than one stratified sample per pixel (--spp), or for
+//    progressive sampling to a target error (--target-error).
+//  - Depth of field: the camera has a non-zero aperture and blur samples
+//    ("Focal Blur"); otherwise no lens sample is drawn.
 #include "effect_planner.hpp"
 
 namespace vermeer {
@@ -18,6 +22,7 @@ const char* to_string(Effect effect) {
     case Effect::Reflection: return "reflection";
     case Effect::Refraction: return "refraction";
     case Effect::Antialiasing: return "antialiasing";
+    case Effect::DepthOfField: return "depth of field";
   }
   return "?";
 }
@@ -73,17 +78,43 @@ EffectDecision refraction(const description::Scene& scene) {
   return d;
 }
 
+EffectDecision depth_of_field(const description::Scene& scene, const BuiltScene& built) {
+  EffectDecision d{Effect::DepthOfField};
+  d.enabled = built.camera.camera && built.camera.camera->uses_lens();
+  if (d.enabled) {
+    const LensSampling lens = built.camera.camera->lens_sampling();
+    d.reason = "the camera has an aperture: " + std::to_string(lens.min_samples) + " to " +
+               std::to_string(lens.max_samples) + " lens samples per camera sample";
+    d.cause.push_back(scene.camera.projection.where);
+  } else {
+    d.reason = "the camera has no aperture or no blur samples";
+  }
+  return d;
+}
+
 }  // namespace
 
-EffectPlan plan_effects(const description::Scene& scene, const BuiltScene& built, bool antialias) {
+EffectPlan plan_effects(const description::Scene& scene, const BuiltScene& built, const RenderOptions& options) {
   EffectPlan plan;
   plan.decisions.push_back(shadows(scene, built));
   plan.decisions.push_back(reflection(scene));
   plan.decisions.push_back(refraction(scene));
   EffectDecision aa{Effect::Antialiasing};
-  aa.enabled = antialias;
-  aa.reason = antialias ? "antialiasing requested (+A)" : "antialiasing not requested";
+  if (options.target_error > 0) {
+    aa.enabled = true;
+    aa.reason = "progressive stratified sampling to an estimated RMSE of " + std::to_string(options.target_error) +
+                " (--target-error)";
+  } else if (options.samples_per_pixel > 0) {
+    aa.enabled = options.samples_per_pixel > 1;
+    aa.reason = std::to_string(options.samples_per_pixel) + " stratified sample(s) per pixel (--spp)";
+  } else {
+    aa.enabled = options.antialias;
+    aa.reason = !options.antialias              ? "antialiasing not requested"
+                : options.antialias_method == 2 ? "antialiasing requested (+A, adaptive recursive +AM2)"
+                                                : "antialiasing requested (+A)";
+  }
   plan.decisions.push_back(aa);
+  plan.decisions.push_back(depth_of_field(scene, built));
   return plan;
 }
 

@@ -6,13 +6,31 @@
 //
 // Sampling follows POV-Ray 3.7: without antialiasing one ray through each
 // pixel centre. With +A (POV-Ray's sampling method 1, documentation
-// "Anti-Aliasing Options") a pixel whose colour differs from a neighbour's
-// by at least the threshold - the sum of the absolute differences of red,
-// green, blue and transmit after the antialiasing gamma 2.5 - gets
-// depth x depth more rays on a jittered grid, averaged with the centre.
+// "Anti-Aliasing Options") a pixel whose colour differs from its left or
+// upper neighbour's by at least the threshold - the sum of the absolute
+// differences of red, green, blue and transmit after the antialiasing
+// gamma 2.5 - gets depth x depth more rays on a jittered grid, averaged
+// with the centre, in POV-Ray's order (run_method1).
+// With +AM2 (method 2) every pixel corner is traced and a pixel subdivided
+// where its corners differ (adaptive_subdivision.hpp). With --spp N every
+// pixel takes N samples on a jittered sqrt(N) x sqrt(N) grid
+// (pixel_sampling.hpp). With --target-error E rounds of 2 x 2 strata go
+// on where each pixel's variance of the mean is highest until the
+// estimated RMSE is at most E (Mitchell, "Generating antialiased images at
+// low sampling densities", SIGGRAPH 1987, for the idea of refining where
+// the samples disagree).
+//
+// With focal blur each of those samples is itself POV-Ray's adaptive
+// average of lens samples (TraceRayWithFocalBlur): each lens ray jittered
+// within a pixel around the sample's position, its lens point from the
+// stratified sequence of lens_sampler.hpp, until the confidence test says
+// the mean is good enough.
+#include "adaptive_subdivision.hpp"
 #include "antialiasing.hpp"
 #include "effect_planner.hpp"
 #include "embree_scene.hpp"
+#include "lens_sampler.hpp"
+#include "pixel_sampling.hpp"
 #include "sampler.hpp"
 #include "scene_builder.hpp"
 #include "whitted_integrator.hpp"
@@ -25,9 +43,12 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <algorithm>
+#include <optional>
 
 namespace vermeer {
 namespace {
@@ -42,8 +63,9 @@ class RenderedScene final : public KernelScene {
     const auto start = std::chrono::steady_clock::now();
     built_ = build_kernel_scene(scene, plugins);
     accel_ = std::make_unique<EmbreeScene>(built_, built_.camera.position);
-    plan_ = plan_effects(scene, built_, options.antialias);
+    plan_ = plan_effects(scene, built_, options);
     integrator_ = make_whitted_integrator(built_, *accel_, plan_);
+    if (plan_.enabled(Effect::DepthOfField)) focal_blur_.emplace(built_.camera.camera->lens_sampling());
     stats_.objects = built_.objects.size();
     stats_.lights = built_.lights.size();
     stats_.unbounded_objects = accel_->unbounded_count();
@@ -55,10 +77,55 @@ class RenderedScene final : public KernelScene {
   Film render(const RenderOptions& options, RenderStatistics& stats) const override;
 
  private:
-  /// One camera sample at film position (fx, fy) in pixels from the top-left.
-  TraceResult sample(double fx, double fy, int width, int height, RayCounters& counters) const noexcept {
+  /// One camera sample of pixel (x, y), the `index`th the sampler draws
+  /// for it, at film position (fx, fy) in pixels from the top-left.
+  TraceResult sample(const Sampler& sampler, int x, int y, uint32_t index, double fx, double fy, int width,
+                     int height, RayCounters& counters) const noexcept {
+    if (!focal_blur_) return trace(fx, fy, Vec2{0.5}, width, height, counters);
+    return blurred(sampler, x, y, index, fx, fy, width, height, counters);
+  }
+
+  /// POV-Ray's TraceRayWithFocalBlur: lens samples in batches until the
+  /// confidence test passes or the most are taken.
+  TraceResult blurred(const Sampler& sampler, int x, int y, uint32_t index, double fx, double fy, int width,
+                      int height, RayCounters& counters) const noexcept {
+    // Dimensions of the deterministic sampler: 0-1 are the antialiasing
+    // jitter, 2 + 2n the film jitter of lens sample n, and these two the
+    // digital shift of the lens sequence.
+    constexpr uint32_t kShiftDimension = 0xfffffff0u;
+    const auto ux = static_cast<uint32_t>(x), uy = static_cast<uint32_t>(y);
+    const auto shift_x = static_cast<uint32_t>(sampler.get_1d(ux, uy, index, kShiftDimension) * 0x1.0p32);
+    const auto shift_y = static_cast<uint32_t>(sampler.get_1d(ux, uy, index, kShiftDimension + 1) * 0x1.0p32);
+    const FocalBlurSchedule& schedule = *focal_blur_;
+    std::array<double, 4> sum{}, sum_squares{};
+    int n = 0;
+    for (int level = 0; n < schedule.max_samples(); ++level) {
+      for (int i = schedule.batch(level); i > 0 && n < schedule.max_samples(); --i, ++n) {
+        const Vec2 jitter = sampler.get_2d(ux, uy, index, 2 + 2 * static_cast<uint32_t>(n));
+        const TraceResult r = trace(fx + jitter.x - 0.5, fy + jitter.y - 0.5,
+                                    sobol_2d(static_cast<uint32_t>(n), shift_x, shift_y), width, height, counters);
+        ++counters.lens;
+        const std::array<double, 4> c{r.color.x, r.color.y, r.color.z, r.transmit};
+        for (size_t k = 0; k < 4; ++k) {
+          sum[k] += c[k];
+          sum_squares[k] += c[k] * c[k];
+        }
+      }
+      if (schedule.good_enough(n, sum, sum_squares)) break;
+    }
+    TraceResult mean;
+    mean.color = Rgb{sum[0], sum[1], sum[2]} / static_cast<double>(n);
+    mean.transmit = sum[3] / n;
+    return mean;
+  }
+
+  /// One camera ray at film position (fx, fy) in pixels, through the lens
+  /// point (in [0,1)^2; the centre for a pinhole).
+  TraceResult trace(double fx, double fy, const Vec2& lens, int width, int height,
+                    RayCounters& counters) const noexcept {
     CameraSample cs;
     cs.film = Vec2{fx / width, fy / height};
+    cs.lens = lens;
     Ray ray;
     if (!built_.camera.camera->generate_ray(cs, ray)) {
       // No ray for this position (outside a fisheye's circle): black and
@@ -74,20 +141,22 @@ class RenderedScene final : public KernelScene {
   }
 
   /// Adds a sample to the film unless it is not finite (counted, dropped).
-  static void deposit(Film& film, int x, int y, const TraceResult& r, RayCounters& counters) {
+  static bool deposit(Film& film, int x, int y, const TraceResult& r, RayCounters& counters) {
     if (!std::isfinite(r.color.x) || !std::isfinite(r.color.y) || !std::isfinite(r.color.z) ||
         !std::isfinite(r.transmit)) {
       ++counters.non_finite;
-      return;
+      return false;
     }
     film.add_sample(x, y, r.color, std::clamp(1.0 - r.transmit, 0.0, 1.0));
     ++counters.samples;
+    return true;
   }
 
   BuiltScene built_;
   std::unique_ptr<EmbreeScene> accel_;
   EffectPlan plan_;
   std::unique_ptr<Integrator> integrator_;
+  std::optional<FocalBlurSchedule> focal_blur_;  ///< set when the plan has depth of field
   BuildStatistics stats_;
 };
 
@@ -98,16 +167,16 @@ Film RenderedScene::render(const RenderOptions& options, RenderStatistics& stats
   const int tile = std::max(options.tile_size, 1);
   const int tiles_x = (width + tile - 1) / tile, tiles_y = (height + tile - 1) / tile;
   const int tile_count = tiles_x * tiles_y;
-  const bool antialias = plan_.enabled(Effect::Antialiasing);
-  const int passes = antialias ? 2 : 1;
+  // POV-Ray's antialiasing, unless --spp or --target-error replaces it.
+  const bool antialias =
+      plan_.enabled(Effect::Antialiasing) && options.samples_per_pixel == 0 && options.target_error <= 0;
+  if (options.samples_per_pixel > 0) stratified_grid_side(options.samples_per_pixel);  // refuses a non-square count
+  const int passes = antialias && options.antialias_method == 2 ? 2 : 1;  // tile passes, for progress
   const Sampler sampler(options.seed);
 
   tbb::enumerable_thread_specific<RayCounters> counters;
   std::atomic<int> tiles_done{0};
   std::atomic<bool> cancelled{false};
-  // Centre samples, kept for the antialiasing decision of the second pass.
-  std::vector<TraceResult> centres(antialias ? static_cast<size_t>(width) * static_cast<size_t>(height) : 0);
-
   auto for_each_tile = [&](auto&& body) {
     tbb::parallel_for(tbb::blocked_range<int>(0, tile_count), [&](const tbb::blocked_range<int>& range) {
       RayCounters& local = counters.local();
@@ -126,31 +195,181 @@ Film RenderedScene::render(const RenderOptions& options, RenderStatistics& stats
     });
   };
 
-  auto run = [&] {
+  const double jitter = std::clamp(options.antialias_jitter, 0.0, 1.0);
+  const int depth = std::clamp(options.antialias_depth, 1, 9);
+
+  // --spp: every pixel a k x k grid of jittered strata, no adaptive test.
+  auto run_stratified = [&] {
+    const int k = stratified_grid_side(options.samples_per_pixel);
     for_each_tile([&](int x, int y, RayCounters& local) {
-      const TraceResult r = sample(x + 0.5, y + 0.5, width, height, local);
-      deposit(film, x, y, r, local);
-      if (antialias) centres[static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x)] = r;
-    });
-    if (!antialias || cancelled.load()) return;
-    const AntialiasDecision decide(centres, width, height, options.antialias_threshold,
-                                   built_.globals.assumed_gamma);
-    const int depth = std::clamp(options.antialias_depth, 1, 9);
-    const double jitter = std::clamp(options.antialias_jitter, 0.0, 1.0);
-    for_each_tile([&](int x, int y, RayCounters& local) {
-      if (!decide.supersample(x, y)) return;
-      const double step = 1.0 / depth;
-      for (int j = 0; j < depth; ++j)
-        for (int i = 0; i < depth; ++i) {
-          // Grid cell centres, jittered within the cell (POV-Ray's
-          // default jitter 1.0), from the deterministic sampler.
-          const uint32_t index = static_cast<uint32_t>(j * depth + i + 1);
-          const Vec2 u = sampler.get_2d(static_cast<uint32_t>(x), static_cast<uint32_t>(y), index, 0);
-          const double fx = x + (i + 0.5 + jitter * (u.x - 0.5)) * step;
-          const double fy = y + (j + 0.5 + jitter * (u.y - 0.5)) * step;
-          deposit(film, x, y, sample(fx, fy, width, height, local), local);
+      for (int j = 0; j < k; ++j)
+        for (int i = 0; i < k; ++i) {
+          const auto index = static_cast<uint32_t>(j * k + i);
+          const Vec2 o = stratified_offset(sampler, x, y, index, i, j, k, jitter);
+          deposit(film, x, y, sample(sampler, x, y, index, x + o.x, y + o.y, width, height, local), local);
         }
     });
+  };
+
+  // +AM2: the corners of every pixel, then each pixel subdivided.
+  auto run_recursive = [&] {
+    const size_t corners_x = static_cast<size_t>(width) + 1;
+    std::vector<TraceResult> corners(corners_x * (static_cast<size_t>(height) + 1));
+    auto corner = [&](int cx, int cy) -> TraceResult& {
+      return corners[static_cast<size_t>(cy) * corners_x + static_cast<size_t>(cx)];
+    };
+    // Pixel (x, y) traces its upper-left corner, the last column and row
+    // the corners beyond them too. Corners are not jittered (POV-Ray's
+    // AdaptiveSupersamplingM2); they are counted once each as samples.
+    for_each_tile([&](int x, int y, RayCounters& local) {
+      for (int dy = 0; dy <= (y + 1 == height ? 1 : 0); ++dy)
+        for (int dx = 0; dx <= (x + 1 == width ? 1 : 0); ++dx) {
+          corner(x + dx, y + dy) = sample(sampler, x + dx, y + dy, 0, x + dx, y + dy, width, height, local);
+          ++local.samples;
+        }
+    });
+    if (cancelled.load()) return;
+    const double jitter_scale = jitter / ((1 << depth) + 1);
+    for_each_tile([&](int x, int y, RayCounters& local) {
+      auto trace = [&](double fx, double fy, uint32_t index) {
+        const Vec2 u = sampler.get_2d(static_cast<uint32_t>(x), static_cast<uint32_t>(y), index, 0);
+        ++local.samples;
+        return sample(sampler, x, y, index, fx + (u.x - 0.5) * jitter_scale, fy + (u.y - 0.5) * jitter_scale, width,
+                      height, local);
+      };
+      PixelSubdivision<decltype(trace)> pixel(depth, options.antialias_threshold, built_.globals.assumed_gamma, trace);
+      const TraceResult r = pixel.run(x, y, corner(x, y), corner(x + 1, y), corner(x, y + 1), corner(x + 1, y + 1));
+      // The pixel's value is the subdivision's weighted mean: one film sample.
+      if (deposit(film, x, y, r, local)) --local.samples;
+    });
+  };
+
+  // POV-Ray's default: one ray through each pixel centre.
+  auto run_centres = [&] {
+    for_each_tile([&](int x, int y, RayCounters& local) {
+      deposit(film, x, y, sample(sampler, x, y, 0, x + 0.5, y + 0.5, width, height, local), local);
+    });
+  };
+
+  // +A, method 1, as POV-Ray's NonAdaptiveSupersamplingM1 does it: in
+  // blocks of 32 x 32 pixels (its default Render_Block_Size), each in scan
+  // order. A pixel is compared with its left and upper neighbours as they
+  // are by then - already supersampled, perhaps; a neighbour that differs
+  // and is not supersampled yet is supersampled too, and so is the pixel.
+  // The row above a block and the column left of it are traced again as
+  // centres and never supersampled from this block, so every block is
+  // independent of the others and of the order they are rendered in.
+  auto run_method1 = [&] {
+    const int block = std::min(32, std::max(width, height));
+    const int blocks_x = (width + block - 1) / block, blocks_y = (height + block - 1) / block;
+    const double gamma = built_.globals.assumed_gamma;
+    tbb::parallel_for(tbb::blocked_range<int>(0, blocks_x * blocks_y), [&](const tbb::blocked_range<int>& range) {
+      RayCounters& local = counters.local();
+      for (int b = range.begin(); b != range.end(); ++b) {
+        if (options.cancel && options.cancel->load(std::memory_order_relaxed)) {
+          cancelled.store(true, std::memory_order_relaxed);
+          return;
+        }
+        const int x0 = (b % blocks_x) * block, y0 = (b / blocks_x) * block;
+        const int x1 = std::min(x0 + block, width), y1 = std::min(y0 + block, height);
+        // The block with its border: local (0, 0) is pixel (x0 - 1, y0 - 1).
+        const int bw = x1 - x0 + 1;
+        std::vector<TraceResult> colour(static_cast<size_t>(bw) * static_cast<size_t>(y1 - y0 + 1));
+        std::vector<char> done(colour.size(), 0);
+        auto at = [&](int x, int y) { return static_cast<size_t>(y - y0 + 1) * static_cast<size_t>(bw) + static_cast<size_t>(x - x0 + 1); };
+        auto supersample = [&](int x, int y) {
+          TraceResult& c = colour[at(x, y)];
+          TraceResult sum = c;
+          for (int j = 0; j < depth; ++j)
+            for (int i = 0; i < depth; ++i) {
+              const auto index = static_cast<uint32_t>(j * depth + i + 1);
+              const Vec2 o = stratified_offset(sampler, x, y, index, i, j, depth, jitter);
+              const TraceResult r = sample(sampler, x, y, index, x + o.x, y + o.y, width, height, local);
+              deposit(film, x, y, r, local);
+              sum.color += r.color;
+              sum.transmit += r.transmit;
+            }
+          c.color = sum.color / static_cast<double>(depth * depth + 1);
+          c.transmit = sum.transmit / (depth * depth + 1);
+          done[at(x, y)] = 1;
+        };
+        auto border = [&](int x, int y) {
+          colour[at(x, y)] = sample(sampler, x, y, 0, x + 0.5, y + 0.5, width, height, local);
+          done[at(x, y)] = 1;
+        };
+        for (int x = x0; x < x1; ++x) border(x, y0 - 1);
+        for (int y = y0; y < y1; ++y) {
+          border(x0 - 1, y);
+          for (int x = x0; x < x1; ++x) {
+            const TraceResult r = sample(sampler, x, y, 0, x + 0.5, y + 0.5, width, height, local);
+            deposit(film, x, y, r, local);
+            colour[at(x, y)] = r;
+            const bool left_differs = antialias_distance(colour[at(x - 1, y)], r, gamma) >= options.antialias_threshold;
+            const bool top_differs = antialias_distance(colour[at(x, y - 1)], r, gamma) >= options.antialias_threshold;
+            if (left_differs && !done[at(x - 1, y)]) supersample(x - 1, y);
+            if (top_differs && !done[at(x, y - 1)]) supersample(x, y - 1);
+            if (left_differs || top_differs) supersample(x, y);
+          }
+        }
+        const int finished = ++tiles_done;
+        if (options.progress) options.progress(static_cast<double>(finished) / (blocks_x * blocks_y));
+      }
+    });
+  };
+
+  // --target-error: rounds of 2 x 2 strata until the estimate is good enough.
+  auto run_progressive = [&] {
+    const double target_variance = options.target_error * options.target_error;
+    const auto max_samples = static_cast<uint32_t>(std::max(options.max_samples_per_pixel, 4));
+    std::vector<uint32_t> wanted(static_cast<size_t>(width) * static_cast<size_t>(height), 4);
+    auto pixel_variance = [&](int x, int y) {
+      const Rgb v = film.variance_of_mean(x, y);
+      return (v.x + v.y + v.z) / 3.0;
+    };
+    while (true) {
+      // Take each pixel up to its wanted count, four strata at a time.
+      for_each_tile([&](int x, int y, RayCounters& local) {
+        const size_t p = static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x);
+        for (uint32_t n = film.sample_count(x, y); n < wanted[p]; n += 4)
+          for (int j = 0; j < 2; ++j)
+            for (int i = 0; i < 2; ++i) {
+              const uint32_t index = n + static_cast<uint32_t>(j * 2 + i);
+              const Vec2 o = stratified_offset(sampler, x, y, index, i, j, 2, jitter);
+              deposit(film, x, y, sample(sampler, x, y, index, x + o.x, y + o.y, width, height, local), local);
+            }
+      });
+      if (cancelled.load()) return;
+      double sum = 0;
+      for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x) sum += pixel_variance(x, y);
+      const double mean_variance = sum / (static_cast<double>(width) * height);
+      if (options.progress) options.progress(std::min(1.0, target_variance / std::max(mean_variance, 1e-300)));
+      if (mean_variance <= target_variance) return;
+      if (options.time_budget > 0 && seconds_since(start) >= options.time_budget) return;
+      // The variance of a mean falls as 1/n: a pixel above the target
+      // wants n v / E^2 samples, at most twice what it has per round.
+      bool more = false;
+      for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x) {
+          const size_t p = static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x);
+          const double v = pixel_variance(x, y);
+          const uint32_t n = film.sample_count(x, y);
+          if (v <= target_variance || n >= max_samples) continue;
+          const double need = std::ceil(n * v / target_variance);
+          const auto next = static_cast<uint32_t>(std::min({need, 2.0 * n, static_cast<double>(max_samples)}));
+          wanted[p] = std::max(n + 4, (next + 3) / 4 * 4);
+          more = true;
+        }
+      if (!more) return;
+    }
+  };
+
+  auto run = [&] {
+    if (options.target_error > 0) run_progressive();
+    else if (options.samples_per_pixel > 0) run_stratified();
+    else if (antialias && options.antialias_method == 2) run_recursive();
+    else if (antialias) run_method1();
+    else run_centres();
   };
 
   if (options.threads > 0) {
