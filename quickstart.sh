@@ -21,6 +21,7 @@ packages=(
   tao-pegtl-dev libglm-dev libopenimageio-dev openimageio-tools libembree-dev libtbb-dev
   libcli11-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev libopenmesh-dev
   povray povray-includes povray-examples
+  libcgal-dev
 )
 
 missing=()

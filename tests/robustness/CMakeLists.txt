@@ -1,0 +1,13 @@
+# The robustness suite (issue 8). CGAL is the exact referee and is used
+# here only, in one translation unit (exact_referee.cpp), to keep the
+# suite's compile time low.
+find_package(CGAL CONFIG REQUIRED)
+
+add_library(vermeer_exact_referee STATIC exact_referee.cpp)
+target_link_libraries(vermeer_exact_referee PUBLIC vermeer::sdk PRIVATE CGAL::CGAL)
+vermeer_warnings(vermeer_exact_referee)
+
+vermeer_add_test(robustness_referee_test SOURCES referee_test.cpp LIBS vermeer_exact_referee vermeer::kernel)
+target_include_directories(robustness_referee_test PRIVATE "${PROJECT_SOURCE_DIR}/kernel/src" "${PROJECT_SOURCE_DIR}/tests/kernel")
+add_dependencies(robustness_referee_test vermeer_plugins)
+
