@@ -7,6 +7,7 @@
 
 #include <vermeer/kernel/error.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -149,8 +150,30 @@ void occluded_callback(const RTCOccludedFunctionNArguments* args) {
   }
 }
 
+/// The triangle Embree is given in place of `corners`: scaled about its
+/// centroid so that every edge moves outwards by at least `margin` (the
+/// centroid lies 2A / (3 l) from an edge of length l), so a ray that
+/// passes within `margin` of the triangle is a candidate. Embree's own
+/// test is then only a conservative filter, and the primitive's watertight
+/// double-precision test (Woop, Benthin, Wald 2013) decides. Embree 3's
+/// test is not watertight even in robust mode (embree issue 387): without
+/// this, rays through shared edges and vertices of a closed mesh slip
+/// through. A degenerate triangle stays as it is (the double test never
+/// hits it).
+void candidate_triangle(const Vec3 (&corners)[3], double margin, Vec3 (&out)[3]) {
+  const Vec3 centre = (corners[0] + corners[1] + corners[2]) / 3.0;
+  const double area2 = glm::length(glm::cross(corners[1] - corners[0], corners[2] - corners[0]));
+  const double longest = std::max({glm::length(corners[1] - corners[0]), glm::length(corners[2] - corners[1]),
+                                   glm::length(corners[0] - corners[2])});
+  const double scale = area2 > 0 ? 1.0 + 3.0 * margin * longest / area2 : 1.0;
+  for (int i = 0; i < 3; ++i) out[i] = std::isfinite(scale) ? centre + (corners[i] - centre) * scale : corners[i];
+}
+
 /// Native triangles: each candidate Embree's float test finds is redone in
-/// double by the primitive; a spawned ray's re-hit of its own surface and
+/// double by the primitive's watertight test, which alone decides (Embree
+/// sees every triangle slightly enlarged, candidate_triangle, so its float
+/// test, which is not watertight even in robust mode, cannot drop a ray the
+/// double test hits); a spawned ray's re-hit of its own surface and
 /// no_shadow meshes (for shadow rays) are rejected here.
 void triangle_filter(const RTCFilterFunctionNArguments* args) {
   if (args->N != 1 || !args->valid[0]) return;
@@ -206,9 +229,22 @@ EmbreeScene::EmbreeScene(const BuiltScene& scene, const Vec3& reference) : built
   // scene instanced per copy.
   for (int i : scene.solids) {
     const CsgNode& o = scene.nodes[static_cast<size_t>(i)];
+    if (o.bounded && !o.world_bounds.empty())
+      for (const Vec3& corner : {o.world_bounds.lower - reference_, o.world_bounds.upper - reference_})
+        magnitude_ = std::max({magnitude_, std::abs(corner.x), std::abs(corner.y), std::abs(corner.z)});
     TriangleArrays mesh;
-    if (o.simple() && o.bounded && scene.objects[static_cast<size_t>(o.object)].primitive->triangles(mesh))
-      ++mesh_users_[scene.objects[static_cast<size_t>(o.object)].primitive.get()];
+    if (o.simple() && o.bounded && scene.objects[static_cast<size_t>(o.object)].primitive->triangles(mesh)) {
+      const SceneObject& object = scene.objects[static_cast<size_t>(o.object)];
+      ++mesh_users_[object.primitive.get()];
+      // How far world distances stretch in the mesh's own space (the
+      // largest row sum of the inverse's linear part), for its instances.
+      const Mat4& inverse = object.transform.to_object();
+      double stretch = 0;
+      for (int r = 0; r < 3; ++r)
+        stretch = std::max(stretch, std::abs(inverse[0][r]) + std::abs(inverse[1][r]) + std::abs(inverse[2][r]));
+      double& largest = mesh_stretch_[object.primitive.get()];
+      largest = std::max(largest, stretch);
+    }
   }
   for (int i : scene.solids) {
     const CsgNode& o = scene.nodes[static_cast<size_t>(i)];
@@ -272,8 +308,9 @@ RTCGeometry EmbreeScene::triangle_geometry(const Primitive& primitive, const Tra
   TriangleArrays mesh;
   primitive.triangles(mesh);
   RTCGeometry geometry = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
+  // Three vertices of its own per triangle: each is enlarged on its own.
   auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                                                               3 * sizeof(float), mesh.vertex_count));
+                                                               3 * sizeof(float), 3 * mesh.triangle_count));
   auto* indices = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
                                                                  3 * sizeof(unsigned), mesh.triangle_count));
   if (!vertices || !indices) {
@@ -282,14 +319,36 @@ RTCGeometry EmbreeScene::triangle_geometry(const Primitive& primitive, const Tra
   }
   // World space relative to the reference point (DESIGN-NOTES 2), or the
   // mesh's own space for a shared mesh (its instances carry the placement).
+  auto position = [&](size_t v) {
+    const Vec3 p{mesh.positions[3 * v], mesh.positions[3 * v + 1], mesh.positions[3 * v + 2]};
+    return to_world ? to_world->point_to_world(p) - reference_ : p;
+  };
+  // The margin covers what the float test can be off by: vertices, ray
+  // origin and direction rounded to float (2^-24 of the magnitudes
+  // involved, at most a few times `magnitude_` for rays that start in the
+  // scene) and the few float operations of Embree's test, with a wide
+  // safety factor: 2^-16 of the magnitude of everything in the scene, in
+  // the space the vertices are given in.
+  double magnitude = 0;
   for (size_t v = 0; v < mesh.vertex_count; ++v) {
-    Vec3 p{mesh.positions[3 * v], mesh.positions[3 * v + 1], mesh.positions[3 * v + 2]};
-    if (to_world) p = to_world->point_to_world(p) - reference_;
-    vertices[3 * v] = static_cast<float>(p.x);
-    vertices[3 * v + 1] = static_cast<float>(p.y);
-    vertices[3 * v + 2] = static_cast<float>(p.z);
+    const Vec3 p = glm::abs(position(v));
+    magnitude = std::max({magnitude, p.x, p.y, p.z});
   }
-  for (size_t k = 0; k < 3 * mesh.triangle_count; ++k) indices[k] = mesh.indices[k];
+  const double stretch = to_world ? 1.0 : mesh_stretch_[&primitive];
+  const double margin = 0x1.0p-16 * (magnitude + stretch * magnitude_);
+  for (size_t k = 0; k < mesh.triangle_count; ++k) {
+    const Vec3 a = position(mesh.indices[3 * k]), b = position(mesh.indices[3 * k + 1]),
+               c = position(mesh.indices[3 * k + 2]);
+    const Vec3 corners[3] = {a, b, c};
+    Vec3 enlarged[3];
+    candidate_triangle(corners, margin, enlarged);
+    for (int i = 0; i < 3; ++i) {
+      vertices[9 * k + 3 * i] = static_cast<float>(enlarged[i].x);
+      vertices[9 * k + 3 * i + 1] = static_cast<float>(enlarged[i].y);
+      vertices[9 * k + 3 * i + 2] = static_cast<float>(enlarged[i].z);
+      indices[3 * k + i] = static_cast<unsigned>(3 * k + i);
+    }
+  }
   rtcSetGeometryUserData(geometry, record);
   rtcSetGeometryIntersectFilterFunction(geometry, triangle_filter);
   rtcSetGeometryOccludedFilterFunction(geometry, triangle_filter);

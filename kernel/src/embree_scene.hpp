@@ -6,10 +6,12 @@
 // callbacks intersect the double-precision ray with the plugin in object
 // space (or walk the CSG tree, csg.hpp) and keep the exact closest double
 // hit. A primitive that hands over triangles (meshes) becomes a native
-// Embree triangle geometry instead, with camera-relative float vertices;
-// a filter function refines each candidate in double through the
-// primitive and rejects a spawned ray's re-hit of its own surface. Unbounded solids (planes) are never given to Embree: a short list is
-// tested directly.
+// Embree triangle geometry instead, with camera-relative float vertices,
+// each triangle slightly enlarged so that Embree's float test only
+// proposes candidates; the primitive's watertight double test decides each
+// (and rejects a spawned ray's re-hit of its own surface). Unbounded
+// solids (planes) are never given to Embree: a short list is tested
+// directly.
 
 #include "scene_builder.hpp"
 
@@ -74,6 +76,11 @@ class EmbreeScene {
   size_t triangle_geometries_ = 0;
   size_t instances_ = 0;
   std::map<const Primitive*, int> mesh_users_;
+  /// Per shared mesh, how far world distances stretch in its own space (its copies' largest).
+  std::map<const Primitive*, double> mesh_stretch_;
+  /// The largest coordinate of any bounded solid relative to the reference
+  /// point: what the float triangles' candidate margin is measured against.
+  double magnitude_ = 0;
   std::map<const Primitive*, RTCScene> prototypes_;  ///< one Embree scene per shared mesh
   std::vector<std::unique_ptr<EmbreeGeometryRecord>> prototype_records_;
   std::vector<int> triangle_nodes_;  ///< node of each native triangle geometry, by geometry ID (-1: not one)

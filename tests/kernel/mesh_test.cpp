@@ -61,7 +61,7 @@ TEST(Mesh2, KeepsFacesOpenMeshCallsComplex) {
   EXPECT_EQ(t.triangle_count, 3u);
 }
 
-TEST(Mesh2, NormalsInterpolateAndRefineClampsAtEdges) {
+TEST(Mesh2, NormalsInterpolateAndTheTriangleTestIsStrict) {
   std::vector<Parameter> ps = square();
   ps.push_back(param("normal_vectors", VectorList{{0, 0, -1}, {1, 0, -1}, {1, 0, -1}, {0, 0, -1}}));
   auto m = mesh2(ps);
@@ -70,8 +70,11 @@ TEST(Mesh2, NormalsInterpolateAndRefineClampsAtEdges) {
   const Vec3 n = glm::normalize(h.normal);
   EXPECT_GT(n.x, 0.2);
   EXPECT_LT(n.z, 0);
-  // A ray crossing the plane just outside triangle 0: refined onto its edge.
-  ASSERT_TRUE(m->intersect_triangle(Ray{{1.0 + 1e-12, 0.5, -1}, {0, 0, 1}}, 0, 0, kInfinity, h));
+  // A ray crossing the plane just outside triangle 0 misses it (the
+  // kernel's enlarged float candidates may propose it; the double test decides)...
+  EXPECT_FALSE(m->intersect_triangle(Ray{{1.0 + 1e-12, 0.5, -1}, {0, 0, 1}}, 0, 0, kInfinity, h));
+  // ... and one exactly on its edge hits it.
+  ASSERT_TRUE(m->intersect_triangle(Ray{{1.0, 0.5, -1}, {0, 0, 1}}, 0, 0, kInfinity, h));
   EXPECT_NEAR(h.point.x, 1.0, 1e-12);
   // A ray leaving the surface does not find it again.
   EXPECT_FALSE(m->intersect_triangle(Ray{{0.7, 0.2, 1e-300}, {0, 0, 1}}, 0, 0, kInfinity, h));

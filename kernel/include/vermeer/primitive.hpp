@@ -88,12 +88,12 @@ class Primitive {
   /// to refine the hit in double. Default: not a mesh.
   virtual bool triangles(TriangleArrays&) const noexcept { return false; }
 
-  /// The hit on triangle `index` of triangles(), recomputed in double: false
-  /// when the ray crosses the triangle's plane outside (t_min, t_max) beyond
-  /// its error bound (a spawned ray re-finding the surface it left). A ray
-  /// the float test found but that crosses just outside the triangle in
-  /// double (the two tests may disagree at an edge) still hits, at the
-  /// nearest point of the triangle, so no crack opens between neighbours.
+  /// The hit on triangle `index` of triangles() by a watertight test in
+  /// double (a ray through an edge or vertex shared by several triangles
+  /// hits at least one of them), with t in (t_min, t_max) beyond t's error
+  /// bound, so a spawned ray does not re-find the surface it left. The
+  /// kernel's float test only proposes candidates (it sees each triangle
+  /// slightly enlarged); this test decides.
   virtual bool intersect_triangle(const Ray&, std::size_t /*index*/, double /*t_min*/, double /*t_max*/,
                                   SurfaceHit&) const noexcept {
     return false;

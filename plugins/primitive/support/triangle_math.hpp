@@ -74,41 +74,6 @@ inline bool watertight_triangle_hit(const Ray& ray, double t_min, double t_max, 
   return true;
 }
 
-/// The double-precision refinement of a hit the kernel's float test found
-/// (Primitive::intersect_triangle): the same test, but a crossing of the
-/// plane just outside the edges is kept with its barycentrics clamped onto
-/// the triangle; only a crossing outside (t_min, t_max) is refused.
-inline bool refine_triangle(const Ray& ray, double t_min, double t_max, const Vec3& p0, const Vec3& p1,
-                            const Vec3& p2, TriangleHit& out) noexcept {
-  if (watertight_triangle_hit(ray, t_min, t_max, p0, p1, p2, out)) return true;
-  // The plane crossing, with the same conservative bound on t as the test.
-  const Vec3 n = glm::cross(p1 - p0, p2 - p0);
-  const double denom = glm::dot(n, ray.direction);
-  if (denom == 0) return false;
-  const double t = glm::dot(n, p0 - ray.origin) / denom;
-  const double t_error = gamma_bound(8) * (glm::dot(glm::abs(n), glm::abs(p0) + glm::abs(ray.origin))) /
-                             std::abs(denom) + gamma_bound(4) * std::abs(t);
-  if (!(t > t_min + t_error && t < t_max)) return false;
-  // Barycentrics of the crossing, clamped and renormalised.
-  const Vec3 p = ray.origin + t * ray.direction;
-  const Vec3 v0 = p1 - p0, v1 = p2 - p0, v2 = p - p0;
-  const double d00 = glm::dot(v0, v0), d01 = glm::dot(v0, v1), d11 = glm::dot(v1, v1);
-  const double d20 = glm::dot(v2, v0), d21 = glm::dot(v2, v1);
-  const double gram = d00 * d11 - d01 * d01;
-  if (!(gram > 0)) return false;
-  double b1 = (d11 * d20 - d01 * d21) / gram;
-  double b2 = (d00 * d21 - d01 * d20) / gram;
-  b1 = std::clamp(b1, 0.0, 1.0);
-  b2 = std::clamp(b2, 0.0, 1.0);
-  if (b1 + b2 > 1) {
-    const double s = b1 + b2;
-    b1 /= s;
-    b2 /= s;
-  }
-  out = {t, 1 - b1 - b2, b1, b2};
-  return true;
-}
-
 inline Vec3 triangle_point(const TriangleHit& h, const Vec3& p0, const Vec3& p1, const Vec3& p2, Vec3& error) {
   const Vec3 point = h.b0 * p0 + h.b1 * p1 + h.b2 * p2;
   error = gamma_bound(7) * (glm::abs(h.b0 * p0) + glm::abs(h.b1 * p1) + glm::abs(h.b2 * p2));

@@ -42,7 +42,7 @@ class TriangleMesh : public Primitive {
     Vec3 p0, p1, p2;
     corners(index, p0, p1, p2);
     TriangleHit h;
-    if (!refine_triangle(ray, t_min, t_max, p0, p1, p2, h)) return false;
+    if (!watertight_triangle_hit(ray, t_min, t_max, p0, p1, p2, h)) return false;
     fill(index, h, p0, p1, p2, hit);
     return true;
   }
