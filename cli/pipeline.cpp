@@ -147,6 +147,8 @@ int run_pipeline(const RenderRequest& request, PipelineMode mode, const Pipeline
   }
   stats.build_seconds = seconds_since(build_start);
   stats.build = scene->build_statistics();
+  // The plugins' warnings (degenerate input they accept), already formatted.
+  for (const std::string& warning : stats.build.warnings) std::fprintf(stderr, "%s\n", warning.c_str());
   stats.plan = scene->plan();
 
   if (mode == PipelineMode::Plan) {

@@ -323,19 +323,19 @@ RTCGeometry EmbreeScene::triangle_geometry(const Primitive& primitive, const Tra
     const Vec3 p{mesh.positions[3 * v], mesh.positions[3 * v + 1], mesh.positions[3 * v + 2]};
     return to_world ? to_world->point_to_world(p) - reference_ : p;
   };
-  // The margin covers what the float test can be off by: vertices, ray
-  // origin and direction rounded to float (2^-24 of the magnitudes
-  // involved, at most a few times `magnitude_` for rays that start in the
-  // scene) and the few float operations of Embree's test, with a wide
-  // safety factor: 2^-16 of the magnitude of everything in the scene, in
-  // the space the vertices are given in.
+  // The margin covers what the float test can be off by, in the space the
+  // vertices are given in: vertices, ray origin and direction rounded to
+  // float (2^-24 each of the magnitudes involved: at most `magnitude_`
+  // for a ray that starts in the scene) and the dozen or so float
+  // operations of Embree's test on values up to twice that, about
+  // 2^-20 of the magnitude in all; 2^-18 leaves a factor of four.
   double magnitude = 0;
   for (size_t v = 0; v < mesh.vertex_count; ++v) {
     const Vec3 p = glm::abs(position(v));
     magnitude = std::max({magnitude, p.x, p.y, p.z});
   }
   const double stretch = to_world ? 1.0 : mesh_stretch_[&primitive];
-  const double margin = 0x1.0p-16 * (magnitude + stretch * magnitude_);
+  const double margin = 0x1.0p-18 * (magnitude + stretch * magnitude_);
   for (size_t k = 0; k < mesh.triangle_count; ++k) {
     const Vec3 a = position(mesh.indices[3 * k]), b = position(mesh.indices[3 * k + 1]),
                c = position(mesh.indices[3 * k + 2]);

@@ -241,7 +241,8 @@ struct PluginRegistry::Impl {
   void load(const fs::path& file);
   const LoadedPlugin& find(vm_plugin_kind kind, const description::PluginCall& call) const;
   template <class T>
-  PluginObject<T> create(vm_plugin_kind kind, const description::PluginCall& call) const;
+  PluginObject<T> create(vm_plugin_kind kind, const description::PluginCall& call,
+                         std::vector<std::string>* warnings = nullptr) const;
 };
 
 void PluginRegistry::Impl::load(const fs::path& file) {
@@ -310,7 +311,8 @@ const LoadedPlugin& PluginRegistry::Impl::find(vm_plugin_kind kind, const descri
 }
 
 template <class T>
-PluginObject<T> PluginRegistry::Impl::create(vm_plugin_kind kind, const description::PluginCall& call) const {
+PluginObject<T> PluginRegistry::Impl::create(vm_plugin_kind kind, const description::PluginCall& call,
+                                             std::vector<std::string>* warnings) const {
   const LoadedPlugin& plugin = find(kind, call);
   const PluginDeclaration& decl = plugin.declaration;
   const std::string& keyword = decl.keyword;
@@ -374,6 +376,20 @@ PluginObject<T> PluginRegistry::Impl::create(vm_plugin_kind kind, const descript
     object.reset();
     throw KernelError(message, where);
   }
+  if (warnings)
+    for (const PluginWarning& w : map.warnings()) {
+      const SourceLocation where = at(w.where);
+      std::string line = where.file;
+      line += ':';
+      line += std::to_string(where.line);
+      line += ':';
+      line += std::to_string(where.column);
+      line += ": warning: ";
+      line += keyword;
+      line += ": ";
+      line += w.message;
+      warnings->push_back(std::move(line));
+    }
   return object;
 }
 
@@ -459,8 +475,9 @@ void PluginRegistry::load_file(const fs::path& file) { impl_->load(file); }
 
 const PluginCatalog& PluginRegistry::catalog() const { return impl_->catalog; }
 
-PluginObject<Primitive> PluginRegistry::create_primitive(const description::PluginCall& call) const {
-  return impl_->create<Primitive>(VM_PLUGIN_PRIMITIVE, call);
+PluginObject<Primitive> PluginRegistry::create_primitive(const description::PluginCall& call,
+                                                         std::vector<std::string>* warnings) const {
+  return impl_->create<Primitive>(VM_PLUGIN_PRIMITIVE, call, warnings);
 }
 
 PluginObject<Camera> PluginRegistry::create_camera(const description::PluginCall& call) const {

@@ -47,6 +47,7 @@ class RenderedScene final : public KernelScene {
     stats_.objects = built_.objects.size();
     stats_.lights = built_.lights.size();
     stats_.unbounded_objects = accel_->unbounded_count();
+    stats_.warnings = built_.warnings;
     stats_.seconds = seconds_since(start);
   }
 

@@ -147,7 +147,7 @@ class TreeBuilder {
                                               fingerprint(call))];
     for (const auto& [known, primitive] : candidates)
       if (same_values(*known, call)) return primitive;
-    PluginObject<Primitive> created = plugins_.create_primitive(call);
+    PluginObject<Primitive> created = plugins_.create_primitive(call, &built_.warnings);
     if (!created) throw KernelError("the primitive plugin created no object", call.where);
     std::shared_ptr<const Primitive> shared(std::move(created));
     candidates.emplace_back(&call, shared);

@@ -85,6 +85,8 @@ struct BuiltScene {
   SceneCamera camera;
   Color5 background;
   description::GlobalSettings globals;
+  /// The plugins' warnings, formatted (BuildStatistics::warnings).
+  std::vector<std::string> warnings;
 };
 
 /// Creates every plugin object through the registry. Throws KernelError

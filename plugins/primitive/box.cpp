@@ -27,6 +27,11 @@ class Box final : public Primitive {
     const Vec3 a = p.get_vector("corner1"), b = p.get_vector("corner2");
     lower_ = glm::min(a, b);
     upper_ = glm::max(a, b);
+    // A flat box still shows its faces (POV-Ray renders one); one flat in
+    // two axes is a line or a point.
+    const Vec3 size = upper_ - lower_;
+    if ((size.x == 0) + (size.y == 0) + (size.z == 0) >= 2)
+      p.warn("the box is a line or a point and is never seen", p.owner());
   }
 
   Bounds3 bounds() const override { return {lower_, upper_}; }

@@ -34,6 +34,7 @@ class Disc final : public Primitive {
     outer2_ = r * r;
     inner2_ = hole * hole;
     radius_ = std::abs(r);
+    if (!(outer2_ > inner2_)) p.warn("the disc has no area (radius not above hole_radius) and is never seen", p.where("radius"));
   }
 
   Bounds3 bounds() const override {

@@ -16,8 +16,7 @@
 ///
 /// Faces that repeat a vertex or have zero area, and faces that repeat
 /// another face's vertices, are dropped (POV-Ray drops degenerate
-/// triangles with a warning; the plugin interface has no warning channel
-/// yet, so they are dropped silently). OpenMesh refuses a face that would make an
+/// triangles with a warning; so do we, through ParameterMap::warn). OpenMesh refuses a face that would make an
 /// edge non-manifold; such a face keeps its own copies of its vertices, so
 /// every valid triangle is kept. Per-face texture indices and texture_list
 /// are not supported yet.
@@ -77,6 +76,7 @@ class Mesh2 final : public TriangleMesh {
     handles.reserve(vertices.size());
     for (const Vec3& v : vertices) handles.push_back(mesh.add_vertex(OMesh::Point(v.x, v.y, v.z)));
     std::set<std::array<int, 3>> seen;
+    std::size_t degenerate = 0;
     // Corner attributes per kept face, in OpenMesh face order.
     std::vector<std::array<int, 3>> face_normals, face_uvs;
     for (std::size_t f = 0; f < faces.size(); ++f) {
@@ -86,6 +86,7 @@ class Mesh2 final : public TriangleMesh {
       if (idx[0] == idx[1] || idx[1] == idx[2] || idx[0] == idx[2] ||
           glm::length(glm::cross(vertices[static_cast<std::size_t>(idx[1])] - vertices[static_cast<std::size_t>(idx[0])],
                                  vertices[static_cast<std::size_t>(idx[2])] - vertices[static_cast<std::size_t>(idx[0])])) == 0) {
+        ++degenerate;
         continue;
       }
       std::array<int, 3> key = idx;
@@ -115,6 +116,10 @@ class Mesh2 final : public TriangleMesh {
       face_uvs.push_back(uv);
     }
     if (mesh.n_faces() == 0) throw ParameterError("mesh2 has no triangle that is not degenerate", p.where("face_indices"));
+    if (degenerate > 0)
+      p.warn(std::to_string(degenerate) + (degenerate == 1 ? " face has" : " faces have") +
+                 " no area (a repeated or collinear vertex) and " + (degenerate == 1 ? "was" : "were") + " dropped",
+             p.where("face_indices"));
     if (smooth && normals.empty()) {
       mesh.update_face_normals();
       mesh.update_vertex_normals();

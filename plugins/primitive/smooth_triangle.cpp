@@ -38,6 +38,8 @@ class SmoothTriangle final : public Primitive {
         n0_(unit_or_zero(p.get_vector("normal1"))), n1_(unit_or_zero(p.get_vector("normal2"))),
         n2_(unit_or_zero(p.get_vector("normal3"))) {
     geometric_ = glm::cross(p1_ - p0_, p2_ - p0_);
+    if (!(glm::length(geometric_) > 0))
+      p.warn("the corners are collinear: the triangle has no area and is never seen", p.owner());
   }
   Bounds3 bounds() const override { return triangle_bounds(p0_, p1_, p2_); }
   bool intersect(const Ray& ray, double t_min, double t_max, SurfaceHit& hit) const noexcept override {

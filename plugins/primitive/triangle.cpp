@@ -10,7 +10,8 @@
 ///
 /// Watertight intersection (support/triangle_math.hpp). A triangle has no
 /// inside (POV-Ray: Inside_Triangle is always false). A degenerate triangle
-/// (collinear corners), which POV-Ray drops with a warning, is never hit.
+/// (collinear corners), which POV-Ray drops with a warning, is never hit
+/// and is warned about.
 #include "support/triangle_math.hpp"
 
 #include <vermeer/plugin.hpp>
@@ -25,6 +26,8 @@ class Triangle final : public Primitive {
   explicit Triangle(const ParameterMap& p)
       : p0_(p.get_vector("corner1")), p1_(p.get_vector("corner2")), p2_(p.get_vector("corner3")) {
     normal_ = glm::cross(p1_ - p0_, p2_ - p0_);
+    if (!(glm::length(normal_) > 0))
+      p.warn("the corners are collinear: the triangle has no area and is never seen", p.owner());
   }
   Bounds3 bounds() const override { return triangle_bounds(p0_, p1_, p2_); }
   bool intersect(const Ray& ray, double t_min, double t_max, SurfaceHit& hit) const noexcept override {

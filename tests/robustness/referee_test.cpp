@@ -13,6 +13,7 @@
 #include "embree_scene.hpp"
 #include "kernel_test_support.hpp"
 #include "scene_builder.hpp"
+#include "spawn.hpp"
 
 #include "../../plugins/primitive/support/triangle_math.hpp"
 
@@ -63,6 +64,35 @@ TEST(ExactReferee, TheBoundExcusesOnlyCasesAtTheBoundary) {
     std::printf("[referee] %s: %zu of %zu within the bound of the boundary\n", kind.c_str(), k.first, k.second);
   for (const char* kind : {"random", "far"}) EXPECT_LT(by_kind[kind].first * 100, by_kind[kind].second) << kind;
   EXPECT_GT(by_kind["vertex"].first * 2, by_kind["vertex"].second);
+}
+
+// A ray spawned from a hit (reflected or transmitted, any direction away
+// from the surface) starts past the hit point's error box and never finds
+// the triangle it left (pbrt-v4's Triangle.Reintersect, from 1e-6 to 1e7).
+TEST(ExactReferee, SpawnedRaysNeverReHitTheirOwnTriangle) {
+  const auto cases = triangle_cases(ray_count(60000) / 2, 6);
+  CaseRandom r(7);
+  std::size_t spawned = 0, rehits = 0;
+  std::string first;
+  for (const RayCase& c : cases) {
+    plugin_support::TriangleHit h;
+    if (!plugin_support::watertight_triangle_hit(c.ray, 0.0, kInfinity, c.triangle.p0, c.triangle.p1, c.triangle.p2, h))
+      continue;
+    Vec3 error;
+    const Vec3 p = plugin_support::triangle_point(h, c.triangle.p0, c.triangle.p1, c.triangle.p2, error);
+    const Vec3 n = glm::cross(c.triangle.p1 - c.triangle.p0, c.triangle.p2 - c.triangle.p0);
+    for (int k = 0; k < 4; ++k) {
+      Vec3 d = r.unit();
+      // Half the rays leave nearly along the surface.
+      if (k % 2) d = glm::normalize(glm::cross(n, d)) + r.magnitude(-9, -3) * glm::normalize(n) * (r.below(2) ? 1.0 : -1.0);
+      const Ray spawned_ray{offset_ray_origin(p, error, n, d), d};
+      ++spawned;
+      if (watertight(spawned_ray, c.triangle) && rehits++ == 0) first = describe(spawned_ray, c.triangle);
+    }
+  }
+  std::printf("[referee] %zu spawned rays, %zu re-hit the triangle they left\n", spawned, rehits);
+  EXPECT_GT(spawned, 10000u);
+  EXPECT_EQ(rehits, 0u) << first;
 }
 
 struct MeshCase {

@@ -42,6 +42,13 @@ class ParameterError : public std::runtime_error {
   SourceLocation where_;
 };
 
+/// What a plugin finds suspect but accepts (POV-Ray warns and renders on:
+/// a triangle without area, a mesh's degenerate faces).
+struct PluginWarning {
+  std::string message;
+  SourceLocation where;
+};
+
 class ParameterMap {
  public:
   ParameterMap() = default;
@@ -91,6 +98,13 @@ class ParameterMap {
   }
   const std::vector<Parameter>& entries() const { return entries_; }
 
+  /// A plugin's warning about its parameters; the loader reports it with
+  /// its position, as it does an unused parameter.
+  void warn(std::string message, SourceLocation where) const {
+    warnings_.push_back(PluginWarning{std::move(message), std::move(where)});
+  }
+  const std::vector<PluginWarning>& warnings() const { return warnings_; }
+
  private:
   const Parameter* find(const std::string& name) const {
     for (const auto& p : entries_)
@@ -108,6 +122,7 @@ class ParameterMap {
 
   SourceLocation owner_;
   std::vector<Parameter> entries_;
+  mutable std::vector<PluginWarning> warnings_;
 };
 
 }  // namespace vermeer

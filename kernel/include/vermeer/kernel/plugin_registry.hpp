@@ -51,7 +51,10 @@ class PluginRegistry {
   /// required parameters, calls the plugin and reports the parameters the
   /// scene gave that the plugin never read. Throws KernelError with the
   /// offending position.
-  PluginObject<Primitive> create_primitive(const description::PluginCall& call) const;
+  /// The plugin's warnings (ParameterMap::warn) are appended to `warnings`,
+  /// each as `file:line:column: warning: keyword: message`, when given.
+  PluginObject<Primitive> create_primitive(const description::PluginCall& call,
+                                           std::vector<std::string>* warnings = nullptr) const;
   PluginObject<Camera> create_camera(const description::PluginCall& call) const;
   PluginObject<Light> create_light(const description::PluginCall& call) const;
 

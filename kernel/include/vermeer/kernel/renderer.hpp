@@ -11,6 +11,8 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <string>
+#include <vector>
 
 namespace vermeer {
 
@@ -37,6 +39,9 @@ struct BuildStatistics {
   size_t objects = 0;
   size_t lights = 0;
   size_t unbounded_objects = 0;  ///< planes and the like, kept out of the BVH
+  /// What building found suspect but could render, each formatted as
+  /// `file:line:column: warning: ...` (degenerate objects, ...).
+  std::vector<std::string> warnings;
 };
 
 struct RenderStatistics {
