@@ -9,6 +9,7 @@ add_library(vermeer_lang STATIC
   src/evaluator.cpp
   src/expressions.cpp
   src/file_io.cpp
+  src/function_compiler.cpp
   src/keywords.cpp
   src/load.cpp
   src/parser.cpp

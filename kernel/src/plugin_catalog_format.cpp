@@ -91,6 +91,8 @@ std::string placeholder(vm_param_type type) {
     case VM_PARAM_STRING: return "\"STRING\"";
     case VM_PARAM_BOOL: return "";
     case VM_PARAM_VECTOR_LIST: return "{ COUNT, <VECTOR>, ... }";
+    case VM_PARAM_FILE: return "\"FILE\"";
+    case VM_PARAM_FUNCTION: return "{ FUNCTION }";
   }
   return "VALUE";
 }
@@ -131,6 +133,7 @@ std::string format_parameter_value(const ParameterValue& value) {
     std::string operator()(const std::string& s) const { return cat({"\"", s, "\""}); }
     std::string operator()(bool b) const { return b ? "on" : "off"; }
     std::string operator()(const VectorList& l) const { return cat({"{ ", std::to_string(l.size()), " vectors }"}); }
+    std::string operator()(const FunctionRef& f) const { return f ? "a function" : "none"; }
   };
   return std::visit(Visitor{}, value);
 }

@@ -58,7 +58,7 @@ bool known_kind(vm_plugin_kind kind) {
   return kind == VM_PLUGIN_PRIMITIVE || kind == VM_PLUGIN_CAMERA || kind == VM_PLUGIN_LIGHT;
 }
 
-bool known_type(vm_param_type type) { return type >= VM_PARAM_FLOAT && type <= VM_PARAM_VECTOR_LIST; }
+bool known_type(vm_param_type type) { return type >= VM_PARAM_FLOAT && type <= VM_PARAM_FUNCTION; }
 
 bool is_whole(double value) {
   // The range check keeps the later cast to int (ParameterMap::get_int) defined.
@@ -83,6 +83,8 @@ ParameterValue default_of(const vm_param_decl& decl) {
     case VM_PARAM_STRING: return text_or_empty(decl.default_string);
     case VM_PARAM_BOOL: return v[0] != 0.0;
     case VM_PARAM_VECTOR_LIST: return VectorList{};
+    case VM_PARAM_FILE: return text_or_empty(decl.default_string);
+    case VM_PARAM_FUNCTION: return FunctionRef{};
   }
   return 0.0;
 }
@@ -124,6 +126,8 @@ PluginDeclaration declaration_from(const vm_plugin_descriptor& d, const fs::path
            in_quotes(first_named) + "; positional parameters must come first");
     if (p.positional && p.type == VM_PARAM_VECTOR_LIST)
       fail(what + " parameter " + in_quotes(name) + " is a vector list, which must be named");
+    if (p.positional && p.type == VM_PARAM_FUNCTION)
+      fail(what + " parameter " + in_quotes(name) + " is a function, which must be named");
     // `k { a, b }` with a optional and b required cannot be parsed: a lone
     // value would be both.
     if (p.positional && p.required && !optional_positional.empty())
@@ -155,6 +159,7 @@ const char* value_kind(const ParameterValue& value) {
     const char* operator()(const std::string&) const { return "a string"; }
     const char* operator()(bool) const { return "a boolean"; }
     const char* operator()(const VectorList&) const { return "a vector list"; }
+    const char* operator()(const FunctionRef&) const { return "a function"; }
   };
   return std::visit(Visitor{}, value);
 }
@@ -168,6 +173,8 @@ const char* expected_kind(vm_param_type type) {
     case VM_PARAM_STRING: return "a string";
     case VM_PARAM_BOOL: return "a boolean";
     case VM_PARAM_VECTOR_LIST: return "a vector list";
+    case VM_PARAM_FILE: return "a file name";
+    case VM_PARAM_FUNCTION: return "a function";
   }
   return "a value";
 }
@@ -218,6 +225,12 @@ ParameterValue checked_value(const std::string& keyword, const ParameterDeclarat
       throw mistyped();
     case VM_PARAM_VECTOR_LIST:
       if (std::holds_alternative<VectorList>(v)) return v;
+      throw mistyped();
+    case VM_PARAM_FILE:
+      if (std::holds_alternative<std::string>(v)) return v;
+      throw mistyped();
+    case VM_PARAM_FUNCTION:
+      if (const FunctionRef* f = std::get_if<FunctionRef>(&v); f && *f) return v;
       throw mistyped();
   }
   throw mistyped();

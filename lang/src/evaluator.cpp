@@ -1,4 +1,5 @@
 #include "evaluator.hpp"
+#include "function_compiler.hpp"
 
 #include "parser.hpp"
 #include "transforms.hpp"
@@ -32,6 +33,11 @@ void Evaluator::run_scene(int file) {
   const SourceFile& f = files_.at(file);
   scene_folder_ = f.path.empty() ? std::filesystem::path{} : f.path.parent_path();
   folders_.push_back(scene_folder_);
+  // Plugins' file parameters (VM_PARAM_FILE) are found as #include files are.
+  builder_.set_file_finder([this](const std::string& name) {
+    return SourceFiles::find_include(name, folders_.empty() ? scene_folder_ : folders_.back(), scene_folder_,
+                                     options_.library_paths);
+  });
   const auto items = parse_span(file, 0, f.text.size(), 1, 1);
   TopLevel top(builder_);
   run_items(*items, top);
@@ -155,6 +161,20 @@ EItem Evaluator::evaluate_block(const ast::Item& item) {
     f.params = item.params;
     f.body = std::make_shared<const ast::Item>(item);
     f.where = item.where;
+    // Compiled here, where its identifiers have the values POV-Ray gives them.
+    CompiledFunction compiled = compile_function(item.params, item, [this](const ast::Expr& e) -> std::optional<Value> {
+      if (e.kind == ast::Expr::Kind::Constant) {
+        // A word the parser cannot evaluate is the compiler's error, not the scene's.
+        try { return constant(e); } catch (const EvalFailure&) { return std::nullopt; }
+      }
+      const Symbol* s = lookup(e.text);
+      if (!s) return std::nullopt;
+      if (const Value* v = std::get_if<Value>(s)) return *v;
+      return std::nullopt;
+    });
+    f.program = std::move(compiled.program);
+    f.compile_error = std::move(compiled.error);
+    f.compile_error_where = compiled.error_where;
     out.args.push_back(std::move(f));
     out.arg_where.push_back(item.where);
     return out;

@@ -212,6 +212,27 @@ Parameter SceneBuilder::positional(const ParameterDeclaration& decl, const std::
     }
     case VM_PARAM_VECTOR_LIST:
       reporter_.fail(where, "'" + decl.name + "' of '" + owner + "' is a list: write '" + decl.name + " { count, <...>, ... }'");
+    case VM_PARAM_FILE: {
+      const auto* s = std::get_if<std::string>(&v);
+      if (!s) wrong("a file name");
+      std::optional<std::filesystem::path> found;
+      if (find_file_) found = find_file_(*s);
+      else if (std::error_code ec; std::filesystem::is_regular_file(*s, ec)) found = std::filesystem::path(*s);
+      if (!found) reporter_.fail(where, "cannot find file '" + *s + "' for '" + decl.name + "' of '" + owner + "'");
+      p.value = found->string();
+      break;
+    }
+    case VM_PARAM_FUNCTION: {
+      // A user function, compiled where it was declared (function_compiler.hpp).
+      const auto* f = std::get_if<FunctionValue>(&v);
+      if (!f) wrong("a function");
+      if (!f->program)
+        reporter_.fail(f->compile_error_where.known() ? f->compile_error_where : where,
+                       "the function for '" + decl.name + "' of '" + owner + "' cannot be evaluated while rendering: " +
+                           f->compile_error);
+      p.value = FunctionRef(f->program);
+      break;
+    }
   }
   return p;
 }
@@ -406,8 +427,48 @@ ObjectValue SceneBuilder::primitive(const PluginDeclaration& decl, const EItem& 
       continue;
     }
     if (const ParameterDeclaration* p = decl.find(item.keyword); p && !p->positional && item.kind == EItem::Kind::Keyword) {
+      if (item.args.size() > 1 && next < positionals.size() && p->type != VM_PARAM_BOOL) {
+        // POV-Ray's `text { ttf "font.ttf" "string" 1, 0 }`: the values after
+        // a keyword's own go on to the positional parameters, in order.
+        add_parameter(out.parts[0].object.shape, positional(*p, decl.keyword, item.args[0], item.arg_where[0]));
+        for (std::size_t a = 1; a < item.args.size(); ++a) {
+          if (next >= positionals.size())
+            reporter_.fail(item.arg_where[a], "too many values after '" + item.keyword + "' in '" + decl.keyword + "'");
+          add_parameter(out.parts[0].object.shape,
+                        positional(*positionals[next], decl.keyword, item.args[a], item.arg_where[a]));
+          ++next;
+        }
+        continue;
+      }
       add_parameter(out.parts[0].object.shape, parameter(*p, decl.keyword, item));
       continue;
+    }
+    if (const ParameterDeclaration* p = decl.find(item.keyword);
+        p && p->type == VM_PARAM_FUNCTION && item.kind == EItem::Kind::Block) {
+      // `function { ... }` inside the object: evaluated as a FunctionValue.
+      if (item.args.empty()) reporter_.fail(item.where, "expected a function for '" + p->name + "'");
+      add_parameter(out.parts[0].object.shape, positional(*p, decl.keyword, item.args[0], item.where));
+      continue;
+    }
+    if (item.kind == EItem::Kind::Block && item.children.size() == 1 &&
+        item.children[0].kind == EItem::Kind::Block) {
+      // A shape given as a modifier, `contained_by { box { <a>, <b> } }`:
+      // the plugin declares `contained_by_box` as a vector list, which gets
+      // the shape's values in order (floats as <f, f, f>).
+      const EItem& shape = item.children[0];
+      if (const ParameterDeclaration* p = decl.find(item.keyword + "_" + shape.keyword);
+          p && p->type == VM_PARAM_VECTOR_LIST) {
+        VectorList values;
+        for (const EItem& v : shape.children) {
+          Vec3 x;
+          if (v.kind != EItem::Kind::Value || !to_vec3(v.args[0], x))
+            reporter_.fail(v.where, "'" + item.keyword + " { " + shape.keyword + " }' of '" + decl.keyword +
+                                        "' takes only the " + shape.keyword + "'s values here");
+          values.push_back(x);
+        }
+        add_parameter(out.parts[0].object.shape, Parameter{p->name, std::move(values), item.where, true});
+        continue;
+      }
     }
     if (const ParameterDeclaration* p = decl.find(item.keyword);
         p && p->type == VM_PARAM_VECTOR_LIST && item.kind == EItem::Kind::Block) {

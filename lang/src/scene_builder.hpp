@@ -10,6 +10,8 @@
 #include <vermeer/description/scene.hpp>
 #include <vermeer/plugin_declaration.hpp>
 
+#include <filesystem>
+#include <functional>
 #include <optional>
 
 namespace vermeer::lang {
@@ -31,6 +33,11 @@ class SceneBuilder {
 
   /// Whether `keyword` names a block this builder can turn into a value.
   bool makes_value(const std::string& keyword) const;
+
+  /// How a plugin's file parameter (VM_PARAM_FILE) is found: as an
+  /// #include file is, from the file being read. Without one, as written.
+  using FileFinder = std::function<std::optional<std::filesystem::path>(const std::string& name)>;
+  void set_file_finder(FileFinder finder) { find_file_ = std::move(finder); }
 
  private:
   ObjectValue primitive(const PluginDeclaration& decl, const EItem& block);
@@ -65,6 +72,7 @@ class SceneBuilder {
 
   Reporter& reporter_;
   const PluginCatalog* plugins_;
+  FileFinder find_file_;
   description::Scene scene_;
   description::Texture default_texture_;
   bool camera_given_ = false;

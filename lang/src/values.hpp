@@ -67,6 +67,12 @@ struct FunctionValue {
   std::vector<std::string> params;
   std::shared_ptr<const ast::Item> body;  ///< the `function` block
   SourceLocation where;
+  /// The body compiled where it was declared, for plugins that evaluate it
+  /// while rendering (VM_PARAM_FUNCTION; function_compiler.hpp); null with
+  /// the reason in compile_error when it cannot run there.
+  std::shared_ptr<const Function> program;
+  std::string compile_error;
+  SourceLocation compile_error_where;
 };
 
 /// `spline { type  t0, P0  t1, P1 ... }` ("Splines").

@@ -4,6 +4,7 @@
 // the plugin, can report parameters nobody read (DESIGN-NOTES 4).
 
 #include <vermeer/color.hpp>
+#include <vermeer/function.hpp>
 #include <vermeer/math.hpp>
 #include <vermeer/plugin_abi.h>
 #include <vermeer/source_location.hpp>
@@ -17,9 +18,10 @@ namespace vermeer {
 
 /// A parameter's value; the alternative follows the declared vm_param_type:
 /// FLOAT and INT -> double, VECTOR -> Vec3, COLOR -> Color5, STRING ->
-/// std::string, BOOL -> bool, VECTOR_LIST -> VectorList.
+/// std::string, BOOL -> bool, VECTOR_LIST -> VectorList, FILE -> std::string
+/// (the found path), FUNCTION -> FunctionRef (function.hpp; compared by identity).
 using VectorList = std::vector<Vec3>;
-using ParameterValue = std::variant<double, Vec3, Color5, std::string, bool, VectorList>;
+using ParameterValue = std::variant<double, Vec3, Color5, std::string, bool, VectorList, FunctionRef>;
 
 struct Parameter {
   std::string name;
@@ -74,6 +76,10 @@ class ParameterMap {
   std::string get_string(const std::string& name) const { return get<std::string>(name, "a string"); }
   bool get_bool(const std::string& name) const { return get<bool>(name, "a boolean"); }
   const VectorList& get_vector_list(const std::string& name) const { return get<VectorList>(name, "a vector list"); }
+  /// A VM_PARAM_FILE parameter: the path the language found.
+  std::string get_file(const std::string& name) const { return get<std::string>(name, "a file name"); }
+  /// A VM_PARAM_FUNCTION parameter; never null when given.
+  const FunctionRef& get_function(const std::string& name) const { return get<FunctionRef>(name, "a function"); }
 
   /// Where a parameter was written (or the owning block, if it was defaulted).
   SourceLocation where(const std::string& name) const {

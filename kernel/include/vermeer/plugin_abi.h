@@ -19,7 +19,8 @@ extern "C" {
 
 /* Bump on any change to this file or to the C++ interfaces the created
  * objects implement (primitive.hpp, camera.hpp, light.hpp, parameters.hpp). */
-#define VERMEER_PLUGIN_ABI_VERSION 3u  /* 2: Primitive::all_hits; 3: triangles, VM_PARAM_VECTOR_LIST */
+#define VERMEER_PLUGIN_ABI_VERSION 4u  /* 2: Primitive::all_hits; 3: triangles, VM_PARAM_VECTOR_LIST;
+                                          4: VM_PARAM_FILE, VM_PARAM_FUNCTION (vermeer/function.hpp) */
 
 #define VERMEER_PLUGIN_ENTRY_SYMBOL "vermeer_plugin_descriptor"
 
@@ -39,7 +40,17 @@ typedef enum vm_param_type {
   /* A list in POV-Ray's block form, `name { count, v1, v2, ... }` (mesh2's
    * vertex_vectors, face_indices, ...): named only, never positional; each
    * item a vector (2-vectors get z = 0); the count must match. Default: empty. */
-  VM_PARAM_VECTOR_LIST = 7
+  VM_PARAM_VECTOR_LIST = 7,
+  /* A file name the language finds as it finds #include files (beside the
+   * including file, beside the scene, then on the library path); the value
+   * is the found path, a string. A file not found is the scene's error at
+   * the name. No default. */
+  VM_PARAM_FILE = 8,
+  /* A user function, `name { function { ... } }` or a declared function
+   * (POV-Ray 3.7, "User-Defined Functions"), compiled by the language; the
+   * value is a vermeer::FunctionRef the plugin evaluates (function.hpp).
+   * Named only. No default. */
+  VM_PARAM_FUNCTION = 9
 } vm_param_type;
 
 typedef struct vm_param_decl {

@@ -54,6 +54,8 @@ inline const char* to_string(vm_param_type type) {
     case VM_PARAM_STRING: return "string";
     case VM_PARAM_BOOL: return "bool";
     case VM_PARAM_VECTOR_LIST: return "vector list";
+    case VM_PARAM_FILE: return "file";
+    case VM_PARAM_FUNCTION: return "function";
   }
   return "?";
 }

@@ -1,0 +1,214 @@
+#pragma once
+// A user function as a plugin sees it (VM_PARAM_FUNCTION): POV-Ray 3.7's
+// `function { ... }` ("User-Defined Functions"), compiled by the language
+// into a small stack program, plain data, so the scene description stays
+// free of syntax and the plugin needs nothing of the language to run it.
+// Calls of other user functions are inlined by the compiler; identifiers
+// are the values they had when the function was declared, as in POV-Ray.
+//
+// Evaluation is pure, reentrant and allocation-free (a fixed stack on the
+// caller's stack), so a primitive may call it from many threads inside
+// Embree's callbacks. Both arms of `c ? a : b` and select() are evaluated
+// (they have no side effects) and one is kept.
+
+#include <vermeer/math.hpp>
+#include <vermeer/source_location.hpp>
+
+#include <cmath>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace vermeer {
+
+enum class FunctionOpCode : std::uint8_t {
+  Constant,  ///< push constants[index]
+  Argument,  ///< push args[index]
+  // unary: replace the top
+  Negate, Not, Abs, Sqr, Sqrt, Sin, Cos, Tan, Asin, Acos, Atan, Sinh, Cosh, Tanh, Asinh, Acosh, Atanh, Exp, Ln,
+  Log10, Floor, Ceil, Trunc, Radians, Degrees,
+  // binary: pop b, replace a with a op b
+  Add, Subtract, Multiply, Divide, Power, Less, LessEqual, Greater, GreaterEqual, Equal, NotEqual, And, Or, Atan2,
+  Min, Max, Mod, IntDiv,
+  // ternary: pop c, b; replace a with a != 0 ? b : c
+  Choose,
+  /// select(a, b, c[, d]): index = operand count (3 or 4); a < 0 ? b : a == 0 ? c : d (3: a < 0 ? b : c)
+  Select,
+  /// one of functions.inc's internal functions: index = its number; takes arity operands
+  Internal,
+};
+
+struct FunctionOp {
+  FunctionOpCode code = FunctionOpCode::Constant;
+  std::int32_t index = 0;
+};
+
+/// The internal functions of POV-Ray's functions.inc that a compiled
+/// function may call (POV-Ray 3.7, "functions.inc"), by number, with the
+/// count of operands each takes; 0 when not provided.
+inline int internal_function_arity(int number);
+
+class Function {
+ public:
+  static constexpr int kMaxStack = 64;
+
+  std::vector<std::string> parameters;  ///< names, in call order (x, y, z by default)
+  std::vector<FunctionOp> code;
+  std::vector<double> constants;
+  SourceLocation where;                 ///< the `function` keyword
+
+  int arity() const { return static_cast<int>(parameters.size()); }
+
+  /// f(args), where args holds arity() values.
+  double operator()(const double* args) const noexcept;
+  double operator()(double x, double y, double z) const noexcept {
+    const double a[3] = {x, y, z};
+    return (*this)(a);
+  }
+  /// The stack depth the program needs; the compiler keeps it within kMaxStack.
+  int stack_depth() const noexcept;
+};
+
+using FunctionRef = std::shared_ptr<const Function>;
+
+// ---------------------------------------------------------------- implementation
+
+namespace function_detail {
+
+/// functions.inc's internal functions (POV-Ray 3.7's fnintern.cpp gives
+/// the formulas; the parameters follow functions.inc's comments).
+inline double internal(int number, const double* a) noexcept {
+  switch (number) {
+    case 17:  // f_ellipsoid(x, y, z, A, B, C): sqrt(x^2 A^2 + y^2 B^2 + z^2 C^2)
+      return std::sqrt(a[0] * a[0] * a[3] * a[3] + a[1] * a[1] * a[4] * a[4] + a[2] * a[2] * a[5] * a[5]);
+    case 47:  // f_ph(x, y, z): the angle from the y axis
+      return std::atan2(std::sqrt(a[0] * a[0] + a[2] * a[2]), a[1]);
+    case 57:  // f_r(x, y, z): distance from the origin
+      return std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+    case 60: {  // f_rounded_box(x, y, z, radius, half_x, half_y, half_z): the distance to the inner box, less the radius
+      const double r = a[3];
+      const double dx = std::max(std::abs(a[0]) - (a[4] - r), 0.0), dy = std::max(std::abs(a[1]) - (a[5] - r), 0.0),
+                   dz = std::max(std::abs(a[2]) - (a[6] - r), 0.0);
+      return -r + std::sqrt(dx * dx + dy * dy + dz * dz) - 1e-6;
+    }
+    case 61:  // f_sphere(x, y, z, radius)
+      return std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]) - a[3];
+    case 68: {  // f_superellipsoid(x, y, z, e, n): positive inside
+      const double p = 2 / a[3], n = 1 / a[4];
+      return 1 - std::pow(std::pow(std::pow(std::abs(a[0]), p) + std::pow(std::abs(a[1]), p), a[3] * n) +
+                              std::pow(std::abs(a[2]), 2 * n),
+                          a[4] * 0.5);
+    }
+    case 69:  // f_th(x, y, z): the angle about the y axis
+      return std::atan2(a[0], a[2]);
+    case 70: {  // f_torus(x, y, z, major, minor)
+      const double rho = std::sqrt(a[0] * a[0] + a[2] * a[2]) - a[3];
+      return std::sqrt(rho * rho + a[1] * a[1]) - a[4];
+    }
+    default: return 0.0;
+  }
+}
+
+}  // namespace function_detail
+
+inline int internal_function_arity(int number) {
+  switch (number) {
+    case 17: return 6;
+    case 47: case 57: case 69: return 3;
+    case 60: return 7;
+    case 61: return 4;
+    case 68: case 70: return 5;
+    default: return 0;
+  }
+}
+
+inline int Function::stack_depth() const noexcept {
+  int depth = 0, most = 0;
+  for (const FunctionOp& op : code) {
+    using C = FunctionOpCode;
+    switch (op.code) {
+      case C::Constant: case C::Argument: ++depth; break;
+      case C::Choose: depth -= 2; break;
+      case C::Select: depth -= op.index - 1; break;
+      case C::Internal: depth -= internal_function_arity(op.index) - 1; break;
+      default:
+        if (op.code >= C::Add && op.code <= C::IntDiv) --depth;
+        break;
+    }
+    most = std::max(most, depth);
+  }
+  return most;
+}
+
+inline double Function::operator()(const double* args) const noexcept {
+  using C = FunctionOpCode;
+  double s[kMaxStack];
+  int n = 0;  // entries in use; s[n - 1] is the top
+  for (const FunctionOp& op : code) {
+    switch (op.code) {
+      case C::Constant: s[n++] = constants[static_cast<std::size_t>(op.index)]; break;
+      case C::Argument: s[n++] = args[op.index]; break;
+      case C::Negate: s[n - 1] = -s[n - 1]; break;
+      case C::Not: s[n - 1] = s[n - 1] == 0 ? 1.0 : 0.0; break;
+      case C::Abs: s[n - 1] = std::abs(s[n - 1]); break;
+      case C::Sqr: s[n - 1] *= s[n - 1]; break;
+      case C::Sqrt: s[n - 1] = std::sqrt(s[n - 1]); break;
+      case C::Sin: s[n - 1] = std::sin(s[n - 1]); break;
+      case C::Cos: s[n - 1] = std::cos(s[n - 1]); break;
+      case C::Tan: s[n - 1] = std::tan(s[n - 1]); break;
+      case C::Asin: s[n - 1] = std::asin(s[n - 1]); break;
+      case C::Acos: s[n - 1] = std::acos(s[n - 1]); break;
+      case C::Atan: s[n - 1] = std::atan(s[n - 1]); break;
+      case C::Sinh: s[n - 1] = std::sinh(s[n - 1]); break;
+      case C::Cosh: s[n - 1] = std::cosh(s[n - 1]); break;
+      case C::Tanh: s[n - 1] = std::tanh(s[n - 1]); break;
+      case C::Asinh: s[n - 1] = std::asinh(s[n - 1]); break;
+      case C::Acosh: s[n - 1] = std::acosh(s[n - 1]); break;
+      case C::Atanh: s[n - 1] = std::atanh(s[n - 1]); break;
+      case C::Exp: s[n - 1] = std::exp(s[n - 1]); break;
+      case C::Ln: s[n - 1] = std::log(s[n - 1]); break;
+      case C::Log10: s[n - 1] = std::log10(s[n - 1]); break;
+      case C::Floor: s[n - 1] = std::floor(s[n - 1]); break;
+      case C::Ceil: s[n - 1] = std::ceil(s[n - 1]); break;
+      case C::Trunc: s[n - 1] = std::trunc(s[n - 1]); break;
+      case C::Radians: s[n - 1] *= kPi / 180.0; break;
+      case C::Degrees: s[n - 1] *= 180.0 / kPi; break;
+      case C::Add: --n; s[n - 1] += s[n]; break;
+      case C::Subtract: --n; s[n - 1] -= s[n]; break;
+      case C::Multiply: --n; s[n - 1] *= s[n]; break;
+      case C::Divide: --n; s[n - 1] /= s[n]; break;
+      case C::Power: --n; s[n - 1] = std::pow(s[n - 1], s[n]); break;
+      case C::Less: --n; s[n - 1] = s[n - 1] < s[n] ? 1.0 : 0.0; break;
+      case C::LessEqual: --n; s[n - 1] = s[n - 1] <= s[n] ? 1.0 : 0.0; break;
+      case C::Greater: --n; s[n - 1] = s[n - 1] > s[n] ? 1.0 : 0.0; break;
+      case C::GreaterEqual: --n; s[n - 1] = s[n - 1] >= s[n] ? 1.0 : 0.0; break;
+      case C::Equal: --n; s[n - 1] = s[n - 1] == s[n] ? 1.0 : 0.0; break;
+      case C::NotEqual: --n; s[n - 1] = s[n - 1] != s[n] ? 1.0 : 0.0; break;
+      case C::And: --n; s[n - 1] = (s[n - 1] != 0 && s[n] != 0) ? 1.0 : 0.0; break;
+      case C::Or: --n; s[n - 1] = (s[n - 1] != 0 || s[n] != 0) ? 1.0 : 0.0; break;
+      case C::Atan2: --n; s[n - 1] = std::atan2(s[n - 1], s[n]); break;
+      case C::Min: --n; s[n - 1] = std::min(s[n - 1], s[n]); break;
+      case C::Max: --n; s[n - 1] = std::max(s[n - 1], s[n]); break;
+      case C::Mod: --n; s[n - 1] = std::fmod(s[n - 1], s[n]); break;
+      case C::IntDiv: --n; s[n - 1] = std::trunc(s[n - 1] / s[n]); break;
+      case C::Choose: n -= 2; s[n - 1] = s[n - 1] != 0 ? s[n] : s[n + 1]; break;
+      case C::Select: {
+        // POV-Ray's select(A, B, C [, D]): B when A < 0, C when A == 0 (or A >= 0 with three), D when A > 0.
+        n -= op.index - 1;
+        const double a = s[n - 1];
+        s[n - 1] = op.index == 3 ? (a < 0 ? s[n] : s[n + 1]) : (a < 0 ? s[n] : a == 0 ? s[n + 1] : s[n + 2]);
+        break;
+      }
+      case C::Internal: {
+        const int k = internal_function_arity(op.index);
+        n -= k - 1;
+        s[n - 1] = function_detail::internal(op.index, &s[n - 1]);
+        break;
+      }
+    }
+  }
+  return n > 0 ? s[n - 1] : 0.0;
+}
+
+}  // namespace vermeer

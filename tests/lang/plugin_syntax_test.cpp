@@ -1,0 +1,138 @@
+// Plugin parameter kinds whose syntax goes beyond one value: file names
+// found as #include files are (VM_PARAM_FILE, text's `ttf`), user functions
+// compiled for plugins (VM_PARAM_FUNCTION, isosurface's `function`), a
+// keyword whose further values continue the positionals (`ttf "f" "s" 1, 0`),
+// and a shape given as a modifier (`contained_by { box { a, b } }`).
+#include "test_support.hpp"
+
+#include <vermeer/function.hpp>
+
+namespace vermeer::lang::test {
+namespace {
+
+const PluginCatalog& shapes() {
+  static const PluginCatalog c = [] {
+    PluginCatalog c = catalog();
+    PluginDeclaration text;
+    text.kind = VM_PLUGIN_PRIMITIVE;
+    text.keyword = "text";
+    text.parameters = {param("string", VM_PARAM_STRING, true, true), param("thickness", VM_PARAM_FLOAT, true, true),
+                       param("offset", VM_PARAM_VECTOR, true), param("ttf", VM_PARAM_FILE, false, true)};
+    c.plugins.push_back(text);
+    PluginDeclaration iso;
+    iso.kind = VM_PLUGIN_PRIMITIVE;
+    iso.keyword = "isosurface";
+    iso.parameters = {param("function", VM_PARAM_FUNCTION, false, true), param("contained_by_box", VM_PARAM_VECTOR_LIST, false),
+                      param("contained_by_sphere", VM_PARAM_VECTOR_LIST, false), param("threshold", VM_PARAM_FLOAT, false)};
+    c.plugins.push_back(iso);
+    return c;
+  }();
+  return c;
+}
+
+LoadOptions shape_options() {
+  LoadOptions o = options();
+  o.plugins = &shapes();
+  return o;
+}
+
+description::PluginCall only_call(const std::string& text) {
+  auto s = scene(text, shape_options());
+  if (s.objects.size() != 1) {
+    ADD_FAILURE() << "expected one object";
+    return {};
+  }
+  return s.objects[0].shape;
+}
+
+const Function& function_of(const description::PluginCall& c) {
+  static const Function none;
+  const Parameter* p = find(c, "function");
+  if (!p || !std::holds_alternative<FunctionRef>(p->value) || !std::get<FunctionRef>(p->value)) {
+    ADD_FAILURE() << "no function";
+    return none;
+  }
+  return *std::get<FunctionRef>(p->value);
+}
+
+TEST(PluginSyntax, TextTakesTheFontThenItsPositionalsWithOrWithoutCommas) {
+  for (const char* src : {R"(text { ttf "timrom.ttf" "Hi" 0.5, <0.1, 0, 0> })",
+                          R"(text { ttf "timrom.ttf", "Hi", 0.5, <0.1, 0, 0> })"}) {
+    const auto c = only_call(src);
+    ASSERT_NE(find(c, "string"), nullptr) << src;
+    EXPECT_EQ(std::get<std::string>(find(c, "string")->value), "Hi");
+    EXPECT_EQ(std::get<double>(find(c, "thickness")->value), 0.5);
+    EXPECT_EQ(std::get<Vec3>(find(c, "offset")->value), Vec3(0.1, 0, 0));
+    // Found on the library path, as an #include file would be.
+    EXPECT_EQ(std::get<std::string>(find(c, "ttf")->value), (default_library_path() / "timrom.ttf").string());
+  }
+}
+
+TEST(PluginSyntax, AMissingFileIsAnErrorAtItsName) {
+  auto r = load(R"(text { ttf "no_such_font.ttf" "Hi" 0.5, 0 })", shape_options());
+  ASSERT_FALSE(r.ok());
+  const std::string d = all_diagnostics(r);
+  EXPECT_NE(d.find("scene.pov:1:12: error: cannot find file 'no_such_font.ttf'"), std::string::npos) << d;
+}
+
+TEST(PluginSyntax, TooManyValuesAfterTheFontAreAnError) {
+  auto r = load(R"(text { ttf "timrom.ttf" "Hi" 0.5, 0, 7 })", shape_options());
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(all_diagnostics(r).find("too many values"), std::string::npos) << all_diagnostics(r);
+}
+
+TEST(PluginSyntax, FunctionCapturesDeclaredValuesWhereItIsWritten) {
+  const auto c = only_call(R"(#declare R = 2;
+    #declare F = function { x*x + y*y + z*z - R*R }
+    #declare R = 5;
+    isosurface { function { F(x, y, z) } threshold 0.5 })");
+  const Function& f = function_of(c);
+  EXPECT_EQ(f.arity(), 3);
+  EXPECT_DOUBLE_EQ(f(0, 0, 0), -4.0);
+  EXPECT_DOUBLE_EQ(f(2, 0, 0), 0.0);
+  EXPECT_DOUBLE_EQ(f(1, 2, 3), 10.0);
+}
+
+TEST(PluginSyntax, FunctionsWithParametersBuiltinsAndChoicesInline) {
+  const auto c = only_call(R"(#declare G = function(a, b, c) { a*a + b - c }
+    isosurface { function { G(x, y*2, 3) + abs(-z) + max(x, y, 4) + select(x, 10, 20) + (y > 1 ? 100 : 0)
+                            + pow(2, 3) - mod(7, 4) + min(1) } })");
+  const Function& f = function_of(c);
+  // G(1, 4, 3) = 2; abs = 1; max = 4; select(1) = 20; (2 > 1) = 100; 8 - 3 + 1
+  EXPECT_DOUBLE_EQ(f(1, 2, -1), 2 + 1 + 4 + 20 + 100 + 8 - 3 + 1);
+  // G(-1, 0, 3) = -2; abs = 0; max = 4; select(-1) = 10; 0; 8 - 3 + 1
+  EXPECT_DOUBLE_EQ(f(-1, 0, 0), -2 + 0 + 4 + 10 + 0 + 8 - 3 + 1);
+}
+
+TEST(PluginSyntax, FunctionsIncInternalsAreEvaluated) {
+  const auto c = only_call(R"(#include "functions.inc"
+    isosurface { function { f_sphere(x, y, z, 2) + f_torus(x, y, z, 3, 1) * 0 + f_r(x, y, z) } })");
+  const Function& f = function_of(c);
+  EXPECT_DOUBLE_EQ(f(3, 0, 4), (5 - 2) + 5);
+}
+
+TEST(PluginSyntax, AFunctionThatCannotRenderIsAnErrorWhereItIsUsed) {
+  auto r = load(R"(#declare P = function { pigment { color rgb 1 } }
+    isosurface { function { P(x, y, z) } })",
+                shape_options());
+  ASSERT_FALSE(r.ok());
+  const std::string d = all_diagnostics(r);
+  EXPECT_NE(d.find("cannot be evaluated while rendering"), std::string::npos) << d;
+  EXPECT_NE(d.find("scene.pov:2:"), std::string::npos) << d;
+}
+
+TEST(PluginSyntax, AShapeModifierFillsTheListParameterNamedAfterIt) {
+  const auto c = only_call(R"(isosurface { function { x } contained_by { box { -2, <1, 2, 3> } } })");
+  const Parameter* p = find(c, "contained_by_box");
+  ASSERT_NE(p, nullptr);
+  const auto& l = std::get<VectorList>(p->value);
+  ASSERT_EQ(l.size(), 2u);
+  EXPECT_EQ(l[0], Vec3(-2));
+  EXPECT_EQ(l[1], Vec3(1, 2, 3));
+  const auto s = only_call(R"(isosurface { function { x } contained_by { sphere { <0, 1, 0>, 3 } } })");
+  ASSERT_NE(find(s, "contained_by_sphere"), nullptr);
+  EXPECT_EQ(std::get<VectorList>(find(s, "contained_by_sphere")->value)[1], Vec3(3));
+}
+
+}  // namespace
+}  // namespace vermeer::lang::test
