@@ -26,5 +26,6 @@ vermeer_warnings(bench_geometry)
 
 # Parse time of scene files, against POV-Ray's in parse_vs_povray.sh.
 add_executable(bench_parse_file parse_file.cpp)
-target_link_libraries(bench_parse_file PRIVATE vermeer::lang)
+target_link_libraries(bench_parse_file PRIVATE vermeer::lang vermeer::kernel)
+add_dependencies(bench_parse_file vermeer_plugins)
 vermeer_warnings(bench_parse_file)

@@ -1,9 +1,12 @@
 // Times lang::load_scene on scene files: parse and evaluate only, as
-// POV-Ray's "Parse Time" measures. Used by bench/parse_vs_povray.sh.
+// POV-Ray's "Parse Time" measures, with the built-in plugins' declarations
+// (as `vermeer check` has them, so mesh2's lists are read as lists). Used
+// by bench/parse_vs_povray.sh.
 //
 //   build/bench/bench_parse_file [-r repeats] scene.pov ...
 // Prints "scene seconds" per file: the median of the repeats.
 
+#include <vermeer/kernel/plugin_registry.hpp>
 #include <vermeer/lang/diagnostic.hpp>
 #include <vermeer/lang/load.hpp>
 
@@ -11,6 +14,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -22,7 +26,11 @@ int main(int argc, char** argv) {
     if (a == "-r" && i + 1 < argc) repeats = std::atoi(argv[++i]);
     else files.push_back(a);
   }
+  // The build tree's plugins folder is beside bench/.
+  vermeer::PluginRegistry registry;
+  registry.load_directory(std::filesystem::absolute(argv[0]).parent_path().parent_path() / "plugins");
   vermeer::lang::LoadOptions options;
+  options.plugins = &registry.catalog();
   options.library_paths.push_back(vermeer::lang::default_library_path());
   options.console = [](const std::string&) {};
   int status = 0;

@@ -56,6 +56,16 @@ struct SourceSpan {
 
 struct Directive;
 
+/// A run of literal numbers and vectors (the bulk of mesh2, polygon and
+/// prism bodies), flat: read by the grammar's scanner straight into these
+/// arrays, shared by the AST and the evaluated items, never a node per
+/// token.
+struct LiteralRun {
+  std::vector<double> numbers;                ///< every component, in order
+  std::vector<unsigned char> sizes;           ///< each literal's component count (1: a float)
+  std::vector<std::pair<int, int>> positions; ///< each literal's line and column
+};
+
 /// The rest of a text from the item that holds a conditional opening or
 /// closing a block (token_conditionals.hpp): parsed again, with the branch
 /// chosen, when evaluation reaches it.
@@ -80,12 +90,7 @@ struct Item {
   std::string found;
   std::shared_ptr<const Directive> directive;
   std::vector<std::string> params;  ///< Block `function (a, b) {...}`
-  /// Literals: a run of literal numbers and vectors, flat; `sizes` gives
-  /// each one's component count (1 for a float) and `positions` its line
-  /// and column.
-  std::vector<double> numbers;
-  std::vector<unsigned char> sizes;
-  std::vector<std::pair<int, int>> positions;
+  std::shared_ptr<const LiteralRun> literals;    ///< Literals
   std::shared_ptr<const DeferredText> deferred;  ///< Deferred
 };
 

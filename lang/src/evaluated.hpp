@@ -7,13 +7,18 @@
 
 #include <vermeer/source_location.hpp>
 
+#include <memory>
 #include <string>
 #include <vector>
 
 namespace vermeer::lang {
 
+namespace ast { struct LiteralRun; }
+
 struct EItem {
-  enum class Kind { Value, Keyword, Block };
+  /// Literals: a run of literal values left as the parser read them, in
+  /// the blocks that take long lists (mesh2's vertex_vectors, ...).
+  enum class Kind { Value, Keyword, Block, Literals };
   Kind kind = Kind::Value;
   std::string keyword;                 ///< Keyword, Block
   SourceLocation where;
@@ -22,6 +27,7 @@ struct EItem {
   std::vector<EItem> children;         ///< Block
   SourceLocation after;                ///< Keyword: the token after it
   std::string found;
+  std::shared_ptr<const ast::LiteralRun> literals;  ///< Literals
 };
 
 }  // namespace vermeer::lang

@@ -10,7 +10,9 @@ namespace vermeer::lang {
 
 struct Evaluator::Collect : Sink {
   std::vector<EItem> items;
+  bool literals = false;  ///< keep literal runs whole (a list block)
   void take(EItem&& item) override { items.push_back(std::move(item)); }
+  bool keeps_literals() const override { return literals; }
 };
 
 struct Evaluator::TopLevel : Sink {
@@ -52,7 +54,10 @@ std::shared_ptr<const ast::ItemList> Evaluator::parse_span(int file, std::size_t
   input.file = file;
   try {
     auto items = parse_items(input, keywords_, options_.limits.nesting_depth);
-    parsed_[key] = items;
+    // A large file (a mesh include of tens of megabytes) is parsed again if
+    // it is included again, rather than keeping its tree for the whole load.
+    constexpr std::size_t kCachedTextLimit = std::size_t{4} << 20;
+    if (end - begin <= kCachedTextLimit) parsed_[key] = items;
     return items;
   } catch (const ParseFailure& e) {
     reporter_.fail(e.where, e.message);
@@ -164,6 +169,7 @@ EItem Evaluator::evaluate_block(const ast::Item& item) {
   out.keyword = item.kind == ast::Item::Kind::Bracket ? "[" : item.keyword;
   out.where = item.where;
   Collect inner;
+  inner.literals = item.kind == ast::Item::Kind::Block && builder_.takes_list(item.keyword);
   run_items(item.items, inner);
   out.children = std::move(inner.items);
   return out;
@@ -273,17 +279,27 @@ Evaluator::Flow Evaluator::run_item(const ast::Item& item, Sink& sink) {
     case ast::Item::Kind::Deferred:
       return run_deferred(*item.deferred, sink);
     case ast::Item::Kind::Literals: {
+      const ast::LiteralRun& run = *item.literals;
+      if (sink.keeps_literals()) {
+        // A list block (vertex_vectors, ...): the run as the parser read it.
+        EItem out;
+        out.kind = EItem::Kind::Literals;
+        out.where = item.where;
+        out.literals = item.literals;
+        sink.take(std::move(out));
+        return Flow::Normal;
+      }
       std::size_t k = 0;
-      for (std::size_t i = 0; i < item.sizes.size(); ++i) {
+      for (std::size_t i = 0; i < run.sizes.size(); ++i) {
         EItem out;
         out.kind = EItem::Kind::Value;
-        out.where = {item.where.file, item.positions[i].first, item.positions[i].second};
-        if (item.sizes[i] == 1) {
-          out.args.push_back(item.numbers[k++]);
+        out.where = {item.where.file, run.positions[i].first, run.positions[i].second};
+        if (run.sizes[i] == 1) {
+          out.args.push_back(run.numbers[k++]);
         } else {
           Vector v;
-          v.size = item.sizes[i];
-          for (int c = 0; c < v.size; ++c) v.c[static_cast<std::size_t>(c)] = item.numbers[k++];
+          v.size = run.sizes[i];
+          for (int c = 0; c < v.size; ++c) v.c[static_cast<std::size_t>(c)] = run.numbers[k++];
           out.args.push_back(v);
         }
         out.arg_where.push_back(out.where);

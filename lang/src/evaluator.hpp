@@ -62,6 +62,8 @@ class Evaluator {
   struct Sink {
     virtual ~Sink() = default;
     virtual void take(EItem&& item) = 0;
+    /// Whether literal runs may come whole (EItem::Kind::Literals).
+    virtual bool keeps_literals() const { return false; }
   };
   struct Collect;
   struct TopLevel;

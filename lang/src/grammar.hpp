@@ -15,6 +15,10 @@
 #include <tao/pegtl.hpp>
 #include <tao/pegtl/contrib/analyze_traits.hpp>
 
+#include <charconv>
+#include <cstdint>
+#include <vector>
+
 namespace vermeer::lang::grammar {
 
 namespace pegtl = tao::pegtl;
@@ -451,96 +455,160 @@ struct conditional_guard {
 struct directive : seq<conditional_guard, hash, directive_body> {};
 
 /// A run of literal numbers and vectors (`<1, 2, 3>, <4, 5, 6>, ...`), the
-/// bulk of mesh2, polygon and prism bodies: matched by a scanner into one
-/// node, not a tree node per token. It ends before a literal that an
-/// operator follows, so `1, 2 + 3` leaves `2 + 3` to the expression rules.
+/// bulk of mesh2, polygon and prism bodies: scanned in one pass straight
+/// into an ast::LiteralRun (kept in the ParseContext by offset), not a tree
+/// node per token. It ends before a literal that an operator follows, so
+/// `1, 2 + 3` leaves `2 + 3` to the expression rules.
 struct literal_run {
   using rule_t = literal_run;
   using subs_t = empty_list;
   static constexpr std::size_t kMinimum = 4;
 
-  template <class Input>
-  static std::size_t skip_space(const Input& in, std::size_t i) {
-    const std::size_t n = in.size(i + 2);
-    while (i < n) {
-      const char c = in.peek_char(i);
-      if (c == ' ' || c == '\t' || c == '\n' || c == '\r') { ++i; continue; }
-      if (c == '/' && i + 1 < in.size(i + 2) && in.peek_char(i + 1) == '/') {
-        while (i < in.size(i + 1) && in.peek_char(i) != '\n') ++i;
+  static bool digit_at(const char* p, const char* e) { return p < e && *p >= '0' && *p <= '9'; }
+  static const char* skip_space(const char* p, const char* e) {
+    while (p < e) {
+      const char c = *p;
+      if (c == ' ' || c == '\t' || c == '\n' || c == '\r') { ++p; continue; }
+      if (c == '/' && p + 1 < e && p[1] == '/') {
+        while (p < e && *p != '\n') ++p;
         continue;
       }
       break;
     }
-    return i;
+    return p;
   }
-  /// A number at i (optionally signed when `sign`); its end, or 0.
-  template <class Input>
-  static std::size_t number_at(const Input& in, std::size_t i, bool sign) {
-    auto at = [&](std::size_t k) { return k < in.size(k + 1) ? in.peek_char(k) : '\0'; };
-    if (sign && (at(i) == '-' || at(i) == '+')) i = skip_space(in, i + 1);
-    const std::size_t start = i;
-    while (std::isdigit(static_cast<unsigned char>(at(i)))) ++i;
-    if (at(i) == '.') {
-      ++i;
-      while (std::isdigit(static_cast<unsigned char>(at(i)))) ++i;
+  /// A number at p (signed only when `sign`): its end, or null; its value
+  /// when `Read`.
+  template <bool Read>
+  static const char* number_at(const char* p, const char* e, bool sign, double& value) {
+    bool negative = false;
+    if (sign && p < e && (*p == '-' || *p == '+')) {
+      negative = *p == '-';
+      p = skip_space(p + 1, e);
     }
-    if (i == start || (i == start + 1 && at(start) == '.')) return 0;
-    if (at(i) == 'e' || at(i) == 'E') {
-      std::size_t k = i + 1;
-      if (at(k) == '+' || at(k) == '-') ++k;
-      if (std::isdigit(static_cast<unsigned char>(at(k)))) {
-        while (std::isdigit(static_cast<unsigned char>(at(k)))) ++k;
-        i = k;
+    const char* start = p;
+    while (digit_at(p, e)) ++p;
+    if (p < e && *p == '.') {
+      ++p;
+      while (digit_at(p, e)) ++p;
+    }
+    if (p == start || (p == start + 1 && *start == '.')) return nullptr;
+    if (p < e && (*p == 'e' || *p == 'E')) {
+      const char* k = p + 1;
+      if (k < e && (*k == '+' || *k == '-')) ++k;
+      if (digit_at(k, e)) {
+        while (digit_at(k, e)) ++k;
+        p = k;
       }
     }
-    const char next = at(i);
-    if (std::isalnum(static_cast<unsigned char>(next)) || next == '_') return 0;
-    return i;
+    if (p < e && (std::isalnum(static_cast<unsigned char>(*p)) || *p == '_')) return nullptr;
+    if constexpr (Read) {
+      std::from_chars(start, p, value);
+      if (negative) value = -value;
+    }
+    return p;
   }
-  /// A literal (a number, or a vector of 2 to 5 numbers) at i; its end, or 0.
-  template <class Input>
-  static std::size_t literal_at(const Input& in, std::size_t i, bool sign) {
-    if (i < in.size(i + 1) && in.peek_char(i) == '<') {
-      std::size_t k = skip_space(in, i + 1);
+  /// A literal at p (a number, or a vector of 2 to 5 numbers): its end, or
+  /// null; its component count in `n` (and the components in `out` when
+  /// `Read`).
+  template <bool Read>
+  static const char* literal_at(const char* p, const char* e, bool sign, double* out, int& n) {
+    if (p < e && *p == '<') {
+      const char* k = skip_space(p + 1, e);
       for (int c = 0; c < 5; ++c) {
-        const std::size_t e = number_at(in, k, true);
-        if (!e) return 0;
-        k = skip_space(in, e);
-        if (k < in.size(k + 1) && in.peek_char(k) == '>') return c >= 1 ? k + 1 : 0;
-        if (!(k < in.size(k + 1) && in.peek_char(k) == ',')) return 0;
-        k = skip_space(in, k + 1);
+        const char* q = number_at<Read>(k, e, true, out[c]);
+        if (!q) return nullptr;
+        k = skip_space(q, e);
+        if (k < e && *k == '>') {
+          if (c < 1) return nullptr;
+          n = c + 1;
+          return k + 1;
+        }
+        if (!(k < e && *k == ',')) return nullptr;
+        k = skip_space(k + 1, e);
       }
-      return 0;
+      return nullptr;
     }
-    return number_at(in, i, sign);
+    n = 1;
+    return number_at<Read>(p, e, sign, out[0]);
   }
-  /// Whether an operator (not a new literal) follows at i.
-  template <class Input>
-  static bool operator_at(const Input& in, std::size_t i) {
-    if (i >= in.size(i + 1)) return false;
-    const char c = in.peek_char(i);
-    if (c == '<') return literal_at(in, i, false) == 0;
+  /// An operator after a literal: the literal belongs to an expression.
+  static bool operator_char(char c) {
     return c == '+' || c == '-' || c == '*' || c == '/' || c == '?' || c == ':' || c == '&' || c == '|' ||
            c == '=' || c == '!' || c == '>' || c == '.' || c == '[' || c == '(';
   }
 
   template <apply_mode, rewind_mode, template <class...> class, template <class...> class, class Input,
             class... States>
-  static bool match(Input& in, States&&...) {
-    std::size_t i = 0, end = 0, count = 0;
-    bool after_comma = true;
-    while (true) {
-      const std::size_t e = literal_at(in, i, after_comma);
-      if (!e) break;
-      std::size_t k = skip_space(in, e);
-      if (operator_at(in, k)) break;
-      end = e;
-      ++count;
-      after_comma = k < in.size(k + 1) && in.peek_char(k) == ',';
-      i = after_comma ? skip_space(in, k + 1) : k;
+  static bool match(Input& in, States&&... st) {
+    // Two passes: the first finds the literals (where each starts, its
+    // size), so the second reads the values into arrays of the exact size,
+    // never moved as they grow.
+    const char* const begin = in.current();
+    const char* const e = in.end();
+    std::vector<std::uint32_t> starts;
+    std::vector<unsigned char> sizes;
+    double unused[5];
+    int n = 0, next_n = 0;
+    const char* start = begin;
+    const char* end = literal_at<false>(begin, e, true, unused, n);
+    const char* last = nullptr;  // the end of the last literal taken
+    auto take = [&] {
+      starts.push_back(static_cast<std::uint32_t>(start - begin));
+      sizes.push_back(static_cast<unsigned char>(n));
+      last = end;
+    };
+    while (end) {
+      const char* k = skip_space(end, e);
+      const char c = k < e ? *k : '\0';
+      if (c == ',') {
+        take();
+        start = skip_space(k + 1, e);
+        end = literal_at<false>(start, e, true, unused, n);
+        continue;
+      }
+      if (c == '<') {
+        // Another vector, or a comparison.
+        const char* after = literal_at<false>(k, e, false, unused, next_n);
+        if (!after) break;
+        take();
+        start = k;
+        n = next_n;
+        end = after;
+        continue;
+      }
+      if (operator_char(c)) break;
+      take();
+      start = k;
+      end = literal_at<false>(k, e, false, unused, n);
     }
-    if (count < kMinimum) return false;
-    in.bump(end);
+    if (sizes.size() < kMinimum) return false;
+    // A run longer than 4 GB would not fit the offsets: left to the
+    // expression rules.
+    if (static_cast<std::size_t>(last - begin) > UINT32_MAX) return false;
+
+    auto run = std::make_shared<ast::LiteralRun>();
+    std::size_t total = 0;
+    for (unsigned char size : sizes) total += size;
+    run->numbers.reserve(total);
+    run->positions.reserve(sizes.size());
+    int line = static_cast<int>(in.line()), column = static_cast<int>(in.column());
+    const char* counted = begin;  // line and column are those of `counted`
+    double values[5];
+    for (std::size_t i = 0; i < starts.size(); ++i) {
+      const char* at = begin + starts[i];
+      for (; counted < at; ++counted) {
+        if (*counted == '\n') { ++line; column = 1; }
+        else ++column;
+      }
+      run->positions.emplace_back(line, column);
+      literal_at<true>(at, e, true, values, n);
+      run->numbers.insert(run->numbers.end(), values, values + n);
+    }
+    run->sizes = std::move(sizes);
+    ParseContext& ctx = find_context(st...);
+    ctx.literal_runs[static_cast<std::size_t>(begin - ctx.text.data())] = std::move(run);
+    in.bump(static_cast<std::size_t>(last - begin));
     return true;
   }
 };
@@ -563,8 +631,12 @@ struct item_marker {
   }
 };
 
+/// A '#' that no directive word follows: POV-Ray's Parse_Directive passes
+/// over it (image_size.pov ends a line with one).
+struct stray_hash : seq<one<'#'>, sp, not_at<ranges<'a', 'z', 'A', 'Z', '_'>>> {};
+
 struct item : seq<item_marker, sor<directive, function_block, block, keyword_item, bracket_group, seq<literal_run, sp>,
-                                   value_item, comma, semicolon>> {};
+                                   value_item, comma, semicolon, stray_hash>> {};
 
 struct file_end : eof {};
 /// A whole file, an included file, or a macro body used as statements.

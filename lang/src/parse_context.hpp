@@ -2,11 +2,14 @@
 // The state a parse carries: the keyword table the grammar consults, the
 // nesting depth guard, and the open blocks for "expected '}'" messages.
 
+#include "ast.hpp"
 #include "keywords.hpp"
 
 #include <cstddef>
 #include <string>
 #include <string_view>
+#include <memory>
+#include <unordered_map>
 #include <unordered_set>
 #include <vector>
 
@@ -30,6 +33,8 @@ struct ParseContext {
   std::size_t item_begin = 0, item_line = 1, item_column = 1;
   /// Offsets of conditionals already found balanced (backtracking may try one again).
   std::unordered_set<std::size_t> balanced_conditionals;
+  /// The literal runs the scanner read, by offset in the text.
+  std::unordered_map<std::size_t, std::shared_ptr<ast::LiteralRun>> literal_runs;
 };
 
 /// Finds the ParseContext among a rule's states (PEGTL passes its own

@@ -58,7 +58,7 @@ void splice(Node& n) {
 
 class Converter {
  public:
-  explicit Converter(const ParseInput& input) : input_(input) {}
+  Converter(const ParseInput& input, const ParseContext& context) : input_(input), context_(context) {}
 
   ast::ItemList items(const Node& n, std::size_t first = 0) const {
     ast::ItemList out;
@@ -100,7 +100,7 @@ class Converter {
       it.items = items(n, 1);
     } else if (n.is_type<g::literal_run>()) {
       it.kind = ast::Item::Kind::Literals;
-      literals(n, it);
+      it.literals = context_.literal_runs.at(static_cast<std::size_t>(n.m_begin.data - input_.text.data()));
     } else if (n.is_type<g::layered_texture>() || n.is_type<g::texture_layer>()) {
       it.kind = ast::Item::Kind::Block;
       it.keyword = n.is_type<g::layered_texture>() ? "#layered" : "texture";
@@ -372,63 +372,6 @@ class Converter {
     }
   }
 
-  /// The numbers of a literal run, scanned again (the grammar checked them).
-  static void literals(const Node& n, ast::Item& it) {
-    const char* p = n.m_begin.data;
-    const char* end = n.m_end.data;
-    int line = static_cast<int>(n.m_begin.line), column = static_cast<int>(n.m_begin.column);
-    auto advance = [&](const char* to) {
-      for (; p < to; ++p) {
-        if (*p == '\n') { ++line; column = 1; }
-        else ++column;
-      }
-    };
-    auto skip = [&] {
-      while (p < end) {
-        if (*p == ' ' || *p == '\t' || *p == '\r' || *p == '\n' || *p == ',') { advance(p + 1); continue; }
-        if (*p == '/' && p + 1 < end && p[1] == '/') {
-          const char* q = p;
-          while (q < end && *q != '\n') ++q;
-          advance(q);
-          continue;
-        }
-        break;
-      }
-    };
-    auto number = [&] {
-      // A sign may be apart from its digits.
-      double sign = 1;
-      if (*p == '-' || *p == '+') {
-        if (*p == '-') sign = -1;
-        advance(p + 1);
-        while (p < end && (*p == ' ' || *p == '\t' || *p == '\r' || *p == '\n')) advance(p + 1);
-      }
-      char* stop = nullptr;
-      const double v = std::strtod(p, &stop);
-      advance(stop);
-      return sign * v;
-    };
-    skip();
-    while (p < end) {
-      it.positions.emplace_back(line, column);
-      if (*p == '<') {
-        advance(p + 1);
-        unsigned char count = 0;
-        while (true) {
-          skip();
-          if (*p == '>') { advance(p + 1); break; }
-          it.numbers.push_back(number());
-          ++count;
-        }
-        it.sizes.push_back(count);
-      } else {
-        it.numbers.push_back(number());
-        it.sizes.push_back(1);
-      }
-      skip();
-    }
-  }
-
   static std::string trim_word(const std::string& s) {
     std::size_t n = 0;
     while (n < s.size() && (std::isalnum(static_cast<unsigned char>(s[n])) || s[n] == '_')) ++n;
@@ -442,6 +385,7 @@ class Converter {
   }
 
   const ParseInput& input_;
+  const ParseContext& context_;
 };
 
 }  // namespace
@@ -492,7 +436,7 @@ std::shared_ptr<const ast::ItemList> parse_items(const ParseInput& input, const 
     auto root = pt::parse<grammar::file, selector, tao::pegtl::nothing, grammar::control>(in, ctx);
     if (!root) throw ParseFailure{"syntax error", {input.name, 1, 1}};
     splice(*root);
-    return std::make_shared<const ast::ItemList>(Converter(input).items(*root));
+    return std::make_shared<const ast::ItemList>(Converter(input, ctx).items(*root));
   } catch (const grammar::DeferredConditional& d) {
     // A conditional opens or closes a block: the items before the one that
     // holds it parse as usual; the rest waits for evaluation, which chooses

@@ -1,5 +1,6 @@
 #include "scene_builder.hpp"
 
+#include "ast.hpp"
 #include "scene_builder_internal.hpp"
 #include "splines.hpp"
 #include "transforms.hpp"
@@ -67,7 +68,13 @@ SceneBuilder::SceneBuilder(Reporter& reporter, const PluginCatalog* plugins)
     : reporter_(reporter), plugins_(plugins) {
   // POV-Ray's default camera is a perspective camera with its defaults.
   scene_.camera.projection.keyword = "perspective";
+  if (plugins_)
+    for (const auto& plugin : plugins_->plugins)
+      for (const auto& p : plugin.parameters)
+        if (p.type == VM_PARAM_VECTOR_LIST) list_keywords_.insert(p.name);
 }
+
+bool SceneBuilder::takes_list(const std::string& keyword) const { return list_keywords_.count(keyword) > 0; }
 
 bool SceneBuilder::makes_value(const std::string& k) const {
   return k == "pigment" || k == "finish" || k == "texture" || k == "interior" || k == "transform" || k == "object" ||
@@ -218,36 +225,70 @@ Parameter SceneBuilder::positional(const ParameterDeclaration& decl, const std::
 
 Parameter SceneBuilder::list_parameter(const ParameterDeclaration& decl, const std::string& owner, const EItem& block) {
   // POV-Ray's list blocks (mesh2's vertex_vectors etc.): the count first,
-  // then exactly that many vectors.
-  if (block.children.empty() || block.children[0].kind != EItem::Kind::Value)
-    reporter_.fail(block.where, "'" + decl.name + "' needs the number of items first");
-  double count;
-  if (!to_float(block.children[0].args[0], count) || count < 0 || count != std::floor(count))
-    reporter_.fail(block.children[0].where, "expected the number of items in '" + decl.name + "', found " +
-                                                type_name(block.children[0].args[0]));
-  VectorList list;
-  list.reserve(static_cast<std::size_t>(count));
-  for (std::size_t i = 1; i < block.children.size(); ++i) {
-    const EItem& item = block.children[i];
-    if (item.kind != EItem::Kind::Value) reporter_.fail(item.where, "'" + item.keyword + "' is not allowed in '" + decl.name + "'");
-    const Value& v = item.args[0];
-    const auto* vec = std::get_if<Vector>(&v);
+  // then exactly that many vectors. Literal runs come whole (the bulk of a
+  // large mesh) and are read without a value per entry.
+  std::vector<Vec3> list;
+  bool counted = false;
+  double count = 0;
+  auto number = [&](double f, const SourceLocation& where) {
+    if (!counted) {
+      if (f < 0 || f != std::floor(f))
+        reporter_.fail(where, "expected the number of items in '" + decl.name + "', found " + std::to_string(f));
+      count = f;
+      counted = true;
+      list.reserve(static_cast<std::size_t>(count));
+      return;
+    }
     // face_indices may give each face one or three texture_list indices
     // after its vector (POV-Ray 3.7, "mesh2"): per-face textures are not
     // rendered yet, so the indices are reported once and skipped.
-    if (!vec && decl.name == "face_indices" && !list.empty() && std::holds_alternative<double>(v)) {
-      reporter_.unsupported("per-face texture indices in 'face_indices'", item.where);
+    if (decl.name == "face_indices" && !list.empty()) {
+      reporter_.unsupported("per-face texture indices in 'face_indices'", where);
+      return;
+    }
+    reporter_.fail(where, "expected a vector in '" + decl.name + "' of '" + owner + "', found a float");
+  };
+  for (const EItem& item : block.children) {
+    if (item.kind == EItem::Kind::Literals) {
+      const ast::LiteralRun& run = *item.literals;
+      const double* v = run.numbers.data();
+      for (std::size_t i = 0; i < run.sizes.size(); ++i) {
+        const int n = run.sizes[i];
+        if (n == 1 || !counted) {
+          const SourceLocation where{item.where.file, run.positions[i].first, run.positions[i].second};
+          if (n != 1)
+            reporter_.fail(where, "expected the number of items in '" + decl.name + "', found a vector");
+          number(v[0], where);
+        } else {
+          list.emplace_back(v[0], v[1], n > 2 ? v[2] : 0.0);
+        }
+        v += n;
+      }
       continue;
     }
-    if (!vec) reporter_.fail(item.where, "expected a vector in '" + decl.name + "' of '" + owner + "', found " + type_name(v));
-    list.push_back(vec->vec3());
+    if (item.kind != EItem::Kind::Value) {
+      if (!counted) reporter_.fail(block.where, "'" + decl.name + "' needs the number of items first");
+      reporter_.fail(item.where, "'" + item.keyword + "' is not allowed in '" + decl.name + "'");
+    }
+    const Value& v = item.args[0];
+    if (const auto* vec = std::get_if<Vector>(&v); vec && counted) {
+      list.push_back(vec->vec3());
+      continue;
+    }
+    double f;
+    if (!to_float(v, f) || std::holds_alternative<Vector>(v)) {
+      if (!counted) reporter_.fail(item.where, "expected the number of items in '" + decl.name + "', found " + type_name(v));
+      reporter_.fail(item.where, "expected a vector in '" + decl.name + "' of '" + owner + "', found " + type_name(v));
+    }
+    number(f, item.where);
   }
+  if (!counted) reporter_.fail(block.where, "'" + decl.name + "' needs the number of items first");
   if (list.size() != static_cast<std::size_t>(count))
     reporter_.fail(block.where, "'" + decl.name + "' says " + std::to_string(static_cast<long long>(count)) +
                                     " items but has " + std::to_string(list.size()));
   Parameter p;
   p.name = decl.name;
-  p.value = std::move(list);
+  p.value = VectorList(std::move(list));
   p.where = block.where;
   p.given = true;
   return p;

@@ -11,6 +11,8 @@
 #include <vermeer/plugin_declaration.hpp>
 
 #include <optional>
+#include <set>
+#include <string>
 
 namespace vermeer::lang {
 
@@ -31,6 +33,9 @@ class SceneBuilder {
 
   /// Whether `keyword` names a block this builder can turn into a value.
   bool makes_value(const std::string& keyword) const;
+  /// Whether `keyword` is a plugin's list parameter (`vertex_vectors { n, ... }`),
+  /// whose literal runs may come whole (EItem::Kind::Literals).
+  bool takes_list(const std::string& keyword) const;
 
  private:
   ObjectValue primitive(const PluginDeclaration& decl, const EItem& block);
@@ -69,6 +74,7 @@ class SceneBuilder {
   description::Texture default_texture_;
   bool camera_given_ = false;
   bool gamma_given_ = false;
+  std::set<std::string> list_keywords_;
 };
 
 }  // namespace vermeer::lang

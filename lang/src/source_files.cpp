@@ -37,6 +37,23 @@ std::optional<std::string> SourceFiles::read(const std::filesystem::path& path) 
   if (std::filesystem::is_directory(path, ec)) return std::nullopt;
   std::ifstream in(path, std::ios::binary);
   if (!in) return std::nullopt;
+  // A regular file is read in one piece into a string of its size (a
+  // mesh include is tens of megabytes: no stream buffer copies).
+  const auto size = std::filesystem::is_regular_file(path, ec) ? std::filesystem::file_size(path, ec) : 0;
+  if (!ec && size > 0) {
+    std::string text(static_cast<std::size_t>(size), '\0');
+    in.read(text.data(), static_cast<std::streamsize>(size));
+    text.resize(static_cast<std::size_t>(in.gcount()));
+    if (in.gcount() == static_cast<std::streamsize>(size)) {
+      // Anything the file gained since its size was taken.
+      std::ostringstream rest;
+      rest << in.rdbuf();
+      text += rest.str();
+      return text;
+    }
+    in.clear();
+    in.seekg(0);
+  }
   std::ostringstream out;
   out << in.rdbuf();
   return out.str();

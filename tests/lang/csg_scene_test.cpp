@@ -129,6 +129,18 @@ LoadOptions mesh_options() {
   return o;
 }
 
+LoadOptions mesh_options_with_uv() {
+  static const PluginCatalog c = [] {
+    PluginCatalog c = *mesh_options().plugins;
+    for (auto& d : c.plugins)
+      if (d.keyword == "mesh2") d.parameters.push_back(param("uv_vectors", VM_PARAM_VECTOR_LIST, false));
+    return c;
+  }();
+  LoadOptions o = options();
+  o.plugins = &c;
+  return o;
+}
+
 TEST(VectorList, CountThenVectors) {
   auto s = scene("#declare N = 3;\nmesh2 { vertex_vectors { N, <0,0,0>, <1,0,0>, <0,1,0> } face_indices { 1, <0,1,2> } }",
                  mesh_options());
@@ -139,6 +151,48 @@ TEST(VectorList, CountThenVectors) {
   ASSERT_EQ(list.size(), 3u);
   EXPECT_EQ(list[1], Vec3(1, 0, 0));
   EXPECT_EQ(std::get<VectorList>(find(s.objects[0].shape, "face_indices")->value)[0], Vec3(0, 1, 2));
+}
+
+TEST(VectorList, LongLiteralListsComeWholeAndMixWithComputedItems) {
+  // A run of literals is read straight into the list; computed entries (a
+  // loop, a macro) may stand between runs.
+  auto s = scene(R"(#declare V = <9, 9, 9>;
+mesh2 {
+  vertex_vectors { 7, <0,0,0>, <1,0,0>, <0,1,0>, < - 1, -2.5e1, 3>,
+    #for (I, 1, 2) V * I, #end <0, 0, 1> }
+  face_indices { 5, <0,1,2>, <0,1,3>, <0,2,3>, <1,2,3>, <4, 5, 6> }
+  uv_vectors { 4, <0,0>, <1,0>, <0,1>, <1,1> }
+})",
+                 mesh_options_with_uv());
+  ASSERT_EQ(s.objects.size(), 1u);
+  const auto& v = std::get<VectorList>(find(s.objects[0].shape, "vertex_vectors")->value);
+  ASSERT_EQ(v.size(), 7u);
+  EXPECT_EQ(v[3], Vec3(-1, -25, 3));
+  EXPECT_EQ(v[5], Vec3(18, 18, 18));
+  EXPECT_EQ(v[6], Vec3(0, 0, 1));
+  EXPECT_EQ(std::get<VectorList>(find(s.objects[0].shape, "face_indices")->value)[4], Vec3(4, 5, 6));
+  EXPECT_EQ(std::get<VectorList>(find(s.objects[0].shape, "uv_vectors")->value)[3], Vec3(1, 1, 0));
+  // Errors inside a run point at the entry.
+  auto r = load("mesh2 { vertex_vectors { 4, <0,0,0>, <1,0,0>,\n  <0,1,0>, 5, <0,0,1> }\n face_indices { 1, <0,1,2> } }",
+                mesh_options());
+  const Diagnostic e = error_of(r);
+  EXPECT_EQ(e.where.line, 2);
+  EXPECT_EQ(e.where.column, 12);
+  EXPECT_NE(e.message.find("expected a vector"), std::string::npos);
+  auto c = load("mesh2 { vertex_vectors { 5, <0,0,0>, <1,0,0>, <0,1,0>, <0,0,1> }\n face_indices { 1, <0,1,2> } }",
+                mesh_options());
+  EXPECT_NE(error_of(c).message.find("says 5 items but has 4"), std::string::npos);
+  auto t = load("mesh2 { vertex_vectors { 4, <0,0,0>, <1,0,0>, <0,1,0>, <0,0,1> }\n face_indices { 2, <0,1,2>, 7, <0,1,3>, 8 } }",
+                mesh_options());
+  ASSERT_TRUE(t.ok()) << all_diagnostics(t);
+  EXPECT_EQ(std::get<VectorList>(find(t.scene->objects[0].shape, "face_indices")->value).size(), 2u);
+  // A declared mesh's lists are shared by its copies, not copied.
+  auto d = scene("#declare M = mesh2 { vertex_vectors { 4, <0,0,0>, <1,0,0>, <0,1,0>, <0,0,1> }\n"
+                 " face_indices { 1, <0,1,2> } }\nobject { M }\nobject { M translate x }",
+                 mesh_options());
+  ASSERT_EQ(d.objects.size(), 2u);
+  EXPECT_TRUE(std::get<VectorList>(find(d.objects[0].shape, "vertex_vectors")->value)
+                  .shares(std::get<VectorList>(find(d.objects[1].shape, "vertex_vectors")->value)));
 }
 
 TEST(VectorList, WrongCountAndNonVectorsAreErrors) {

@@ -29,6 +29,13 @@ TEST(Grammar, CommentsAreWhitespaceAndBlockCommentsNest) {
   EXPECT_DOUBLE_EQ(eval_float("1 + // comment\n 2"), 3.0);
 }
 
+TEST(Grammar, AHashWithoutADirectiveIsPassedOver) {
+  // POV-Ray's Parse_Directive passes over it (image_size.pov).
+  auto s = scene("camera { location <0, 2, -10> look_at <0, 2, 0>#\n }\nsphere { 0, 1 # }");
+  EXPECT_EQ(s.objects.size(), 1u);
+  EXPECT_FALSE(load("sphere { 0, 1 #nonsense }").ok());
+}
+
 TEST(Grammar, Precedence) {
   EXPECT_DOUBLE_EQ(eval_float("1 + 2 * 3"), 7.0);
   EXPECT_DOUBLE_EQ(eval_float("(1 + 2) * 3"), 9.0);

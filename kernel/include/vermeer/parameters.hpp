@@ -8,6 +8,8 @@
 #include <vermeer/plugin_abi.h>
 #include <vermeer/source_location.hpp>
 
+#include <initializer_list>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <variant>
@@ -15,10 +17,52 @@
 
 namespace vermeer {
 
+/// A list of vectors (VM_PARAM_VECTOR_LIST: mesh2's vertex_vectors and
+/// face_indices). Copies share one immutable array, so the copies of a
+/// declared mesh (`object { Mesh }`, every one a copy in the language)
+/// cost no memory; a change makes the copy its own first (copy on write).
+class VectorList {
+ public:
+  VectorList() = default;
+  VectorList(std::initializer_list<Vec3> values) : data_(std::make_shared<std::vector<Vec3>>(values)) {}
+  explicit VectorList(std::vector<Vec3> values) : data_(std::make_shared<std::vector<Vec3>>(std::move(values))) {}
+
+  std::size_t size() const { return data_ ? data_->size() : 0; }
+  bool empty() const { return size() == 0; }
+  const Vec3& operator[](std::size_t i) const { return (*data_)[i]; }
+  const Vec3& front() const { return data_->front(); }
+  const Vec3& back() const { return data_->back(); }
+  const Vec3* begin() const { return data_ ? data_->data() : nullptr; }
+  const Vec3* end() const { return data_ ? data_->data() + data_->size() : nullptr; }
+  const std::vector<Vec3>& values() const {
+    static const std::vector<Vec3> none;
+    return data_ ? *data_ : none;
+  }
+  /// Whether two lists share their array (then they are equal without a look).
+  bool shares(const VectorList& other) const { return data_ == other.data_; }
+
+  void push_back(const Vec3& v) { own().push_back(v); }
+  template <class It>
+  void insert(const Vec3* at, It first, It last) {
+    const std::size_t offset = static_cast<std::size_t>(at - begin());
+    auto& v = own();
+    v.insert(v.begin() + static_cast<std::ptrdiff_t>(offset), first, last);
+  }
+
+  friend bool operator==(const VectorList& a, const VectorList& b) { return a.shares(b) || a.values() == b.values(); }
+
+ private:
+  std::vector<Vec3>& own() {
+    if (!data_ || data_.use_count() > 1) data_ = std::make_shared<std::vector<Vec3>>(values());
+    return *data_;
+  }
+  /// Never changed while shared.
+  std::shared_ptr<std::vector<Vec3>> data_;
+};
+
 /// A parameter's value; the alternative follows the declared vm_param_type:
 /// FLOAT and INT -> double, VECTOR -> Vec3, COLOR -> Color5, STRING ->
 /// std::string, BOOL -> bool, VECTOR_LIST -> VectorList.
-using VectorList = std::vector<Vec3>;
 using ParameterValue = std::variant<double, Vec3, Color5, std::string, bool, VectorList>;
 
 struct Parameter {
