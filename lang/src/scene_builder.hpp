@@ -13,6 +13,8 @@
 #include <filesystem>
 #include <functional>
 #include <optional>
+#include <set>
+#include <string>
 
 namespace vermeer::lang {
 
@@ -33,6 +35,9 @@ class SceneBuilder {
 
   /// Whether `keyword` names a block this builder can turn into a value.
   bool makes_value(const std::string& keyword) const;
+  /// Whether `keyword` is a plugin's list parameter (`vertex_vectors { n, ... }`),
+  /// whose literal runs may come whole (EItem::Kind::Literals).
+  bool takes_list(const std::string& keyword) const;
 
   /// How a plugin's file parameter (VM_PARAM_FILE) is found: as an
   /// #include file is, from the file being read. Without one, as written.
@@ -77,6 +82,7 @@ class SceneBuilder {
   description::Texture default_texture_;
   bool camera_given_ = false;
   bool gamma_given_ = false;
+  std::set<std::string> list_keywords_;
 };
 
 }  // namespace vermeer::lang
