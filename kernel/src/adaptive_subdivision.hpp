@@ -16,20 +16,29 @@
 
 namespace vermeer {
 
+/// A sample and its colour as the threshold test sees it (encoded once).
+struct SubdivisionSample {
+  TraceResult value;
+  AntialiasColour encoded;
+};
+
 /// One pixel's subdivision. `trace(fx, fy, index)` traces film position
-/// (fx, fy) in pixels; `index` (from 1) numbers the pixel's new samples
-/// for the deterministic sampler.
+/// (fx, fy) in pixels and returns a Sample; `index` (from 1) numbers the
+/// pixel's new samples for the deterministic sampler.
 template <class Trace>
 class PixelSubdivision {
  public:
-  PixelSubdivision(int depth, double threshold, double assumed_gamma, Trace& trace)
-      : depth_(depth), size_((1 << depth) + 1), threshold_(threshold), gamma_(assumed_gamma), trace_(trace),
-        buffer_(static_cast<size_t>(size_) * static_cast<size_t>(size_)) {}
+  using Sample = SubdivisionSample;
+
+  /// `buffer` is scratch space the caller keeps (one per thread), so that
+  /// a pixel allocates nothing.
+  PixelSubdivision(int depth, double threshold, Trace& trace, std::vector<std::optional<Sample>>& buffer)
+      : depth_(depth), size_((1 << depth) + 1), threshold_(threshold), trace_(trace), buffer_(buffer) {
+    buffer_.assign(static_cast<size_t>(size_) * static_cast<size_t>(size_), std::nullopt);
+  }
 
   /// Pixel (x, y) from its corners: upper-left, upper-right, lower-left, lower-right.
-  TraceResult run(int x, int y, const TraceResult& ul, const TraceResult& ur, const TraceResult& ll,
-                  const TraceResult& lr) {
-    for (auto& b : buffer_) b.reset();
+  TraceResult run(int x, int y, const Sample& ul, const Sample& ur, const Sample& ll, const Sample& lr) {
     const int n = size_ - 1;
     at(0, 0) = ul;
     at(n, 0) = ur;
@@ -39,20 +48,19 @@ class PixelSubdivision {
   }
 
  private:
-  std::optional<TraceResult>& at(int bx, int by) {
+  std::optional<Sample>& at(int bx, int by) {
     return buffer_[static_cast<size_t>(by) * static_cast<size_t>(size_) + static_cast<size_t>(bx)];
   }
 
-  const TraceResult& sample(int bx, int by, double fx, double fy) {
-    std::optional<TraceResult>& slot = at(bx, by);
+  void sample(int bx, int by, double fx, double fy) {
+    std::optional<Sample>& slot = at(bx, by);
     if (!slot) slot = trace_(fx, fy, static_cast<uint32_t>(1 + by * size_ + bx));
-    return *slot;
   }
 
   TraceResult subdivide(double cx, double cy, double d, int bx, int by, int step, int level) {
-    const TraceResult a = *at(bx, by), b = *at(bx + step, by), c = *at(bx, by + step), e = *at(bx + step, by + step);
-    auto differs = [&](const TraceResult& p, const TraceResult& q) {
-      return antialias_distance(p, q, gamma_) >= threshold_;
+    const Sample &a = *at(bx, by), &b = *at(bx + step, by), &c = *at(bx, by + step), &e = *at(bx + step, by + step);
+    auto differs = [&](const Sample& p, const Sample& q) {
+      return antialias_distance(p.encoded, q.encoded) >= threshold_;
     };
     if (level > 0 && (differs(a, c) || differs(a, b) || differs(a, e) || differs(c, b) || differs(c, e) ||
                       differs(b, e))) {
@@ -70,7 +78,7 @@ class PixelSubdivision {
       const TraceResult q3 = subdivide(cx + d2, cy + d2, d2, bx + half, by + half, half, level - 1);
       return average(q0, q1, q2, q3);
     }
-    return average(a, b, c, e);
+    return average(a.value, b.value, c.value, e.value);
   }
 
   static TraceResult average(const TraceResult& p, const TraceResult& q, const TraceResult& r, const TraceResult& s) {
@@ -81,9 +89,9 @@ class PixelSubdivision {
   }
 
   int depth_, size_;
-  double threshold_, gamma_;
+  double threshold_;
   Trace& trace_;
-  std::vector<std::optional<TraceResult>> buffer_;
+  std::vector<std::optional<Sample>>& buffer_;
 };
 
 }  // namespace vermeer

@@ -14,23 +14,14 @@ namespace {
 
 constexpr double kAntialiasGamma = 2.5;
 
-TraceResult encode(const TraceResult& r, double assumed_gamma) {
-  TraceResult e;
+}  // namespace
+
+AntialiasColour antialias_encode(const TraceResult& r, double assumed_gamma) {
+  AntialiasColour e;
   for (int k = 0; k < 3; ++k)
     e.color[k] = std::pow(gamma::decode_working(r.color[k], assumed_gamma), 1.0 / kAntialiasGamma);
   e.transmit = r.transmit;
   return e;
-}
-
-double distance(const TraceResult& a, const TraceResult& b) {
-  return std::abs(a.color.x - b.color.x) + std::abs(a.color.y - b.color.y) + std::abs(a.color.z - b.color.z) +
-         std::abs(a.transmit - b.transmit);
-}
-
-}  // namespace
-
-double antialias_distance(const TraceResult& a, const TraceResult& b, double assumed_gamma) {
-  return distance(encode(a, assumed_gamma), encode(b, assumed_gamma));
 }
 
 }  // namespace vermeer

@@ -213,9 +213,10 @@ Film RenderedScene::render(const RenderOptions& options, RenderStatistics& stats
 
   // +AM2: the corners of every pixel, then each pixel subdivided.
   auto run_recursive = [&] {
+    const double gamma = built_.globals.assumed_gamma;
     const size_t corners_x = static_cast<size_t>(width) + 1;
-    std::vector<TraceResult> corners(corners_x * (static_cast<size_t>(height) + 1));
-    auto corner = [&](int cx, int cy) -> TraceResult& {
+    std::vector<SubdivisionSample> corners(corners_x * (static_cast<size_t>(height) + 1));
+    auto corner = [&](int cx, int cy) -> SubdivisionSample& {
       return corners[static_cast<size_t>(cy) * corners_x + static_cast<size_t>(cx)];
     };
     // Pixel (x, y) traces its upper-left corner, the last column and row
@@ -224,20 +225,26 @@ Film RenderedScene::render(const RenderOptions& options, RenderStatistics& stats
     for_each_tile([&](int x, int y, RayCounters& local) {
       for (int dy = 0; dy <= (y + 1 == height ? 1 : 0); ++dy)
         for (int dx = 0; dx <= (x + 1 == width ? 1 : 0); ++dx) {
-          corner(x + dx, y + dy) = sample(sampler, x + dx, y + dy, 0, x + dx, y + dy, width, height, local);
+          SubdivisionSample& c = corner(x + dx, y + dy);
+          c.value = sample(sampler, x + dx, y + dy, 0, x + dx, y + dy, width, height, local);
+          c.encoded = antialias_encode(c.value, gamma);
           ++local.samples;
         }
     });
     if (cancelled.load()) return;
     const double jitter_scale = jitter / ((1 << depth) + 1);
+    tbb::enumerable_thread_specific<std::vector<std::optional<SubdivisionSample>>> scratch;
     for_each_tile([&](int x, int y, RayCounters& local) {
       auto trace = [&](double fx, double fy, uint32_t index) {
         const Vec2 u = sampler.get_2d(static_cast<uint32_t>(x), static_cast<uint32_t>(y), index, 0);
         ++local.samples;
-        return sample(sampler, x, y, index, fx + (u.x - 0.5) * jitter_scale, fy + (u.y - 0.5) * jitter_scale, width,
-                      height, local);
+        SubdivisionSample s;
+        s.value = sample(sampler, x, y, index, fx + (u.x - 0.5) * jitter_scale, fy + (u.y - 0.5) * jitter_scale,
+                         width, height, local);
+        s.encoded = antialias_encode(s.value, gamma);
+        return s;
       };
-      PixelSubdivision<decltype(trace)> pixel(depth, options.antialias_threshold, built_.globals.assumed_gamma, trace);
+      PixelSubdivision<decltype(trace)> pixel(depth, options.antialias_threshold, trace, scratch.local());
       const TraceResult r = pixel.run(x, y, corner(x, y), corner(x + 1, y), corner(x, y + 1), corner(x + 1, y + 1));
       // The pixel's value is the subdivision's weighted mean: one film sample.
       if (deposit(film, x, y, r, local)) --local.samples;
@@ -275,6 +282,7 @@ Film RenderedScene::render(const RenderOptions& options, RenderStatistics& stats
         // The block with its border: local (0, 0) is pixel (x0 - 1, y0 - 1).
         const int bw = x1 - x0 + 1;
         std::vector<TraceResult> colour(static_cast<size_t>(bw) * static_cast<size_t>(y1 - y0 + 1));
+        std::vector<AntialiasColour> encoded(colour.size());  // colour as the threshold test sees it
         std::vector<char> done(colour.size(), 0);
         auto at = [&](int x, int y) { return static_cast<size_t>(y - y0 + 1) * static_cast<size_t>(bw) + static_cast<size_t>(x - x0 + 1); };
         auto supersample = [&](int x, int y) {
@@ -291,10 +299,12 @@ Film RenderedScene::render(const RenderOptions& options, RenderStatistics& stats
             }
           c.color = sum.color / static_cast<double>(depth * depth + 1);
           c.transmit = sum.transmit / (depth * depth + 1);
+          encoded[at(x, y)] = antialias_encode(c, gamma);
           done[at(x, y)] = 1;
         };
         auto border = [&](int x, int y) {
           colour[at(x, y)] = sample(sampler, x, y, 0, x + 0.5, y + 0.5, width, height, local);
+          encoded[at(x, y)] = antialias_encode(colour[at(x, y)], gamma);
           done[at(x, y)] = 1;
         };
         for (int x = x0; x < x1; ++x) border(x, y0 - 1);
@@ -304,8 +314,9 @@ Film RenderedScene::render(const RenderOptions& options, RenderStatistics& stats
             const TraceResult r = sample(sampler, x, y, 0, x + 0.5, y + 0.5, width, height, local);
             deposit(film, x, y, r, local);
             colour[at(x, y)] = r;
-            const bool left_differs = antialias_distance(colour[at(x - 1, y)], r, gamma) >= options.antialias_threshold;
-            const bool top_differs = antialias_distance(colour[at(x, y - 1)], r, gamma) >= options.antialias_threshold;
+            const AntialiasColour e = encoded[at(x, y)] = antialias_encode(r, gamma);
+            const bool left_differs = antialias_distance(encoded[at(x - 1, y)], e) >= options.antialias_threshold;
+            const bool top_differs = antialias_distance(encoded[at(x, y - 1)], e) >= options.antialias_threshold;
             if (left_differs && !done[at(x - 1, y)]) supersample(x - 1, y);
             if (top_differs && !done[at(x, y - 1)]) supersample(x, y - 1);
             if (left_differs || top_differs) supersample(x, y);
