@@ -17,6 +17,7 @@
 
 #include "../../plugins/primitive/support/triangle_math.hpp"
 
+#include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -159,6 +160,37 @@ TEST(ExactReferee, ClosedMeshIsNeverMissedByTheKernel) {
     const ClosedMeshReport r = referee_closed_mesh(ours, mesh, mesh_rays(mesh, 3), false);
     std::printf("[referee] kernel closed mesh %s: %zu rays, %zu missed\n", m.name, r.rays, r.missed);
     EXPECT_EQ(r.missed, 0u) << m.name << ": " << r.first_miss;
+  }
+}
+
+// A mesh used twice is one Embree scene instanced per copy, its float
+// vertices in the mesh's own space: the candidate margin must cover every
+// copy's placement (here one copy scaled down and moved far away).
+TEST(ExactReferee, InstancedClosedMeshIsNeverMissedByTheKernel) {
+  const ClosedMesh mesh = icosphere({0, 0, 0}, 1, 2);
+  description::Scene s;
+  s.camera = test::camera({0, 0, -4}, {0, 0, 0});
+  const Mat4 placements[] = {Mat4(1.0),
+                             glm::scale(glm::translate(Mat4(1.0), Vec3(3e3, -1e3, 2e3)), Vec3(0.01, 0.02, 0.01))};
+  for (const Mat4& m : placements) {
+    description::Object o = mesh2_object(mesh);
+    o.transform = m;
+    s.objects.push_back(o);
+  }
+  const BuiltScene built = build_kernel_scene(s, test::plugins());
+  const EmbreeScene accel(built, built.camera.position);
+  ASSERT_EQ(accel.instance_count(), 2u);
+  for (const Mat4& m : placements) {
+    std::size_t missed = 0, rays = 0;
+    for (const Ray& local : mesh_rays(mesh, 8)) {
+      const Ray ray{Vec3(m * Vec4(local.origin, 1.0)), Vec3(m * Vec4(local.direction, 0.0))};
+      HitRecord record;
+      ++rays;
+      if (!accel.intersect(ray, 0.0, kInfinity, record)) ++missed;
+    }
+    std::printf("[referee] instanced closed mesh at <%g, %g, %g>: %zu rays, %zu missed\n", m[3][0], m[3][1], m[3][2],
+                rays, missed);
+    EXPECT_EQ(missed, 0u);
   }
 }
 
