@@ -105,6 +105,37 @@ plane { y, 0 pigment { rgb 0.8 } }
 )";
 }
 
+/// A box with a square pocket cut into its front face, the cutter's front
+/// face `overshoot` in front of the box's (0: the two coincide, POV-Ray's
+/// classic "coincident surfaces" case).
+std::string pocket(double overshoot) {
+  std::ostringstream s;
+  s.precision(17);
+  s << "camera { location <1, 1.5, -4> look_at <0, 0, 0> angle 45 }\n"
+    << "light_source { <-3, 5, -6> color rgb 1 }\nbackground { rgb 0.2 }\n"
+    << "difference {\n  box { -1, 1 pigment { rgb <1, 0.8, 0.3> } }\n"
+    << "  box { <-0.5, -0.5, " << -1 - overshoot << ">, <0.5, 0.5, 0> pigment { rgb <0.3, 0.6, 1> } }\n}\n";
+  return s.str();
+}
+
+// Before the CSG walk classified crossings by points nudged past their
+// error box (csg.cpp's nudged_point), the flush cut left the face closed
+// (17.6 dB against the overshoot); POV-Ray opens it.
+TEST(NearCoincidentSurfaces, ACsgCutFlushWithAFaceRendersAsWithAnOvershoot) {
+  const Rendered clear = render_scene(pocket(1e-3), kWidth, kHeight, "coincident-pocket-overshoot");
+  const Rendered flush = render_scene(pocket(0), kWidth, kHeight, "coincident-pocket-flush");
+  ASSERT_TRUE(clear.ok && flush.ok) << clear.messages << flush.messages;
+  const auto pov = render_povray(pocket(0), kWidth, kHeight, "coincident-pocket-flush");
+  const auto pov_clear = render_povray(pocket(1e-3), kWidth, kHeight, "coincident-pocket-overshoot");
+  write_side_by_side("coincident-pocket-flush", flush.image, pov);
+  std::printf("[coincident] pocket cut flush with the face: PSNR against a 1e-3 overshoot %.1f dB, %zu speckles "
+              "(POV-Ray 3.7: %.1f dB, %zu speckles)\n",
+              compare::psnr(clear.image, flush.image), speckles(flush.image),
+              pov && pov_clear ? compare::psnr(*pov_clear, *pov) : 0.0, pov ? speckles(*pov) : 0);
+  EXPECT_GT(compare::psnr(clear.image, flush.image), 40.0);
+  EXPECT_EQ(speckles(flush.image), 0u) << where_speckles(flush.image);
+}
+
 TEST(NearCoincidentSurfaces, RenderAsWithAClearGap) {
   const Rendered clear = render_scene(box_over_floor(1e-3), kWidth, kHeight, "coincident-box-gap-1e-3");
   ASSERT_TRUE(clear.ok) << clear.messages;
