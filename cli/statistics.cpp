@@ -69,6 +69,7 @@ nlohmann::json to_json(const RunStatistics& s) {
       {"rays",
        {{"camera", r.camera},
         {"shadow", r.shadow},
+        {"area_shadow", r.area_shadow},
         {"reflection", r.reflection},
         {"refraction", r.refraction},
         {"bailed_out", r.bailed_out},
@@ -96,8 +97,9 @@ std::string to_text(const RunStatistics& s) {
   line("  Build time   %9.3f s\n", s.build_seconds);
   line("  Render time  %9.3f s (%d threads)\n", s.render_seconds, s.threads);
   line("  Write time   %9.3f s\n", s.write_seconds);
-  line("  Rays         camera %llu, shadow %llu, reflection %llu, refraction %llu\n",
+  line("  Rays         camera %llu, shadow %llu, area shadow %llu, reflection %llu, refraction %llu\n",
        static_cast<unsigned long long>(r.camera), static_cast<unsigned long long>(r.shadow),
+       static_cast<unsigned long long>(r.area_shadow),
        static_cast<unsigned long long>(r.reflection), static_cast<unsigned long long>(r.refraction));
   line("  Not traced   %llu below adc_bailout, %llu at max_trace_level\n",
        static_cast<unsigned long long>(r.bailed_out), static_cast<unsigned long long>(r.depth_limited));

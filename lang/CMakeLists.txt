@@ -14,6 +14,7 @@ add_library(vermeer_lang STATIC
   src/parser.cpp
   src/reference.cpp
   src/scene_builder.cpp
+  src/scene_builder_atmosphere.cpp
   src/scene_builder_camera_light.cpp
   src/scene_builder_textures.cpp
   src/source_files.cpp

@@ -8,6 +8,8 @@
 //    transmitted ray refracts by the interiors' ior ratio, or continues
 //    straight on where that is 1 ("Filter and Transmit", "Interior").
 //  - Antialiasing: the options ask for it (+A).
+//  - AreaShadows: some shadow-casting light is an area_light: its shadow
+//    rays go to a grid of points ("Area Lights").
 #include "effect_planner.hpp"
 
 namespace vermeer {
@@ -18,6 +20,7 @@ const char* to_string(Effect effect) {
     case Effect::Reflection: return "reflection";
     case Effect::Refraction: return "refraction";
     case Effect::Antialiasing: return "antialiasing";
+    case Effect::AreaShadows: return "area shadows";
   }
   return "?";
 }
@@ -47,7 +50,7 @@ EffectDecision reflection(const description::Scene& scene) {
   EffectDecision d{Effect::Reflection};
   for (const auto& top : scene.objects)
     description::for_each_object(top, [&](const description::Object& object) {
-      if (object.texture.finish.reflects()) d.cause.push_back(object.texture.finish.where);
+      if (object.texture.reflects()) d.cause.push_back(object.texture.finish.where);
     });
   d.enabled = !d.cause.empty();
   d.reason = d.enabled ? std::to_string(d.cause.size()) + " finish(es) reflect"
@@ -59,12 +62,9 @@ EffectDecision refraction(const description::Scene& scene) {
   EffectDecision d{Effect::Refraction};
   for (const auto& top : scene.objects)
     description::for_each_object(top, [&](const description::Object& object) {
-      // A pattern lets light through if any colour of its map does.
-      const description::Pigment& p = object.texture.pigment;
-      bool through = !p.patterned() && (p.color.filter > 0 || p.color.transmit > 0);
-      if (p.patterned())
-        for (const auto& e : p.color_map) through = through || e.color.filter > 0 || e.color.transmit > 0;
-      if (through) d.cause.push_back(p.where);
+      // A pattern lets light through if any colour of its map does; a
+      // layered texture if every layer does (Texture::transmits).
+      if (object.texture.transmits()) d.cause.push_back(object.texture.pigment.where);
     });
   d.enabled = !d.cause.empty();
   d.reason = d.enabled ? std::to_string(d.cause.size()) +
@@ -80,6 +80,16 @@ EffectPlan plan_effects(const description::Scene& scene, const BuiltScene& built
   plan.decisions.push_back(shadows(scene, built));
   plan.decisions.push_back(reflection(scene));
   plan.decisions.push_back(refraction(scene));
+  {
+    // Soft shadows: some area light casts shadows where shadows are on.
+    EffectDecision area{Effect::AreaShadows};
+    for (const auto& light : built.lights)
+      if (light.area && light.casts_shadows) area.cause.push_back(light.where);
+    area.enabled = plan.enabled(Effect::Shadows) && !area.cause.empty();
+    area.reason = area.enabled ? std::to_string(area.cause.size()) + " area light(s) cast soft shadows"
+                               : "no shadow-casting area light";
+    plan.decisions.push_back(area);
+  }
   EffectDecision aa{Effect::Antialiasing};
   aa.enabled = antialias;
   aa.reason = antialias ? "antialiasing requested (+A)" : "antialiasing not requested";

@@ -4,6 +4,8 @@
 
 #include <vermeer/math.hpp>
 
+#include <vector>
+
 namespace vermeer {
 
 /// Scalar noise in [0, 1]; generator 1 is POV-Ray's original range,
@@ -20,5 +22,15 @@ double pov_turbulence(const Vec3& p, int octaves, double omega, double lambda, i
 /// Octaves of vector noise (POV-Ray's DTurbulence): the displacement of
 /// the turbulence warp.
 Vec3 pov_dturbulence(const Vec3& p, int octaves, double omega, double lambda);
+
+/// The wave sources of ripples and waves: POV-Ray's Initialize_Waves makes
+/// `count` centres from its vector noise at (i, 0, 0) and a frequency for
+/// each from a fixed linear congruential sequence.
+struct WaveSources {
+  std::vector<Vec3> centres;
+  std::vector<double> frequencies;
+};
+/// Computed once per count and kept (thread-safe).
+const WaveSources& wave_sources(int count);
 
 }  // namespace vermeer

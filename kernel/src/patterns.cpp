@@ -153,15 +153,60 @@ double agate(const description::Pigment& pg, const Vec3& p) {
   return std::pow(std::min(1.0, n), 0.77);
 }
 
+/// "Wrinkles" as a value: ten octaves of noise, each twice as fine and
+/// half as strong; generator 2's noise is widened and clipped first
+/// (pattern.cpp's wrinkles_pattern).
+double wrinkles(const description::Pigment& pg, const Vec3& p) {
+  auto octave = [&](const Vec3& q) {
+    const double n = pov_noise(q, pg.noise_generator);
+    return pg.noise_generator > 1 ? std::clamp(n * 2.0 - 0.5, 0.0, 1.0) : n;
+  };
+  double value = octave(p), lambda = 2.0, omega = 0.5;
+  for (int i = 1; i < 10; ++i, lambda *= 2.0, omega *= 0.5) value += omega * octave(p * lambda);
+  return value / 2.0;
+}
+
+/// "Ripples" as a value: concentric sines about each wave source. The
+/// pattern applies frequency and phase itself, and Evaluate_TPat once more.
+double ripples(const description::Pigment& pg, const Vec3& p) {
+  const WaveSources& w = wave_sources(pg.number_of_waves);
+  double sum = 0.0;
+  for (const Vec3& c : w.centres) {
+    double length = glm::length(p - c);
+    if (length == 0.0) length = 1.0;
+    sum += cycloidal(length * pg.frequency + pg.phase);
+  }
+  return 0.5 * (1.0 + sum / static_cast<double>(w.centres.size()));
+}
+
+/// "Waves": as ripples, each source with its own frequency and weight.
+double waves(const description::Pigment& pg, const Vec3& p) {
+  const WaveSources& w = wave_sources(pg.number_of_waves);
+  double sum = 0.0;
+  for (size_t i = 0; i < w.centres.size(); ++i) {
+    double length = glm::length(p - w.centres[i]);
+    if (length == 0.0) length = 1.0;
+    sum += cycloidal(length * pg.frequency * w.frequencies[i] + pg.phase) / w.frequencies[i];
+  }
+  return 0.2 * (2.5 + sum / static_cast<double>(w.centres.size()));
+}
+
 }  // namespace
 
-double pattern_value(const description::Pigment& pg, const Vec3& point) {
-  Vec3 p = point;
+Vec3 warp_pattern_point(const description::Pigment& pg, const Vec3& point) {
   // The turbulence warp displaces the point in pattern space (warps.cpp,
   // Warp_EPoint); marble and wood apply theirs themselves.
   if (pg.turbulent && pg.pattern != Pattern::Marble && pg.pattern != Pattern::Wood &&
       (pg.turbulence.x != 0.0 || pg.turbulence.y != 0.0 || pg.turbulence.z != 0.0))
-    p += pov_dturbulence(p, pg.octaves, pg.omega, pg.lambda) * pg.turbulence;
+    return point + pov_dturbulence(point, pg.octaves, pg.omega, pg.lambda) * pg.turbulence;
+  return point;
+}
+
+double pattern_value(const description::Pigment& pg, const Vec3& point) {
+  return warped_pattern_value(pg, warp_pattern_point(pg, point));
+}
+
+double warped_pattern_value(const description::Pigment& pg, const Vec3& p) {
   switch (pg.pattern) {
     case Pattern::Plain: return 0.0;
     case Pattern::Checker: return checker(p);
@@ -176,11 +221,18 @@ double pattern_value(const description::Pigment& pg, const Vec3& point) {
     case Pattern::Boxed: return density(std::max(std::abs(p.x), std::max(std::abs(p.y), std::abs(p.z))));
     case Pattern::Leopard: return leopard(p);
     case Pattern::Quilted: return quilted(pg, p);
-    case Pattern::Bozo: case Pattern::Spotted: return pov_noise(p, pg.noise_generator);
+    case Pattern::Bozo: case Pattern::Spotted: case Pattern::Bumps: return pov_noise(p, pg.noise_generator);
     case Pattern::Granite: return granite(pg, p);
     case Pattern::Marble: return marble(pg, p);
     case Pattern::Wood: return wood(pg, p);
     case Pattern::Agate: return agate(pg, p);
+    case Pattern::Dents: {
+      const double n = pov_noise(p, pg.noise_generator);
+      return n * n * n;
+    }
+    case Pattern::Wrinkles: return wrinkles(pg, p);
+    case Pattern::Ripples: return ripples(pg, p);
+    case Pattern::Waves: return waves(pg, p);
   }
   return 0.0;
 }

@@ -20,7 +20,11 @@ double triangle_wave(double v) {
 }  // namespace
 
 double shaped_pattern_value(const description::Pigment& pigment, const Vec3& p) {
-  double value = pattern_value(pigment, p);
+  return shaped_warped_value(pigment, warp_pattern_point(pigment, p));
+}
+
+double shaped_warped_value(const description::Pigment& pigment, const Vec3& p) {
+  double value = warped_pattern_value(pigment, p);
   // Evaluate_TPat: frequency and phase wrap the value with a modulus just
   // above 1 (POV-Ray's 1.00001), so that 1 itself survives.
   if (pigment.frequency != 0.0) value = std::fmod(value * pigment.frequency + pigment.phase, 1.00001);
@@ -63,6 +67,18 @@ PatternedPigment::PatternedPigment(const description::Pigment& p) : pigment(p) {
 Color5 PatternedPigment::at(const Vec3& object_point) const {
   const Vec3 p = Vec3(object_to_pattern * Vec4(object_point, 1.0));
   return color_map_at(pigment.color_map, shaped_pattern_value(pigment, p));
+}
+
+CompiledPigment compile_pigment(const description::Pigment& pigment, int scene_noise_generator, int number_of_waves) {
+  CompiledPigment c;
+  c.color = pigment.color;
+  if (pigment.patterned()) {
+    c.pattern.emplace(pigment);
+    if (c.pattern->pigment.noise_generator == 0) c.pattern->pigment.noise_generator = scene_noise_generator;
+    c.pattern->pigment.number_of_waves = number_of_waves;
+  }
+  c.transparent = c.pattern ? c.pattern->pigment.transparent() : pigment.transparent();
+  return c;
 }
 
 }  // namespace vermeer

@@ -6,10 +6,21 @@
 
 #include <vermeer/description/texture.hpp>
 
+#include <optional>
+
 namespace vermeer {
 
 /// The raw value of `pigment.pattern` at a point in pattern space.
 double pattern_value(const description::Pigment& pigment, const Vec3& p);
+
+/// The point after the pattern's turbulence warp (POV-Ray's Warp_EPoint).
+Vec3 warp_pattern_point(const description::Pigment& pigment, const Vec3& p);
+/// The raw value at a point already warped: pattern_value(pg, p) is
+/// warped_pattern_value(pg, warp_pattern_point(pg, p)).
+double warped_pattern_value(const description::Pigment& pigment, const Vec3& p);
+/// warped_pattern_value after frequency, phase and the wave type (POV-Ray's
+/// Evaluate_TPat, which normals call at points near a warped one).
+double shaped_warped_value(const description::Pigment& pigment, const Vec3& p);
 
 /// The value after frequency, phase and the wave type: what the colour map
 /// reads.
@@ -28,5 +39,19 @@ struct PatternedPigment {
   /// The colour at a point in the object's space.
   Color5 at(const Vec3& object_point) const;
 };
+
+/// Any pigment made ready for shading: a plain colour, or a pattern.
+struct CompiledPigment {
+  Color5 color{};
+  std::optional<PatternedPigment> pattern;
+  bool transparent = false;  ///< some colour it can give filters or transmits
+
+  /// The colour at a point in the space the pigment was written in.
+  Color5 at(const Vec3& point) const { return pattern ? pattern->at(point) : color; }
+};
+
+/// A pattern without a noise generator of its own takes the scene's
+/// (POV-Ray's GetNoiseGen); ripples and waves take the scene's number of waves.
+CompiledPigment compile_pigment(const description::Pigment& pigment, int scene_noise_generator, int number_of_waves);
 
 }  // namespace vermeer

@@ -5,6 +5,7 @@
 
 #include <vermeer/kernel/error.hpp>
 
+#include <cmath>
 #include <functional>
 #include <map>
 #include <tuple>
@@ -27,19 +28,15 @@ Bounds3 transform_bounds(const Bounds3& bounds, const Transform& transform) {
 
 namespace {
 
+/// `texture_to_object`: where the texture's patterns sit relative to the
+/// object (a texture inherited from a CSG parent is placed relative to it).
 Material make_material(const description::Texture& texture, const description::Interior& interior,
+                       const Mat4& texture_to_object, const Mat4& object_to_world,
                        const description::GlobalSettings& globals) {
   Material m;
-  m.pigment = texture.pigment.color;
-  if (texture.pigment.patterned()) {
-    m.pattern.emplace(texture.pigment);
-    // A pattern without its own noise generator uses the scene's
-    // (POV-Ray's GetNoiseGen).
-    if (m.pattern->pigment.noise_generator == 0) m.pattern->pigment.noise_generator = globals.noise_generator;
-  }
-  m.finish = texture.finish;
+  m.texture = compile_texture(texture, texture_to_object, object_to_world, globals);
   m.interior = interior;
-  m.opaque = !(m.pattern ? m.pattern->pigment.transparent() : texture.pigment.transparent());
+  m.opaque = m.texture.opaque();
   return m;
 }
 
@@ -84,10 +81,12 @@ class TreeBuilder {
       SceneObject o;
       o.primitive = primitive_for(object.shape);
       o.transform = Transform(world);
-      o.material = make_material(texture ? *texture : object.texture, interior ? *interior : object.interior, globals_);
-      if (o.material.pattern && texture_world != world)
-        o.material.pattern->pigment.transform = glm::inverse(world) * texture_world * o.material.pattern->pigment.transform;
+      // A pattern is placed relative to the object that carries the texture.
+      const Mat4 texture_to_object = texture_world != world ? glm::inverse(world) * texture_world : Mat4(1.0);
+      o.material = make_material(texture ? *texture : object.texture, interior ? *interior : object.interior,
+                                 texture_to_object, world, globals_);
       o.no_shadow = no_shadow;
+      o.hollow = hollow_ || object.hollow;
       o.inverse = flipped;
       o.where = object.shape.where;
       const Bounds3 local = o.primitive->bounds();
@@ -99,10 +98,13 @@ class TreeBuilder {
       built_.objects.push_back(std::move(o));
     } else {
       if (object.children.empty()) throw KernelError("a CSG object needs at least one child");
+      const bool hollow_outside = hollow_;
+      hollow_ = hollow_ || object.hollow;  // a hollow CSG makes its parts hollow
       for (size_t k = 0; k < object.children.size(); ++k) {
         const bool subtracted = object.kind == description::ObjectKind::Difference && k > 0;
         node.children.push_back(build(object.children[k], world, texture, texture_world, interior, no_shadow, flipped != subtracted));
       }
+      hollow_ = hollow_outside;
       combine_bounds(node);
     }
     for (const auto& clip : object.clipped_by) node.clips.push_back(build(clip, world, texture, texture_world, interior, no_shadow, false));
@@ -226,6 +228,7 @@ class TreeBuilder {
 
   const PluginRegistry& plugins_;
   BuiltScene& built_;
+  bool hollow_ = false;  ///< some CSG ancestor is hollow
   const description::GlobalSettings& globals_;
 };
 
@@ -234,6 +237,12 @@ class TreeBuilder {
 BuiltScene build_kernel_scene(const description::Scene& scene, const PluginRegistry& plugins) {
   BuiltScene built;
   built.background = scene.background;
+  for (const auto& p : scene.sky_sphere.pigments)
+    built.sky.layers.push_back(compile_pigment(p, scene.globals.noise_generator, scene.globals.number_of_waves));
+  built.sky.world_to_sky = glm::inverse(scene.sky_sphere.transform);
+  built.sky.emission = scene.sky_sphere.emission;
+  for (const auto& fog : scene.fogs)
+    if (std::abs(fog.distance) > 1e-10) built.fogs.push_back(fog);  // POV-Ray skips a fog of distance 0
   built.globals = scene.globals;
 
   built.camera.camera = plugins.create_camera(scene.camera.projection);
@@ -253,6 +262,7 @@ BuiltScene build_kernel_scene(const description::Scene& scene, const PluginRegis
     if (!l.light) throw KernelError("the light plugin created no light", light.emitter.where);
     l.transform = Transform(light.transform);
     l.casts_shadows = l.light->casts_shadows();
+    if (const AreaLightGrid* grid = l.light->area_grid()) l.area = *grid;
     l.where = light.emitter.where;
     built.lights.push_back(std::move(l));
   }

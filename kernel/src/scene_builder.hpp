@@ -2,7 +2,7 @@
 // The kernel's own scene: the description's objects, lights and camera
 // built into plugin objects, each with its double-precision placement.
 
-#include "pigment.hpp"
+#include "compiled_texture.hpp"
 #include "transform.hpp"
 
 #include <vermeer/description/scene.hpp>
@@ -14,17 +14,12 @@
 
 namespace vermeer {
 
-/// A pigment and finish reduced to what shading reads.
+/// A texture and interior reduced to what shading reads.
 struct Material {
-  Color5 pigment;  ///< a plain pigment's colour
-  std::optional<PatternedPigment> pattern;  ///< a pattern, evaluated per shading point
-  description::Finish finish;
+  CompiledTexture texture;
   description::Interior interior;
   /// Neither filter nor transmit: a shadow ray that hits it is blocked.
   bool opaque = true;
-
-  /// The pigment's colour at a point in the object's space.
-  Color5 pigment_at(const Vec3& object_point) const { return pattern ? pattern->at(object_point) : pigment; }
 };
 
 /// One primitive: a leaf of the object tree, with its world placement and
@@ -37,6 +32,7 @@ struct SceneObject {
   Transform transform;
   Material material;
   bool no_shadow = false;  ///< its own or an ancestor's
+  bool hollow = false;     ///< its own or an ancestor's: fog reaches rays inside it
   /// The surface's outward normal points into the solid it bounds: an odd
   /// number of inverses and subtracted (difference) positions above it.
   bool inverse = false;
@@ -65,6 +61,7 @@ struct SceneLight {
   PluginObject<Light> light;
   Transform transform;
   bool casts_shadows = true;
+  std::optional<AreaLightGrid> area;  ///< an area light's shadow grid (light space)
   SourceLocation where;
 };
 
@@ -72,6 +69,14 @@ struct SceneCamera {
   PluginObject<Camera> camera;
   Transform transform;
   Vec3 position{0};  ///< world position of the centre ray's origin: the Embree reference point
+};
+
+/// The sky sphere's pigments, bottom first, read at a ray's direction
+/// taken into sky space as a point (POV-Ray's ComputeSky).
+struct BuiltSky {
+  std::vector<CompiledPigment> layers;  ///< empty: no sky sphere
+  Mat4 world_to_sky{1.0};
+  Rgb emission{1.0};
 };
 
 struct BuiltScene {
@@ -84,6 +89,8 @@ struct BuiltScene {
   std::vector<SceneLight> lights;
   SceneCamera camera;
   Color5 background;
+  BuiltSky sky;
+  std::vector<description::Fog> fogs;  ///< those with a distance
   description::GlobalSettings globals;
 };
 

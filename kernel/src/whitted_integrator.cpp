@@ -24,12 +24,14 @@
 #include "whitted_integrator.hpp"
 
 #include "interior_list.hpp"
+#include "noise.hpp"
 #include "reflectance.hpp"
 #include "spawn.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <vector>
 
 namespace vermeer {
 namespace {
@@ -72,7 +74,7 @@ struct ShadingPoint {
   const SceneObject* object;
 };
 
-template <bool kShadows, bool kReflection, bool kRefraction>
+template <bool kShadows, bool kReflection, bool kRefraction, bool kArea>
 class Whitted final : public Integrator {
  public:
   Whitted(const BuiltScene& scene, const EmbreeScene& accel) : scene_(scene), accel_(accel) {
@@ -95,14 +97,28 @@ class Whitted final : public Integrator {
  private:
   double ior_of(int interior) const { return scene_.objects[static_cast<size_t>(interior)].material.interior.ior; }
 
-  TraceResult background() const {
+  /// What a ray that hits nothing sees (POV-Ray 3.7's ComputeSky): the sky
+  /// sphere's pigments from the top one down, each showing what lies
+  /// beneath through its filter and transmit, and the background beneath
+  /// them all as one more opaque layer.
+  TraceResult background(const Ray& ray) const {
     const Color5& b = scene_.background;
+    TraceResult r;
+    Rgb filter{1.0};
+    const BuiltSky& sky = scene_.sky;
+    if (!sky.layers.empty()) {
+      const Vec3 p = Vec3(sky.world_to_sky * Vec4(glm::normalize(ray.direction), 1.0));
+      for (size_t i = sky.layers.size(); i-- > 0;) {
+        const Color5 c = sky.layers[i].at(p);
+        r.color += rgb_of(c) * (1.0 - c.filter - c.transmit) * filter * sky.emission;
+        filter *= rgb_transmit(c);
+      }
+    }
     // Without an alpha channel POV-Ray 3.7 ignores the background's filter
     // and transmit for colour; the transmit channel reports how much of it
-    // would be transparent with one (trace.cpp's ComputeSky, 3.7 branch).
-    TraceResult r;
-    r.color = rgb_of(b);
-    r.transmit = std::min(1.0, std::abs(greyscale(rgb_transmit(b))));
+    // would be transparent with one.
+    r.color += rgb_of(b) * filter;
+    r.transmit = std::min(1.0, std::abs(greyscale(filter * rgb_transmit(b))));
     return r;
   }
 
@@ -111,7 +127,12 @@ class Whitted final : public Integrator {
   TraceResult trace(const Ray& ray, double weight, int level, const InteriorList& inside,
                     RayCounters& counters) const noexcept {
     HitRecord record;
-    if (!accel_.intersect(ray, 0.0, kInfinity, record)) return background();
+    if (!accel_.intersect(ray, 0.0, kInfinity, record)) {
+      TraceResult sky = background(ray);
+      // A ray that leaves the scene has gone POV-Ray's BOUND_HUGE.
+      if (!scene_.fogs.empty()) apply_fog(ray, 2.0e10, inside, sky);
+      return sky;
+    }
     const SceneObject& object = scene_.objects[static_cast<size_t>(record.object)];
     ShadingPoint sp;
     sp.object = &object;
@@ -126,7 +147,9 @@ class Whitted final : public Integrator {
     if (object.inverse) n = -n;
     if (glm::dot(n, ray.direction) > 0) n = -n;  // face the viewer (POV-Ray flips the normal)
     sp.geometric_normal = n;
-    return shade(ray, sp, weight, level + 1, inside, counters);
+    TraceResult result = shade(ray, sp, weight, level + 1, inside, counters);
+    if (!scene_.fogs.empty()) apply_fog(ray, sp.depth, inside, result);
+    return result;
   }
 
   /// The index of refraction Fresnel reflection sees at this surface
@@ -140,44 +163,92 @@ class Whitted final : public Integrator {
 
   TraceResult shade(const Ray& ray, const ShadingPoint& sp, double weight, int level, const InteriorList& inside,
                     RayCounters& counters) const noexcept {
-    const Material& m = sp.object->material;
-    const description::Finish& f = m.finish;
-    // The pigment once per shading point (POV-Ray's Compute_Pigment).
-    const Color5 colour = m.pigment_at(sp.object_point);
-    const Rgb pigment = rgb_of(colour);
-    const Vec3 dir = glm::normalize(ray.direction);
-    const Vec3& N = sp.geometric_normal;
-    const double opacity = 1.0 - colour.filter - colour.transmit;
+    return shade_texture(sp.object->material.texture, ray, sp, weight, level, inside, counters);
+  }
 
-    // Angle-dependent reflectivity, needed before the transmitted part
-    // (conserve_energy takes the reflected share from it).
-    double reflect_weight = weight;
-    Rgb reflec{0};
-    if constexpr (kReflection) {
-      const double cos_incidence = -glm::dot(dir, N);
-      reflec = reflectivity(f, cos_incidence, f.reflection_fresnel ? relative_ior(inside, sp.index) : 1.0,
-                            reflect_weight);
-      if (f.reflection_metallic != 0.0)
-        reflec = metallic_tint(reflec, pigment, f.reflection_metallic, metallic_fresnel(cos_incidence));
+  /// POV-Ray's ComputeOneTextureColour: a texture map blends the lit
+  /// colours of the two entries either side of its pattern's value.
+  TraceResult shade_texture(const CompiledTexture& texture, const Ray& ray, const ShadingPoint& sp, double weight,
+                            int level, const InteriorList& inside, RayCounters& counters) const noexcept {
+    if (!texture.patterned()) return shade_layers(texture, ray, sp, weight, level, inside, counters);
+    size_t prev, cur;
+    double w;
+    search_texture_map(texture.map, texture.map_value(sp.object_point), prev, cur, w);
+    TraceResult a = shade_texture(*texture.map[cur].texture, ray, sp, weight, level, inside, counters);
+    if (prev != cur) {
+      const TraceResult b = shade_texture(*texture.map[prev].texture, ray, sp, weight, level, inside, counters);
+      a.color = w * a.color + (1.0 - w) * b.color;
+      a.transmit = w * a.transmit + (1.0 - w) * b.transmit;
     }
+    return a;
+  }
 
+  /// A layer's share of the reflected light, kept until every layer is lit
+  /// (POV-Ray's WNRX list: weight, normal, reflectivity, exponent).
+  struct LayerReflection {
+    double weight;
+    Vec3 normal;
+    Rgb reflectivity;
+    const description::Finish* finish;
+  };
+
+  /// POV-Ray's ComputeLightedTexture: each layer, top first, lit with its
+  /// own pigment, finish and normal and seen through the filter of the
+  /// layers above it; then the transmitted ray through all of them (with
+  /// the top layer's normal), then each layer's reflection.
+  TraceResult shade_layers(const CompiledTexture& texture, const Ray& ray, const ShadingPoint& sp, double weight,
+                           int level, const InteriorList& inside, RayCounters& counters) const noexcept {
+    const Material& m = sp.object->material;
+    const Vec3 dir = glm::normalize(ray.direction);
+    constexpr size_t kMaxLayers = 16;
+    LayerReflection reflections[kMaxLayers];
+    size_t layer_count = 0;
+    Rgb filter{1.0};
+    double trans = 1.0;
+    Vec3 top_normal = sp.geometric_normal;
     TraceResult result;
-    result.color = pigment * (f.ambient * scene_.globals.ambient_light + f.emission) * opacity;
+    for (size_t li = 0; li < texture.layers.size() && li < kMaxLayers && trans > bailout_; ++li) {
+      const TextureLayer& layer = texture.layers[li];
+      const description::Finish& f = layer.finish;
+      const Vec3 N = layer.normal ? layer.normal->perturb(sp.geometric_normal, sp.point) : sp.geometric_normal;
+      if (li == 0) top_normal = N;
+      const Color5 colour = layer.pigment.at(sp.object_point);
+      const Rgb pigment = rgb_of(colour);
+      const double opacity = 1.0 - colour.filter - colour.transmit;
 
-    if (f.diffuse != 0.0 || f.diffuse_back != 0.0 || f.phong != 0.0 || f.specular != 0.0)
-      for (size_t i = 0; i < scene_.lights.size(); ++i)
-        result.color += direct(scene_.lights[i], i, sp, dir, inside, pigment, opacity, counters);
+      // Angle-dependent reflectivity, needed before the transmitted part
+      // (conserve_energy takes the reflected share from it).
+      LayerReflection& lr = reflections[layer_count++];
+      lr = {weight * trans, N, Rgb{0}, &f};
+      if constexpr (kReflection) {
+        const double cos_incidence = -glm::dot(dir, N);
+        lr.reflectivity = reflectivity(f, cos_incidence, f.reflection_fresnel ? relative_ior(inside, sp.index) : 1.0,
+                                       lr.weight);
+        if (f.reflection_metallic != 0.0)
+          lr.reflectivity = metallic_tint(lr.reflectivity, pigment, f.reflection_metallic, metallic_fresnel(cos_incidence));
+      }
+
+      Rgb lit = pigment * (f.ambient * scene_.globals.ambient_light + f.emission) * opacity;
+      if (f.diffuse != 0.0 || f.diffuse_back != 0.0 || f.phong != 0.0 || f.specular != 0.0)
+        for (size_t i = 0; i < scene_.lights.size(); ++i)
+          lit += direct(scene_.lights[i], i, sp, f, N, dir, inside, pigment, opacity, counters);
+      result.color += lit * filter;
+
+      filter *= rgb_transmit(colour);
+      if (f.conserve_energy) {
+        const Rgb& r = lr.reflectivity;
+        filter *= Rgb(std::min(1.0, 1.0 - r.x), std::min(1.0, 1.0 - r.y), std::min(1.0, 1.0 - r.z));
+      }
+      trans = std::min(1.0, std::abs(greyscale(filter)));
+    }
 
     bool total_internal_reflection = false;
     if constexpr (kRefraction) {
-      Rgb filter = rgb_transmit(colour);
-      if (f.conserve_energy)
-        filter *= Rgb(std::min(1.0, 1.0 - reflec.x), std::min(1.0, 1.0 - reflec.y), std::min(1.0, 1.0 - reflec.z));
-      const double trans = std::min(1.0, std::abs(greyscale(filter)));
       if (trans > bailout_) {
         const double w = weight * max3(glm::abs(filter));
         TraceResult through;
-        total_internal_reflection = refraction(ray, dir, sp, w, level, inside, through, counters);
+        total_internal_reflection = refraction(ray, dir, sp, top_normal, *reflections[0].finish, w, level, inside,
+                                               through, counters);
         // Light fades over the distance travelled inside this object
         // (trace.cpp: fade_power >= 1000 means exponential).
         const description::Interior& in = m.interior;
@@ -200,9 +271,15 @@ class Whitted final : public Integrator {
       }
     }
     if constexpr (kReflection) {
-      // After total internal reflection the mirrored ray has been traced.
-      if (!total_internal_reflection && (reflec.x != 0.0 || reflec.y != 0.0 || reflec.z != 0.0)) {
-        const Rgb mirrored = reflection(ray, dir, sp, reflect_weight, level, inside, counters);
+      for (size_t i = 0; i < layer_count; ++i) {
+        const LayerReflection& lr = reflections[i];
+        // After total internal reflection the top normal's mirrored ray has been traced.
+        if (total_internal_reflection && glm::all(glm::lessThanEqual(glm::abs(top_normal - lr.normal), Vec3(kPovEpsilon))))
+          continue;
+        const Rgb& reflec = lr.reflectivity;
+        if (reflec.x == 0.0 && reflec.y == 0.0 && reflec.z == 0.0) continue;
+        const Rgb mirrored = reflection(ray, dir, sp, lr.normal, *lr.finish, lr.weight, level, inside, counters);
+        const description::Finish& f = *lr.finish;
         if (f.reflection_exponent != 1.0) {
           const double e = 1.0 / f.reflection_exponent;
           result.color += reflec * Rgb(std::pow(mirrored.x, e), std::pow(mirrored.y, e), std::pow(mirrored.z, e));
@@ -215,14 +292,21 @@ class Whitted final : public Integrator {
   }
 
   /// The mirrored ray's colour (POV-Ray's ComputeReflection), tinted by
-  /// iridescence.
-  Rgb reflection(const Ray& ray, const Vec3& dir, const ShadingPoint& sp, double weight, int level,
-                 const InteriorList& inside, RayCounters& counters) const noexcept {
-    const Vec3& N = sp.geometric_normal;
-    const Vec3 r = glm::normalize(dir - 2.0 * glm::dot(dir, N) * N);
-    Ray next{offset_ray_origin(sp.point, sp.error, N, r), r, ray.time};
+  /// iridescence. A ray that a tilted normal would send into the surface
+  /// is mirrored about the true normal instead, as POV-Ray does.
+  Rgb reflection(const Ray& ray, const Vec3& dir, const ShadingPoint& sp, const Vec3& N,
+                 const description::Finish& f, double weight, int level, const InteriorList& inside,
+                 RayCounters& counters) const noexcept {
+    const Vec3& raw = sp.geometric_normal;
+    Vec3 r = dir - 2.0 * glm::dot(dir, N) * N;
+    const double into = glm::dot(r, raw);
+    if (into < 0.0) {
+      if (glm::dot(r, N) < 0.0) r = dir - 2.0 * glm::dot(dir, raw) * raw;
+      else r -= 2.0 * into * raw;
+    }
+    r = glm::normalize(r);
+    Ray next{offset_ray_origin(sp.point, sp.error, raw, r), r, ray.time};
     Rgb c = secondary(next, weight, level, true, inside, counters.reflection, counters).color;
-    const description::Finish& f = sp.object->material.finish;
     if (f.irid > 0.0) c *= iridescence(f, r, dir, N);
     return c;
   }
@@ -231,8 +315,9 @@ class Whitted final : public Integrator {
   /// travels in next, the ratio of indices across the surface, Snell's
   /// law. Returns true on total internal reflection, `out` then holding
   /// the mirrored ray's colour.
-  bool refraction(const Ray& ray, const Vec3& dir, const ShadingPoint& sp, double weight, int level,
-                  const InteriorList& inside, TraceResult& out, RayCounters& counters) const noexcept {
+  bool refraction(const Ray& ray, const Vec3& dir, const ShadingPoint& sp, const Vec3& N,
+                  const description::Finish& top_finish, double weight, int level, const InteriorList& inside,
+                  TraceResult& out, RayCounters& counters) const noexcept {
     const int id = sp.index;
     InteriorList next_inside = inside;
     double ior;
@@ -250,20 +335,20 @@ class Whitted final : public Integrator {
       ior = ior_of(next_inside.back()) / ior_of(id);
       next_inside.append(id);
     }
-    const Vec3& N = sp.geometric_normal;
+    const Vec3& raw = sp.geometric_normal;
     if (std::abs(ior - 1.0) < kPovEpsilon) {
       // Same index on both sides: straight on, at the same trace level.
-      Ray next{offset_ray_origin(sp.point, sp.error, N, ray.direction), ray.direction, ray.time};
+      Ray next{offset_ray_origin(sp.point, sp.error, raw, ray.direction), ray.direction, ray.time};
       out = secondary(next, weight, level, false, next_inside, counters.refraction, counters);
       return false;
     }
     Vec3 refracted;
     if (!refract(dir, N, ior, refracted)) {
-      out.color = reflection(ray, dir, sp, weight, level, inside, counters);
+      out.color = reflection(ray, dir, sp, N, top_finish, weight, level, inside, counters);
       out.transmit = 0;
       return true;
     }
-    Ray next{offset_ray_origin(sp.point, sp.error, N, refracted), refracted, ray.time};
+    Ray next{offset_ray_origin(sp.point, sp.error, raw, refracted), refracted, ray.time};
     out = secondary(next, weight, level, true, next_inside, counters.refraction, counters);
     return false;
   }
@@ -296,10 +381,9 @@ class Whitted final : public Integrator {
   }
 
   /// One light's diffuse, phong and specular contribution.
-  Rgb direct(const SceneLight& light, size_t light_index, const ShadingPoint& sp, const Vec3& view,
-             const InteriorList& inside, const Rgb& pigment, double opacity, RayCounters& counters) const noexcept {
-    const Material& m = sp.object->material;
-    const description::Finish& f = m.finish;
+  Rgb direct(const SceneLight& light, size_t light_index, const ShadingPoint& sp, const description::Finish& f,
+             const Vec3& N, const Vec3& view, const InteriorList& inside, const Rgb& pigment, double opacity,
+             RayCounters& counters) const noexcept {
     LightSample sample;
     const Vec3 local = light.transform.point_to_object(sp.point);
     if (!light.light->sample(local, Vec2{0.5}, sample)) return Rgb{0};
@@ -316,7 +400,6 @@ class Whitted final : public Integrator {
       if (!(distance > 0)) return Rgb{0};
       L /= distance;
     }
-    const Vec3& N = sp.geometric_normal;
     const double cos_incidence = glm::dot(N, L);
     // A light behind the surface lights it only through diffuse_back.
     bool backside = false;
@@ -327,7 +410,15 @@ class Whitted final : public Integrator {
 
     if constexpr (kShadows) {
       if (light.casts_shadows) {
-        color = shadow(sp, L, distance, color, inside, counters);
+        bool area = false;
+        if constexpr (kArea) area = light.area.has_value();
+        if (area) {
+          const Vec3 centre = sample.at_infinity ? sp.point + L * 1e30 : light.transform.point_to_world(sample.position);
+          color = area_shadow(light, light_index, sp, centre, L, color, inside, counters);
+        } else {
+          ++counters.shadow;
+          color = shadow(sp, L, distance, color, inside, counters);
+        }
         if (!(std::abs(color.x) > kPovEpsilon || std::abs(color.y) > kPovEpsilon || std::abs(color.z) > kPovEpsilon))
           return Rgb{0};
       }
@@ -377,8 +468,7 @@ class Whitted final : public Integrator {
   /// POV-Ray's does (trace.cpp, end of ComputeShadowMedia), so light fades
   /// over the distance it travels inside.
   Rgb shadow(const ShadingPoint& sp, const Vec3& L, double distance, Rgb color, InteriorList inside,
-             RayCounters& counters) const noexcept {
-    ++counters.shadow;
+             RayCounters& /*counters*/) const noexcept {
     Ray ray{offset_ray_origin(sp.point, sp.error, sp.geometric_normal, L), L, 0.0};
     if constexpr (!kRefraction) {
       // Every pigment is opaque: any hit blocks the light.
@@ -394,7 +484,7 @@ class Whitted final : public Integrator {
         const SceneObject& object = scene_.objects[static_cast<size_t>(record.object)];
         if (object.material.opaque) return Rgb{0};
         const description::Interior& in = object.material.interior;
-        Rgb through = rgb_transmit(object.material.pigment_at(record.hit.point));
+        Rgb through = object.material.texture.shadow_filter(record.hit.point);
         const Vec3 p = object.transform.point_to_world(record.hit.point);
         const Vec3 e = object.transform.error_to_world(record.hit.point, record.hit.point_error);
         const Vec3 n = object.transform.normal_to_world(record.hit.normal);
@@ -422,6 +512,140 @@ class Whitted final : public Integrator {
     }
   }
 
+  /// POV-Ray's ComputeFog, for a ray segment of length `depth` outside
+  /// every solid object (fog fills only the atmosphere and hollow
+  /// objects): each fog lets exp(-thickness / distance) of the light
+  /// through, at least its transmit, tinted by its filter, and adds its
+  /// colour for the rest. Ground fog's thickness is the integral of
+  /// 1 / (1 + h^2) over the segment's heights h above fog_offset in units
+  /// of fog_alt (ComputeGroundFogColour).
+  void apply_fog(const Ray& ray, double depth, const InteriorList& inside, TraceResult& result) const noexcept {
+    for (int i = 0; i < inside.size(); ++i)
+      if (!scene_.objects[static_cast<size_t>(inside[i])].hollow) return;
+    const Vec3 dir = glm::normalize(ray.direction);
+    Rgb attenuation{1.0}, added{0.0};
+    for (const description::Fog& fog : scene_.fogs) {
+      double width = depth, density = 1.0;
+      Vec3 middle = ray.origin + dir * (depth * 0.5);
+      if (fog.type == 2) {
+        const Vec3 end_point = ray.origin + dir * depth;
+        const double start = (glm::dot(ray.origin, fog.up) - fog.offset) / fog.alt;
+        const double end = (glm::dot(end_point, fog.up) - fog.offset) / fog.alt;
+        if (start <= 0.0) density = end <= 0.0 ? 1.0 : (std::atan(end) - start) / (end - start);
+        else if (end <= 0.0) density = (std::atan(start) - end) / (start - end);
+        else if (std::abs(start - end) > kPovEpsilon) density = (std::atan(start) - std::atan(end)) / (start - end);
+        else density = 1.0 / (start * start + 1.0);
+      }
+      if (fog.turbulent) {
+        const double k = std::exp(-width / fog.distance);
+        const double t = pov_turbulence(middle * fog.turbulence, fog.octaves, fog.omega, fog.lambda,
+                                        scene_.globals.noise_generator);
+        width *= 1.0 - k * std::min(1.0, t * fog.turb_depth);
+      }
+      double att = std::exp(-width * density / fog.distance);
+      const Color5& c = fog.color;
+      att = std::max(att, c.transmit);
+      attenuation *= att * ((1.0 - c.filter) + c.filter * rgb_of(c));
+      added += (1.0 - att) * rgb_of(c);
+    }
+    result.color = added + attenuation * result.color;
+    result.transmit *= greyscale(attenuation);
+  }
+
+  /// An area light's shadow (POV-Ray's TraceAreaLightShadowRay and
+  /// TraceAreaLightSubsetShadowRay): the light colour past the objects in
+  /// between, averaged over the grid's corners and refined by quarters
+  /// while `adaptive` levels remain or neighbouring corners differ by more
+  /// than 0.1 (summed over red, green and blue). Each grid point is traced
+  /// once per shading point. Jitter moves a point within its cell by a
+  /// hash of the shading point, the light and the cell, where POV-Ray draws
+  /// random numbers: the image stays independent of threads (DESIGN-NOTES 5).
+  Rgb area_shadow(const SceneLight& light, size_t light_index, const ShadingPoint& sp, const Vec3& centre,
+                  const Vec3& L, const Rgb& color, const InteriorList& inside, RayCounters& counters) const noexcept {
+    const AreaLightGrid& g = *light.area;
+    Vec3 axis1 = light.transform.vector_to_world(g.axis1);
+    Vec3 axis2 = light.transform.vector_to_world(g.axis2);
+    if (g.orient) {
+      // Square, at right angles to the ray towards the light.
+      const double length = glm::length(axis1);
+      const Vec3 up = std::abs(std::abs(L.z) - 1.0) < 0.01 ? Vec3(0, 1, 0) : Vec3(0, 0, 1);
+      axis1 = glm::normalize(glm::cross(L, up));
+      axis2 = glm::normalize(glm::cross(L, axis1)) * length;
+      axis1 *= length;
+    }
+    thread_local std::vector<Rgb> grid;
+    thread_local std::vector<char> known;
+    const size_t cells = static_cast<size_t>(g.size1) * static_cast<size_t>(g.size2);
+    grid.resize(cells);
+    known.assign(cells, 0);
+    AreaContext c{light, light_index, sp, centre, axis1, axis2, color, inside, counters, grid, known};
+    return area_subset(c, 0, 0, g.size1 - 1, g.size2 - 1, 0);
+  }
+
+  struct AreaContext {
+    const SceneLight& light;
+    size_t light_index;
+    const ShadingPoint& sp;
+    Vec3 centre, axis1, axis2;
+    Rgb color;
+    const InteriorList& inside;
+    RayCounters& counters;
+    std::vector<Rgb>& grid;
+    std::vector<char>& known;
+  };
+
+  Rgb area_point(AreaContext& c, int u, int v) const noexcept {
+    const AreaLightGrid& g = *c.light.area;
+    const size_t index = static_cast<size_t>(u) * static_cast<size_t>(g.size2) + static_cast<size_t>(v);
+    if (c.known[index]) return c.grid[index];
+    double ju = u, jv = v;
+    if (g.jitter) {
+      const uint64_t salt = (static_cast<uint64_t>(c.light_index) << 40) ^ (static_cast<uint64_t>(index) << 1);
+      ju += point_hash(c.sp.point, salt) - 0.5;
+      jv += point_hash(c.sp.point, salt | 1) - 0.5;
+    }
+    Vec3 offset{0};
+    if (g.circular && g.size1 > 1 && g.size2 > 1) {
+      ju = ju / (g.size1 - 1) - 0.5 + 0.001;
+      jv = jv / (g.size2 - 1) - 0.5 + 0.001;
+      double scale = std::max(std::abs(ju), std::abs(jv)) / std::sqrt(ju * ju + jv * jv);
+      offset = c.axis1 * (ju * scale) + c.axis2 * (jv * scale);
+    } else {
+      if (g.size1 > 1) offset += c.axis1 * (ju / (g.size1 - 1) - 0.5);
+      if (g.size2 > 1) offset += c.axis2 * (jv / (g.size2 - 1) - 0.5);
+    }
+    Vec3 L = c.centre + offset - c.sp.point;
+    const double distance = glm::length(L);
+    Rgb result{0};
+    if (distance > 0) {
+      L /= distance;
+      ++c.counters.area_shadow;
+      result = shadow(c.sp, L, distance, c.color, c.inside, c.counters);
+    }
+    c.grid[index] = result;
+    c.known[index] = 1;
+    return result;
+  }
+
+  Rgb area_subset(AreaContext& c, int u1, int v1, int u2, int v2, int level) const noexcept {
+    const AreaLightGrid& g = *c.light.area;
+    Rgb s[4] = {area_point(c, u1, v1), area_point(c, u2, v1), area_point(c, u1, v2), area_point(c, u2, v2)};
+    auto distance = [](const Rgb& a, const Rgb& b) {
+      return std::abs(a.x - b.x) + std::abs(a.y - b.y) + std::abs(a.z - b.z);
+    };
+    if ((u2 - u1 > 1 || v2 - v1 > 1) &&
+        (level < g.adaptive || distance(s[0], s[1]) > 0.1 || distance(s[1], s[3]) > 0.1 ||
+         distance(s[3], s[2]) > 0.1 || distance(s[2], s[0]) > 0.1)) {
+      const int um = (u1 + u2) / 2, vm = (v1 + v2) / 2;          // floor of the middle (non-negative)
+      const int un = (u1 + u2 + 1) / 2, vn = (v1 + v2 + 1) / 2;  // its ceiling
+      s[0] = area_subset(c, u1, v1, um, vm, level + 1);
+      s[1] = area_subset(c, un, v1, u2, vm, level + 1);
+      s[2] = area_subset(c, u1, vn, um, v2, level + 1);
+      s[3] = area_subset(c, un, vn, u2, v2, level + 1);
+    }
+    return (s[0] + s[1] + s[2] + s[3]) * 0.25;
+  }
+
   const BuiltScene& scene_;
   const EmbreeScene& accel_;
   InteriorList camera_inside_;
@@ -429,9 +653,9 @@ class Whitted final : public Integrator {
   double bailout_ = 1.0 / 255.0;
 };
 
-template <bool S, bool R, bool T>
+template <bool S, bool R, bool T, bool A>
 std::unique_ptr<Integrator> make(const BuiltScene& scene, const EmbreeScene& accel) {
-  return std::make_unique<Whitted<S, R, T>>(scene, accel);
+  return std::make_unique<Whitted<S, R, T, A>>(scene, accel);
 }
 
 }  // namespace
@@ -439,12 +663,16 @@ std::unique_ptr<Integrator> make(const BuiltScene& scene, const EmbreeScene& acc
 std::unique_ptr<Integrator> make_whitted_integrator(const BuiltScene& scene, const EmbreeScene& accel,
                                                     const EffectPlan& plan) {
   using Factory = std::unique_ptr<Integrator> (*)(const BuiltScene&, const EmbreeScene&);
-  static constexpr Factory table[8] = {
-      make<false, false, false>, make<false, false, true>, make<false, true, false>, make<false, true, true>,
-      make<true, false, false>,  make<true, false, true>,  make<true, true, false>,  make<true, true, true>,
+  // Area shadows only with shadows: eight plain paths, four with area lights.
+  static constexpr Factory table[12] = {
+      make<false, false, false, false>, make<false, false, true, false>, make<false, true, false, false>,
+      make<false, true, true, false>,   make<true, false, false, false>, make<true, false, true, false>,
+      make<true, true, false, false>,   make<true, true, true, false>,   make<true, false, false, true>,
+      make<true, false, true, true>,    make<true, true, false, true>,   make<true, true, true, true>,
   };
-  const int index = (plan.enabled(Effect::Shadows) ? 4 : 0) + (plan.enabled(Effect::Reflection) ? 2 : 0) +
-                    (plan.enabled(Effect::Refraction) ? 1 : 0);
+  const bool shadows = plan.enabled(Effect::Shadows);
+  const int rest = (plan.enabled(Effect::Reflection) ? 2 : 0) + (plan.enabled(Effect::Refraction) ? 1 : 0);
+  const int index = shadows && plan.enabled(Effect::AreaShadows) ? 8 + rest : (shadows ? 4 : 0) + rest;
   return table[index](scene, accel);
 }
 

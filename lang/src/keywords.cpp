@@ -109,13 +109,21 @@ constexpr Group kGroups[] = {
     {"Object modifiers", WordKind::Statement, KeywordStatus::ParsedOnly, "",
      "bounded_by clipped_by no_image no_reflection no_radiosity double_illuminate interior_texture "
      "cutaway_textures split_union sturm open"},
-    {"Textures", WordKind::Statement, KeywordStatus::Partial, "a uniform colour; patterns are parsed only",
+    {"Textures", WordKind::Statement, KeywordStatus::Partial,
+     "colours and the patterns listed under Patterns; layered textures, texture_map and checker/hexagon/brick "
+     "texture lists (a texture_map under another layer drops the layers below it)",
      "pigment texture"},
+    {"Textures", WordKind::Statement, KeywordStatus::Works, "POV-Ray's normal patterns and slopes",
+     "normal bump_size slope_map normal_map accuracy no_bump_scale texture_map material"},
+    {"Patterns", WordKind::Statement, KeywordStatus::Works, "",
+     "checker gradient hexagon brick radial onion spherical cylindrical planar boxed leopard quilted bozo spotted "
+     "granite marble wood agate bumps dents ripples waves wrinkles"},
+    {"Scene", WordKind::Statement, KeywordStatus::Works, "pigments layered over the background", "sky_sphere"},
     {"Textures", WordKind::Statement, KeywordStatus::Works, "",
      "finish ambient diffuse brilliance phong phong_size specular roughness reflection emission"},
     {"Textures", WordKind::Statement, KeywordStatus::ParsedOnly, "",
-     "normal material interior media fog rainbow sky_sphere photons radiosity light_group color_map colour_map "
-     "pigment_map normal_map texture_map slope_map material_map density density_map"},
+     "interior media fog rainbow photons radiosity light_group color_map colour_map "
+     "pigment_map material_map density density_map"},
     {"Scene", WordKind::Statement, KeywordStatus::Works, "", "camera light_source background"},
     {"Scene", WordKind::Statement, KeywordStatus::Partial, "assumed_gamma, max_trace_level, adc_bailout, ambient_light",
      "global_settings"},

@@ -46,11 +46,10 @@ bool povray_item_not_rendered_yet(const std::string& object, const std::string& 
 }
 
 bool ignored_statement(const std::string& k) {
-  return k == "fog" || k == "media" || k == "sky_sphere" || k == "rainbow" || k == "photons" ||
+  return k == "media" || k == "rainbow" || k == "photons" ||
          k == "density_map" || k == "light_group" ||
-         k == "radiosity" || k == "material" ||
-         k == "normal" || k == "interior_texture" ||
-         k == "pigment_map" || k == "normal_map" || k == "texture_map" || k == "slope_map" ||
+         k == "radiosity" || k == "interior_texture" ||
+         k == "pigment_map" ||
          k == "material_map" || k == "density";
 }
 
@@ -293,22 +292,52 @@ bool SceneBuilder::object_modifier(ObjectValue& object, const EItem& item, bool 
     for (auto& part : object.parts) part.object.transform = *m * part.object.transform;
     return true;
   }
-  if (item.kind == EItem::Kind::Block && (k == "pigment" || k == "finish" || k == "texture")) {
+  if (item.kind == EItem::Kind::Block && (k == "pigment" || k == "finish" || k == "texture" || k == "normal")) {
     for (auto& part : object.parts) {
       description::Texture& t = part.object.texture;
       // The texture is written in the object's present space: its pattern
       // space is taken relative to the object so that the transforms that
       // follow move both (POV-Ray 3.7 "Transformations" on textures).
       const Mat4& to_world = part.object.transform;
-      if (!part.textured) t = default_texture_;
-      else t.pigment.transform = to_world * t.pigment.transform;
-      if (k == "pigment") t.pigment = pigment(item, t.pigment);
-      else if (k == "finish") t.finish = finish_block(item, t.finish);
-      else t = texture(item, t);
-      t.pigment.transform = glm::inverse(to_world) * t.pigment.transform;
+      if (part.textured) move_patterns(t, to_world);
+      if (k == "texture") {
+        // A second texture goes on top of the first (POV-Ray's
+        // Link_Textures): layered textures.
+        description::Texture top = texture(item, default_texture_);
+        if (part.textured) {
+          description::Texture below = std::move(t);
+          std::vector<description::Texture> rest = std::move(below.layers);
+          below.layers.clear();
+          top.layers.push_back(std::move(below));
+          for (auto& r : rest) top.layers.push_back(std::move(r));
+        }
+        t = std::move(top);
+      } else {
+        // pigment, normal and finish change the top layer; over a
+        // patterned texture they start a new layer from the default.
+        if (!part.textured) {
+          t = default_texture_;
+        } else if (t.patterned()) {
+          description::Texture top = default_texture_;
+          description::Texture below = std::move(t);
+          std::vector<description::Texture> rest = std::move(below.layers);
+          below.layers.clear();
+          top.layers.push_back(std::move(below));
+          for (auto& r : rest) top.layers.push_back(std::move(r));
+          t = std::move(top);
+        }
+        if (k == "pigment") t.pigment = pigment(item, t.pigment);
+        else if (k == "finish") t.finish = finish_block(item, t.finish);
+        else t.normal = normal(item, t.normal);
+      }
+      move_patterns(t, glm::inverse(to_world));
       part.textured = true;
       part.object.textured = true;
     }
+    return true;
+  }
+  if (item.kind == EItem::Kind::Block && k == "material") {
+    material(object, item);
     return true;
   }
   if (item.kind == EItem::Kind::Block && k == "interior") {
@@ -584,6 +613,12 @@ void SceneBuilder::add(const EItem& item) {
       if (!to_color(c.args[0], color)) reporter_.fail(c.where, "expected a colour in 'background', found " + type_name(c.args[0]));
       scene_.background = color;
     }
+    return;
+  }
+  if (k == "fog") { scene_.fogs.push_back(fog(item, description::Fog{})); return; }
+  if (k == "sky_sphere") {
+    // A second sky_sphere replaces the first (POV-Ray's Parse_Frame).
+    scene_.sky_sphere = sky_sphere(item, description::SkySphere{});
     return;
   }
   if (k == "global_settings") { global_settings(item); return; }

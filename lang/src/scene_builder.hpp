@@ -47,6 +47,17 @@ class SceneBuilder {
   void irid_block(const EItem& block, description::Finish& finish);
   description::Interior interior(const EItem& block, description::Interior base);
   description::Texture texture(const EItem& block, description::Texture base);
+  description::Texture patterned_texture(const EItem& block, const description::Texture& base);
+  std::vector<description::TextureMapEntry> texture_map(const EItem& block);
+  /// Applies `m` to every pattern a transform of the texture moves.
+  static void move_patterns(description::Texture& t, const Mat4& m);
+  description::Normal normal(const EItem& block, description::Normal base);
+  std::vector<description::SlopeMapEntry> slope_map(const EItem& block);
+  std::vector<description::NormalMapEntry> normal_map(const EItem& block);
+  /// `material { texture { ... } interior { ... } }`, or a declared one, on an object.
+  void material(ObjectValue& object, const EItem& block);
+  description::SkySphere sky_sphere(const EItem& block, description::SkySphere base);
+  description::Fog fog(const EItem& block, description::Fog base);
   description::Camera camera(const EItem& block);
   description::Light light(const EItem& block);
   void global_settings(const EItem& block);

@@ -3,6 +3,8 @@
 
 #include "scene_builder_internal.hpp"
 
+#include <algorithm>
+
 namespace vermeer::lang {
 
 // ---------------------------------------------------------------- camera, lights
@@ -86,6 +88,22 @@ description::Light SceneBuilder::light(const EItem& block) {
       continue;
     }
     if (auto m = transform_item(item)) { light.transform = *m * light.transform; continue; }
+    if (decl && item.kind == EItem::Kind::Keyword && k == "area_light" && decl->find("area_axis1")) {
+      // `area_light <axis1>, <axis2>, size1, size2` ("Area Lights"): four
+      // named parameters of the light plugin.
+      if (item.args.size() != 4)
+        reporter_.fail(item.args.empty() ? item.after : item.arg_where[std::min<std::size_t>(item.args.size(), 4) - 1],
+                       "'area_light' takes <axis1>, <axis2>, size1, size2");
+      static const char* const names[] = {"area_axis1", "area_axis2", "area_size1", "area_size2"};
+      for (std::size_t a = 0; a < 4; ++a) {
+        EItem one = item;
+        one.keyword = names[a];
+        one.args = {item.args[a]};
+        one.arg_where = {item.arg_where[a]};
+        add_parameter(light.emitter, parameter(*decl->find(names[a]), light.emitter.keyword, one));
+      }
+      continue;
+    }
     if (decl) {
       if (const ParameterDeclaration* p = decl->find(k); p && !p->positional && item.kind == EItem::Kind::Keyword) {
         add_parameter(light.emitter, parameter(*p, light.emitter.keyword, item));

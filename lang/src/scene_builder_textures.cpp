@@ -25,6 +25,8 @@ std::optional<Pattern> pattern_word(const std::string& k) {
       {"boxed", Pattern::Boxed},       {"leopard", Pattern::Leopard},         {"quilted", Pattern::Quilted},
       {"bozo", Pattern::Bozo},         {"spotted", Pattern::Spotted},         {"granite", Pattern::Granite},
       {"marble", Pattern::Marble},     {"wood", Pattern::Wood},               {"agate", Pattern::Agate},
+      {"bumps", Pattern::Bumps},       {"dents", Pattern::Dents},             {"ripples", Pattern::Ripples},
+      {"waves", Pattern::Waves},       {"wrinkles", Pattern::Wrinkles},
   };
   for (const auto& [word, pattern] : words)
     if (k == word) return pattern;
@@ -42,7 +44,7 @@ std::size_t list_size(Pattern p) {
 }
 
 bool pattern_not_rendered(const std::string& k) {
-  return k == "bumps" || k == "dents" || k == "ripples" || k == "waves" || k == "wrinkles" || k == "crackle" ||
+  return k == "crackle" ||
          k == "cells" || k == "spiral1" || k == "spiral2" || k == "average" || k == "mandel" || k == "julia" ||
          k == "facets" || k == "function" || k == "pigment_pattern" || k == "image_pattern" || k == "image_map" ||
          k == "uv_mapping" || k == "object" || k == "square" || k == "triangular" || k == "cubic" ||
@@ -414,6 +416,17 @@ description::Interior SceneBuilder::interior(const EItem& block, description::In
 }
 
 description::Texture SceneBuilder::texture(const EItem& block, description::Texture base) {
+  // POV-Ray 3.7 "Texture" (parser: Parse_Texture). A plain texture holds a
+  // pigment, a normal and a finish; a patterned one a pattern with its
+  // modifiers and a texture_map (or, for checker, hexagon and brick, the
+  // textures listed after the pattern). Transforms written in the texture
+  // move all its patterns.
+  bool patterned = false;
+  for (const auto& item : block.children)
+    if ((item.kind == EItem::Kind::Keyword && pattern_word(item.keyword)) ||
+        (item.kind == EItem::Kind::Block && item.keyword == "texture_map"))
+      patterned = true;
+  if (patterned) return patterned_texture(block, base);
   for (const auto& item : block.children) {
     if (item.kind == EItem::Kind::Value) {
       if (const auto* t = std::get_if<TextureValue>(&item.args[0])) { base = t->texture; continue; }
@@ -421,11 +434,213 @@ description::Texture SceneBuilder::texture(const EItem& block, description::Text
     }
     if (item.kind == EItem::Kind::Block && item.keyword == "pigment") base.pigment = pigment(item, base.pigment);
     else if (item.kind == EItem::Kind::Block && item.keyword == "finish") base.finish = finish_block(item, base.finish);
-    else if (auto m = transform_item(item)) base.pigment.transform = *m * base.pigment.transform;
+    else if (item.kind == EItem::Kind::Block && item.keyword == "normal") base.normal = normal(item, base.normal);
+    else if (auto m = transform_item(item)) move_patterns(base, *m);
     else if (ignored_statement(item.keyword)) reporter_.unsupported("'" + item.keyword + "'", item.where);
-    else reporter_.unsupported("texture pattern '" + item.keyword + "'", item.where);  // tiles, checker texture...
+    else reporter_.unsupported("texture item '" + item.keyword + "'", item.where);  // tiles, material_map...
   }
   return base;
+}
+
+void SceneBuilder::move_patterns(description::Texture& t, const Mat4& m) {
+  description::for_each_pattern(t, [&](description::Pigment& p) { p.transform = m * p.transform; });
+}
+
+description::Texture SceneBuilder::patterned_texture(const EItem& block, const description::Texture& base) {
+  // `texture { gradient x texture_map { [0 T1] [1 T2] } turbulence 0.2 }`
+  // or `texture { checker texture { T1 } texture { T2 } }`: the pattern
+  // and its modifiers are read as a pigment's would be; the entries are
+  // read from the default texture.
+  description::Texture t;
+  t.finish = base.finish;
+  EItem pattern_items = block;
+  pattern_items.children.clear();
+  std::vector<const EItem*> listed;
+  for (const auto& item : block.children) {
+    if (item.kind == EItem::Kind::Block && item.keyword == "texture_map") {
+      t.texture_map = texture_map(item);
+      continue;
+    }
+    if (item.kind == EItem::Kind::Block && item.keyword == "texture") { listed.push_back(&item); continue; }
+    if (item.kind == EItem::Kind::Value && std::holds_alternative<TextureValue>(item.args[0])) {
+      listed.push_back(&item);
+      continue;
+    }
+    pattern_items.children.push_back(item);
+  }
+  t.map_pattern = pigment(pattern_items, description::Pigment{});
+  if (t.texture_map.empty()) {
+    // The list form: entries at 0, 1, 2 (Parse_Blend_List).
+    for (std::size_t i = 0; i < listed.size(); ++i) {
+      description::TextureMapEntry e;
+      e.value = static_cast<double>(i);
+      const EItem& item = *listed[i];
+      if (item.kind == EItem::Kind::Value) e.texture = std::get<TextureValue>(item.args[0]).texture;
+      else e.texture = texture(item, default_texture_);
+      t.texture_map.push_back(std::move(e));
+    }
+  } else if (!listed.empty()) {
+    reporter_.fail(listed.front()->where, "a texture with a texture_map takes no other textures");
+  }
+  if (t.texture_map.empty()) reporter_.fail(block.where, "a patterned texture needs a texture_map or a list of textures");
+  return t;
+}
+
+std::vector<description::TextureMapEntry> SceneBuilder::texture_map(const EItem& block) {
+  // texture_map { [value texture { ... }] ... } ("Texture Maps"); a
+  // declared map first.
+  std::vector<description::TextureMapEntry> map;
+  for (const auto& entry : block.children) {
+    if (entry.kind == EItem::Kind::Value) {
+      const auto* declared = std::get_if<BlockValue>(&entry.args[0]);
+      if (declared && declared->keyword == "texture_map" && map.empty()) { map = texture_map(*declared->block); continue; }
+    }
+    if (entry.kind != EItem::Kind::Block || entry.keyword != "[")
+      reporter_.fail(entry.where, "expected '[ value texture ]' in 'texture_map'");
+    description::TextureMapEntry e;
+    bool value = false, tex = false;
+    if (!entry.children.empty() && entry.children[0].kind == EItem::Kind::Value)
+      value = to_float(entry.children[0].args[0], e.value);
+    if (value) {
+      // `[v texture { ... }]`, `[v Declared]`, or the texture's body
+      // written bare (`[v pigment { ... } finish { ... }]`).
+      EItem body = entry;
+      body.keyword = "texture";
+      body.children.assign(entry.children.begin() + 1, entry.children.end());
+      if (body.children.size() == 1 && body.children[0].kind == EItem::Kind::Block && body.children[0].keyword == "texture")
+        e.texture = texture(body.children[0], default_texture_);
+      else
+        e.texture = texture(body, default_texture_);
+      tex = !body.children.empty();
+    }
+    if (!value || !tex) reporter_.fail(entry.where, "a texture map entry is '[ value texture { ... } ]'");
+    if (map.size() >= 256) reporter_.fail(entry.where, "texture map too long (at most 256 entries)");
+    map.push_back(std::move(e));
+  }
+  if (map.empty()) reporter_.fail(block.where, "a texture map needs at least one entry");
+  return map;
+}
+
+description::Normal SceneBuilder::normal(const EItem& block, description::Normal base) {
+  // POV-Ray 3.7 "Normal" (parser: Parse_Tnormal, Parse_Pattern with
+  // NORMAL_TYPE): a pattern, the bump size after it or as bump_size, a
+  // slope_map or normal_map, accuracy, no_bump_scale; the pattern's
+  // modifiers as a pigment's.
+  base.where = block.where;
+  EItem pattern_items = block;
+  pattern_items.children.clear();
+  for (std::size_t i = 0; i < block.children.size(); ++i) {
+    const EItem& item = block.children[i];
+    const std::string& k = item.keyword;
+    if (item.kind == EItem::Kind::Value) {
+      const auto* declared = std::get_if<BlockValue>(&item.args[0]);
+      if (declared && declared->keyword == "normal" && i == 0) {
+        base = normal(*declared->block, base);
+        base.where = block.where;
+        continue;
+      }
+      double amount;
+      if (to_float(item.args[0], amount)) { base.amount = amount; continue; }  // `function { ... } 0.2`
+      // function, pigment_pattern ...: not rendered yet.
+      reporter_.unsupported("normal pattern " + type_name(item.args[0]), item.where);
+      continue;
+    }
+    if (item.kind == EItem::Kind::Keyword) {
+      if (auto pattern = pattern_word(k)) {
+        // `bumps 0.5`, `gradient x, 0.5`: the amount follows the pattern.
+        EItem stripped = item;
+        const std::size_t keep = *pattern == Pattern::Gradient ? 1 : 0;
+        if (item.args.size() > keep) {
+          double amount;
+          if (!to_float(item.args[keep], amount))
+            reporter_.fail(item.arg_where[keep], "'" + k + "' in a normal takes a bump size, found " + type_name(item.args[keep]));
+          if (item.args.size() > keep + 1) reporter_.fail(item.arg_where[keep + 1], "too many values after '" + k + "'");
+          base.amount = amount;
+          stripped.args.resize(keep);
+          stripped.arg_where.resize(keep);
+        }
+        base.slope_map.clear();
+        base.normal_map.clear();
+        pattern_items.children.push_back(std::move(stripped));
+        continue;
+      }
+      if (k == "bump_size") { base.amount = one_float(item); continue; }
+      if (k == "accuracy") { base.accuracy = one_float(item); continue; }
+      if (k == "no_bump_scale") { base.no_bump_scale = item.args.empty() || one_float(item) != 0.0; continue; }
+    }
+    if (item.kind == EItem::Kind::Block && k == "slope_map") { base.slope_map = slope_map(item); continue; }
+    if (item.kind == EItem::Kind::Block && k == "normal_map") { base.normal_map = normal_map(item); continue; }
+    if (item.kind == EItem::Kind::Block && (k == "bump_map" || k == "pigment_map" || k == "color_map" || k == "colour_map")) {
+      reporter_.unsupported("normal '" + k + "'", item.where);
+      continue;
+    }
+    if (item.kind == EItem::Kind::Keyword && (k == "facets" || k == "crackle" || k == "cells" || k == "average")) {
+      reporter_.unsupported("normal '" + k + "'", item.where);
+      continue;
+    }
+    pattern_items.children.push_back(item);
+  }
+  base.pattern = pigment(pattern_items, base.pattern);
+  return base;
+}
+
+std::vector<description::SlopeMapEntry> SceneBuilder::slope_map(const EItem& block) {
+  // slope_map { [value <height, slope>] ... } ("Slope Maps").
+  std::vector<description::SlopeMapEntry> map;
+  for (const auto& entry : block.children) {
+    if (entry.kind == EItem::Kind::Value) {
+      const auto* declared = std::get_if<BlockValue>(&entry.args[0]);
+      if (declared && declared->keyword == "slope_map" && map.empty()) { map = slope_map(*declared->block); continue; }
+    }
+    if (entry.kind != EItem::Kind::Block || entry.keyword != "[" || entry.children.size() != 2 ||
+        entry.children[0].kind != EItem::Kind::Value || entry.children[1].kind != EItem::Kind::Value)
+      reporter_.fail(entry.where, "expected '[ value <height, slope> ]' in 'slope_map'");
+    description::SlopeMapEntry e;
+    if (!to_float(entry.children[0].args[0], e.value)) reporter_.fail(entry.children[0].where, "expected a float in '[ ]'");
+    const Value& hs = entry.children[1].args[0];
+    if (const auto* v = std::get_if<Vector>(&hs)) {
+      e.height = v->c[0];
+      e.slope = v->c[1];
+    } else if (!to_float(hs, e.height)) {
+      reporter_.fail(entry.children[1].where, "expected <height, slope> in '[ ]', found " + type_name(hs));
+    }
+    map.push_back(e);
+  }
+  if (map.empty()) reporter_.fail(block.where, "a slope map needs at least one entry");
+  return map;
+}
+
+std::vector<description::NormalMapEntry> SceneBuilder::normal_map(const EItem& block) {
+  // normal_map { [value normal { ... }] ... } ("Normal Maps").
+  std::vector<description::NormalMapEntry> map;
+  for (const auto& entry : block.children) {
+    if (entry.kind == EItem::Kind::Value) {
+      const auto* declared = std::get_if<BlockValue>(&entry.args[0]);
+      if (declared && declared->keyword == "normal_map" && map.empty()) { map = normal_map(*declared->block); continue; }
+    }
+    if (entry.kind != EItem::Kind::Block || entry.keyword != "[")
+      reporter_.fail(entry.where, "expected '[ value normal { ... } ]' in 'normal_map'");
+    description::NormalMapEntry e;
+    bool value = false, given = false;
+    if (!entry.children.empty() && entry.children[0].kind == EItem::Kind::Value)
+      value = to_float(entry.children[0].args[0], e.value);
+    if (value) {
+      // `[v normal { ... }]`, `[v Declared]`, or the normal's body bare
+      // (`[0.3 marble turbulence 0.5]`).
+      EItem body = entry;
+      body.keyword = "normal";
+      body.children.assign(entry.children.begin() + 1, entry.children.end());
+      if (body.children.size() == 1 && body.children[0].kind == EItem::Kind::Block && body.children[0].keyword == "normal")
+        e.normal = normal(body.children[0], description::Normal{});
+      else
+        e.normal = normal(body, description::Normal{});
+      given = !body.children.empty();
+    }
+    if (!value || !given) reporter_.fail(entry.where, "a normal map entry is '[ value normal { ... } ]'");
+    map.push_back(std::move(e));
+  }
+  if (map.empty()) reporter_.fail(block.where, "a normal map needs at least one entry");
+  return map;
 }
 
 void SceneBuilder::set_default(const EItem& block) {
@@ -433,8 +648,39 @@ void SceneBuilder::set_default(const EItem& block) {
     if (item.kind == EItem::Kind::Block && item.keyword == "texture") default_texture_ = texture(item, default_texture_);
     else if (item.kind == EItem::Kind::Block && item.keyword == "pigment") default_texture_.pigment = pigment(item, default_texture_.pigment);
     else if (item.kind == EItem::Kind::Block && item.keyword == "finish") default_texture_.finish = finish_block(item, default_texture_.finish);
+    else if (item.kind == EItem::Kind::Block && item.keyword == "normal") default_texture_.normal = normal(item, default_texture_.normal);
     else if (ignored_statement(item.keyword)) reporter_.unsupported("'" + item.keyword + "' in #default", item.where);
     else reporter_.fail(item.where, "'" + item.keyword + "' is not allowed in '#default'");
+  }
+}
+
+}  // namespace vermeer::lang
+
+namespace vermeer::lang {
+
+void SceneBuilder::material(ObjectValue& object, const EItem& block) {
+  // POV-Ray 3.7 "Material": textures and an interior given together. Its
+  // textures layer as the object's own would; its transforms move them.
+  for (const auto& item : block.children) {
+    if (item.kind == EItem::Kind::Value) {
+      const auto* declared = std::get_if<BlockValue>(&item.args[0]);
+      if (declared && declared->keyword == "material") { material(object, *declared->block); continue; }
+      reporter_.fail(item.where, "expected a material item in 'material', found " + type_name(item.args[0]));
+    }
+    if (item.kind == EItem::Kind::Block && (item.keyword == "texture" || item.keyword == "interior")) {
+      object_modifier(object, item);
+      continue;
+    }
+    if (auto m = transform_item(item)) {
+      for (auto& part : object.parts) {
+        const Mat4& to_world = part.object.transform;
+        move_patterns(part.object.texture, to_world);
+        move_patterns(part.object.texture, *m);
+        move_patterns(part.object.texture, glm::inverse(to_world));
+      }
+      continue;
+    }
+    reporter_.fail(item.where, "'" + item.keyword + "' is not allowed in 'material'; it takes texture, interior and transforms");
   }
 }
 

@@ -35,6 +35,7 @@ class PointLight final : public Light {
   }
 
   bool casts_shadows() const noexcept override { return !light_.shadowless; }
+  const AreaLightGrid* area_grid() const noexcept override { return light_.is_area ? &light_.area : nullptr; }
 
  private:
   povray_light::Common light_;

@@ -9,6 +9,7 @@
 #include <vermeer/light.hpp>
 #include <vermeer/parameters.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 namespace vermeer::povray_light {
@@ -21,6 +22,9 @@ struct Common {
   double fade_power = 0;
   bool parallel = false;
   bool shadowless = false;
+  AreaLightGrid area;
+  bool is_area = false;           ///< area_light with more than one point
+  bool area_illumination = false; ///< accepted; lighting still comes from the centre
 
   explicit Common(const ParameterMap& p)
       : location(p.get_vector("location")),
@@ -33,6 +37,18 @@ struct Common {
     const Vec3 d = p.get_vector("point_at") - location;
     const double len = glm::length(d);
     if (len > 1e-10) direction = d / len;  // POV-Ray's EPSILON
+    // area_light <axis1>, <axis2>, size1, size2 ("Area Lights"); sizes
+    // below 1 are 1 (Parse_Light_Source).
+    area.axis1 = p.get_vector("area_axis1");
+    area.axis2 = p.get_vector("area_axis2");
+    area.size1 = std::max(1, static_cast<int>(p.get_float("area_size1")));
+    area.size2 = std::max(1, static_cast<int>(p.get_float("area_size2")));
+    area.adaptive = std::max(0, static_cast<int>(p.get_float("adaptive")));
+    area.jitter = p.get_bool("jitter");
+    area.circular = p.get_bool("circular");
+    area.orient = p.get_bool("orient");
+    area_illumination = p.get_bool("area_illumination");
+    is_area = area.size1 > 1 || area.size2 > 1;
   }
 
   /// The point the shadow ray aims at and the distance to it. A parallel
@@ -80,4 +96,13 @@ inline double cubic_spline(double low, double high, double pos) {
       flag("parallel", "rays run parallel, along location -> point_at"),                                       \
       with_default("point_at", Vec3{0, 0, 1}, "where a spot, cylinder or parallel light points"),              \
       with_default("fade_distance", 0.0, "distance at which the light is at full strength when fading"),       \
-      with_default("fade_power", 0.0, "how fast light fades with distance (0: it does not)")
+      with_default("fade_power", 0.0, "how fast light fades with distance (0: it does not)"),                  \
+      with_default("area_axis1", Vec3{0, 0, 0}, "area_light's first axis (written `area_light A1, A2, N1, N2`)"), \
+      with_default("area_axis2", Vec3{0, 0, 0}, "area_light's second axis"),                                   \
+      with_default("area_size1", 1.0, "area_light's points along the first axis"),                            \
+      with_default("area_size2", 1.0, "area_light's points along the second axis"),                           \
+      with_default("adaptive", 0.0, "area light: subdivision levels always taken"),                           \
+      flag("jitter", "area light: each point moved within its cell (deterministically)"),                    \
+      flag("circular", "area light: the grid bent into a disc"),                                             \
+      flag("orient", "area light: the grid turned to face each shading point"),                              \
+      flag("area_illumination", "accepted; vermeer lights from the centre, as POV-Ray does without it")

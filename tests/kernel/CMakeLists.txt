@@ -18,7 +18,8 @@ set(VERMEER_KERNEL_TESTS
   reflectance_test
   appearance_test
   pattern_test
-  noise_test)
+  noise_test
+  normal_test)
 set(VERMEER_KERNEL_TESTS_WITH_PLUGINS primitive_test shapes_test csg_test mesh_test mesh_file_test camera_test
     camera_projection_test effect_plan_test render_test determinism_test appearance_test pattern_test noise_test)
 

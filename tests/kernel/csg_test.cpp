@@ -101,8 +101,8 @@ TEST(CsgTree, TransformsComposeAndTexturesInherit) {
   Built b({u});
   ASSERT_EQ(b.scene.objects.size(), 2u);
   EXPECT_EQ(b.scene.objects[0].transform.point_to_world(Vec3{0}), (Vec3{1, 5, 0}));
-  EXPECT_EQ(b.scene.objects[0].material.pigment, test::rgb(1, 0, 0));  // inherited
-  EXPECT_EQ(b.scene.objects[1].material.pigment, test::rgb(0, 0, 1));  // its own
+  EXPECT_EQ(b.scene.objects[0].material.texture.layers[0].pigment.color, test::rgb(1, 0, 0));  // inherited
+  EXPECT_EQ(b.scene.objects[1].material.texture.layers[0].pigment.color, test::rgb(0, 0, 1));  // its own
   EXPECT_TRUE(b.scene.objects[0].no_shadow && b.scene.objects[1].no_shadow);
   const CsgNode& root = b.scene.nodes[static_cast<size_t>(b.scene.solids[0])];
   ASSERT_TRUE(root.bounded);

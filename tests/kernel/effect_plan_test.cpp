@@ -98,5 +98,27 @@ TEST(EffectPlan, AntialiasingFollowsTheOption) {
   EXPECT_STREQ(to_string(Effect::Antialiasing), "antialiasing");
 }
 
+TEST(EffectPlan, AreaLightsCastAreaShadowRaysInsteadOfShadowRays) {
+  // A point light casts one shadow ray per lit point; an area light of
+  // 3 x 3 points casts between 4 (the corners agree) and 9 per lit point,
+  // counted apart, and turns on the area-shadow path.
+  EffectPlan plan;
+  const RenderStatistics point = render(base(), &plan);
+  EXPECT_FALSE(plan.enabled(Effect::AreaShadows));
+  EXPECT_EQ(point.rays.area_shadow, 0u);
+  description::Scene s = base();
+  s.lights[0].emitter.parameters.push_back(test::param("area_axis1", Vec3{1, 0, 0}));
+  s.lights[0].emitter.parameters.push_back(test::param("area_axis2", Vec3{0, 1, 0}));
+  s.lights[0].emitter.parameters.push_back(test::param("area_size1", 3.0));
+  s.lights[0].emitter.parameters.push_back(test::param("area_size2", 3.0));
+  const RenderStatistics area = render(s, &plan);
+  EXPECT_TRUE(plan.enabled(Effect::AreaShadows));
+  EXPECT_EQ(area.rays.shadow, 0u);
+  EXPECT_GE(area.rays.area_shadow, 4 * point.rays.shadow);
+  EXPECT_LE(area.rays.area_shadow, 9 * point.rays.shadow);
+  EXPECT_GT(area.rays.area_shadow, 4 * point.rays.shadow);  // the sphere's soft edge is refined
+  EXPECT_STREQ(to_string(Effect::AreaShadows), "area shadows");
+}
+
 }  // namespace
 }  // namespace vermeer

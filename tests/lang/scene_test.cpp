@@ -198,14 +198,19 @@ TEST(Transforms, ZeroScaleWarnsAndBecomesOne) {
 }
 
 TEST(Scene, UnsupportedStatementsWarnOncePerKind) {
-  LoadResult r = load("fog { distance 10 color rgb 1 }\nsphere { 0, 1 }\nfog { distance 5 }\n"
+  LoadResult r = load("rainbow { angle 42 width 5 distance 100 direction -z color_map { [0 rgb 1] [1 rgb 0] } }\n"
+                      "sphere { 0, 1 }\nrainbow { angle 40 }\n"
+                      "fog { distance 10 color rgb 1 }\n"
                       "sky_sphere { pigment { gradient y color_map { [0 rgb 1] [1 rgb 0] } } }");
   ASSERT_TRUE(r.ok()) << all_diagnostics(r);
-  ASSERT_EQ(r.diagnostics.size(), 2u);
-  EXPECT_EQ(r.diagnostics[0].message, "'fog' is not rendered yet; ignored (2 uses)");
+  ASSERT_EQ(r.diagnostics.size(), 1u) << all_diagnostics(r);
+  EXPECT_EQ(r.diagnostics[0].message, "'rainbow' is not rendered yet; ignored (2 uses)");
   EXPECT_EQ(r.diagnostics[0].where.line, 1);
-  EXPECT_EQ(r.diagnostics[1].message, "'sky_sphere' is not rendered yet; ignored (1 use)");
   EXPECT_EQ(r.scene->objects.size(), 1u);
+  EXPECT_EQ(r.scene->sky_sphere.pigments.size(), 1u);  // sky_sphere and fog are rendered
+  ASSERT_EQ(r.scene->fogs.size(), 1u);
+  EXPECT_DOUBLE_EQ(r.scene->fogs[0].distance, 10.0);
+  EXPECT_EQ(r.scene->fogs[0].color, (Color5{1, 1, 1, 0, 0}));
 }
 
 TEST(Scene, ObjectsNoPluginRendersAreEvaluatedAndReportedOnce) {

@@ -96,8 +96,14 @@ TEST(Values, BlocksTheRendererDoesNotDrawAreValues) {
       "fog { distance 10 color rgb 1 }\n");
   ASSERT_TRUE(r.ok()) << all_diagnostics(r);
   EXPECT_EQ(r.scene->objects.size(), 2u);
-  EXPECT_NE(all_diagnostics(r).find("'material' is not rendered yet; ignored (1 use)"), std::string::npos) << all_diagnostics(r);
-  EXPECT_NE(all_diagnostics(r).find("'fog' is not rendered yet"), std::string::npos);
+  // The material's texture (with the declared normal, scaled) and interior reach the object.
+  const auto& m = r.scene->objects[0];
+  EXPECT_EQ(m.texture.normal.pattern.pattern, description::Pattern::Bumps);
+  EXPECT_DOUBLE_EQ(m.texture.normal.amount, 0.5);
+  EXPECT_NEAR(m.texture.normal.pattern.transform[0][0], 0.4, 1e-12);  // scale 0.2, then 2
+  EXPECT_DOUBLE_EQ(m.interior.ior, 1.5);
+  EXPECT_NEAR(r.scene->objects[1].texture.normal.pattern.transform[0][0], 0.2, 1e-12);
+  EXPECT_EQ(r.scene->fogs.size(), 1u);
   // A layered texture evaluates every layer.
   EXPECT_TRUE(load("#declare T = texture { pigment { rgb 1 } } texture { pigment { rgbt <1, 0, 0, 0.5> } }\n"
                    "sphere { 0, 1 texture { T } }").ok());

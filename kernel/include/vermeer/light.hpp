@@ -10,6 +10,18 @@ struct LightSample {
   bool at_infinity = false;  ///< position is then a direction towards the light
 };
 
+/// POV-Ray 3.7's area light ("Area Lights"): lit from its centre, its
+/// shadow taken over a size1 x size2 grid of points spread along axis1
+/// and axis2 (light space), refined where the corners of a cell disagree.
+struct AreaLightGrid {
+  Vec3 axis1{0}, axis2{0};
+  int size1 = 1, size2 = 1;
+  int adaptive = 0;       ///< subdivision levels taken whatever the corners say
+  bool jitter = false;    ///< each point moved within its cell
+  bool circular = false;  ///< the grid bent into a disc
+  bool orient = false;    ///< the grid turned to face each shading point
+};
+
 class Light {
  public:
   virtual ~Light() = default;
@@ -19,6 +31,9 @@ class Light {
   virtual bool sample(const Vec3& shading_point, const Vec2& u, LightSample& out) const noexcept = 0;
   /// False for POV-Ray's shadowless lights: no shadow rays are cast.
   virtual bool casts_shadows() const noexcept { return true; }
+  /// An area light's grid (null for a point light): the kernel casts the
+  /// shadow rays to its points (ABI version 4).
+  virtual const AreaLightGrid* area_grid() const noexcept { return nullptr; }
 };
 
 }  // namespace vermeer

@@ -19,7 +19,7 @@ extern "C" {
 
 /* Bump on any change to this file or to the C++ interfaces the created
  * objects implement (primitive.hpp, camera.hpp, light.hpp, parameters.hpp). */
-#define VERMEER_PLUGIN_ABI_VERSION 3u  /* 2: Primitive::all_hits; 3: triangles, VM_PARAM_VECTOR_LIST */
+#define VERMEER_PLUGIN_ABI_VERSION 4u  /* 2: Primitive::all_hits; 3: triangles, VM_PARAM_VECTOR_LIST; 4: Light::area_grid */
 
 #define VERMEER_PLUGIN_ENTRY_SYMBOL "vermeer_plugin_descriptor"
 

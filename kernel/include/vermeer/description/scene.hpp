@@ -5,6 +5,7 @@
 // language (POV-Ray 3.7's) is filled in, and every value keeps the place in
 // the text it came from.
 
+#include <vermeer/description/atmosphere.hpp>
 #include <vermeer/description/camera_light.hpp>
 #include <vermeer/description/object.hpp>
 #include <vermeer/description/plugin_call.hpp>
@@ -24,6 +25,7 @@ struct GlobalSettings {
   double adc_bailout = 1.0 / 255.0;
   Rgb ambient_light{1.0};
   Rgb irid_wavelength{0.70, 0.52, 0.48};  ///< POV-Ray 3.7's defaults (scene.cpp), in micrometres
+  int number_of_waves = 10;  ///< wave sources of ripples and waves (POV-Ray's default 10)
   int noise_generator = 2;  ///< for patterns that do not choose one (1 or 2; POV-Ray 3.7's default 2)
 };
 
@@ -31,7 +33,9 @@ struct Scene {
   Camera camera;
   std::vector<Light> lights;
   std::vector<Object> objects;
-  Color5 background{};  ///< what rays that hit nothing see
+  Color5 background{};  ///< what rays that hit nothing see, behind the sky sphere
+  SkySphere sky_sphere; ///< none unless the scene has one
+  std::vector<Fog> fogs; ///< every fog applies, one after the other
   GlobalSettings globals;
   std::string main_file;
 };

@@ -16,6 +16,9 @@ enum class Pattern {
   Plain, Checker, Gradient, Hexagon, Brick, Radial, Onion, Spherical, Cylindrical, Planar, Boxed, Leopard, Quilted,
   // Noise patterns (POV-Ray's lattice noise)
   Bozo, Spotted, Granite, Marble, Wood, Agate,
+  // Patterns with a normal of their own ("Normal": bumps, dents, ripples,
+  // waves, wrinkles); as pigments they give a value like any other.
+  Bumps, Dents, Ripples, Waves, Wrinkles,
 };
 
 /// "Wave Types": how a pattern's value is shaped before the colour map.
@@ -71,6 +74,7 @@ struct Pigment {
   double omega = 0.5, lambda = 2.0;
   double agate_turb = 1.0;           ///< agate
   int noise_generator = 0;           ///< 1 or 2; 0: the scene's (GlobalSettings::noise_generator)
+  int number_of_waves = 10;          ///< ripples, waves: the kernel sets the scene's (GlobalSettings::number_of_waves)
   WaveType wave = WaveType::Ramp;
   double wave_exponent = 1.0;        ///< poly_wave
   double frequency = 1.0;            ///< 0: the value is used as it is (checker, brick, hexagon, quilted)
@@ -125,9 +129,97 @@ struct Finish {
   }
 };
 
+/// One `[ value, <height, slope> ]` of a slope map ("Slope Maps").
+struct SlopeMapEntry {
+  double value = 0.0;
+  double height = 0.0;
+  double slope = 0.0;
+  bool operator==(const SlopeMapEntry&) const = default;
+};
+
+struct NormalMapEntry;
+
+/// POV-Ray 3.7 "normal": a pattern that tilts the surface normal. The
+/// pattern and its modifiers (transforms, turbulence, frequency, phase,
+/// wave type) are held as a Pigment's, whose colours are unused.
+struct Normal {
+  Pigment pattern;           ///< Plain: no normal
+  double amount = 0.5;       ///< bump_size, or the float after the pattern
+  double accuracy = 0.02;    ///< the slope's sampling distance (POV-Ray's Delta)
+  bool no_bump_scale = false;
+  std::vector<SlopeMapEntry> slope_map;
+  /// normal_map: the pattern's value blends these normals instead.
+  std::vector<NormalMapEntry> normal_map;
+  SourceLocation where;
+
+  bool present() const { return pattern.patterned(); }
+};
+
+struct NormalMapEntry {
+  double value = 0.0;
+  Normal normal;
+};
+
+struct TextureMapEntry;
+
+/// POV-Ray 3.7 "texture". A plain texture is one layer (pigment, finish,
+/// normal); `layers` holds the layers beneath it, top first, as
+/// POV-Ray's layered textures (`texture { A } texture { B }`: B over A).
+/// A patterned texture (`texture_map`, `checker texture {…} texture {…}`)
+/// has a pattern in `map_pattern` whose value blends the lit colours of
+/// the textures in `texture_map`.
 struct Texture {
   Pigment pigment;
   Finish finish;
+  Normal normal;
+  Pigment map_pattern;                    ///< patterned when texture_map is not empty
+  std::vector<TextureMapEntry> texture_map;
+  std::vector<Texture> layers;            ///< beneath this one, top first
+
+  bool patterned() const { return !texture_map.empty(); }
+  /// Whether light can pass: some map entry lets it through, or every
+  /// layer filters or transmits somewhere.
+  bool transmits() const;
+  /// Whether some finish in it reflects.
+  bool reflects() const;
 };
+
+struct TextureMapEntry {
+  double value = 0.0;
+  Texture texture;
+};
+
+inline bool Texture::transmits() const {
+  bool through = false;
+  if (patterned()) {
+    for (const auto& e : texture_map) through = through || e.texture.transmits();
+  } else {
+    through = pigment.transparent();
+  }
+  for (const auto& layer : layers) through = through && layer.transmits();
+  return through;
+}
+
+inline bool Texture::reflects() const {
+  bool r = patterned() ? false : finish.reflects();
+  for (const auto& e : texture_map) r = r || e.texture.reflects();
+  for (const auto& layer : layers) r = r || layer.reflects();
+  return r;
+}
+
+/// Calls f on the patterns a transform of the whole texture moves
+/// (POV-Ray's Transform_Textures): each plain layer's pigment and normal,
+/// a patterned layer's map pattern. The entries of a texture_map or
+/// normal_map are read in their map pattern's space, so they move with it.
+template <class F>
+void for_each_pattern(Texture& t, F&& f) {
+  if (t.patterned()) {
+    f(t.map_pattern);
+  } else {
+    f(t.pigment);
+    f(t.normal.pattern);
+  }
+  for (auto& layer : t.layers) for_each_pattern(layer, f);
+}
 
 }  // namespace vermeer::description

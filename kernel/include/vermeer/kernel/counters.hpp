@@ -9,6 +9,7 @@ namespace vermeer {
 struct RayCounters {
   uint64_t camera = 0;
   uint64_t shadow = 0;
+  uint64_t area_shadow = 0;    ///< shadow rays to the points of area lights (not in `shadow`)
   uint64_t reflection = 0;
   uint64_t refraction = 0;
   uint64_t bailed_out = 0;     ///< secondary rays not traced: weight below adc_bailout
@@ -17,7 +18,7 @@ struct RayCounters {
   uint64_t non_finite = 0;     ///< samples that came out NaN/inf and were dropped
 
   RayCounters& operator+=(const RayCounters& o) {
-    camera += o.camera; shadow += o.shadow; reflection += o.reflection; refraction += o.refraction;
+    camera += o.camera; shadow += o.shadow; area_shadow += o.area_shadow; reflection += o.reflection; refraction += o.refraction;
     bailed_out += o.bailed_out; depth_limited += o.depth_limited; samples += o.samples;
     non_finite += o.non_finite;
     return *this;

@@ -10,7 +10,7 @@
 
 namespace vermeer {
 
-enum class Effect { Shadows, Reflection, Refraction, Antialiasing };
+enum class Effect { Shadows, Reflection, Refraction, Antialiasing, AreaShadows };
 
 struct EffectDecision {
   Effect effect;

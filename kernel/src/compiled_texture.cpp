@@ -1,0 +1,101 @@
+#include "compiled_texture.hpp"
+
+#include <vermeer/description/scene.hpp>
+
+namespace vermeer {
+namespace {
+
+Rgb rgb_transmit(const Color5& c) { return Rgb(c.red, c.green, c.blue) * c.filter + Rgb(c.transmit); }
+
+/// The pigment with its pattern placed relative to the object.
+description::Pigment placed(description::Pigment p, const Mat4& texture_to_object) {
+  p.transform = texture_to_object * p.transform;
+  return p;
+}
+
+void compile_into(CompiledTexture& out, const description::Texture& t, const Mat4& texture_to_object,
+                  const Mat4& object_to_world, const description::GlobalSettings& g) {
+  if (t.patterned()) {
+    // A texture_map layer: the entries are read in the map pattern's space.
+    CompiledTexture map;
+    const description::Pigment pattern = placed(t.map_pattern, texture_to_object);
+    map.map_pattern.emplace(pattern);
+    if (map.map_pattern->pigment.noise_generator == 0) map.map_pattern->pigment.noise_generator = g.noise_generator;
+    map.map_pattern->pigment.number_of_waves = g.number_of_waves;
+    for (const auto& e : t.texture_map)
+      map.map.push_back({e.value, std::make_shared<CompiledTexture>(
+                                      compile_texture(e.texture, pattern.transform, object_to_world, g))});
+    if (t.layers.empty()) {
+      out = std::move(map);
+      return;
+    }
+    // A patterned layer over others: rare in scenes; POV-Ray lights each
+    // layer in turn. We keep the pattern and drop the layers below it.
+    out = std::move(map);
+    return;
+  }
+  TextureLayer layer;
+  layer.pigment = compile_pigment(placed(t.pigment, texture_to_object), g.noise_generator, g.number_of_waves);
+  layer.finish = t.finish;
+  if (t.normal.present())
+    layer.normal.emplace(t.normal, object_to_world * texture_to_object * t.normal.pattern.transform, g.noise_generator,
+                         g.number_of_waves);
+  out.layers.push_back(std::move(layer));
+  for (const auto& below : t.layers) {
+    if (below.patterned()) break;  // see above
+    compile_into(out, below, texture_to_object, object_to_world, g);
+  }
+}
+
+}  // namespace
+
+CompiledTexture compile_texture(const description::Texture& texture, const Mat4& texture_to_object,
+                                const Mat4& object_to_world, const description::GlobalSettings& globals) {
+  CompiledTexture out;
+  compile_into(out, texture, texture_to_object, object_to_world, globals);
+  return out;
+}
+
+double CompiledTexture::map_value(const Vec3& object_point) const {
+  const Vec3 p = Vec3(map_pattern->object_to_pattern * Vec4(object_point, 1.0));
+  return shaped_pattern_value(map_pattern->pigment, p);
+}
+
+void search_texture_map(const std::vector<CompiledTexture::Entry>& map, double value, size_t& prev, size_t& cur,
+                        double& weight) {
+  cur = map.size() - 1;
+  prev = cur;
+  if (value < map.back().value) {
+    cur = prev = 0;
+    while (value > map[cur].value) prev = cur++;
+  }
+  if (value == map[cur].value) prev = cur;
+  weight = prev == cur ? 1.0 : (value - map[prev].value) / (map[cur].value - map[prev].value);
+}
+
+Rgb CompiledTexture::shadow_filter(const Vec3& object_point) const {
+  if (patterned()) {
+    size_t prev, cur;
+    double w;
+    search_texture_map(map, map_value(object_point), prev, cur, w);
+    Rgb f = map[cur].texture->shadow_filter(object_point);
+    if (prev != cur) f = w * f + (1.0 - w) * map[prev].texture->shadow_filter(object_point);
+    return f;
+  }
+  Rgb f{1.0};
+  for (const auto& layer : layers) f *= rgb_transmit(layer.pigment.at(object_point));
+  return f;
+}
+
+bool CompiledTexture::opaque() const {
+  if (patterned()) {
+    for (const auto& e : map)
+      if (!e.texture->opaque()) return false;
+    return true;
+  }
+  for (const auto& layer : layers)
+    if (!layer.pigment.transparent) return true;
+  return false;
+}
+
+}  // namespace vermeer

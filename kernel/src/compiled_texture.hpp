@@ -1,0 +1,59 @@
+#pragma once
+// Textures made ready for shading (POV-Ray 3.7 documentation "Texture",
+// "Layered Textures", "Texture Maps"; trace.cpp's ComputeOneTextureColour
+// and ComputeLightedTexture): plain textures are stacks of layers, each a
+// pigment, a finish and perhaps a normal; a patterned texture blends the
+// lit colours of the textures in its map.
+
+#include "normal.hpp"
+#include "pigment.hpp"
+
+#include <vermeer/description/scene.hpp>
+#include <vermeer/description/texture.hpp>
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+namespace vermeer {
+
+/// One layer of a plain texture.
+struct TextureLayer {
+  CompiledPigment pigment;               ///< read at the point in the object's space
+  description::Finish finish;
+  std::optional<CompiledNormal> normal;  ///< read at the point in world space
+};
+
+struct CompiledTexture {
+  std::vector<TextureLayer> layers;  ///< plain: top first
+  /// Patterned: the map's pattern (read in the object's space) and its
+  /// entries, ascending.
+  std::optional<PatternedPigment> map_pattern;
+  struct Entry {
+    double value;
+    std::shared_ptr<const CompiledTexture> texture;
+  };
+  std::vector<Entry> map;
+
+  bool patterned() const { return map_pattern.has_value(); }
+  /// The value of the map's pattern at a point in the object's space.
+  double map_value(const Vec3& object_point) const;
+  /// What a shadow ray lets through at the point: each layer's colour
+  /// times filter plus transmit, multiplied (ComputeShadowTexture); a map's
+  /// entries blended.
+  Rgb shadow_filter(const Vec3& object_point) const;
+  /// Neither filter nor transmit anywhere: a shadow ray that hits is blocked.
+  bool opaque() const;
+};
+
+/// `texture_to_object`: the space the texture is written in to the
+/// object's; `object_to_world`: the object's placement.
+CompiledTexture compile_texture(const description::Texture& texture, const Mat4& texture_to_object,
+                                const Mat4& object_to_world, const description::GlobalSettings& globals);
+
+/// The entries either side of `value` and the weight of the upper one
+/// (Search_Blend_Map): prev == cur when one entry alone applies.
+void search_texture_map(const std::vector<CompiledTexture::Entry>& map, double value, size_t& prev, size_t& cur,
+                        double& weight);
+
+}  // namespace vermeer

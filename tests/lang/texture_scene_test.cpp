@@ -1,0 +1,106 @@
+// normal, layered textures, texture_map, material and sky_sphere blocks to
+// scene description (POV-Ray 3.7 documentation "Normal", "Layered
+// Textures", "Texture Maps", "Material", "Sky Sphere").
+#include "test_support.hpp"
+
+namespace vermeer::lang {
+namespace {
+
+using description::Pattern;
+using test::all_diagnostics;
+using test::error_of;
+using test::load;
+using test::scene;
+
+TEST(TextureScene, NormalPatternsTakeTheirBumpSize) {
+  auto s = scene("sphere { 0, 1 normal { bumps 0.7 scale 0.2 } }\n"
+                 "sphere { 0, 1 normal { gradient x, 0.3 accuracy 0.01 } }\n"
+                 "sphere { 0, 1 normal { wrinkles bump_size 0.9 no_bump_scale } }\n"
+                 "sphere { 0, 1 normal { ripples } }");
+  const auto& a = s.objects[0].texture.normal;
+  EXPECT_EQ(a.pattern.pattern, Pattern::Bumps);
+  EXPECT_DOUBLE_EQ(a.amount, 0.7);
+  EXPECT_DOUBLE_EQ(a.pattern.transform[1][1], 0.2);
+  const auto& b = s.objects[1].texture.normal;
+  EXPECT_EQ(b.pattern.pattern, Pattern::Gradient);
+  EXPECT_EQ(b.pattern.gradient, Vec3(1, 0, 0));
+  EXPECT_DOUBLE_EQ(b.amount, 0.3);
+  EXPECT_DOUBLE_EQ(b.accuracy, 0.01);
+  EXPECT_TRUE(s.objects[2].texture.normal.no_bump_scale);
+  EXPECT_DOUBLE_EQ(s.objects[2].texture.normal.amount, 0.9);
+  EXPECT_DOUBLE_EQ(s.objects[3].texture.normal.amount, 0.5);  // POV-Ray's default
+  EXPECT_TRUE(s.objects[3].texture.normal.present());
+}
+
+TEST(TextureScene, SlopeAndNormalMaps) {
+  auto s = scene("#declare N = normal { dents 2 }\n"
+                 "sphere { 0, 1 normal { gradient y slope_map { [0 <0, 1>] [0.5 <1, 0>] [1 <0, -1>] } } }\n"
+                 "sphere { 0, 1 normal { bozo normal_map { [0.3 bumps 0.4 scale 0.1] [0.7 normal { N }] } } }");
+  const auto& sm = s.objects[0].texture.normal.slope_map;
+  ASSERT_EQ(sm.size(), 3u);
+  EXPECT_DOUBLE_EQ(sm[1].value, 0.5);
+  EXPECT_DOUBLE_EQ(sm[1].height, 1.0);
+  EXPECT_DOUBLE_EQ(sm[2].slope, -1.0);
+  const auto& nm = s.objects[1].texture.normal.normal_map;
+  ASSERT_EQ(nm.size(), 2u);
+  EXPECT_EQ(nm[0].normal.pattern.pattern, Pattern::Bumps);
+  EXPECT_DOUBLE_EQ(nm[0].normal.amount, 0.4);
+  EXPECT_EQ(nm[1].normal.pattern.pattern, Pattern::Dents);
+  EXPECT_DOUBLE_EQ(nm[1].normal.amount, 2.0);
+}
+
+TEST(TextureScene, SecondTextureLiesOnTopAndPigmentChangesTheTop) {
+  auto s = scene("sphere { 0, 1 texture { pigment { rgb 1 } } texture { pigment { rgbt <1, 0, 0, 0.5> } }\n"
+                 "  texture { pigment { rgbt <0, 0, 1, 0.9> } } pigment { rgbt <0, 1, 0, 0.8> } }");
+  const auto& t = s.objects[0].texture;
+  EXPECT_EQ(t.pigment.color, (Color5{0, 1, 0, 0, 0.8}));  // the top layer, changed by the pigment
+  ASSERT_EQ(t.layers.size(), 2u);
+  EXPECT_EQ(t.layers[0].pigment.color, (Color5{1, 0, 0, 0, 0.5}));
+  EXPECT_EQ(t.layers[1].pigment.color, (Color5{1, 1, 1, 0, 0}));  // the first written is at the bottom
+  EXPECT_TRUE(t.layers[1].layers.empty());
+}
+
+TEST(TextureScene, TextureMapsAndLists) {
+  auto s = scene("sphere { 0, 1 texture { gradient x texture_map { [0.2 pigment { rgb 1 } finish { phong 1 }]"
+                 " [0.8 texture { pigment { rgb 0 } }] } scale 2 } }\n"
+                 "sphere { 0, 1 texture { checker texture { pigment { rgb 1 } } texture { pigment { rgb <1, 0, 0> } } } }");
+  const auto& t = s.objects[0].texture;
+  ASSERT_TRUE(t.patterned());
+  EXPECT_EQ(t.map_pattern.pattern, Pattern::Gradient);
+  EXPECT_DOUBLE_EQ(t.map_pattern.transform[0][0], 2.0);
+  ASSERT_EQ(t.texture_map.size(), 2u);
+  EXPECT_DOUBLE_EQ(t.texture_map[0].value, 0.2);
+  EXPECT_DOUBLE_EQ(t.texture_map[0].texture.finish.phong, 1.0);
+  EXPECT_DOUBLE_EQ(t.texture_map[0].texture.pigment.transform[0][0], 1.0);  // moves with the map's pattern
+  const auto& c = s.objects[1].texture;
+  ASSERT_EQ(c.texture_map.size(), 2u);
+  EXPECT_EQ(c.map_pattern.pattern, Pattern::Checker);
+  EXPECT_DOUBLE_EQ(c.texture_map[1].value, 1.0);
+  EXPECT_EQ(c.texture_map[1].texture.pigment.color, (Color5{1, 0, 0, 0, 0}));
+}
+
+TEST(TextureScene, MaterialGivesTextureAndInterior) {
+  auto s = scene("#declare M = material { texture { pigment { rgbf <1, 1, 1, 0.9> } } interior { ior 1.5 } }\n"
+                 "sphere { 0, 1 material { M } }");
+  EXPECT_DOUBLE_EQ(s.objects[0].interior.ior, 1.5);
+  EXPECT_DOUBLE_EQ(s.objects[0].texture.pigment.color.filter, 0.9);
+  EXPECT_TRUE(s.objects[0].textured);
+}
+
+TEST(TextureScene, SkySphereLayersAndTransforms) {
+  auto s = scene("#declare S = sky_sphere { pigment { rgb <0, 0, 1> } }\n"
+                 "sky_sphere { S pigment { bozo } rotate x*90 emission 2 }");
+  ASSERT_EQ(s.sky_sphere.pigments.size(), 2u);
+  EXPECT_EQ(s.sky_sphere.pigments[0].color, (Color5{0, 0, 1, 0, 0}));
+  EXPECT_EQ(s.sky_sphere.pigments[1].pattern, Pattern::Bozo);
+  EXPECT_EQ(s.sky_sphere.emission, Rgb(2.0));
+  EXPECT_NEAR(s.sky_sphere.transform[1][2], 1.0, 1e-12);  // y goes to z
+  auto r = load("sky_sphere { rotate x*90 }");
+  EXPECT_FALSE(r.ok());
+  EXPECT_NE(error_of(r).message.find("empty sky_sphere"), std::string::npos) << all_diagnostics(r);
+  EXPECT_NE(error_of(load("sky_sphere { pigment { rgb 1 } phong 1 }")).message.find("not allowed in 'sky_sphere'"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace vermeer::lang
