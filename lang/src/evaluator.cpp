@@ -493,12 +493,24 @@ Value Evaluator::block_value(const ast::Item& block) {
     reporter_.fail(item.where, "'" + item.keyword + "' is not a value");
   }
   if (block.keyword == "#layered") {
-    // A layered texture: each layer is evaluated; the top (last) one is
-    // what the scene gets until layers are rendered.
-    reporter_.unsupported("layered texture (lower layers)", block.where);
-    Value top;
-    for (const auto& layer : block.items) top = block_value(layer);
-    return top;
+    // A layered texture: the last written lies on top, each earlier one
+    // beneath it (POV-Ray's Link_Textures); description::Texture keeps the
+    // lower layers in `layers`, top first.
+    std::vector<Value> values;
+    for (const auto& layer : block.items) values.push_back(block_value(layer));
+    if (values.empty()) reporter_.fail(block.where, "a layered texture needs a texture");
+    auto* top = std::get_if<TextureValue>(&values.back());
+    if (!top) return std::move(values.back());
+    for (std::size_t i = values.size() - 1; i-- > 0;) {
+      auto* below = std::get_if<TextureValue>(&values[i]);
+      if (!below) reporter_.fail(block.where, "every layer of a layered texture must be a texture");
+      description::Texture t = below->texture;
+      std::vector<description::Texture> rest = std::move(t.layers);
+      t.layers.clear();
+      top->texture.layers.push_back(std::move(t));
+      for (auto& r : rest) top->texture.layers.push_back(std::move(r));
+    }
+    return std::move(values.back());
   }
   EItem e = evaluate_block(block);
   auto v = builder_.value_of(e);

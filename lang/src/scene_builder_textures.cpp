@@ -501,12 +501,18 @@ std::vector<description::TextureMapEntry> SceneBuilder::texture_map(const EItem&
     bool value = false, tex = false;
     if (!entry.children.empty() && entry.children[0].kind == EItem::Kind::Value)
       value = to_float(entry.children[0].args[0], e.value);
+    const std::size_t skip = value ? 1 : 0;
+    if (!value && !entry.children.empty()) {
+      // `average`'s entries may leave out the value: a weight of 1.
+      e.value = 1.0;
+      value = true;
+    }
     if (value) {
       // `[v texture { ... }]`, `[v Declared]`, or the texture's body
       // written bare (`[v pigment { ... } finish { ... }]`).
       EItem body = entry;
       body.keyword = "texture";
-      body.children.assign(entry.children.begin() + 1, entry.children.end());
+      body.children.assign(entry.children.begin() + static_cast<std::ptrdiff_t>(skip), entry.children.end());
       if (body.children.size() == 1 && body.children[0].kind == EItem::Kind::Block && body.children[0].keyword == "texture")
         e.texture = texture(body.children[0], default_texture_);
       else
@@ -624,12 +630,18 @@ std::vector<description::NormalMapEntry> SceneBuilder::normal_map(const EItem& b
     bool value = false, given = false;
     if (!entry.children.empty() && entry.children[0].kind == EItem::Kind::Value)
       value = to_float(entry.children[0].args[0], e.value);
+    const std::size_t skip = value ? 1 : 0;
+    if (!value && !entry.children.empty()) {
+      // `average`'s entries may leave out the value: a weight of 1.
+      e.value = 1.0;
+      value = true;
+    }
     if (value) {
       // `[v normal { ... }]`, `[v Declared]`, or the normal's body bare
       // (`[0.3 marble turbulence 0.5]`).
       EItem body = entry;
       body.keyword = "normal";
-      body.children.assign(entry.children.begin() + 1, entry.children.end());
+      body.children.assign(entry.children.begin() + static_cast<std::ptrdiff_t>(skip), entry.children.end());
       if (body.children.size() == 1 && body.children[0].kind == EItem::Kind::Block && body.children[0].keyword == "normal")
         e.normal = normal(body.children[0], description::Normal{});
       else

@@ -2,7 +2,7 @@
 // Layered textures (a transmitting layer over another, three deep, one
 // with its own normal), texture_map with pigment and finish bodies,
 // checker and hexagon lists of textures, material { texture interior },
-// a declared material, a pigment added to a layered object's top layer.
+// a declared material, a pigment added to a layered object's top layer, a declared layered texture.
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
 camera { location <0, 6, -11> look_at <0, 0.8, 0> angle 52 }
@@ -29,3 +29,6 @@ sphere { 0, 1 material { Glass } translate <-2.4, 1, -0.5> }
 sphere { 0, 1 material { texture { pigment { rgb <0.9, 0.9, 0.3> } normal { dents 2 scale 0.2 } } scale 1 } translate <0, 1, -0.5> }
 sphere { 0, 1 texture { pigment { rgb 0.9 } } texture { pigment { checker rgbt 1, rgb 0 scale 0.4 } } pigment { checker rgbt 1, rgb <0.6, 0, 0.6> scale 0.5 }
   translate <2.4, 1, -0.5> }
+#declare Stone = texture { pigment { granite color_map { [0 rgb 0.2] [1 rgb 0.9] } scale 0.5 } }
+  texture { pigment { bozo color_map { [0.5 rgbt 1] [0.5 rgbt <0.8, 0.2, 0.1, 0.3>] } scale 0.2 } finish { phong 0.5 } }
+box { <-0.6, 0, -0.6>, <0.6, 1.2, 0.6> texture { Stone } rotate y*30 translate <-0.5, 0, -3.2> }
