@@ -10,7 +10,7 @@
 
 namespace vermeer {
 
-enum class Effect { Shadows, Reflection, Refraction, Antialiasing, DepthOfField };
+enum class Effect { Shadows, Reflection, Refraction, Antialiasing, DepthOfField, AreaShadows };
 
 struct EffectDecision {
   Effect effect;
