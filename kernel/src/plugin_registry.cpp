@@ -83,7 +83,7 @@ ParameterValue default_of(const vm_param_decl& decl) {
     case VM_PARAM_STRING: return text_or_empty(decl.default_string);
     case VM_PARAM_BOOL: return v[0] != 0.0;
     case VM_PARAM_VECTOR_LIST: return VectorList{};
-    case VM_PARAM_FILE: return text_or_empty(decl.default_string);
+    case VM_PARAM_FILE: return text_or_empty(decl.default_string);  // the extension tried when none is given
     case VM_PARAM_FUNCTION: return FunctionRef{};
   }
   return 0.0;
@@ -124,8 +124,11 @@ PluginDeclaration declaration_from(const vm_plugin_descriptor& d, const fs::path
     if (p.positional && !first_named.empty())
       fail(what + " positional parameter " + in_quotes(name) + " comes after named parameter " +
            in_quotes(first_named) + "; positional parameters must come first");
-    if (p.positional && p.type == VM_PARAM_VECTOR_LIST)
-      fail(what + " parameter " + in_quotes(name) + " is a vector list, which must be named");
+    // A positional vector list takes every value after the other
+    // positionals, so it must be the last of them.
+    if (i > 0 && d.params[i - 1].positional && d.params[i - 1].type == VM_PARAM_VECTOR_LIST && p.positional)
+      fail(what + " positional parameter " + in_quotes(name) + " follows the positional vector list " +
+           in_quotes(d.params[i - 1].name) + ", which must be the last positional");
     if (p.positional && p.type == VM_PARAM_FUNCTION)
       fail(what + " parameter " + in_quotes(name) + " is a function, which must be named");
     // `k { a, b }` with a optional and b required cannot be parsed: a lone

@@ -4,6 +4,7 @@
 #include "splines.hpp"
 #include "transforms.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace vermeer::lang {
@@ -215,9 +216,17 @@ Parameter SceneBuilder::positional(const ParameterDeclaration& decl, const std::
     case VM_PARAM_FILE: {
       const auto* s = std::get_if<std::string>(&v);
       if (!s) wrong("a file name");
-      std::optional<std::filesystem::path> found;
-      if (find_file_) found = find_file_(*s);
-      else if (std::error_code ec; std::filesystem::is_regular_file(*s, ec)) found = std::filesystem::path(*s);
+      // The declared default is an extension tried when the name has none
+      // found (POV-Ray's `ttf "cyrvetic"` is cyrvetic.ttf).
+      const auto* extension = std::get_if<std::string>(&decl.default_value);
+      auto find = [&](const std::string& name) -> std::optional<std::filesystem::path> {
+        if (find_file_) return find_file_(name);
+        if (std::error_code ec; std::filesystem::is_regular_file(name, ec)) return std::filesystem::path(name);
+        return std::nullopt;
+      };
+      std::optional<std::filesystem::path> found = find(*s);
+      if (!found && extension && !extension->empty() && std::filesystem::path(*s).extension().empty())
+        found = find(*s + *extension);
       if (!found) reporter_.fail(where, "cannot find file '" + *s + "' for '" + decl.name + "' of '" + owner + "'");
       p.value = found->string();
       break;
@@ -414,30 +423,51 @@ ObjectValue SceneBuilder::primitive(const PluginDeclaration& decl, const EItem& 
   ObjectValue out;
   out.parts.push_back(std::move(part));
   std::size_t next = 0;
+  // One positional value, in order. A positional vector list is the last
+  // positional and takes every value left (prism's and lathe's points
+  // after their count; the plugin checks the count).
+  auto take_positional = [&](const Value& v, const SourceLocation& where) {
+    if (next >= positionals.size()) {
+      std::string names;
+      for (const auto* p : positionals) names += (names.empty() ? "" : ", ") + p->name;
+      reporter_.fail(where, "too many values in '" + decl.keyword + "': it takes " +
+                                std::to_string(positionals.size()) + (names.empty() ? "" : " (" + names + ")"));
+    }
+    const ParameterDeclaration& d = *positionals[next];
+    if (d.type == VM_PARAM_VECTOR_LIST) {
+      Vec3 x;
+      if (!to_vec3(v, x))
+        reporter_.fail(where, "expected a vector in '" + d.name + "' of '" + decl.keyword + "', found " + type_name(v));
+      auto& params = out.parts[0].object.shape.parameters;
+      auto it = std::find_if(params.begin(), params.end(), [&](const Parameter& q) { return q.name == d.name; });
+      if (it == params.end()) {
+        params.push_back(Parameter{d.name, VectorList{}, where, true});
+        it = params.end() - 1;
+      }
+      std::get<VectorList>(it->value).push_back(x);
+      return;
+    }
+    add_parameter(out.parts[0].object.shape, positional(d, decl.keyword, v, where));
+    ++next;
+  };
   for (const auto& item : block.children) {
     if (item.kind == EItem::Kind::Value) {
-      if (next >= positionals.size()) {
-        std::string names;
-        for (const auto* p : positionals) names += (names.empty() ? "" : ", ") + p->name;
-        reporter_.fail(item.where, "too many values in '" + decl.keyword + "': it takes " +
-                                       std::to_string(positionals.size()) + (names.empty() ? "" : " (" + names + ")"));
-      }
-      add_parameter(out.parts[0].object.shape, positional(*positionals[next], decl.keyword, item.args[0], item.where));
-      ++next;
+      take_positional(item.args[0], item.where);
       continue;
     }
     if (const ParameterDeclaration* p = decl.find(item.keyword); p && !p->positional && item.kind == EItem::Kind::Keyword) {
-      if (item.args.size() > 1 && next < positionals.size() && p->type != VM_PARAM_BOOL) {
-        // POV-Ray's `text { ttf "font.ttf" "string" 1, 0 }`: the values after
-        // a keyword's own go on to the positional parameters, in order.
-        add_parameter(out.parts[0].object.shape, positional(*p, decl.keyword, item.args[0], item.arg_where[0]));
-        for (std::size_t a = 1; a < item.args.size(); ++a) {
-          if (next >= positionals.size())
-            reporter_.fail(item.arg_where[a], "too many values after '" + item.keyword + "' in '" + decl.keyword + "'");
-          add_parameter(out.parts[0].object.shape,
-                        positional(*positionals[next], decl.keyword, item.args[a], item.arg_where[a]));
-          ++next;
+      if (item.args.size() > 1 && next < positionals.size()) {
+        // POV-Ray's `text { ttf "font.ttf" "string" 1, 0 }` and
+        // `prism { linear_spline 0, 1, 4, ... }`: the values after a
+        // keyword's own (a flag has none) go on to the positionals, in order.
+        std::size_t first = 1;
+        if (p->type == VM_PARAM_BOOL) {
+          add_parameter(out.parts[0].object.shape, Parameter{p->name, true, item.where, true});
+          first = 0;
+        } else {
+          add_parameter(out.parts[0].object.shape, positional(*p, decl.keyword, item.args[0], item.arg_where[0]));
         }
+        for (std::size_t a = first; a < item.args.size(); ++a) take_positional(item.args[a], item.arg_where[a]);
         continue;
       }
       add_parameter(out.parts[0].object.shape, parameter(*p, decl.keyword, item));
@@ -447,6 +477,15 @@ ObjectValue SceneBuilder::primitive(const PluginDeclaration& decl, const EItem& 
         p && p->type == VM_PARAM_FUNCTION && item.kind == EItem::Kind::Block) {
       // `function { ... }` inside the object: evaluated as a FunctionValue.
       if (item.args.empty()) reporter_.fail(item.where, "expected a function for '" + p->name + "'");
+      if (const auto* f = std::get_if<FunctionValue>(&item.args[0]); f && !f->program) {
+        // Valid POV-Ray that cannot run while rendering yet (pattern
+        // functions, functions.inc internals not provided): the object is
+        // reported once as not rendered and left out.
+        reporter_.unsupported("'" + decl.keyword + "' with a function that cannot be evaluated while rendering (" +
+                                  f->compile_error + ")",
+                              f->compile_error_where.known() ? f->compile_error_where : item.where);
+        return {};
+      }
       add_parameter(out.parts[0].object.shape, positional(*p, decl.keyword, item.args[0], item.where));
       continue;
     }

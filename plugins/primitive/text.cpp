@@ -406,7 +406,9 @@ const vm_param_decl kParams[] = {
     required("string", VM_PARAM_STRING, "the text", Positional),
     required("thickness", VM_PARAM_FLOAT, "extrusion depth along +z", Positional),
     with_default("offset", Vec3{0, 0, 0}, "added to the position of each following character", Positional),
-    required("ttf", VM_PARAM_FILE, "the TrueType font file, found as #include files are"),
+    // Required; the default string is the extension tried when the name has none.
+    vm_param_decl{"ttf", VM_PARAM_FILE, 0, 1, {0, 0, 0, 0, 0}, ".ttf",
+                  "the TrueType font file, found as #include files are (.ttf added if needed)"},
 };
 
 }  // namespace

@@ -18,6 +18,14 @@ const PluginCatalog& shapes() {
     text.keyword = "text";
     text.parameters = {param("string", VM_PARAM_STRING, true, true), param("thickness", VM_PARAM_FLOAT, true, true),
                        param("offset", VM_PARAM_VECTOR, true), param("ttf", VM_PARAM_FILE, false, true)};
+    text.parameters.back().default_value = std::string(".ttf");  // the extension tried
+    PluginDeclaration prism;
+    prism.kind = VM_PLUGIN_PRIMITIVE;
+    prism.keyword = "prism";
+    prism.parameters = {param("height1", VM_PARAM_FLOAT, true, true), param("height2", VM_PARAM_FLOAT, true, true),
+                        param("count", VM_PARAM_INT, true, true), param("points", VM_PARAM_VECTOR_LIST, true, true),
+                        param("linear_spline", VM_PARAM_BOOL, false), param("open", VM_PARAM_BOOL, false)};
+    c.plugins.push_back(prism);
     c.plugins.push_back(text);
     PluginDeclaration iso;
     iso.kind = VM_PLUGIN_PRIMITIVE;
@@ -68,6 +76,35 @@ TEST(PluginSyntax, TextTakesTheFontThenItsPositionalsWithOrWithoutCommas) {
   }
 }
 
+TEST(PluginSyntax, AFileNameWithoutExtensionGetsTheDeclaredOne) {
+  const auto c = only_call(R"(text { ttf "cyrvetic" "Hi" 0.5, 0 })");
+  EXPECT_EQ(std::get<std::string>(find(c, "ttf")->value), (default_library_path() / "cyrvetic.ttf").string());
+}
+
+TEST(PluginSyntax, APositionalListTakesTheValuesLeftAfterAFlag) {
+  const auto c = only_call(R"(prism { linear_spline 0, 1, 3, <0, 0>, <1, 0>, <0, 1> open })");
+  EXPECT_EQ(std::get<bool>(find(c, "linear_spline")->value), true);
+  EXPECT_EQ(std::get<double>(find(c, "height2")->value), 1.0);
+  EXPECT_EQ(std::get<double>(find(c, "count")->value), 3.0);
+  const auto& points = std::get<VectorList>(find(c, "points")->value);
+  ASSERT_EQ(points.size(), 3u);
+  EXPECT_EQ(points[2], Vec3(0, 1, 0));
+  EXPECT_EQ(std::get<bool>(find(c, "open")->value), true);
+  // Written as separate values too.
+  const auto d = only_call("prism { 0 1 2 <0, 0> <1, 1> }");
+  EXPECT_EQ(std::get<VectorList>(find(d, "points")->value).size(), 2u);
+}
+
+TEST(PluginSyntax, AnObjectWhoseFunctionCannotRenderIsLeftOutWithAWarning) {
+  auto r = load(R"(#declare P = function { pattern { bozo } }
+    isosurface { function { P(x, y, z) } }
+    sphere { 0, 1 })",
+                shape_options());
+  ASSERT_TRUE(r.ok()) << all_diagnostics(r);
+  EXPECT_EQ(r.scene->objects.size(), 1u);
+  EXPECT_NE(all_diagnostics(r).find("cannot be evaluated while rendering"), std::string::npos) << all_diagnostics(r);
+}
+
 TEST(PluginSyntax, AMissingFileIsAnErrorAtItsName) {
   auto r = load(R"(text { ttf "no_such_font.ttf" "Hi" 0.5, 0 })", shape_options());
   ASSERT_FALSE(r.ok());
@@ -109,16 +146,6 @@ TEST(PluginSyntax, FunctionsIncInternalsAreEvaluated) {
     isosurface { function { f_sphere(x, y, z, 2) + f_torus(x, y, z, 3, 1) * 0 + f_r(x, y, z) } })");
   const Function& f = function_of(c);
   EXPECT_DOUBLE_EQ(f(3, 0, 4), (5 - 2) + 5);
-}
-
-TEST(PluginSyntax, AFunctionThatCannotRenderIsAnErrorWhereItIsUsed) {
-  auto r = load(R"(#declare P = function { pigment { color rgb 1 } }
-    isosurface { function { P(x, y, z) } })",
-                shape_options());
-  ASSERT_FALSE(r.ok());
-  const std::string d = all_diagnostics(r);
-  EXPECT_NE(d.find("cannot be evaluated while rendering"), std::string::npos) << d;
-  EXPECT_NE(d.find("scene.pov:2:"), std::string::npos) << d;
 }
 
 TEST(PluginSyntax, AShapeModifierFillsTheListParameterNamedAfterIt) {

@@ -38,13 +38,17 @@ typedef enum vm_param_type {
   VM_PARAM_STRING = 5,
   VM_PARAM_BOOL = 6,    /* a flag: the keyword alone means on; may take a boolean */
   /* A list in POV-Ray's block form, `name { count, v1, v2, ... }` (mesh2's
-   * vertex_vectors, face_indices, ...): named only, never positional; each
-   * item a vector (2-vectors get z = 0); the count must match. Default: empty. */
+   * vertex_vectors, face_indices, ...), the count checked by the language;
+   * or, as the last positional parameter, every value after the other
+   * positionals (prism's and lathe's points; the plugin checks their count).
+   * Each item a vector (2-vectors get z = 0, floats f become <f,f,f>).
+   * Default: empty. */
   VM_PARAM_VECTOR_LIST = 7,
   /* A file name the language finds as it finds #include files (beside the
    * including file, beside the scene, then on the library path); the value
    * is the found path, a string. A file not found is the scene's error at
-   * the name. No default. */
+   * the name. Required; default_string, if set, is an extension tried when
+   * the name as written is not found (".ttf": POV-Ray's `ttf "cyrvetic"`). */
   VM_PARAM_FILE = 8,
   /* A user function, `name { function { ... } }` or a declared function
    * (POV-Ray 3.7, "User-Defined Functions"), compiled by the language; the
