@@ -5,6 +5,7 @@
 /// | parameter | type   | placement    | default  | meaning                                              |
 /// |-----------|--------|--------------|----------|------------------------------------------------------|
 /// | ttf       | file   | named        | required | the TrueType font, found as #include files are       |
+/// | internal  | int    | named        | (ttf)    | POV-Ray's built-in font N instead of ttf             |
 /// | string    | string | positional 1 | required | the text                                             |
 /// | thickness | float  | positional 2 | required | extrusion depth along +z                             |
 /// | offset    | vector | positional 3 | <0,0,0>  | added to the position of each following character   |
@@ -203,7 +204,19 @@ class Text final : public Primitive {
  public:
   explicit Text(const ParameterMap& p)
       : depth_(p.get_float("thickness")) {
-    const std::string font = p.get_file("ttf");
+    // `internal N`: POV-Ray's built-in fonts (fileinputoutput.cpp: 1 timrom,
+    // 2 cyrvetic, 3 crystal, any other povlogo), read from the copies in
+    // Debian's povray-includes.
+    const int internal = p.get_int("internal");
+    std::string font;
+    if (p.given("ttf")) {
+      font = p.get_file("ttf");
+    } else if (p.given("internal")) {
+      const char* names[] = {"povlogo", "timrom", "cyrvetic", "crystal"};
+      font = std::string("/usr/share/povray-3.7/include/") + names[internal >= 1 && internal <= 3 ? internal : 0] + ".ttf";
+    } else {
+      throw ParameterError("text needs a font: ttf \"file.ttf\" or internal N", p.owner());
+    }
     const std::string text = p.get_string("string");
     const Vec3 offset = p.get_vector("offset");
     if (!std::isfinite(depth_)) throw ParameterError("text thickness must be finite", p.where("thickness"));
@@ -407,8 +420,10 @@ const vm_param_decl kParams[] = {
     required("thickness", VM_PARAM_FLOAT, "extrusion depth along +z", Positional),
     with_default("offset", Vec3{0, 0, 0}, "added to the position of each following character", Positional),
     // Required; the default string is the extension tried when the name has none.
-    vm_param_decl{"ttf", VM_PARAM_FILE, 0, 1, {0, 0, 0, 0, 0}, ".ttf",
+    vm_param_decl{"ttf", VM_PARAM_FILE, 0, 0, {0, 0, 0, 0, 0}, ".ttf",
                   "the TrueType font file, found as #include files are (.ttf added if needed)"},
+    with_default("internal", 0.0, "POV-Ray's built-in font N instead of ttf: 1 timrom, 2 cyrvetic, 3 crystal, else povlogo",
+                 VM_PARAM_INT),
 };
 
 }  // namespace

@@ -47,7 +47,7 @@ typedef enum vm_param_type {
   /* A file name the language finds as it finds #include files (beside the
    * including file, beside the scene, then on the library path); the value
    * is the found path, a string. A file not found is the scene's error at
-   * the name. Required; default_string, if set, is an extension tried when
+   * the name. default_string, if set, is an extension tried when
    * the name as written is not found (".ttf": POV-Ray's `ttf "cyrvetic"`). */
   VM_PARAM_FILE = 8,
   /* A user function, `name { function { ... } }` or a declared function
