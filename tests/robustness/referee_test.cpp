@@ -135,7 +135,7 @@ TEST(ExactReferee, ClosedMeshIsNeverMissedByThePluginTest) {
 // (float, robust mode, relative to the camera) whose hits are redone in
 // double by the plugin.
 description::Object mesh2_object(const ClosedMesh& mesh) {
-  VectorList vertices(mesh.vertices.begin(), mesh.vertices.end()), faces;
+  VectorList vertices(std::vector<Vec3>(mesh.vertices.begin(), mesh.vertices.end())), faces;
   for (const auto& f : mesh.faces) faces.push_back(Vec3(f[0], f[1], f[2]));
   description::Object o;
   o.shape = test::call("mesh2", {test::param("vertex_vectors", vertices), test::param("face_indices", faces)});
