@@ -391,3 +391,16 @@ TEST_F(CommandLine, CompareCorpusHoldsScenesToTheirExpectedStatus) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("expect.txt:1: expected a scene and a status"), std::string::npos) << r.err;
 }
+
+TEST_F(CommandLine, LimitOptionsTakeAnyPositiveNumber) {
+  // Each limit checks only that it is positive (a merge once gave them
+  // --spp's square-number check).
+  write("s.pov", kValidScene);
+  const auto r = vermeer({"render", "s.pov", "+W8", "+H6", "--max-include-depth", "5", "--max-macro-depth", "7",
+                          "--max-loop-iterations", "3", "--max-nesting", "50", "--max-parse-seconds", "2.5",
+                          "--max-image-pixels", "48", "-o", "out.png"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(dir_ / "out.png"));
+  EXPECT_EQ(vermeer({"render", "s.pov", "--max-nesting", "0"}).exit_code, 2);
+  EXPECT_EQ(vermeer({"render", "s.pov", "+W8", "+H6", "--max-image-pixels", "47"}).exit_code, 2);
+}
