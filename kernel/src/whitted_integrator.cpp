@@ -367,8 +367,22 @@ class Whitted final : public Integrator {
       return {};
     }
     ++kind;
-    return trace(ray, weight, deeper ? level : level - 1, inside, counters);
+    if (deeper) return trace(ray, weight, level, inside, counters);
+    // A straight-through ray stays at its level (POV-Ray's rule), so only
+    // this bound keeps a chain of them finite: a ray that keeps meeting
+    // ior-1 surfaces (coincident layers, a mesh seen edge on) must not
+    // recurse until the thread's stack runs out.
+    thread_local int straight_chain = 0;
+    if (straight_chain >= kMaxStraightChain) {
+      ++counters.depth_limited;
+      return {};
+    }
+    ++straight_chain;
+    TraceResult result = trace(ray, weight, level - 1, inside, counters);
+    --straight_chain;
+    return result;
   }
+  static constexpr int kMaxStraightChain = 256;
 
   /// POV-Ray's thin-film interference factor ("Iridescence";
   /// ComputeIridColour) for light from `light_dir` seen along `view`.

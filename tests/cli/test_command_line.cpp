@@ -404,3 +404,17 @@ TEST_F(CommandLine, LimitOptionsTakeAnyPositiveNumber) {
   EXPECT_EQ(vermeer({"render", "s.pov", "--max-nesting", "0"}).exit_code, 2);
   EXPECT_EQ(vermeer({"render", "s.pov", "+W8", "+H6", "--max-image-pixels", "47"}).exit_code, 2);
 }
+
+TEST_F(CommandLine, AChainOfStraightThroughSurfacesEnds) {
+  // 600 transparent planes without an ior: each ray continues at the same
+  // trace level (POV-Ray's rule), so only the chain bound (256) stops it;
+  // without it a few thousand such surfaces (objects/mesh2.pov of
+  // povray-examples) overflowed the render thread's stack.
+  write("s.pov", R"(camera { location <0, 0, -1> look_at 0 }
+#for (I, 0, 599) plane { z, I * 0.001 pigment { rgbt <1, 1, 1, 0.999> } finish { ambient 1 } } #end
+)");
+  const auto r = vermeer({"render", "s.pov", "+W4", "+H3", "--stats", "s.json", "-o", "s.png"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto stats = nlohmann::json::parse(read(dir_ / "s.json"));
+  EXPECT_GT(stats["rays"]["depth_limited"].get<long>(), 0) << stats.dump(2);
+}
