@@ -51,6 +51,60 @@ bool pattern_not_rendered(const std::string& k) {
          k == "tiling" || k == "pavement" || k == "slope" || k == "aoi" || k == "density_file";
 }
 
+/// The shape texture_map and normal_map share ("Texture Maps", "Normal
+/// Maps"): a declared map first, then `[value body]` entries. The value may
+/// be left out (a weight of 1, for `average`); the body is one
+/// `texture { }` / `normal { }` block, a declared value, or that block's
+/// items written bare (`[0.3 marble turbulence 0.5]`).
+struct EntryMapSyntax {
+  const char* map_keyword;    ///< "texture_map"
+  const char* body_keyword;   ///< "texture"
+  const char* entry_message;  ///< when an item is not an entry
+  const char* body_message;   ///< when an entry has no value or body
+  const char* empty_message;
+  std::size_t max_entries;    ///< 0: no limit
+  const char* long_message;
+};
+
+template <class Entry, class DeclaredMap, class ReadBody>
+std::vector<Entry> read_entry_map(const EItem& block, const EntryMapSyntax& syntax, Reporter& reporter,
+                                  DeclaredMap declared_map, ReadBody read_body) {
+  std::vector<Entry> map;
+  for (const auto& entry : block.children) {
+    if (entry.kind == EItem::Kind::Value) {
+      const auto* declared = std::get_if<BlockValue>(&entry.args[0]);
+      if (declared && declared->keyword == syntax.map_keyword && map.empty()) {
+        map = declared_map(*declared->block);
+        continue;
+      }
+    }
+    if (entry.kind != EItem::Kind::Block || entry.keyword != "[") reporter.fail(entry.where, syntax.entry_message);
+    Entry e;
+    bool value = false, given = false;
+    if (!entry.children.empty() && entry.children[0].kind == EItem::Kind::Value)
+      value = to_float(entry.children[0].args[0], e.value);
+    const std::size_t skip = value ? 1 : 0;
+    if (!value && !entry.children.empty()) {
+      e.value = 1.0;
+      value = true;
+    }
+    if (value) {
+      EItem body = entry;
+      body.keyword = syntax.body_keyword;
+      body.children.assign(entry.children.begin() + static_cast<std::ptrdiff_t>(skip), entry.children.end());
+      const bool one_block = body.children.size() == 1 && body.children[0].kind == EItem::Kind::Block &&
+                             body.children[0].keyword == syntax.body_keyword;
+      read_body(one_block ? body.children[0] : body, e);
+      given = !body.children.empty();
+    }
+    if (!value || !given) reporter.fail(entry.where, syntax.body_message);
+    if (syntax.max_entries && map.size() >= syntax.max_entries) reporter.fail(entry.where, syntax.long_message);
+    map.push_back(std::move(e));
+  }
+  if (map.empty()) reporter.fail(block.where, syntax.empty_message);
+  return map;
+}
+
 }  // namespace
 
 std::vector<description::ColorMapEntry> SceneBuilder::color_map(const EItem& block) {
@@ -490,44 +544,13 @@ description::Texture SceneBuilder::patterned_texture(const EItem& block, const d
 }
 
 std::vector<description::TextureMapEntry> SceneBuilder::texture_map(const EItem& block) {
-  // texture_map { [value texture { ... }] ... } ("Texture Maps"); a
-  // declared map first.
-  std::vector<description::TextureMapEntry> map;
-  for (const auto& entry : block.children) {
-    if (entry.kind == EItem::Kind::Value) {
-      const auto* declared = std::get_if<BlockValue>(&entry.args[0]);
-      if (declared && declared->keyword == "texture_map" && map.empty()) { map = texture_map(*declared->block); continue; }
-    }
-    if (entry.kind != EItem::Kind::Block || entry.keyword != "[")
-      reporter_.fail(entry.where, "expected '[ value texture ]' in 'texture_map'");
-    description::TextureMapEntry e;
-    bool value = false, tex = false;
-    if (!entry.children.empty() && entry.children[0].kind == EItem::Kind::Value)
-      value = to_float(entry.children[0].args[0], e.value);
-    const std::size_t skip = value ? 1 : 0;
-    if (!value && !entry.children.empty()) {
-      // `average`'s entries may leave out the value: a weight of 1.
-      e.value = 1.0;
-      value = true;
-    }
-    if (value) {
-      // `[v texture { ... }]`, `[v Declared]`, or the texture's body
-      // written bare (`[v pigment { ... } finish { ... }]`).
-      EItem body = entry;
-      body.keyword = "texture";
-      body.children.assign(entry.children.begin() + static_cast<std::ptrdiff_t>(skip), entry.children.end());
-      if (body.children.size() == 1 && body.children[0].kind == EItem::Kind::Block && body.children[0].keyword == "texture")
-        e.texture = texture(body.children[0], default_texture_);
-      else
-        e.texture = texture(body, default_texture_);
-      tex = !body.children.empty();
-    }
-    if (!value || !tex) reporter_.fail(entry.where, "a texture map entry is '[ value texture { ... } ]'");
-    if (map.size() >= 256) reporter_.fail(entry.where, "texture map too long (at most 256 entries)");
-    map.push_back(std::move(e));
-  }
-  if (map.empty()) reporter_.fail(block.where, "a texture map needs at least one entry");
-  return map;
+  static constexpr EntryMapSyntax kSyntax{"texture_map", "texture", "expected '[ value texture ]' in 'texture_map'",
+                                          "a texture map entry is '[ value texture { ... } ]'",
+                                          "a texture map needs at least one entry", 256,
+                                          "texture map too long (at most 256 entries)"};
+  return read_entry_map<description::TextureMapEntry>(
+      block, kSyntax, reporter_, [&](const EItem& declared) { return texture_map(declared); },
+      [&](const EItem& body, description::TextureMapEntry& e) { e.texture = texture(body, default_texture_); });
 }
 
 description::Normal SceneBuilder::normal(const EItem& block, description::Normal base) {
@@ -620,42 +643,12 @@ std::vector<description::SlopeMapEntry> SceneBuilder::slope_map(const EItem& blo
 }
 
 std::vector<description::NormalMapEntry> SceneBuilder::normal_map(const EItem& block) {
-  // normal_map { [value normal { ... }] ... } ("Normal Maps").
-  std::vector<description::NormalMapEntry> map;
-  for (const auto& entry : block.children) {
-    if (entry.kind == EItem::Kind::Value) {
-      const auto* declared = std::get_if<BlockValue>(&entry.args[0]);
-      if (declared && declared->keyword == "normal_map" && map.empty()) { map = normal_map(*declared->block); continue; }
-    }
-    if (entry.kind != EItem::Kind::Block || entry.keyword != "[")
-      reporter_.fail(entry.where, "expected '[ value normal { ... } ]' in 'normal_map'");
-    description::NormalMapEntry e;
-    bool value = false, given = false;
-    if (!entry.children.empty() && entry.children[0].kind == EItem::Kind::Value)
-      value = to_float(entry.children[0].args[0], e.value);
-    const std::size_t skip = value ? 1 : 0;
-    if (!value && !entry.children.empty()) {
-      // `average`'s entries may leave out the value: a weight of 1.
-      e.value = 1.0;
-      value = true;
-    }
-    if (value) {
-      // `[v normal { ... }]`, `[v Declared]`, or the normal's body bare
-      // (`[0.3 marble turbulence 0.5]`).
-      EItem body = entry;
-      body.keyword = "normal";
-      body.children.assign(entry.children.begin() + static_cast<std::ptrdiff_t>(skip), entry.children.end());
-      if (body.children.size() == 1 && body.children[0].kind == EItem::Kind::Block && body.children[0].keyword == "normal")
-        e.normal = normal(body.children[0], description::Normal{});
-      else
-        e.normal = normal(body, description::Normal{});
-      given = !body.children.empty();
-    }
-    if (!value || !given) reporter_.fail(entry.where, "a normal map entry is '[ value normal { ... } ]'");
-    map.push_back(std::move(e));
-  }
-  if (map.empty()) reporter_.fail(block.where, "a normal map needs at least one entry");
-  return map;
+  static constexpr EntryMapSyntax kSyntax{"normal_map", "normal", "expected '[ value normal { ... } ]' in 'normal_map'",
+                                          "a normal map entry is '[ value normal { ... } ]'",
+                                          "a normal map needs at least one entry", 0, ""};
+  return read_entry_map<description::NormalMapEntry>(
+      block, kSyntax, reporter_, [&](const EItem& declared) { return normal_map(declared); },
+      [&](const EItem& body, description::NormalMapEntry& e) { e.normal = normal(body, description::Normal{}); });
 }
 
 void SceneBuilder::set_default(const EItem& block) {
