@@ -141,14 +141,14 @@ class Prism final : public Primitive {
   explicit Prism(const ParameterMap& p) : open_(p.get_bool("open")) {
     (void)p.get_bool("sturm");
     (void)p.get_bool("linear_sweep");
-    if (p.get_bool("conic_sweep")) throw ParameterError("prism: conic_sweep is not provided yet", p.where("conic_sweep"));
+    if (p.get_bool("conic_sweep")) throw ParameterError("conic_sweep is not provided yet", p.where("conic_sweep"));
     SplineKind kind = SplineKind::Linear;
     int kinds = 0;
     if (p.get_bool("linear_spline")) { kind = SplineKind::Linear; ++kinds; }
     if (p.get_bool("quadratic_spline")) { kind = SplineKind::Quadratic; ++kinds; }
     if (p.get_bool("cubic_spline")) { kind = SplineKind::Cubic; ++kinds; }
     if (p.get_bool("bezier_spline")) { kind = SplineKind::Bezier; ++kinds; }
-    if (kinds > 1) throw ParameterError("prism: give one spline type", p.owner());
+    if (kinds > 1) throw ParameterError("give one spline type", p.owner());
     y0_ = p.get_float("height1");
     y1_ = p.get_float("height2");
     if (y0_ > y1_) std::swap(y0_, y1_);
