@@ -549,7 +549,10 @@ void Evaluator::include(const ast::Directive& d, Sink& sink) {
   reporter_.stack.pop_back();
 }
 
-void Evaluator::check_parse_time(const SourceLocation& where) const {
+void Evaluator::check_parse_time(const SourceLocation& where) {
+  // Reading the clock at every loop pass cost a quarter of a tight
+  // #while's time; every 1024th pass is still well under a millisecond.
+  if ((++time_checks_ & 1023u) != 0) return;
   if (std::chrono::steady_clock::now() > deadline_) {
     char seconds[32];
     std::snprintf(seconds, sizeof seconds, "%g", options_.limits.parse_seconds);

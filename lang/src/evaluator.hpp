@@ -16,6 +16,7 @@
 #include <vermeer/lang/load.hpp>
 
 #include <chrono>
+#include <cstdint>
 #include <deque>
 #include <fstream>
 #include <map>
@@ -152,7 +153,8 @@ class Evaluator {
   /// When evaluation must stop (Limits::parse_seconds); checked at each
   /// loop iteration and macro call, the only ways a scene can run long.
   std::chrono::steady_clock::time_point deadline_;
-  void check_parse_time(const SourceLocation& where) const;
+  std::uint32_t time_checks_ = 0;  ///< the clock is read every 1024th check
+  void check_parse_time(const SourceLocation& where);
   double version_ = 3.7;
   bool version_given_ = false;
   SourceLocation version_where_;
