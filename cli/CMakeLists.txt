@@ -2,6 +2,8 @@
 add_library(vermeer_cli_lib STATIC
   povray_options.cpp
   pipeline.cpp
+  animation.cpp
+  render_state.cpp
   progress.cpp
   statistics.cpp
   error_report.cpp

@@ -86,6 +86,9 @@ int run_subcommands(int argc, char** argv, const PipelineContext& context) {
                      "with --target-error: the most samples a pixel takes (default 1024)")
       ->check(CLI::PositiveNumber);
   render->add_flag("--quiet,-q", request.quiet, "no progress bar and no summary");
+  bool resume = false;
+  render->add_flag("--resume", resume,
+                   "finish the render an interrupt stopped, from the state it left beside the image (POV-Ray's +C)");
   render->add_option("--spp", request.samples_per_pixel,
                      "N samples per pixel on a sqrt(N) x sqrt(N) stratified jittered grid (N a square: 1, 4, 9, 16, ...) "
                      "instead of POV-Ray's antialiasing; -J takes the cell centres")
@@ -181,6 +184,7 @@ int run_subcommands(int argc, char** argv, const PipelineContext& context) {
   if (!output.empty()) request.output = output;
   if (!stats.empty()) request.stats_json = stats;
   if (!variance.empty()) request.variance_image = variance;
+  if (resume) request.resume = true;
   const PipelineMode mode = render->parsed() ? PipelineMode::Render : plan->parsed() ? PipelineMode::Plan : PipelineMode::Check;
   return run_pipeline(request, mode, context);
 }

@@ -1,6 +1,9 @@
 #include "pipeline.hpp"
 
+#include "animation.hpp"
 #include "geometry_queries.hpp"
+#include "povray_options.hpp"
+#include "render_state.hpp"
 
 #include "error_report.hpp"
 #include "progress.hpp"
@@ -19,6 +22,7 @@
 #include <csignal>
 #include <cstdio>
 #include <fstream>
+#include <optional>
 #include <thread>
 
 namespace vermeer::cli {
@@ -93,6 +97,216 @@ bool write_stats_json(const std::filesystem::path& path, const RunStatistics& st
 
 }  // namespace
 
+namespace {
+
+/// The part of a render that is the same for every frame.
+struct Session {
+  const RenderRequest& request;
+  PipelineMode mode;
+  PluginRegistry& registry;
+  const Animation& animation;
+  std::optional<PixelRect> region;
+};
+
+RenderOptions render_options(const RenderRequest& request, const std::optional<PixelRect>& region) {
+  RenderOptions options;
+  options.width = request.width;
+  options.height = request.height;
+  options.threads = request.threads;
+  options.antialias = request.antialias;
+  options.antialias_threshold = request.antialias_threshold;
+  options.antialias_depth = request.antialias_depth;
+  options.antialias_jitter = request.antialias_jitter;
+  options.antialias_method = request.antialias_method;
+  options.samples_per_pixel = request.samples_per_pixel;
+  options.target_error = request.target_error;
+  options.time_budget = request.time_budget;
+  options.max_samples_per_pixel = request.max_samples_per_pixel;
+  options.region = region;
+  return options;
+}
+
+OutputOptions output_options(const RenderRequest& request, const description::Scene& scene) {
+  OutputOptions output;
+  output.assumed_gamma = scene.globals.assumed_gamma;
+  output.gamma_correction = scene.globals.gamma_correction;
+  output.file_gamma = request.file_gamma;
+  output.alpha = request.alpha;
+  output.bits_per_channel = request.bits_per_channel;
+  return output;
+}
+
+/// Writes the image, or prints why it cannot; false on failure.
+bool write_or_report(const Film& film, const std::filesystem::path& path, const OutputOptions& output) {
+  try {
+    write_image(film, path, output);
+    return true;
+  } catch (const KernelError& e) {
+    std::fputs(format_error(e.what(), e.where()).c_str(), stderr);
+    return false;
+  }
+}
+
+/// One frame (the only one of a still image): text to image.
+int render_frame(const Session& session, const AnimationFrame& frame) {
+  const RenderRequest& request = session.request;
+  const Animation& animation = session.animation;
+  RunStatistics stats;
+  stats.scene = request.input;
+  stats.width = request.width;
+  stats.height = request.height;
+  stats.threads = request.threads > 0 ? request.threads : static_cast<int>(std::thread::hardware_concurrency());
+  const std::filesystem::path image =
+      animation.on ? frame_path(output_path(request), frame.number, animation.digits) : output_path(request);
+  const std::filesystem::path state = state_path(image);
+  if (session.mode == PipelineMode::Render && request.resume && request.write_output && animation.on &&
+      std::filesystem::exists(image) && !std::filesystem::exists(state)) {
+    // Continue_Trace over an animation: a frame already written is done.
+    if (!request.quiet) std::fprintf(stderr, "vermeer: %s is already rendered; skipped\n", image.string().c_str());
+    return kExitOk;
+  }
+
+  const auto parse_start = Clock::now();
+  const KernelGeometryQueries geometry(session.registry);
+  lang::LoadOptions load = load_options(request, session.registry.catalog());
+  load.geometry = &geometry;
+  load.clock = frame.clock;
+  if (animation.on) {
+    load.clock_on = true;
+    load.frame_number = frame.number;
+    load.initial_frame = animation.initial_frame;
+    load.final_frame = animation.final_frame;
+    load.initial_clock = animation.initial_clock;
+    load.final_clock = animation.final_clock;
+  }
+  lang::LoadResult loaded = lang::load_scene(request.input, load);
+  stats.parse_seconds = seconds_since(parse_start);
+  print_diagnostics(loaded);
+  if (!loaded.ok()) return kExitSceneError;
+
+  RenderOptions options = render_options(request, session.region);
+  std::unique_ptr<KernelScene> scene;
+  const auto build_start = Clock::now();
+  try {
+    scene = build_scene(*loaded.scene, session.registry, options);
+  } catch (const KernelError& e) {
+    std::fputs(format_error(e.what(), e.where()).c_str(), stderr);
+    return kExitSceneError;
+  }
+  stats.build_seconds = seconds_since(build_start);
+  stats.build = scene->build_statistics();
+  // The plugins' warnings (degenerate input they accept), already formatted.
+  for (const std::string& warning : stats.build.warnings) std::fprintf(stderr, "%s\n", warning.c_str());
+  stats.plan = scene->plan();
+
+  if (session.mode == PipelineMode::Plan) {
+    std::fputs(to_text(stats.plan).c_str(), stdout);
+    return kExitOk;
+  }
+  if (session.mode == PipelineMode::Check) {
+    std::fprintf(stdout, "%s: valid (%zu objects, %zu lights)\n", request.input.string().c_str(),
+                 stats.build.objects, stats.build.lights);
+    return kExitOk;
+  }
+
+  // Continue_Trace: the state a stopped render left, if it is this one's.
+  const std::uint64_t fingerprint =
+      render_fingerprint(loaded.source_digest, options, frame.clock, request.declares);
+  RenderCheckpoint checkpoint;
+  if (request.resume && request.write_output) {
+    if (std::filesystem::exists(state)) {
+      try {
+        checkpoint = read_checkpoint(state, fingerprint);
+      } catch (const KernelError& e) {
+        std::fprintf(stderr, "vermeer: error: %s\n(remove it, or render without +C / --resume, to start again)\n",
+                     e.what());
+        return kExitUsage;
+      }
+      if (!request.quiet)
+        std::fprintf(stderr, "vermeer: resuming %s: %d of %d tiles were finished\n", image.string().c_str(),
+                     checkpoint.finished_count(), checkpoint.unit_count());
+    } else if (!request.quiet) {
+      std::fprintf(stderr, "vermeer: no render state %s; rendering from the start\n", state.string().c_str());
+    }
+  }
+
+  ProgressReporter progress(ProgressReporter::style_for_stderr(request.quiet));
+  options.progress = [&progress](double fraction) { progress.update(fraction); };
+  InterruptGuard interrupt_guard;
+  options.cancel = &g_interrupted;
+
+  const auto render_start = Clock::now();
+  try {
+    scene->render(options, stats.render, checkpoint);
+  } catch (const KernelError& e) {
+    progress.finish();
+    std::fputs(format_error(e.what(), e.where()).c_str(), stderr);
+    return kExitSceneError;
+  }
+  const Film& film = checkpoint.film;
+  stats.render_seconds = seconds_since(render_start);
+  stats.error = estimate_error(film);
+  progress.finish();
+  const OutputOptions output = output_options(request, *loaded.scene);
+  const PixelRect whole{0, 0, request.width, request.height};
+  if (stats.render.cancelled || g_interrupted.load()) {
+    if (!request.write_output || !checkpoint.resumable) {
+      std::fputs(checkpoint.resumable ? "vermeer: interrupted; no image written\n"
+                                      : "vermeer: interrupted; progressive rendering cannot be continued, no image written\n",
+                 stderr);
+      return kExitInterrupted;
+    }
+    // Keep what is finished: the image with the rest chequered, and the
+    // state to continue from (the state first: an image without its state
+    // would look finished to a resumed animation).
+    try {
+      write_checkpoint(checkpoint, fingerprint, state);
+    } catch (const KernelError& e) {
+      std::fprintf(stderr, "vermeer: error: %s\n", e.what());
+      return kExitInterrupted;
+    }
+    write_or_report(partial_image(checkpoint, session.region.value_or(whole)), image, output);
+    std::fprintf(stderr,
+                 "vermeer: interrupted after %d of %d tiles; the partial image is %s (missing tiles chequered), the "
+                 "render state %s; the same command with +C (or vermeer render --resume) finishes it\n",
+                 checkpoint.finished_count(), checkpoint.unit_count(), image.string().c_str(), state.string().c_str());
+    return kExitInterrupted;
+  }
+
+  if (request.write_output) {
+    stats.output = image;
+    const auto write_start = Clock::now();
+    if (!write_or_report(film, image, output)) return kExitSceneError;
+    stats.write_seconds = seconds_since(write_start);
+    std::error_code ignored;
+    std::filesystem::remove(state, ignored);  // finished: nothing to continue
+  }
+  if (request.variance_image) {
+    // Each pixel's variance of the mean per channel, written as it is.
+    Film variance(film.width(), film.height());
+    for (int y = 0; y < film.height(); ++y)
+      for (int x = 0; x < film.width(); ++x) variance.add_sample(x, y, film.variance_of_mean(x, y));
+    OutputOptions linear;
+    linear.gamma_correction = false;
+    const std::filesystem::path path =
+        animation.on ? frame_path(*request.variance_image, frame.number, animation.digits) : *request.variance_image;
+    if (!write_or_report(variance, path, linear)) return kExitSceneError;
+  }
+
+  if (!request.quiet) std::fputs(to_text(stats).c_str(), stderr);
+  if (request.stats_json) {
+    const std::filesystem::path path =
+        animation.on ? frame_path(*request.stats_json, frame.number, animation.digits) : *request.stats_json;
+    if (!write_stats_json(path, stats)) {
+      std::fprintf(stderr, "vermeer: error: cannot write statistics to '%s'\n", path.string().c_str());
+      return kExitSceneError;
+    }
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
 int run_pipeline(const RenderRequest& request, PipelineMode mode, const PipelineContext& context) {
   if (request.input.empty()) {
     std::fputs("vermeer: error: no scene file given\n", stderr);
@@ -106,13 +320,23 @@ int run_pipeline(const RenderRequest& request, PipelineMode mode, const Pipeline
                  request.width, request.height, static_cast<unsigned long long>(request.max_image_pixels));
     return kExitUsage;
   }
+  std::optional<PixelRect> region;
+  try {
+    region = render_region(request);
+  } catch (const OptionError& e) {
+    std::fprintf(stderr, "vermeer: error: %s\n", e.what());
+    return kExitUsage;
+  }
+  if (request.resume && !request.write_output) {
+    std::fputs("vermeer: error: +C (--resume) continues an image file; it cannot be used with -F\n", stderr);
+    return kExitUsage;
+  }
+  if (request.resume && request.target_error > 0) {
+    std::fputs("vermeer: error: progressive rendering (--target-error) cannot be continued with +C (--resume)\n",
+               stderr);
+    return kExitUsage;
+  }
   for (const auto& warning : request.warnings) print_warning(warning);
-
-  RunStatistics stats;
-  stats.scene = request.input;
-  stats.width = request.width;
-  stats.height = request.height;
-  stats.threads = request.threads > 0 ? request.threads : static_cast<int>(std::thread::hardware_concurrency());
 
   PluginRegistry registry;
   try {
@@ -127,111 +351,18 @@ int run_pipeline(const RenderRequest& request, PipelineMode mode, const Pipeline
   // (after the plugins are loaded: both need the dynamic loader's lock).
   if (mode == PipelineMode::Render && request.write_output) preload_image_io();
 
-  const auto parse_start = Clock::now();
-  const KernelGeometryQueries geometry(registry);
-  lang::LoadOptions load = load_options(request, registry.catalog());
-  load.geometry = &geometry;
-  lang::LoadResult loaded = lang::load_scene(request.input, load);
-  stats.parse_seconds = seconds_since(parse_start);
-  print_diagnostics(loaded);
-  if (!loaded.ok()) return kExitSceneError;
-
-  RenderOptions options;
-  options.width = request.width;
-  options.height = request.height;
-  options.threads = request.threads;
-  options.antialias = request.antialias;
-  options.antialias_threshold = request.antialias_threshold;
-  options.antialias_depth = request.antialias_depth;
-  options.antialias_jitter = request.antialias_jitter;
-  options.antialias_method = request.antialias_method;
-  options.samples_per_pixel = request.samples_per_pixel;
-  options.target_error = request.target_error;
-  options.time_budget = request.time_budget;
-  options.max_samples_per_pixel = request.max_samples_per_pixel;
-
-  std::unique_ptr<KernelScene> scene;
-  const auto build_start = Clock::now();
-  try {
-    scene = build_scene(*loaded.scene, registry, options);
-  } catch (const KernelError& e) {
-    std::fputs(format_error(e.what(), e.where()).c_str(), stderr);
-    return kExitSceneError;
+  const Animation animation = animation_of(request);
+  if (animation.frames.empty()) {
+    std::fputs("vermeer: error: the subset of frames given (+SF/+EF) holds no frame\n", stderr);
+    return kExitUsage;
   }
-  stats.build_seconds = seconds_since(build_start);
-  stats.build = scene->build_statistics();
-  // The plugins' warnings (degenerate input they accept), already formatted.
-  for (const std::string& warning : stats.build.warnings) std::fprintf(stderr, "%s\n", warning.c_str());
-  stats.plan = scene->plan();
-
-  if (mode == PipelineMode::Plan) {
-    std::fputs(to_text(stats.plan).c_str(), stdout);
-    return kExitOk;
-  }
-  if (mode == PipelineMode::Check) {
-    std::fprintf(stdout, "%s: valid (%zu objects, %zu lights)\n", request.input.string().c_str(),
-                 stats.build.objects, stats.build.lights);
-    return kExitOk;
-  }
-
-  ProgressReporter progress(ProgressReporter::style_for_stderr(request.quiet));
-  options.progress = [&progress](double fraction) { progress.update(fraction); };
-  InterruptGuard interrupt_guard;
-  options.cancel = &g_interrupted;
-
-  Film film;
-  const auto render_start = Clock::now();
-  try {
-    film = scene->render(options, stats.render);
-  } catch (const KernelError& e) {
-    progress.finish();
-    std::fputs(format_error(e.what(), e.where()).c_str(), stderr);
-    return kExitSceneError;
-  }
-  stats.render_seconds = seconds_since(render_start);
-  stats.error = estimate_error(film);
-  progress.finish();
-  if (stats.render.cancelled || g_interrupted.load()) {
-    std::fputs("vermeer: interrupted; no image written\n", stderr);
-    return kExitInterrupted;
-  }
-
-  if (request.write_output) {
-    stats.output = output_path(request);
-    OutputOptions output;
-    output.assumed_gamma = loaded.scene->globals.assumed_gamma;
-    output.gamma_correction = loaded.scene->globals.gamma_correction;
-    output.file_gamma = request.file_gamma;
-    output.alpha = request.alpha;
-    output.bits_per_channel = request.bits_per_channel;
-    const auto write_start = Clock::now();
-    try {
-      write_image(film, stats.output, output);
-    } catch (const KernelError& e) {
-      std::fputs(format_error(e.what(), e.where()).c_str(), stderr);
-      return kExitSceneError;
-    }
-    stats.write_seconds = seconds_since(write_start);
-  }
-  if (request.variance_image) {
-    // Each pixel's variance of the mean per channel, written as it is.
-    Film variance(film.width(), film.height());
-    for (int y = 0; y < film.height(); ++y)
-      for (int x = 0; x < film.width(); ++x) variance.add_sample(x, y, film.variance_of_mean(x, y));
-    OutputOptions linear;
-    linear.gamma_correction = false;
-    try {
-      write_image(variance, *request.variance_image, linear);
-    } catch (const KernelError& e) {
-      std::fputs(format_error(e.what(), e.where()).c_str(), stderr);
-      return kExitSceneError;
-    }
-  }
-
-  if (!request.quiet) std::fputs(to_text(stats).c_str(), stderr);
-  if (request.stats_json && !write_stats_json(*request.stats_json, stats)) {
-    std::fprintf(stderr, "vermeer: error: cannot write statistics to '%s'\n", request.stats_json->string().c_str());
-    return kExitSceneError;
+  const Session session{request, mode, registry, animation, region};
+  if (mode != PipelineMode::Render) return render_frame(session, animation.frames.front());
+  for (const AnimationFrame& frame : animation.frames) {
+    if (animation.on && !request.quiet)
+      std::fprintf(stderr, "vermeer: frame %d (clock %g)\n", frame.number, frame.clock);
+    const int code = render_frame(session, frame);
+    if (code != kExitOk) return code;
   }
   return kExitOk;
 }

@@ -40,6 +40,14 @@ int parse_positive_int(const std::string& text, const std::string& what) {
   return static_cast<int>(v);
 }
 
+/// A whole number, zero and negatives allowed (frame numbers).
+int parse_whole(const std::string& text, const std::string& what) {
+  const double v = parse_number(text, what);
+  if (v != static_cast<double>(static_cast<long long>(v)) || v < -(1 << 30) || v > (1 << 30))
+    throw OptionError("invalid value '" + text + "' for " + what + ": expected a whole number");
+  return static_cast<int>(v);
+}
+
 bool parse_bool(const std::string& text, const std::string& what) {
   const std::string v = lower(trim(text));
   if (v == "on" || v == "true" || v == "yes" || v == "1") return true;
@@ -121,16 +129,24 @@ void apply_switch(const std::string& argument, RenderRequest& request) {
   if (starts_with(key, "AG")) { unsupported(request, "antialias gamma (+AG)"); return; }
   if (starts_with(key, "UA")) { request.alpha = on; return; }
   if (starts_with(key, "MV")) { unsupported(request, "+MV (language version)"); return; }
-  if (starts_with(key, "KF") || starts_with(key, "KI") || starts_with(key, "KC") || key == "K" ||
-      (starts_with(key, "K") && key.size() > 1 && (std::isdigit(static_cast<unsigned char>(key[1])) || key[1] == '.'))) {
-    unsupported(request, "animation switch " + argument);
+  // Animation ("Animation Options"): the longest names first.
+  if (starts_with(key, "KFI")) { request.initial_frame = parse_whole(body.substr(3), "+KFI"); return; }
+  if (starts_with(key, "KFF")) { request.final_frame = parse_whole(body.substr(3), "+KFF"); return; }
+  if (starts_with(key, "KI")) { request.initial_clock = parse_number(body.substr(2), "+KI"); return; }
+  if (starts_with(key, "KF")) { request.final_clock = parse_number(body.substr(2), "+KF"); return; }
+  if (starts_with(key, "KC")) { request.cyclic_animation = on; return; }
+  if (key == "K" || (starts_with(key, "K") && (std::isdigit(static_cast<unsigned char>(key[1])) || key[1] == '.' ||
+                                               key[1] == '-'))) {
+    request.clock = key == "K" ? 0.0 : parse_number(body.substr(1), "+K");
     return;
   }
-  if (starts_with(key, "SF") || starts_with(key, "EF")) { unsupported(request, "frame range " + argument); return; }
-  if (starts_with(key, "SR") || starts_with(key, "ER") || starts_with(key, "SC") || starts_with(key, "EC")) {
-    unsupported(request, "partial render " + argument);
-    return;
-  }
+  if (starts_with(key, "SF")) { request.subset_start_frame = parse_number(body.substr(2), "+SF"); return; }
+  if (starts_with(key, "EF")) { request.subset_end_frame = parse_number(body.substr(2), "+EF"); return; }
+  // Partial output ("Partial Output Options"): rows and columns.
+  if (starts_with(key, "SR")) { request.start_row = parse_number(body.substr(2), "+SR"); return; }
+  if (starts_with(key, "ER")) { request.end_row = parse_number(body.substr(2), "+ER"); return; }
+  if (starts_with(key, "SC")) { request.start_column = parse_number(body.substr(2), "+SC"); return; }
+  if (starts_with(key, "EC")) { request.end_column = parse_number(body.substr(2), "+EC"); return; }
   if (starts_with(key, "HI") || starts_with(key, "HT") || starts_with(key, "HN")) {
     unsupported(request, "histogram/header switch " + argument);
     return;
@@ -191,7 +207,8 @@ void apply_switch(const std::string& argument, RenderRequest& request) {
       unsupported(request, "render quality (" + argument + ")");
       return;
     case 'C':
-      unsupported(request, "continue trace (+C)");
+      // Continue_Trace: resume from the state an interrupted render left.
+      request.resume = on;
       return;
     case 'B':
       return;  // output buffer size: irrelevant to us
@@ -226,6 +243,20 @@ void apply_ini_setting(const std::string& raw_name, const std::string& raw_value
     request.bits_per_channel = bits > 8 ? 16 : 8;
     if (bits != 8 && bits != 16) request.warnings.push_back("Bits_Per_Color=" + value + " is not supported; writing " + std::to_string(request.bits_per_channel) + " bits");
   }
+  else if (name == "start_row") request.start_row = parse_number(value, "Start_Row");
+  else if (name == "end_row") request.end_row = parse_number(value, "End_Row");
+  else if (name == "start_column") request.start_column = parse_number(value, "Start_Column");
+  else if (name == "end_column") request.end_column = parse_number(value, "End_Column");
+  else if (name == "continue_trace") request.resume = parse_bool(value, "Continue_Trace");
+  else if (name == "initial_frame") request.initial_frame = parse_whole(value, "Initial_Frame");
+  else if (name == "final_frame") request.final_frame = parse_whole(value, "Final_Frame");
+  else if (name == "initial_clock") request.initial_clock = parse_number(value, "Initial_Clock");
+  else if (name == "final_clock") request.final_clock = parse_number(value, "Final_Clock");
+  else if (name == "subset_start_frame") request.subset_start_frame = parse_number(value, "Subset_Start_Frame");
+  else if (name == "subset_end_frame") request.subset_end_frame = parse_number(value, "Subset_End_Frame");
+  else if (name == "cyclic_animation") request.cyclic_animation = parse_bool(value, "Cyclic_Animation");
+  else if (name == "frame_step") request.frame_step = parse_positive_int(value, "Frame_Step");
+  else if (name == "clock") request.clock = parse_number(value, "Clock");
   else if (name == "work_threads") request.threads = parse_positive_int(value, "Work_Threads");
   else if (name == "file_gamma") {
     if (lower(value) == "srgb") request.file_gamma = 0.0;

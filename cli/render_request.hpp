@@ -45,6 +45,24 @@ struct RenderRequest {
   /// --max-image-pixels: a larger +W x +H is refused before anything is
   /// allocated (the film keeps about 100 bytes a pixel).
   std::uint64_t max_image_pixels = std::uint64_t{1} << 26;
+  /// POV-Ray's +SR/+ER/+SC/+EC (Start_Row, End_Row, Start_Column,
+  /// End_Column) as given; see render_region().
+  std::optional<double> start_row, end_row, start_column, end_column;
+  /// +C / Continue_Trace / --resume: go on from the render state a stopped
+  /// render left beside its image.
+  bool resume = false;
+  /// Animation ("Animation Options"): +KFI/+KFF (Initial_Frame,
+  /// Final_Frame), +KI/+KF (Initial_Clock, Final_Clock), +SF/+EF
+  /// (Subset_Start_Frame, Subset_End_Frame: a frame, or a fraction of the
+  /// frames below 1), +KC (Cyclic_Animation), Frame_Step; +K (Clock) for
+  /// one frame. A Final_Frame above 0 makes an animation, as in POV-Ray.
+  int initial_frame = 1;
+  std::optional<int> final_frame;
+  double initial_clock = 0.0, final_clock = 1.0;
+  std::optional<double> subset_start_frame, subset_end_frame;
+  bool cyclic_animation = false;
+  int frame_step = 1;
+  double clock = 0.0;
   /// Switches and ini settings that were understood but are not supported
   /// yet; each becomes a warning, never a silent no-op.
   std::vector<std::string> warnings;

@@ -14,7 +14,7 @@ Film::Film(int width, int height) : width_(width), height_(height) {
 }
 
 void Film::add_sample(int x, int y, const Rgb& color, double alpha) {
-  Pixel& p = pixels_[static_cast<size_t>(y) * static_cast<size_t>(width_) + static_cast<size_t>(x)];
+  Accumulator& p = pixels_[index(x, y)];
   p.sum += color;
   p.sum_squares += color * color;
   p.alpha_sum += alpha;
@@ -22,21 +22,21 @@ void Film::add_sample(int x, int y, const Rgb& color, double alpha) {
 }
 
 Rgb Film::mean(int x, int y) const {
-  const Pixel& p = pixels_[static_cast<size_t>(y) * static_cast<size_t>(width_) + static_cast<size_t>(x)];
+  const Accumulator& p = pixels_[index(x, y)];
   return p.count ? p.sum / static_cast<double>(p.count) : Rgb{0};
 }
 
 double Film::alpha(int x, int y) const {
-  const Pixel& p = pixels_[static_cast<size_t>(y) * static_cast<size_t>(width_) + static_cast<size_t>(x)];
+  const Accumulator& p = pixels_[index(x, y)];
   return p.count ? p.alpha_sum / static_cast<double>(p.count) : 0.0;
 }
 
 uint32_t Film::sample_count(int x, int y) const {
-  return pixels_[static_cast<size_t>(y) * static_cast<size_t>(width_) + static_cast<size_t>(x)].count;
+  return pixels_[index(x, y)].count;
 }
 
 Rgb Film::variance_of_mean(int x, int y) const {
-  const Pixel& p = pixels_[static_cast<size_t>(y) * static_cast<size_t>(width_) + static_cast<size_t>(x)];
+  const Accumulator& p = pixels_[index(x, y)];
   if (p.count < 2) return Rgb{0};
   const double n = static_cast<double>(p.count);
   const Rgb mean = p.sum / n;

@@ -75,7 +75,8 @@ class RenderedScene final : public KernelScene {
 
   const EffectPlan& plan() const override { return plan_; }
   const BuildStatistics& build_statistics() const override { return stats_; }
-  Film render(const RenderOptions& options, RenderStatistics& stats) const override;
+  using KernelScene::render;
+  void render(const RenderOptions& options, RenderStatistics& stats, RenderCheckpoint& checkpoint) const override;
 
  private:
   /// One camera sample of pixel (x, y), the `index`th the sampler draws
@@ -161,38 +162,71 @@ class RenderedScene final : public KernelScene {
   BuildStatistics stats_;
 };
 
-Film RenderedScene::render(const RenderOptions& options, RenderStatistics& stats) const {
+void RenderedScene::render(const RenderOptions& options, RenderStatistics& stats, RenderCheckpoint& checkpoint) const {
   const auto start = std::chrono::steady_clock::now();
   const int width = options.width, height = options.height;
-  Film film(width, height);
-  const int tile = std::max(options.tile_size, 1);
-  const int tiles_x = (width + tile - 1) / tile, tiles_y = (height + tile - 1) / tile;
-  const int tile_count = tiles_x * tiles_y;
   // POV-Ray's antialiasing, unless --spp or --target-error replaces it.
   const bool antialias =
       plan_.enabled(Effect::Antialiasing) && options.samples_per_pixel == 0 && options.target_error <= 0;
   if (options.samples_per_pixel > 0) stratified_grid_side(options.samples_per_pixel);  // refuses a non-square count
+  const bool method1 = antialias && options.antialias_method != 2;
   const int passes = antialias && options.antialias_method == 2 ? 2 : 1;  // tile passes, for progress
   const Sampler sampler(options.seed);
+  const PixelRect image{0, 0, width, height};
+  const PixelRect region = options.region ? options.region->intersect(image) : image;
+  if (region.empty()) throw KernelError("the region to render holds no pixel of the image");
+
+  // The units of work: tiles, or method 1's blocks of 32 x 32 pixels
+  // (POV-Ray's default Render_Block_Size), each rendered whole.
+  const int unit = method1 ? std::min(32, std::max(width, height)) : std::max(options.tile_size, 1);
+  if (checkpoint.film.width() == 0) {
+    checkpoint.film = Film(width, height);
+    checkpoint.unit_size = unit;
+    checkpoint.units_x = (width + unit - 1) / unit;
+    checkpoint.units_y = (height + unit - 1) / unit;
+    checkpoint.finished.assign(static_cast<size_t>(checkpoint.unit_count()), 0);
+  } else if (checkpoint.film.width() != width || checkpoint.film.height() != height || checkpoint.unit_size != unit) {
+    throw KernelError("the render state was made for another image size or sampling method");
+  }
+  // Progressive rounds refine the whole image at once: not continued.
+  checkpoint.resumable = options.target_error <= 0;
+  Film& film = checkpoint.film;
+  const int unit_count = checkpoint.unit_count();
+  auto unit_pixels = [&](int u) { return checkpoint.unit_rect(u).intersect(region); };
+  int units_to_do = 0;
+  for (int u = 0; u < unit_count; ++u) units_to_do += !unit_pixels(u).empty() && !checkpoint.finished[static_cast<size_t>(u)];
 
   tbb::enumerable_thread_specific<RayCounters> counters;
   std::atomic<int> tiles_done{0};
   std::atomic<bool> cancelled{false};
-  auto for_each_tile = [&](auto&& body) {
-    tbb::parallel_for(tbb::blocked_range<int>(0, tile_count), [&](const tbb::blocked_range<int>& range) {
+  auto report_unit_done = [&](int passes_in_all) {
+    const int done = ++tiles_done;
+    if (options.progress) options.progress(static_cast<double>(done) / std::max(units_to_do * passes_in_all, 1));
+  };
+  // Calls body(u) for each unit with pixels in the region; with `record`,
+  // only for units not finished yet, marking each when it is.
+  auto for_each_unit = [&](bool record, auto&& body) {
+    tbb::parallel_for(tbb::blocked_range<int>(0, unit_count), [&](const tbb::blocked_range<int>& range) {
       RayCounters& local = counters.local();
-      for (int t = range.begin(); t != range.end(); ++t) {
+      for (int u = range.begin(); u != range.end(); ++u) {
+        if (unit_pixels(u).empty() || (record && checkpoint.finished[static_cast<size_t>(u)])) continue;
         if (options.cancel && options.cancel->load(std::memory_order_relaxed)) {
           cancelled.store(true, std::memory_order_relaxed);
           return;
         }
-        const int x0 = (t % tiles_x) * tile, y0 = (t / tiles_x) * tile;
-        const int x1 = std::min(x0 + tile, width), y1 = std::min(y0 + tile, height);
-        for (int y = y0; y < y1; ++y)
-          for (int x = x0; x < x1; ++x) body(x, y, local);
-        const int done = ++tiles_done;
-        if (options.progress) options.progress(static_cast<double>(done) / (tile_count * passes));
+        body(u, local);
+        if (record) checkpoint.finished[static_cast<size_t>(u)] = 1;
       }
+    });
+  };
+  // body(x, y, counters) for each region pixel of each unit, in scan order.
+  // Progressive rounds neither record units nor report per unit.
+  auto for_each_tile = [&](auto&& body, bool record = true, bool report = true) {
+    for_each_unit(record, [&](int u, RayCounters& local) {
+      const PixelRect r = unit_pixels(u);
+      for (int y = r.y0; y < r.y1; ++y)
+        for (int x = r.x0; x < r.x1; ++x) body(x, y, local);
+      if (report) report_unit_done(passes);
     });
   };
 
@@ -220,18 +254,20 @@ Film RenderedScene::render(const RenderOptions& options, RenderStatistics& stats
     auto corner = [&](int cx, int cy) -> SubdivisionSample& {
       return corners[static_cast<size_t>(cy) * corners_x + static_cast<size_t>(cx)];
     };
-    // Pixel (x, y) traces its upper-left corner, the last column and row
-    // the corners beyond them too. Corners are not jittered (POV-Ray's
-    // AdaptiveSupersamplingM2); they are counted once each as samples.
+    // Pixel (x, y) traces its upper-left corner, the region's last column
+    // and row the corners beyond them too. Corners are not jittered
+    // (POV-Ray's AdaptiveSupersamplingM2); they are counted once each as
+    // samples. They are not film samples, so this pass is not recorded in
+    // the checkpoint: a resumed render traces them again, to the same values.
     for_each_tile([&](int x, int y, RayCounters& local) {
-      for (int dy = 0; dy <= (y + 1 == height ? 1 : 0); ++dy)
-        for (int dx = 0; dx <= (x + 1 == width ? 1 : 0); ++dx) {
+      for (int dy = 0; dy <= (y + 1 == region.y1 ? 1 : 0); ++dy)
+        for (int dx = 0; dx <= (x + 1 == region.x1 ? 1 : 0); ++dx) {
           SubdivisionSample& c = corner(x + dx, y + dy);
           c.value = sample(sampler, x + dx, y + dy, 0, x + dx, y + dy, width, height, local);
           c.encoded = antialias_encode(c.value, gamma);
           ++local.samples;
         }
-    });
+    }, false);
     if (cancelled.load()) return;
     const double jitter_scale = jitter / ((1 << depth) + 1);
     tbb::enumerable_thread_specific<std::vector<std::optional<SubdivisionSample>>> scratch;
@@ -267,19 +303,17 @@ Film RenderedScene::render(const RenderOptions& options, RenderStatistics& stats
   // The row above a block and the column left of it are traced again as
   // centres and never supersampled from this block, so every block is
   // independent of the others and of the order they are rendered in.
+  // With a region, a block is still traced whole (a pixel's supersampling
+  // depends on its neighbours in the block) but only the region's pixels
+  // go to the film.
   auto run_method1 = [&] {
-    const int block = std::min(32, std::max(width, height));
-    const int blocks_x = (width + block - 1) / block, blocks_y = (height + block - 1) / block;
     const double gamma = built_.globals.assumed_gamma;
-    tbb::parallel_for(tbb::blocked_range<int>(0, blocks_x * blocks_y), [&](const tbb::blocked_range<int>& range) {
-      RayCounters& local = counters.local();
-      for (int b = range.begin(); b != range.end(); ++b) {
-        if (options.cancel && options.cancel->load(std::memory_order_relaxed)) {
-          cancelled.store(true, std::memory_order_relaxed);
-          return;
-        }
-        const int x0 = (b % blocks_x) * block, y0 = (b / blocks_x) * block;
-        const int x1 = std::min(x0 + block, width), y1 = std::min(y0 + block, height);
+    for_each_unit(true, [&](int b, RayCounters& local) {
+        const PixelRect block_rect = checkpoint.unit_rect(b);
+        const int x0 = block_rect.x0, y0 = block_rect.y0, x1 = block_rect.x1, y1 = block_rect.y1;
+        auto deposit_in_region = [&](int x, int y, const TraceResult& r) {
+          if (region.contains(x, y)) deposit(film, x, y, r, local);
+        };
         // The block with its border: local (0, 0) is pixel (x0 - 1, y0 - 1).
         const int bw = x1 - x0 + 1;
         std::vector<TraceResult> colour(static_cast<size_t>(bw) * static_cast<size_t>(y1 - y0 + 1));
@@ -294,7 +328,7 @@ Film RenderedScene::render(const RenderOptions& options, RenderStatistics& stats
               const auto index = static_cast<uint32_t>(j * depth + i + 1);
               const Vec2 o = stratified_offset(sampler, x, y, index, i, j, depth, jitter);
               const TraceResult r = sample(sampler, x, y, index, x + o.x, y + o.y, width, height, local);
-              deposit(film, x, y, r, local);
+              deposit_in_region(x, y, r);
               sum.color += r.color;
               sum.transmit += r.transmit;
             }
@@ -313,7 +347,7 @@ Film RenderedScene::render(const RenderOptions& options, RenderStatistics& stats
           border(x0 - 1, y);
           for (int x = x0; x < x1; ++x) {
             const TraceResult r = sample(sampler, x, y, 0, x + 0.5, y + 0.5, width, height, local);
-            deposit(film, x, y, r, local);
+            deposit_in_region(x, y, r);
             colour[at(x, y)] = r;
             const AntialiasColour e = encoded[at(x, y)] = antialias_encode(r, gamma);
             const bool left_differs = antialias_distance(encoded[at(x - 1, y)], e) >= options.antialias_threshold;
@@ -323,9 +357,7 @@ Film RenderedScene::render(const RenderOptions& options, RenderStatistics& stats
             if (left_differs || top_differs) supersample(x, y);
           }
         }
-        const int finished = ++tiles_done;
-        if (options.progress) options.progress(static_cast<double>(finished) / (blocks_x * blocks_y));
-      }
+        report_unit_done(1);
     });
   };
 
@@ -334,6 +366,7 @@ Film RenderedScene::render(const RenderOptions& options, RenderStatistics& stats
     const double target_variance = options.target_error * options.target_error;
     const auto max_samples = static_cast<uint32_t>(std::max(options.max_samples_per_pixel, 4));
     std::vector<uint32_t> wanted(static_cast<size_t>(width) * static_cast<size_t>(height), 4);
+    const double region_pixels = static_cast<double>(region.x1 - region.x0) * (region.y1 - region.y0);
     auto pixel_variance = [&](int x, int y) {
       const Rgb v = film.variance_of_mean(x, y);
       return (v.x + v.y + v.z) / 3.0;
@@ -349,20 +382,20 @@ Film RenderedScene::render(const RenderOptions& options, RenderStatistics& stats
               const Vec2 o = stratified_offset(sampler, x, y, index, i, j, 2, jitter);
               deposit(film, x, y, sample(sampler, x, y, index, x + o.x, y + o.y, width, height, local), local);
             }
-      });
+      }, false, false);
       if (cancelled.load()) return;
       double sum = 0;
-      for (int y = 0; y < height; ++y)
-        for (int x = 0; x < width; ++x) sum += pixel_variance(x, y);
-      const double mean_variance = sum / (static_cast<double>(width) * height);
+      for (int y = region.y0; y < region.y1; ++y)
+        for (int x = region.x0; x < region.x1; ++x) sum += pixel_variance(x, y);
+      const double mean_variance = sum / region_pixels;
       if (options.progress) options.progress(std::min(1.0, target_variance / std::max(mean_variance, 1e-300)));
       if (mean_variance <= target_variance) return;
       if (options.time_budget > 0 && seconds_since(start) >= options.time_budget) return;
       // The variance of a mean falls as 1/n: a pixel above the target
       // wants n v / E^2 samples, at most twice what it has per round.
       bool more = false;
-      for (int y = 0; y < height; ++y)
-        for (int x = 0; x < width; ++x) {
+      for (int y = region.y0; y < region.y1; ++y)
+        for (int x = region.x0; x < region.x1; ++x) {
           const size_t p = static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x);
           const double v = pixel_variance(x, y);
           const uint32_t n = film.sample_count(x, y);
@@ -395,7 +428,6 @@ Film RenderedScene::render(const RenderOptions& options, RenderStatistics& stats
   for (const RayCounters& c : counters) stats.rays += c;
   stats.cancelled = cancelled.load();
   stats.seconds = seconds_since(start);
-  return film;
 }
 
 }  // namespace

@@ -26,8 +26,10 @@ LoadResult load(std::string text, const std::string& name, const std::filesystem
     SceneBuilder builder(reporter, options.plugins);
     Evaluator evaluator(options, files, keywords, reporter, builder);
     evaluator.run_scene(file);
-    description::Scene scene =
-        builder.finish(evaluator.version(), evaluator.version_given(), evaluator.version_where());
+    // Without #version the warning about gamma points at the scene's start.
+    const SourceLocation version_where =
+        evaluator.version_given() ? evaluator.version_where() : SourceLocation{name, 1, 1};
+    description::Scene scene = builder.finish(evaluator.version(), evaluator.version_given(), version_where);
     scene.main_file = name;
     result.scene = std::move(scene);
   } catch (const EvalFailure& failure) {
@@ -39,6 +41,7 @@ LoadResult load(std::string text, const std::string& name, const std::filesystem
     reporter.diagnostics.push_back(d);
   }
   result.diagnostics = std::move(reporter.diagnostics);
+  result.source_digest = files.digest();
   return result;
 }
 

@@ -801,17 +801,20 @@ void SceneBuilder::add(const EItem& item) {
 
 description::Scene SceneBuilder::finish(double version, bool version_given, const SourceLocation& version_where) {
   // POV-Ray 3.7 ("assumed_gamma", 3.4.1.1.3): without assumed_gamma a scene
-  // whose #version is 3.7 or later (or that has none) is linear, 1.0; in an
-  // older scene POV-Ray turns gamma correction off altogether: colours are
-  // written to the file as the scene gives them.
+  // whose #version is 3.7 or later is linear, 1.0; in an older scene - and
+  // in one without #version, which POV-Ray 3.7 takes as 3.62 (its
+  // SceneData::EffectiveLanguageVersion) - gamma correction is off
+  // altogether: colours are written to the file as the scene gives them.
   if (!gamma_given_) {
-    if (version_given && version < 3.7 - 1e-9) {
+    if (!version_given || version < 3.7 - 1e-9) {
       scene_.globals.assumed_gamma = 1.0;
       scene_.globals.gamma_correction = false;
-      reporter_.warn(version_where,
-                     "assumed_gamma not specified in this pre-3.7 scene (#version " + std::to_string(version).substr(0, 4) +
-                         "); gamma correction is off, as in POV-Ray 3.6. Add 'global_settings { assumed_gamma 1.0 }' "
-                         "and '#version 3.7;' for linear colour");
+      const std::string which = version_given
+                                    ? "this pre-3.7 scene (#version " + std::to_string(version).substr(0, 4) + ")"
+                                    : "a scene without #version (taken as 3.62, as POV-Ray 3.7 does)";
+      reporter_.warn(version_where, "assumed_gamma not specified in " + which +
+                                        "; gamma correction is off, as in POV-Ray 3.6. Add 'global_settings { "
+                                        "assumed_gamma 1.0 }' and '#version 3.7;' for linear colour");
     } else {
       scene_.globals.assumed_gamma = 1.0;
     }

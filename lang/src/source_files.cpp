@@ -1,5 +1,8 @@
 #include "source_files.hpp"
 
+#include <functional>
+#include <string_view>
+
 #include <fstream>
 #include <sstream>
 
@@ -8,6 +11,21 @@ namespace vermeer::lang {
 int SourceFiles::add(std::string name, std::filesystem::path path, std::string text) {
   files_.push_back({std::move(name), std::move(path), std::move(text)});
   return static_cast<int>(files_.size()) - 1;
+}
+
+std::uint64_t SourceFiles::digest() const {
+  // The standard library's string hash (fast on a 40 MB mesh include),
+  // combined in order; stable for one build, which is all a render's
+  // state file needs.
+  std::uint64_t d = 0xcbf29ce484222325ull;
+  auto mix = [&d](std::string_view bytes) {
+    d ^= std::hash<std::string_view>{}(bytes) + 0x9e3779b97f4a7c15ull + (d << 6) + (d >> 2);
+  };
+  for (const SourceFile& f : files_) {
+    mix(f.name);
+    mix(f.text);
+  }
+  return d;
 }
 
 int SourceFiles::find(const std::string& name) const {

@@ -4,6 +4,7 @@
 // "The #include Directive" and "Library_Path"): the including file's
 // folder, the scene's folder, then the library paths.
 
+#include <cstdint>
 #include <deque>
 #include <filesystem>
 #include <optional>
@@ -27,6 +28,9 @@ class SourceFiles {
   int find(const std::string& name) const;
   /// The text of a 1-based line of a file (without its end of line).
   std::string line_text(const std::string& name, int line) const;
+
+  /// A digest of every file added so far (names and texts, in order).
+  std::uint64_t digest() const;
 
   /// Reads a file; nullopt when it cannot be opened.
   static std::optional<std::string> read(const std::filesystem::path& path);

@@ -10,3 +10,6 @@ vermeer_add_test(report_in_browser_test SOURCES test_report_in_browser.cpp LIBS 
 target_compile_definitions(report_in_browser_test PRIVATE VERMEER_EXECUTABLE="$<TARGET_FILE:vermeer>"
   VERMEER_ARTIFACT_DIR="${CMAKE_BINARY_DIR}/test-artifacts")
 add_dependencies(report_in_browser_test vermeer)
+vermeer_add_test(long_renders_test SOURCES test_long_renders.cpp LIBS vermeer_cli_lib)
+target_compile_definitions(long_renders_test PRIVATE VERMEER_EXECUTABLE="$<TARGET_FILE:vermeer>")
+add_dependencies(long_renders_test vermeer)

@@ -178,9 +178,9 @@ TEST_F(CommandLine, UnwritableOutputFailsCleanly) {
 
 TEST_F(CommandLine, UnsupportedSwitchIsWarnedAbout) {
   write("s.pov", kValidScene);
-  const auto r = vermeer({"+Is.pov", "+W8", "+H8", "+KFI1"});
+  const auto r = vermeer({"+Is.pov", "+W8", "+H8", "+Q9"});
   EXPECT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.err.find("warning: animation switch +KFI1 is not supported yet"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("warning: render quality (+Q9) is not supported yet"), std::string::npos) << r.err;
 }
 
 TEST_F(CommandLine, DeclareReachesTheScene) {

@@ -1,6 +1,7 @@
 // POV-Ray's switches and INI settings mean what they mean to POV-Ray
 // ("Command-line and INI-File Options", POV-Ray 3.7 documentation).
 
+#include "animation.hpp"
 #include "povray_options.hpp"
 
 #include <gtest/gtest.h>
@@ -105,11 +106,65 @@ TEST(PovrayOptions, DisplaySwitchesAreAcceptedSilently) {
 }
 
 TEST(PovrayOptions, UnsupportedSwitchIsAWarningNotSilence) {
-  const auto r = parse({"+KFI1", "+SR0.5", "+Q9", "s.pov"});
+  const auto r = parse({"+HTx", "+SP8", "+Q9", "s.pov"});
   ASSERT_EQ(r.warnings.size(), 3u);
-  EXPECT_NE(r.warnings[0].find("+KFI1"), std::string::npos);
-  EXPECT_NE(r.warnings[1].find("+SR0.5"), std::string::npos);
+  EXPECT_NE(r.warnings[0].find("+HTx"), std::string::npos);
+  EXPECT_NE(r.warnings[1].find("+SP8"), std::string::npos);
   EXPECT_NE(r.warnings[2].find("+Q9"), std::string::npos);
+}
+
+TEST(PovrayOptions, PartialRenderRowsAndColumns) {
+  // "Partial Output Options": below 1 a fraction, else a 1-based number;
+  // the end row and column are included.
+  auto r = parse({"+W160", "+H120", "+SR0.25", "+ER90", "+SC20", "+EC0.5", "s.pov"});
+  EXPECT_TRUE(r.warnings.empty());
+  EXPECT_EQ(render_region(r), (vermeer::PixelRect{19, 30, 80, 90}));
+  r = parse({"+W160", "+H120", "Start_Row=1", "End_Row=1.0", "s.pov"});  // End_Row 1.0 is the whole height
+  EXPECT_EQ(render_region(r), (vermeer::PixelRect{0, 0, 160, 120}));
+  r = parse({"+W160", "+H120", "+EC400", "s.pov"});  // clipped to the image
+  EXPECT_EQ(render_region(r), (vermeer::PixelRect{0, 0, 160, 120}));
+  EXPECT_FALSE(render_region(parse({"+W16", "s.pov"})).has_value());
+  EXPECT_THROW(render_region(parse({"+W160", "+H120", "+SC100", "+EC50", "s.pov"})), OptionError);
+}
+
+TEST(PovrayOptions, AnimationFramesAndClock) {
+  // "Animation Options": clock = initial + (frame - initial frame) * delta.
+  auto a = animation_of(parse({"+KFI1", "+KFF5", "+KI2", "+KF4", "s.pov"}));
+  ASSERT_TRUE(a.on);
+  ASSERT_EQ(a.frames.size(), 5u);
+  EXPECT_EQ(a.frames[0].number, 1);
+  EXPECT_DOUBLE_EQ(a.frames[0].clock, 2.0);
+  EXPECT_DOUBLE_EQ(a.frames[2].clock, 3.0);
+  EXPECT_DOUBLE_EQ(a.frames[4].clock, 4.0);
+  EXPECT_EQ(a.digits, 1);
+  // Cyclic: one frame more in the count, so the last frame stops short.
+  a = animation_of(parse({"Initial_Frame=1", "Final_Frame=4", "Cyclic_Animation=on", "s.pov"}));
+  ASSERT_EQ(a.frames.size(), 4u);
+  EXPECT_DOUBLE_EQ(a.frames[3].clock, 0.75);
+  EXPECT_EQ(a.final_frame, 5);
+  // Subsets: frame numbers, or fractions of the frames below 1.
+  a = animation_of(parse({"+KFF100", "+SF0.5", "+EF60", "s.pov"}));
+  ASSERT_EQ(a.frames.size(), 11u);
+  EXPECT_EQ(a.frames.front().number, 50);
+  EXPECT_EQ(a.frames.back().number, 60);
+  EXPECT_EQ(a.digits, 3);
+  a = animation_of(parse({"+KFF10", "Frame_Step=3", "s.pov"}));
+  ASSERT_EQ(a.frames.size(), 4u);
+  EXPECT_EQ(a.frames[3].number, 10);
+  // No Final_Frame: one image at +K's clock, not numbered.
+  a = animation_of(parse({"+K0.4", "s.pov"}));
+  EXPECT_FALSE(a.on);
+  ASSERT_EQ(a.frames.size(), 1u);
+  EXPECT_DOUBLE_EQ(a.frames[0].clock, 0.4);
+  EXPECT_EQ(frame_path("out/scene.png", 7, 3), std::filesystem::path("out/scene007.png"));
+  EXPECT_EQ(frame_path("scene.png", 1234, 3), std::filesystem::path("scene1234.png"));
+}
+
+TEST(PovrayOptions, ContinueTrace) {
+  EXPECT_TRUE(parse({"+C", "s.pov"}).resume);
+  EXPECT_FALSE(parse({"+C", "-C", "s.pov"}).resume);
+  EXPECT_TRUE(parse({"Continue_Trace=on", "s.pov"}).resume);
+  EXPECT_TRUE(parse({"+C", "s.pov"}).warnings.empty());
 }
 
 TEST(PovrayOptions, DeclareSettings) {

@@ -63,7 +63,7 @@ TEST(Errors, UnknownKeywordInPluginBlock) {
   EXPECT_EQ(d.where.column, 15);
   // A POV-Ray light keyword the point light plugin does not take is
   // reported as not rendered yet (spotlight's radius).
-  r = load("light_source { 0, 1 radius 3 }");
+  r = load("#version 3.7; light_source { 0, 1 radius 3 }");
   ASSERT_TRUE(r.ok());
   ASSERT_EQ(r.diagnostics.size(), 1u);
   EXPECT_EQ(r.diagnostics[0].message, "light 'radius' is not rendered yet; ignored (1 use)");

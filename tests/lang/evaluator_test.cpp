@@ -76,13 +76,13 @@ TEST(Evaluator, MacroBodySkipsNestedDirectivesAndStrings) {
 
 TEST(Evaluator, DebugAndWarningGoToConsole) {
   Console c;
-  LoadResult r = load("#debug \"hello\\n\" #warning \"careful\"", options(&c));
+  LoadResult r = load("#version 3.7;\n#debug \"hello\\n\" #warning \"careful\"", options(&c));
   ASSERT_TRUE(r.ok());
   EXPECT_EQ(c.text, "hello\ncareful");
   ASSERT_EQ(r.diagnostics.size(), 1u);
   EXPECT_EQ(r.diagnostics[0].severity, Severity::Warning);
   EXPECT_EQ(r.diagnostics[0].message, "careful");
-  EXPECT_EQ(r.diagnostics[0].where.line, 1);
+  EXPECT_EQ(r.diagnostics[0].where.line, 2);
   EXPECT_EQ(r.diagnostics[0].where.column, 18);
 }
 
@@ -172,8 +172,11 @@ TEST(Evaluator, IncludeColorsInc) {
 }
 
 TEST(Evaluator, VersionAndAssumedGamma) {
+  // Without #version POV-Ray 3.7 takes a scene as 3.62: no gamma correction.
   EXPECT_DOUBLE_EQ(scene("").globals.assumed_gamma, 1.0);
-  EXPECT_TRUE(scene("").globals.gamma_correction);
+  EXPECT_FALSE(scene("").globals.gamma_correction);
+  EXPECT_TRUE(scene("#version 3.7;").globals.gamma_correction);
+  EXPECT_TRUE(scene("global_settings { assumed_gamma 1 }").globals.gamma_correction);
   EXPECT_DOUBLE_EQ(scene("#version 3.7;").globals.assumed_gamma, 1.0);
   EXPECT_DOUBLE_EQ(scene("#version 3.5; global_settings { assumed_gamma 1.8 }").globals.assumed_gamma, 1.8);
   EXPECT_TRUE(scene("#version 3.5; global_settings { assumed_gamma 1.8 }").globals.gamma_correction);

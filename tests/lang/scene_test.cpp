@@ -215,7 +215,7 @@ TEST(Transforms, HandComputedMatrices) {
 }
 
 TEST(Transforms, ZeroScaleWarnsAndBecomesOne) {
-  LoadResult r = load("sphere { 0, 1 scale <2, 0, 1> }");
+  LoadResult r = load("#version 3.7; sphere { 0, 1 scale <2, 0, 1> }");
   ASSERT_TRUE(r.ok());
   ASSERT_EQ(r.diagnostics.size(), 1u);
   EXPECT_EQ(r.diagnostics[0].severity, Severity::Warning);
@@ -224,7 +224,7 @@ TEST(Transforms, ZeroScaleWarnsAndBecomesOne) {
 }
 
 TEST(Scene, UnsupportedStatementsWarnOncePerKind) {
-  LoadResult r = load("rainbow { angle 42 width 5 distance 100 direction -z color_map { [0 rgb 1] [1 rgb 0] } }\n"
+  LoadResult r = load("#version 3.7; rainbow { angle 42 width 5 distance 100 direction -z color_map { [0 rgb 1] [1 rgb 0] } }\n"
                       "sphere { 0, 1 }\nrainbow { angle 40 }\n"
                       "fog { distance 10 color rgb 1 }\n"
                       "sky_sphere { pigment { gradient y color_map { [0 rgb 1] [1 rgb 0] } } }");
@@ -245,7 +245,7 @@ TEST(Scene, ObjectsNoPluginRendersAreEvaluatedAndReportedOnce) {
   // position; the scene goes on.
   LoadOptions o = options();
   o.plugins = nullptr;
-  LoadResult r = load("cylinder { 0, y, 1 }\n#declare C = cone { 0, 1, y, 0 }\nobject { C }\ncylinder { 0, x, 2 }", o);
+  LoadResult r = load("#version 3.7; cylinder { 0, y, 1 }\n#declare C = cone { 0, 1, y, 0 }\nobject { C }\ncylinder { 0, x, 2 }", o);
   ASSERT_TRUE(r.ok());
   ASSERT_EQ(r.diagnostics.size(), 2u);
   EXPECT_EQ(r.diagnostics[0].message, "'cylinder' is not rendered yet; ignored (2 uses)");

@@ -27,15 +27,23 @@ class Film {
   /// Sample variance of the pixel's mean per channel (0 with < 2 samples).
   Rgb variance_of_mean(int x, int y) const;
 
- private:
-  struct Pixel {
+  /// One pixel's sums as they are kept, so a checkpoint can save and
+  /// restore them exactly (a resumed render then ends bit-identical).
+  struct Accumulator {
     Rgb sum{0};
     Rgb sum_squares{0};
     double alpha_sum = 0;
     uint32_t count = 0;
   };
+  const Accumulator& accumulator(int x, int y) const { return pixels_[index(x, y)]; }
+  Accumulator& accumulator(int x, int y) { return pixels_[index(x, y)]; }
+
+ private:
+  size_t index(int x, int y) const {
+    return static_cast<size_t>(y) * static_cast<size_t>(width_) + static_cast<size_t>(x);
+  }
   int width_ = 0, height_ = 0;
-  std::vector<Pixel> pixels_;
+  std::vector<Accumulator> pixels_;
 };
 
 }  // namespace vermeer

@@ -6,11 +6,13 @@
 #include <vermeer/kernel/effect_plan.hpp>
 #include <vermeer/kernel/film.hpp>
 #include <vermeer/kernel/plugin_registry.hpp>
+#include <vermeer/kernel/render_checkpoint.hpp>
 
 #include <atomic>
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -44,6 +46,11 @@ struct RenderOptions {
   /// The most samples a pixel takes in progressive rendering.
   int max_samples_per_pixel = 1024;
   uint64_t seed = 0;
+  /// POV-Ray's +SR/+ER/+SC/+EC: only these pixels are rendered (the rest
+  /// of the film stays empty, black as in POV-Ray's file); unset: all.
+  /// A pixel renders as it does in the whole image, so strips rendered
+  /// apart put together make the whole image exactly.
+  std::optional<PixelRect> region;
   /// Called now and then from render threads with the finished fraction.
   std::function<void(double)> progress;
   /// Set to true from elsewhere (a signal handler) to stop early.
@@ -74,7 +81,16 @@ class KernelScene {
   virtual const EffectPlan& plan() const = 0;
   virtual const BuildStatistics& build_statistics() const = 0;
   /// Renders into a new film. Thread-safe to call once at a time.
-  virtual Film render(const RenderOptions& options, RenderStatistics& stats) const = 0;
+  Film render(const RenderOptions& options, RenderStatistics& stats) const {
+    RenderCheckpoint checkpoint;
+    render(options, stats, checkpoint);
+    return std::move(checkpoint.film);
+  }
+  /// Renders the units `checkpoint` does not have yet into its film (a new
+  /// checkpoint: all of them) and marks each as it is finished; when
+  /// cancelled, what is finished is kept there. Throws KernelError when the
+  /// checkpoint was made for another image size or sampling method.
+  virtual void render(const RenderOptions& options, RenderStatistics& stats, RenderCheckpoint& checkpoint) const = 0;
 };
 
 /// Throws KernelError (with the scene position) when a plugin refuses.

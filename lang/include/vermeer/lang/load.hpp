@@ -77,6 +77,9 @@ struct LoadOptions {
 struct LoadResult {
   std::optional<description::Scene> scene;  ///< set when no error occurred
   std::vector<Diagnostic> diagnostics;      ///< warnings, and the error that stopped it
+  /// A digest (FNV-1a) of the scene text and every file it included, for
+  /// callers that must notice when the input changed (a render's state).
+  std::uint64_t source_digest = 0;
   bool ok() const { return scene.has_value(); }
 };
 

@@ -1,0 +1,182 @@
+// The checkpoint file: a header, the finished-unit flags, then the exact
+// accumulators of every finished unit's pixels, and a checksum of it all
+// so a truncated or damaged file is refused rather than half-used. The
+// numbers are written in the machine's own byte order (a checkpoint
+// continues a render on the machine, or the same kind of machine, that
+// started it); the header's byte-order mark refuses any other.
+#include <vermeer/kernel/error.hpp>
+#include <vermeer/kernel/render_checkpoint.hpp>
+
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <string_view>
+
+namespace vermeer {
+namespace {
+
+constexpr std::string_view kMagic = "vermeer checkpoint\n";
+constexpr uint32_t kVersion = 1;
+constexpr uint32_t kByteOrderMark = 0x01020304u;
+
+/// FNV-1a, 64 bits: enough to notice truncation and damage.
+uint64_t fnv1a(const std::string& bytes) {
+  uint64_t h = 0xcbf29ce484222325ull;
+  for (unsigned char c : bytes) {
+    h ^= c;
+    h *= 0x100000001b3ull;
+  }
+  return h;
+}
+
+class Writer {
+ public:
+  template <class T>
+  void put(const T& value) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    bytes_.append(reinterpret_cast<const char*>(&value), sizeof value);
+  }
+  void put_bytes(const void* data, size_t size) { bytes_.append(static_cast<const char*>(data), size); }
+  std::string& bytes() { return bytes_; }
+
+ private:
+  std::string bytes_;
+};
+
+class Reader {
+ public:
+  Reader(const std::string& bytes, const std::filesystem::path& path) : bytes_(bytes), path_(path) {}
+  template <class T>
+  T get() {
+    T value;
+    get_bytes(&value, sizeof value);
+    return value;
+  }
+  void get_bytes(void* out, size_t size) {
+    if (bytes_.size() - offset_ < size) fail("it is truncated");
+    std::memcpy(out, bytes_.data() + offset_, size);
+    offset_ += size;
+  }
+  [[noreturn]] void fail(const std::string& why) const {
+    throw KernelError("cannot resume from '" + path_.string() + "': " + why);
+  }
+
+ private:
+  const std::string& bytes_;
+  const std::filesystem::path& path_;
+  size_t offset_ = 0;
+};
+
+void put_accumulator(Writer& w, const Film::Accumulator& a) {
+  const double values[7] = {a.sum.x, a.sum.y, a.sum.z, a.sum_squares.x, a.sum_squares.y, a.sum_squares.z, a.alpha_sum};
+  w.put_bytes(values, sizeof values);
+  w.put(a.count);
+}
+
+Film::Accumulator get_accumulator(Reader& r) {
+  double v[7];
+  r.get_bytes(v, sizeof v);
+  Film::Accumulator a;
+  a.sum = Rgb{v[0], v[1], v[2]};
+  a.sum_squares = Rgb{v[3], v[4], v[5]};
+  a.alpha_sum = v[6];
+  a.count = r.get<uint32_t>();
+  return a;
+}
+
+}  // namespace
+
+int RenderCheckpoint::finished_count() const {
+  int n = 0;
+  for (uint8_t f : finished) n += f ? 1 : 0;
+  return n;
+}
+
+PixelRect RenderCheckpoint::unit_rect(int u) const {
+  const int x0 = (u % units_x) * unit_size, y0 = (u / units_x) * unit_size;
+  return PixelRect{x0, y0, x0 + unit_size, y0 + unit_size}.intersect(PixelRect{0, 0, film.width(), film.height()});
+}
+
+void write_checkpoint(const RenderCheckpoint& checkpoint, uint64_t fingerprint, const std::filesystem::path& path) {
+  Writer w;
+  w.put_bytes(kMagic.data(), kMagic.size());
+  w.put(kByteOrderMark);
+  w.put(kVersion);
+  w.put(fingerprint);
+  const int32_t header[5] = {checkpoint.film.width(), checkpoint.film.height(), checkpoint.unit_size,
+                             checkpoint.units_x, checkpoint.units_y};
+  w.put_bytes(header, sizeof header);
+  w.put(static_cast<uint8_t>(checkpoint.resumable));
+  w.put_bytes(checkpoint.finished.data(), checkpoint.finished.size());
+  for (int u = 0; u < checkpoint.unit_count(); ++u) {
+    if (!checkpoint.finished[static_cast<size_t>(u)]) continue;
+    const PixelRect r = checkpoint.unit_rect(u);
+    for (int y = r.y0; y < r.y1; ++y)
+      for (int x = r.x0; x < r.x1; ++x) put_accumulator(w, checkpoint.film.accumulator(x, y));
+  }
+  w.put(fnv1a(w.bytes()));
+
+  const std::filesystem::path temporary = path.string() + ".tmp";
+  {
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    out.write(w.bytes().data(), static_cast<std::streamsize>(w.bytes().size()));
+    out.close();
+    if (!out) {
+      std::error_code ignored;
+      std::filesystem::remove(temporary, ignored);
+      throw KernelError("cannot write the render state '" + path.string() + "'");
+    }
+  }
+  std::error_code error;
+  std::filesystem::rename(temporary, path, error);
+  if (error) {
+    std::filesystem::remove(temporary, error);
+    throw KernelError("cannot write the render state '" + path.string() + "'");
+  }
+}
+
+RenderCheckpoint read_checkpoint(const std::filesystem::path& path, uint64_t fingerprint) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw KernelError("cannot resume: there is no render state '" + path.string() + "'");
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  Reader r(bytes, path);
+  if (bytes.size() < kMagic.size() + sizeof(uint64_t) || bytes.compare(0, kMagic.size(), kMagic) != 0)
+    r.fail("it is not a vermeer render state");
+  uint64_t stored_sum = 0;
+  std::memcpy(&stored_sum, bytes.data() + bytes.size() - sizeof stored_sum, sizeof stored_sum);
+  if (fnv1a(bytes.substr(0, bytes.size() - sizeof stored_sum)) != stored_sum) r.fail("it is damaged or truncated");
+
+  std::string magic(kMagic.size(), '\0');
+  r.get_bytes(magic.data(), magic.size());
+  if (r.get<uint32_t>() != kByteOrderMark) r.fail("it was written on a machine of another byte order");
+  if (r.get<uint32_t>() != kVersion) r.fail("it was written by another version of vermeer");
+  if (r.get<uint64_t>() != fingerprint)
+    r.fail("it belongs to another scene or other settings (the scene, its include files, the image size or the "
+           "sampling switches changed)");
+  int32_t header[5];
+  r.get_bytes(header, sizeof header);
+  const auto [width, height, unit_size, units_x, units_y] = header;
+  if (width <= 0 || height <= 0 || unit_size <= 0 || units_x != (width + unit_size - 1) / unit_size ||
+      units_y != (height + unit_size - 1) / unit_size)
+    r.fail("its image layout is inconsistent");
+
+  RenderCheckpoint checkpoint;
+  checkpoint.film = Film(width, height);
+  checkpoint.unit_size = unit_size;
+  checkpoint.units_x = units_x;
+  checkpoint.units_y = units_y;
+  checkpoint.resumable = r.get<uint8_t>() != 0;
+  checkpoint.finished.resize(static_cast<size_t>(units_x) * static_cast<size_t>(units_y));
+  r.get_bytes(checkpoint.finished.data(), checkpoint.finished.size());
+  for (int u = 0; u < checkpoint.unit_count(); ++u) {
+    if (!checkpoint.finished[static_cast<size_t>(u)]) continue;
+    const PixelRect rect = checkpoint.unit_rect(u);
+    for (int y = rect.y0; y < rect.y1; ++y)
+      for (int x = rect.x0; x < rect.x1; ++x) checkpoint.film.accumulator(x, y) = get_accumulator(r);
+  }
+  if (r.get<uint64_t>() != stored_sum) r.fail("it is damaged or truncated");
+  return checkpoint;
+}
+
+}  // namespace vermeer
