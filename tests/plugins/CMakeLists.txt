@@ -39,6 +39,8 @@ foreach(defect null_keyword bad_keyword bad_kind bad_type positional_after_named
   string(TOUPPER "${defect}" defect_upper)
   vermeer_add_test_plugin(invalid_${defect} bad invalid.cpp INVALID_${defect_upper})
 endforeach()
+# crash/: a plugin that takes the process down while rendering.
+vermeer_add_test_plugin(test_crash crash test_crash.cpp)
 # duplicate/: two plugins claiming one keyword.
 vermeer_add_test_plugin(dup_a duplicate duplicate.cpp)
 vermeer_add_test_plugin(dup_b duplicate duplicate.cpp)
@@ -58,3 +60,9 @@ foreach(test test_plugin_registry test_plugin_docs)
     VERMEER_TEST_INSTALL_PLUGIN_DIR="${installed_plugin_dir}"
     VERMEER_TEST_PLUGIN_DIR_FROM_BIN="${VERMEER_PLUGIN_DIR_FROM_BIN}")
 endforeach()
+
+# The same failures seen from the command line.
+vermeer_add_test(test_plugin_failures SOURCES test_plugin_failures.cpp LIBS vermeer_cli_lib)
+add_dependencies(test_plugin_failures vermeer ${test_plugin_targets})
+target_compile_definitions(test_plugin_failures PRIVATE VERMEER_EXECUTABLE="$<TARGET_FILE:vermeer>"
+  VERMEER_TEST_PLUGIN_DIR="${VERMEER_TEST_PLUGIN_ROOT}/good" VERMEER_TEST_CRASH_PLUGIN_DIR="${VERMEER_TEST_PLUGIN_ROOT}/crash")
