@@ -64,6 +64,9 @@ int run_subcommands(int argc, char** argv, const PipelineContext& context) {
     command->add_option("--max-parse-seconds", request.limits.parse_seconds,
                         "evaluating the scene for longer than this is an error (default 3600)")
         ->check(CLI::PositiveNumber);
+    command->add_option("--max-elements", request.limits.elements,
+                        "an array, mesh list or string with more elements than this is an error (default 100000000)")
+        ->check(CLI::PositiveNumber);
     command->add_option("--max-image-pixels", request.max_image_pixels,
                         "a larger image (+W times +H) is refused (default 67108864)")
         ->check(CLI::PositiveNumber);

@@ -119,7 +119,12 @@ Value Evaluator::call_builtin(const ast::Expr& e) {
   }
   if (f == "concat") {
     std::string r;
-    for (std::size_t i = 0; i < args.size(); ++i) r += str(i);
+    for (std::size_t i = 0; i < args.size(); ++i) {
+      r += str(i);
+      if (r.size() > options_.limits.elements)
+        reporter_.fail(e.where, "a string of more than " + std::to_string(options_.limits.elements) +
+                                    " characters (raise the limit with --max-elements)");
+    }
     return r;
   }
 

@@ -10,9 +10,6 @@
 namespace vermeer::lang {
 namespace {
 
-/// Arrays larger than this are surely a mistake (and would exhaust memory).
-constexpr double kMaxArrayElements = 1e8;
-
 }  // namespace
 
 Value Evaluator::array_expression(const ast::Expr& e) {
@@ -22,7 +19,9 @@ Value Evaluator::array_expression(const ast::Expr& e) {
     const double n = eval_float(d, "an array size");
     if (n < 1 || n != std::floor(n)) reporter_.fail(d.where, "an array size must be a whole number of at least 1");
     total *= n;
-    if (total > kMaxArrayElements) reporter_.fail(d.where, "array of more than 100,000,000 elements");
+    if (total > static_cast<double>(options_.limits.elements))
+      reporter_.fail(d.where, "an array of more than " + std::to_string(options_.limits.elements) +
+                                  " elements (raise the limit with --max-elements)");
     a.sizes.push_back(static_cast<int>(n));
   }
   a.data = std::make_shared<ArrayData>();

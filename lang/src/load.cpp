@@ -23,7 +23,7 @@ LoadResult load(std::string text, const std::string& name, const std::filesystem
   try {
     const KeywordTable keywords(options.plugins);
     const int file = files.add(name, path, std::move(text));
-    SceneBuilder builder(reporter, options.plugins);
+    SceneBuilder builder(reporter, options.plugins, options.limits.elements);
     Evaluator evaluator(options, files, keywords, reporter, builder);
     evaluator.run_scene(file);
     // Without #version the warning about gamma points at the scene's start.
@@ -34,6 +34,13 @@ LoadResult load(std::string text, const std::string& name, const std::filesystem
     result.scene = std::move(scene);
   } catch (const EvalFailure& failure) {
     reporter.diagnostics.push_back(failure.diagnostic);
+  } catch (const std::bad_alloc&) {
+    // What the element limit does not catch: many values that are each
+    // within it. A clear message, not a crash.
+    Diagnostic d;
+    d.message = "out of memory while evaluating the scene";
+    d.where.file = name;
+    reporter.diagnostics.push_back(d);
   } catch (const std::exception& e) {
     Diagnostic d;
     d.message = std::string("internal error: ") + e.what();

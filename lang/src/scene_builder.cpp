@@ -64,8 +64,8 @@ ParameterValue untyped(const Value& v) {
   return 0.0;
 }
 
-SceneBuilder::SceneBuilder(Reporter& reporter, const PluginCatalog* plugins)
-    : reporter_(reporter), plugins_(plugins) {
+SceneBuilder::SceneBuilder(Reporter& reporter, const PluginCatalog* plugins, uint64_t max_elements)
+    : reporter_(reporter), plugins_(plugins), max_elements_(max_elements) {
   // POV-Ray's default camera is a perspective camera with its defaults.
   scene_.camera.projection.keyword = "perspective";
   if (plugins_)
@@ -263,6 +263,10 @@ Parameter SceneBuilder::list_parameter(const ParameterDeclaration& decl, const s
     if (!counted) {
       if (f < 0 || f != std::floor(f))
         reporter_.fail(where, "expected the number of items in '" + decl.name + "', found " + std::to_string(f));
+      if (f > static_cast<double>(max_elements_))
+        reporter_.fail(where, "'" + decl.name + "' announces " + std::to_string(static_cast<uint64_t>(f)) +
+                                  " items, more than the limit of " + std::to_string(max_elements_) +
+                                  " (raise it with --max-elements)");
       count = f;
       counted = true;
       list.reserve(static_cast<std::size_t>(count));

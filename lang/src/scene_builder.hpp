@@ -20,7 +20,8 @@ namespace vermeer::lang {
 
 class SceneBuilder {
  public:
-  SceneBuilder(Reporter& reporter, const PluginCatalog* plugins);
+  /// `max_elements`: the most entries a list block (vertex_vectors, ...) may announce.
+  SceneBuilder(Reporter& reporter, const PluginCatalog* plugins, uint64_t max_elements = 100'000'000);
 
   /// A top-level item: placed in the scene.
   void add(const EItem& item);
@@ -88,6 +89,7 @@ class SceneBuilder {
 
   Reporter& reporter_;
   const PluginCatalog* plugins_;
+  uint64_t max_elements_;
   FileFinder find_file_;
   description::Scene scene_;
   description::Texture default_texture_;

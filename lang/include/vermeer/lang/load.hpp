@@ -24,6 +24,10 @@ struct Limits {
   uint64_t loop_iterations = 10'000'000;  ///< per #while/#for loop
   int nesting_depth = 1000;               ///< braces, parentheses, blocks
   double parse_seconds = 3600;            ///< wall time for evaluating the scene
+  /// The most elements one array, mesh list (vertex_vectors, ...) or
+  /// string may hold: what a hostile or mistaken count would otherwise
+  /// ask of memory (100 million vectors are 2.4 GB).
+  uint64_t elements = 100'000'000;
 };
 
 /// Where `trace` hits an object: the point and the surface normal there.
