@@ -22,6 +22,7 @@ packages=(
   libcli11-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev libopenmesh-dev libfreetype-dev
   povray povray-includes povray-examples
   libcgal-dev
+  libopenmpi-dev openmpi-bin
 )
 # Only the test suite needs a browser (it opens the compare reports headless).
 if [ "$mode" = test ]; then

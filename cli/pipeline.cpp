@@ -1,6 +1,7 @@
 #include "pipeline.hpp"
 
 #include "animation.hpp"
+#include "cluster/cluster.hpp"
 #include "geometry_queries.hpp"
 #include "povray_options.hpp"
 #include "render_state.hpp"
@@ -106,7 +107,20 @@ struct Session {
   PluginRegistry& registry;
   const Animation& animation;
   std::optional<PixelRect> region;
+  Cluster& cluster;
+  /// Every rank renders this frame's units from the shared counter (else
+  /// this process renders whole frames on its own).
+  bool share_units = false;
 };
+
+/// Collective: whether every rank got this far (one rank's error stops all,
+/// rather than leaving the others waiting in the render's collectives).
+bool all_ranks_ready(Cluster& cluster, bool ready) {
+  const std::vector<std::string> votes = cluster.gather(ready ? "1" : "0");
+  bool all = true;
+  for (const std::string& v : votes) all = all && v == "1";
+  return cluster.broadcast(all ? 1 : 0) == 1;
+}
 
 RenderOptions render_options(const RenderRequest& request, const std::optional<PixelRect>& region) {
   RenderOptions options;
@@ -179,24 +193,30 @@ int render_frame(const Session& session, const AnimationFrame& frame) {
     load.initial_clock = animation.initial_clock;
     load.final_clock = animation.final_clock;
   }
+  // Sharing a frame, every rank reads and builds the scene; the leader
+  // alone speaks.
+  const bool speaks = !session.share_units || session.cluster.leader();
   lang::LoadResult loaded = lang::load_scene(request.input, load);
   stats.parse_seconds = seconds_since(parse_start);
-  print_diagnostics(loaded);
-  if (!loaded.ok()) return kExitSceneError;
+  if (speaks) print_diagnostics(loaded);
 
   RenderOptions options = render_options(request, session.region);
   std::unique_ptr<KernelScene> scene;
   const auto build_start = Clock::now();
-  try {
-    scene = build_scene(*loaded.scene, session.registry, options);
-  } catch (const KernelError& e) {
-    std::fputs(format_error(e.what(), e.where()).c_str(), stderr);
-    return kExitSceneError;
+  if (loaded.ok()) {
+    try {
+      scene = build_scene(*loaded.scene, session.registry, options);
+    } catch (const KernelError& e) {
+      if (speaks) std::fputs(format_error(e.what(), e.where()).c_str(), stderr);
+    }
   }
+  if (session.share_units ? !all_ranks_ready(session.cluster, scene != nullptr) : scene == nullptr)
+    return kExitSceneError;
   stats.build_seconds = seconds_since(build_start);
   stats.build = scene->build_statistics();
   // The plugins' warnings (degenerate input they accept), already formatted.
-  for (const std::string& warning : stats.build.warnings) std::fprintf(stderr, "%s\n", warning.c_str());
+  if (speaks)
+    for (const std::string& warning : stats.build.warnings) std::fprintf(stderr, "%s\n", warning.c_str());
   stats.plan = scene->plan();
 
   if (session.mode == PipelineMode::Plan) {
@@ -230,10 +250,14 @@ int render_frame(const Session& session, const AnimationFrame& frame) {
     }
   }
 
-  ProgressReporter progress(ProgressReporter::style_for_stderr(request.quiet));
+  ProgressReporter progress(ProgressReporter::style_for_stderr(request.quiet || !speaks));
   options.progress = [&progress](double fraction) { progress.update(fraction); };
   InterruptGuard interrupt_guard;
   options.cancel = &g_interrupted;
+  if (session.share_units) {
+    session.cluster.units_begin();
+    options.next_unit = [&session] { return session.cluster.next_unit(); };
+  }
 
   const auto render_start = Clock::now();
   try {
@@ -241,7 +265,23 @@ int render_frame(const Session& session, const AnimationFrame& frame) {
   } catch (const KernelError& e) {
     progress.finish();
     std::fputs(format_error(e.what(), e.where()).c_str(), stderr);
+    if (session.share_units) session.cluster.abort(kExitSceneError);
     return kExitSceneError;
+  }
+  if (session.share_units) {
+    // Every rank's finished units to the leader, which writes the image.
+    session.cluster.units_end();
+    if (stats.render.cancelled || g_interrupted.load()) session.cluster.abort(kExitInterrupted);
+    const std::vector<std::string> parts = session.cluster.gather(checkpoint_bytes(checkpoint, fingerprint));
+    if (!session.cluster.leader()) return kExitOk;
+    try {
+      for (size_t rank = 1; rank < parts.size(); ++rank)
+        merge_checkpoint(checkpoint,
+                         checkpoint_from_bytes(parts[rank], fingerprint, "the units of rank " + std::to_string(rank)));
+    } catch (const KernelError& e) {
+      std::fprintf(stderr, "vermeer: error: %s\n", e.what());
+      return kExitSceneError;
+    }
   }
   const Film& film = checkpoint.film;
   stats.render_seconds = seconds_since(render_start);
@@ -331,6 +371,22 @@ int run_pipeline(const RenderRequest& request, PipelineMode mode, const Pipeline
     std::fputs("vermeer: error: +C (--resume) continues an image file; it cannot be used with -F\n", stderr);
     return kExitUsage;
   }
+  std::unique_ptr<Cluster> cluster_holder;
+  try {
+    cluster_holder = std::make_unique<Cluster>();
+  } catch (const std::runtime_error& e) {
+    std::fprintf(stderr, "vermeer: error: %s\n", e.what());
+    return kExitUsage;
+  }
+  Cluster& cluster = *cluster_holder;
+  if (cluster.distributed() && request.resume) {
+    std::fputs("vermeer: error: +C (--resume) is not supported under mpirun yet; resume on one machine\n", stderr);
+    return kExitUsage;
+  }
+  if (cluster.distributed() && request.target_error > 0) {
+    std::fputs("vermeer: error: progressive rendering (--target-error) is not supported under mpirun\n", stderr);
+    return kExitUsage;
+  }
   if (request.resume && request.target_error > 0) {
     std::fputs("vermeer: error: progressive rendering (--target-error) cannot be continued with +C (--resume)\n",
                stderr);
@@ -356,10 +412,17 @@ int run_pipeline(const RenderRequest& request, PipelineMode mode, const Pipeline
     std::fputs("vermeer: error: the subset of frames given (+SF/+EF) holds no frame\n", stderr);
     return kExitUsage;
   }
-  const Session session{request, mode, registry, animation, region};
+  Session session{request, mode, registry, animation, region, cluster};
   if (mode != PipelineMode::Render) return render_frame(session, animation.frames.front());
-  for (const AnimationFrame& frame : animation.frames) {
-    if (animation.on && !request.quiet)
+  // On a cluster: whole frames to each rank when there are enough of them,
+  // else every frame's units shared by all.
+  const int ranks = cluster.size();
+  const bool split_frames = cluster.distributed() && animation.frames.size() >= static_cast<size_t>(ranks);
+  session.share_units = cluster.distributed() && !split_frames;
+  for (size_t i = 0; i < animation.frames.size(); ++i) {
+    if (split_frames && static_cast<int>(i % static_cast<size_t>(ranks)) != cluster.rank()) continue;
+    const AnimationFrame& frame = animation.frames[i];
+    if (animation.on && !request.quiet && (!session.share_units || cluster.leader()))
       std::fprintf(stderr, "vermeer: frame %d (clock %g)\n", frame.number, frame.clock);
     const int code = render_frame(session, frame);
     if (code != kExitOk) return code;

@@ -13,7 +13,7 @@ function(vermeer_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
-foreach(part lang kernel plugins cli reference sdk robustness corpus)
+foreach(part lang kernel plugins cli reference sdk robustness corpus cluster)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt")
     add_subdirectory(${part})
   endif()

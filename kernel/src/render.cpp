@@ -190,6 +190,8 @@ void RenderedScene::render(const RenderOptions& options, RenderStatistics& stats
   }
   // Progressive rounds refine the whole image at once: not continued.
   checkpoint.resumable = options.target_error <= 0;
+  if (options.next_unit && options.target_error > 0)
+    throw KernelError("progressive rendering (--target-error) cannot be shared out unit by unit");
   Film& film = checkpoint.film;
   const int unit_count = checkpoint.unit_count();
   auto unit_pixels = [&](int u) { return checkpoint.unit_rect(u).intersect(region); };
@@ -205,7 +207,26 @@ void RenderedScene::render(const RenderOptions& options, RenderStatistics& stats
   };
   // Calls body(u) for each unit with pixels in the region; with `record`,
   // only for units not finished yet, marking each when it is.
+  // With next_unit the recorded passes render only the units it hands out
+  // (each render thread draws from it until it runs dry); passes that
+  // are not recorded (method 2's corners) still cover every unit.
   auto for_each_unit = [&](bool record, auto&& body) {
+    if (record && options.next_unit) {
+      const int workers = std::max(1, tbb::this_task_arena::max_concurrency());
+      tbb::parallel_for(0, workers, [&](int) {
+        RayCounters& local = counters.local();
+        for (int u = options.next_unit(); u >= 0 && u < unit_count; u = options.next_unit()) {
+          if (unit_pixels(u).empty() || checkpoint.finished[static_cast<size_t>(u)]) continue;
+          if (options.cancel && options.cancel->load(std::memory_order_relaxed)) {
+            cancelled.store(true, std::memory_order_relaxed);
+            return;
+          }
+          body(u, local);
+          checkpoint.finished[static_cast<size_t>(u)] = 1;
+        }
+      });
+      return;
+    }
     tbb::parallel_for(tbb::blocked_range<int>(0, unit_count), [&](const tbb::blocked_range<int>& range) {
       RayCounters& local = counters.local();
       for (int u = range.begin(); u != range.end(); ++u) {

@@ -46,7 +46,7 @@ class Writer {
 
 class Reader {
  public:
-  Reader(const std::string& bytes, const std::filesystem::path& path) : bytes_(bytes), path_(path) {}
+  Reader(const std::string& bytes, const std::string& what) : bytes_(bytes), what_(what) {}
   template <class T>
   T get() {
     T value;
@@ -59,12 +59,12 @@ class Reader {
     offset_ += size;
   }
   [[noreturn]] void fail(const std::string& why) const {
-    throw KernelError("cannot resume from '" + path_.string() + "': " + why);
+    throw KernelError(what_ + ": " + why);
   }
 
  private:
   const std::string& bytes_;
-  const std::filesystem::path& path_;
+  const std::string& what_;
   size_t offset_ = 0;
 };
 
@@ -98,7 +98,7 @@ PixelRect RenderCheckpoint::unit_rect(int u) const {
   return PixelRect{x0, y0, x0 + unit_size, y0 + unit_size}.intersect(PixelRect{0, 0, film.width(), film.height()});
 }
 
-void write_checkpoint(const RenderCheckpoint& checkpoint, uint64_t fingerprint, const std::filesystem::path& path) {
+std::string checkpoint_bytes(const RenderCheckpoint& checkpoint, uint64_t fingerprint) {
   Writer w;
   w.put_bytes(kMagic.data(), kMagic.size());
   w.put(kByteOrderMark);
@@ -116,11 +116,15 @@ void write_checkpoint(const RenderCheckpoint& checkpoint, uint64_t fingerprint, 
       for (int x = r.x0; x < r.x1; ++x) put_accumulator(w, checkpoint.film.accumulator(x, y));
   }
   w.put(fnv1a(w.bytes()));
+  return std::move(w.bytes());
+}
 
+void write_checkpoint(const RenderCheckpoint& checkpoint, uint64_t fingerprint, const std::filesystem::path& path) {
+  const std::string bytes = checkpoint_bytes(checkpoint, fingerprint);
   const std::filesystem::path temporary = path.string() + ".tmp";
   {
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    out.write(w.bytes().data(), static_cast<std::streamsize>(w.bytes().size()));
+    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
     out.close();
     if (!out) {
       std::error_code ignored;
@@ -140,7 +144,11 @@ RenderCheckpoint read_checkpoint(const std::filesystem::path& path, uint64_t fin
   std::ifstream in(path, std::ios::binary);
   if (!in) throw KernelError("cannot resume: there is no render state '" + path.string() + "'");
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  Reader r(bytes, path);
+  return checkpoint_from_bytes(bytes, fingerprint, "cannot resume from '" + path.string() + "'");
+}
+
+RenderCheckpoint checkpoint_from_bytes(const std::string& bytes, uint64_t fingerprint, const std::string& what) {
+  Reader r(bytes, what);
   if (bytes.size() < kMagic.size() + sizeof(uint64_t) || bytes.compare(0, kMagic.size(), kMagic) != 0)
     r.fail("it is not a vermeer render state");
   uint64_t stored_sum = 0;
@@ -177,6 +185,19 @@ RenderCheckpoint read_checkpoint(const std::filesystem::path& path, uint64_t fin
   }
   if (r.get<uint64_t>() != stored_sum) r.fail("it is damaged or truncated");
   return checkpoint;
+}
+
+void merge_checkpoint(RenderCheckpoint& into, const RenderCheckpoint& from) {
+  if (into.film.width() != from.film.width() || into.film.height() != from.film.height() ||
+      into.unit_size != from.unit_size)
+    throw KernelError("render states of different images cannot be merged");
+  for (int u = 0; u < from.unit_count(); ++u) {
+    if (!from.finished[static_cast<size_t>(u)]) continue;
+    const PixelRect rect = from.unit_rect(u);
+    for (int y = rect.y0; y < rect.y1; ++y)
+      for (int x = rect.x0; x < rect.x1; ++x) into.film.accumulator(x, y) = from.film.accumulator(x, y);
+    into.finished[static_cast<size_t>(u)] = 1;
+  }
 }
 
 }  // namespace vermeer

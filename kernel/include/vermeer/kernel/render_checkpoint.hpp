@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <filesystem>
+#include <string>
 #include <vector>
 
 namespace vermeer {
@@ -49,6 +50,16 @@ struct RenderCheckpoint {
 /// renamed, so an older checkpoint is never half-replaced. Throws
 /// KernelError when it cannot be written.
 void write_checkpoint(const RenderCheckpoint& checkpoint, uint64_t fingerprint, const std::filesystem::path& path);
+
+/// The same as bytes (for sending between processes), and back. Throws
+/// KernelError naming `what` when the bytes are not a checkpoint, are
+/// damaged or carry another fingerprint.
+std::string checkpoint_bytes(const RenderCheckpoint& checkpoint, uint64_t fingerprint);
+RenderCheckpoint checkpoint_from_bytes(const std::string& bytes, uint64_t fingerprint, const std::string& what);
+
+/// Takes the units `from` finished into `into` (of the same layout; throws
+/// KernelError otherwise).
+void merge_checkpoint(RenderCheckpoint& into, const RenderCheckpoint& from);
 
 /// Reads a checkpoint back. Throws KernelError naming the file when it
 /// cannot be read, is damaged or truncated, or was written with another

@@ -51,6 +51,13 @@ struct RenderOptions {
   /// A pixel renders as it does in the whole image, so strips rendered
   /// apart put together make the whole image exactly.
   std::optional<PixelRect> region;
+  /// Hands out the units of work (RenderCheckpoint) to render, one index
+  /// per call, -1 or an index past the last when none is left (a counter
+  /// that only ever grows will do); called from render threads, so it
+  /// must be thread-safe. For rendering across machines: every process
+  /// draws from one shared counter and renders what it draws. Unset: this
+  /// render does every unit. Not with progressive rendering.
+  std::function<int()> next_unit;
   /// Called now and then from render threads with the finished fraction.
   std::function<void(double)> progress;
   /// Set to true from elsewhere (a signal handler) to stop early.

@@ -1,0 +1,128 @@
+// The MPI module (vermeer_mpi.so): the few collective operations a
+// cluster render needs, over Open MPI's two-sided messages (its one-sided
+// fetch-and-op waited forever on a busy target over shared memory).
+// MPI_THREAD_SERIALIZED: the command line serialises its calls (render
+// threads draw units under a lock), and rank 0's main thread makes none
+// while its server thread answers.
+#include "mpi_module_abi.h"
+
+#include <mpi.h>
+
+#include <atomic>
+#include <climits>
+#include <thread>
+#include <vector>
+
+namespace {
+
+constexpr int kTagRequest = 1, kTagReply = 2, kTagDone = 3;
+
+std::atomic<long long> counter{0};
+std::thread server;
+// The unit service talks on a communicator of its own, so its any-tag
+// receive never takes another message (a gather's) meant for rank 0.
+MPI_Comm units_comm = MPI_COMM_NULL;
+
+int init(int* rank, int* size) {
+  int provided = 0;
+  if (MPI_Init_thread(nullptr, nullptr, MPI_THREAD_SERIALIZED, &provided) != MPI_SUCCESS) return 1;
+  if (provided < MPI_THREAD_SERIALIZED) return 2;
+  MPI_Comm_rank(MPI_COMM_WORLD, rank);
+  MPI_Comm_size(MPI_COMM_WORLD, size);
+  MPI_Comm_dup(MPI_COMM_WORLD, &units_comm);
+  return 0;
+}
+
+void finalize() {
+  if (units_comm != MPI_COMM_NULL) MPI_Comm_free(&units_comm);
+  MPI_Finalize();
+}
+
+void abort_all(int code) { MPI_Abort(MPI_COMM_WORLD, code); }
+
+void barrier() { MPI_Barrier(MPI_COMM_WORLD); }
+
+int world_rank() {
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  return rank;
+}
+
+/// Rank 0's server: one answer per request until every other rank is done.
+void serve(int others) {
+  for (int done = 0; done < others;) {
+    long long message = 0;
+    MPI_Status status;
+    MPI_Recv(&message, 1, MPI_LONG_LONG, MPI_ANY_SOURCE, MPI_ANY_TAG, units_comm, &status);
+    if (status.MPI_TAG == kTagDone) {
+      ++done;
+      continue;
+    }
+    const long long value = counter.fetch_add(1);
+    MPI_Send(&value, 1, MPI_LONG_LONG, status.MPI_SOURCE, kTagReply, units_comm);
+  }
+}
+
+void units_begin() {
+  MPI_Barrier(MPI_COMM_WORLD);
+  if (world_rank() == 0) {
+    int ranks = 1;
+    MPI_Comm_size(MPI_COMM_WORLD, &ranks);
+    counter = 0;
+    server = std::thread(serve, ranks - 1);
+  }
+}
+
+long long units_next() {
+  if (world_rank() == 0) return counter.fetch_add(1);
+  long long request = 0, value = 0;
+  MPI_Send(&request, 1, MPI_LONG_LONG, 0, kTagRequest, units_comm);
+  MPI_Recv(&value, 1, MPI_LONG_LONG, 0, kTagReply, units_comm, MPI_STATUS_IGNORE);
+  return value;
+}
+
+void units_end() {
+  if (world_rank() == 0) {
+    server.join();
+  } else {
+    const long long done = 0;
+    MPI_Send(&done, 1, MPI_LONG_LONG, 0, kTagDone, units_comm);
+  }
+}
+
+int gather(const char* data, long long size, vm_mpi_take_fn take, void* context) {
+  int rank = 0, ranks = 1;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &ranks);
+  // Sizes first, then each rank's bytes to rank 0 in pieces below INT_MAX.
+  std::vector<long long> sizes(static_cast<size_t>(ranks), 0);
+  MPI_Gather(&size, 1, MPI_LONG_LONG, sizes.data(), 1, MPI_LONG_LONG, 0, MPI_COMM_WORLD);
+  constexpr long long kPiece = 1 << 30;
+  if (rank != 0) {
+    for (long long sent = 0; sent < size; sent += kPiece) {
+      const int n = static_cast<int>(size - sent < kPiece ? size - sent : kPiece);
+      MPI_Send(data + sent, n, MPI_CHAR, 0, 7, MPI_COMM_WORLD);
+    }
+    return 0;
+  }
+  take(context, 0, data, size);
+  for (int r = 1; r < ranks; ++r) {
+    std::vector<char> bytes(static_cast<size_t>(sizes[static_cast<size_t>(r)]));
+    for (long long got = 0; got < sizes[static_cast<size_t>(r)]; got += kPiece) {
+      const long long left = sizes[static_cast<size_t>(r)] - got;
+      const int n = static_cast<int>(left < kPiece ? left : kPiece);
+      MPI_Recv(bytes.data() + got, n, MPI_CHAR, r, 7, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    }
+    take(context, r, bytes.data(), static_cast<long long>(bytes.size()));
+  }
+  return 0;
+}
+
+void broadcast_int(int* value) { MPI_Bcast(value, 1, MPI_INT, 0, MPI_COMM_WORLD); }
+
+const vm_mpi_api kApi = {VERMEER_MPI_ABI_VERSION, init, finalize, abort_all, barrier, units_begin,
+                         units_next, units_end, gather, broadcast_int};
+
+}  // namespace
+
+extern "C" __attribute__((visibility("default"))) const vm_mpi_api* vermeer_mpi_api(void) { return &kApi; }

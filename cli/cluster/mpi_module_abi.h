@@ -1,0 +1,46 @@
+/* The MPI module's C interface. Only this module links Open MPI; the
+ * `vermeer` command loads it at run time when it was started by mpirun,
+ * so the single-machine program does not depend on MPI at all (the same
+ * reason OpenImageIO lives in a module of its own). */
+#ifndef VERMEER_MPI_MODULE_ABI_H
+#define VERMEER_MPI_MODULE_ABI_H
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define VERMEER_MPI_ABI_VERSION 1
+#define VERMEER_MPI_ENTRY "vermeer_mpi_api"
+
+typedef void (*vm_mpi_take_fn)(void* context, int rank, const char* data, long long size);
+
+typedef struct vm_mpi_api {
+  int abi_version;
+  /* MPI_Init_thread; the rank and the number of processes. 0 on success. */
+  int (*init)(int* rank, int* size);
+  void (*finalize)(void);
+  void (*abort)(int code);
+  void (*barrier)(void);
+  /* The frame's unit counter, held by rank 0 (a master queue): begin and
+   * end are collective and bracket one frame's render; in between next
+   * returns the counter's value and adds one, for every process at once.
+   * Rank 0 reads it directly; every other rank asks rank 0, whose server
+   * thread answers until each of them has said it is done. No MPI call is
+   * made on rank 0's other threads meanwhile (MPI_THREAD_SERIALIZED). */
+  void (*units_begin)(void);
+  long long (*units_next)(void);
+  void (*units_end)(void);
+  /* Collective: every rank gives its bytes; rank 0's take() is called once
+   * per rank, in rank order. */
+  int (*gather)(const char* data, long long size, vm_mpi_take_fn take, void* context);
+  /* Collective: rank 0's value reaches every rank. */
+  void (*broadcast_int)(int* value);
+} vm_mpi_api;
+
+typedef const vm_mpi_api* (*vm_mpi_entry_fn)(void);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

@@ -1,0 +1,116 @@
+// `mpirun -np N vermeer …` on one machine (--oversubscribe): every rank
+// renders units drawn from rank 0's queue, rank 0 writes the image, and
+// the file is byte for byte the single-process render's, for N = 1, 2, 4;
+// an animation's frames are spread over the ranks and equal the
+// single-process frames; a scene error stops every rank, with one message.
+
+#include "process.hpp"
+
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <fstream>
+#include <sstream>
+
+namespace fs = std::filesystem;
+using vermeer::cli::ProcessResult;
+using vermeer::cli::run_process;
+
+namespace {
+
+const char* kScene = R"(#version 3.7;
+global_settings { assumed_gamma 1 }
+camera { location <0, 2, -6> look_at 0 }
+light_source { <4, 8, -4> rgb 1 area_light 2*x, 2*z, 3, 3 }
+plane { y, -1 pigment { checker rgb 1 rgb 0.2 } }
+#for (I, -2, 2)
+  sphere { <I * 1.1, 0, 0>, 0.5 pigment { rgb <0.8, 0.4, 0.2> } finish { reflection 0.3 phong 0.5 } }
+#end
+sphere { <0, 0.5 + clock, 1.5>, 0.4 pigment { rgb <0.2, 0.4, 0.9> } }
+)";
+
+class Cluster : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    std::string name = info->name();
+    for (char& c : name) c = c == '/' ? '_' : c;
+    dir_ = fs::temp_directory_path() / ("vermeer-cluster-" + name + "-" + std::to_string(getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    std::ofstream(dir_ / "s.pov") << kScene;
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  std::string read(const std::string& name) {
+    std::ifstream in(dir_ / name, std::ios::binary);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+  }
+  ProcessResult vermeer(std::vector<std::string> args) {
+    args.insert(args.begin(), VERMEER_EXECUTABLE);
+    return run_process(args, dir_, std::chrono::seconds(300));
+  }
+  ProcessResult mpirun(int ranks, std::vector<std::string> args) {
+    std::vector<std::string> all = {VERMEER_MPIRUN, "--oversubscribe", "-np", std::to_string(ranks)};
+    if (geteuid() == 0) all.insert(all.begin() + 1, "--allow-run-as-root");  // CI runs as root
+    all.push_back(VERMEER_EXECUTABLE);
+    all.insert(all.end(), args.begin(), args.end());
+    return run_process(all, dir_, std::chrono::seconds(300));
+  }
+  fs::path dir_;
+};
+
+TEST_F(Cluster, EveryRankCountGivesTheSingleProcessImageByteForByte) {
+  for (const std::vector<std::string>& sampling : {std::vector<std::string>{"+A0.1"}, {"+A0.1", "+AM2"}}) {
+    std::vector<std::string> common = sampling;
+    common.insert(common.end(), {"+W120", "+H90", "+WT1", "+FN16", "s.pov"});
+    auto with = [&](const std::string& out) {
+      std::vector<std::string> a = common;
+      a.push_back("+O" + out);
+      return a;
+    };
+    const auto single = vermeer(with("single.png"));
+    ASSERT_EQ(single.exit_code, 0) << single.err;
+    for (int ranks : {1, 2, 4}) {
+      const std::string out = "ranks" + std::to_string(ranks) + ".png";
+      const auto r = mpirun(ranks, with(out));
+      ASSERT_EQ(r.exit_code, 0) << r.err;
+      EXPECT_TRUE(read(out) == read("single.png")) << ranks << " ranks, " << sampling.back() << " differ";
+    }
+  }
+}
+
+TEST_F(Cluster, AnAnimationsFramesAreSharedOutAndEqualTheSingleProcessFrames) {
+  const auto single = vermeer({"+W48", "+H36", "+KFF5", "+FN16", "+Oone.png", "s.pov"});
+  ASSERT_EQ(single.exit_code, 0) << single.err;
+  const auto r = mpirun(2, {"+W48", "+H36", "+KFF5", "+FN16", "+Otwo.png", "s.pov"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (int f = 1; f <= 5; ++f) {
+    const std::string ours = read("two" + std::to_string(f) + ".png");
+    EXPECT_FALSE(ours.empty()) << "frame " << f << " missing";
+    EXPECT_TRUE(ours == read("one" + std::to_string(f) + ".png")) << "frame " << f << " differs";
+  }
+  // Two frames over four ranks: each frame's tiles are shared instead.
+  ASSERT_EQ(vermeer({"+W48", "+H36", "+KFF2", "+FN16", "+Osolo.png", "s.pov"}).exit_code, 0);
+  const auto shared = mpirun(4, {"+W48", "+H36", "+KFF2", "+FN16", "+Ofour.png", "s.pov"});
+  ASSERT_EQ(shared.exit_code, 0) << shared.err;
+  EXPECT_TRUE(read("four1.png") == read("solo1.png"));
+  EXPECT_TRUE(read("four2.png") == read("solo2.png"));
+  EXPECT_FALSE(read("four2.png") == read("four1.png"));  // the clock moved the sphere
+}
+
+TEST_F(Cluster, ASceneErrorStopsEveryRankWithOneMessage) {
+  std::ofstream(dir_ / "bad.pov") << "#version 3.7;\nsphere { 0, Undeclared }\n";
+  const auto r = mpirun(3, {"+W16", "+H12", "bad.pov"});
+  EXPECT_NE(r.exit_code, 0) << r.err;
+  const std::string message = "bad.pov:2:13: error: undeclared identifier 'Undeclared'";
+  const size_t first = r.err.find(message);
+  ASSERT_NE(first, std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find(message, first + 1), std::string::npos) << "printed more than once:\n" << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / "bad.png"));
+}
+
+}  // namespace
