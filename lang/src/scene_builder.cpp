@@ -506,16 +506,31 @@ ObjectValue SceneBuilder::primitive(const PluginDeclaration& decl, const EItem& 
     }
     const ParameterDeclaration& d = *positionals[next];
     if (d.type == VM_PARAM_VECTOR_LIST) {
+      auto& params = out.parts[0].object.shape.parameters;
+      auto list_entry = [&]() -> VectorList& {
+        auto it = std::find_if(params.begin(), params.end(), [&](const Parameter& q) { return q.name == d.name; });
+        if (it == params.end()) {
+          params.push_back(Parameter{d.name, VectorList{}, where, true});
+          it = params.end() - 1;
+        }
+        return std::get<VectorList>(it->value);
+      };
+      if (const auto* a = std::get_if<ArrayValue>(&v); a && a->sizes.size() == 1) {
+        // `quartic { <35 coefficients> }`: the evaluator's long "vector" is
+        // a one-dimensional array; its floats join the list as <f, f, f>.
+        VectorList& list = list_entry();
+        for (const auto& e : a->data->elements) {
+          Vec3 x;
+          if (!e || !to_vec3(*e, x))
+            reporter_.fail(where, "expected numbers in '" + d.name + "' of '" + decl.keyword + "'");
+          list.push_back(x);
+        }
+        return;
+      }
       Vec3 x;
       if (!to_vec3(v, x))
         reporter_.fail(where, "expected a vector in '" + d.name + "' of '" + decl.keyword + "', found " + type_name(v));
-      auto& params = out.parts[0].object.shape.parameters;
-      auto it = std::find_if(params.begin(), params.end(), [&](const Parameter& q) { return q.name == d.name; });
-      if (it == params.end()) {
-        params.push_back(Parameter{d.name, VectorList{}, where, true});
-        it = params.end() - 1;
-      }
-      std::get<VectorList>(it->value).push_back(x);
+      list_entry().push_back(x);
       return;
     }
     add_parameter(out.parts[0].object.shape, positional(d, decl.keyword, v, where));

@@ -33,6 +33,12 @@ const PluginCatalog& shapes() {
     iso.parameters = {param("function", VM_PARAM_FUNCTION, false, true), param("contained_by_box", VM_PARAM_VECTOR_LIST, false),
                       param("contained_by_sphere", VM_PARAM_VECTOR_LIST, false), param("threshold", VM_PARAM_FLOAT, false)};
     c.plugins.push_back(iso);
+    PluginDeclaration poly;
+    poly.kind = VM_PLUGIN_PRIMITIVE;
+    poly.keyword = "poly";
+    poly.parameters = {param("order", VM_PARAM_INT, true, true), param("coefficients", VM_PARAM_VECTOR_LIST, true, true),
+                       param("sturm", VM_PARAM_BOOL, false)};
+    c.plugins.push_back(poly);
     return c;
   }();
   return c;
@@ -93,6 +99,18 @@ TEST(PluginSyntax, APositionalListTakesTheValuesLeftAfterAFlag) {
   // Written as separate values too.
   const auto d = only_call("prism { 0 1 2 <0, 0> <1, 1> }");
   EXPECT_EQ(std::get<VectorList>(find(d, "points")->value).size(), 2u);
+}
+
+TEST(PluginSyntax, ALongVectorFillsAPositionalListWithItsNumbers) {
+  // POV-Ray's `poly { 2, <10 coefficients> }`: each number joins the list as <f, f, f>.
+  const auto c = only_call("#declare K = -1; poly { 2, <1, 0, 0, 0, 1, 0, 0, 1, 0, K> sturm }");
+  EXPECT_EQ(std::get<double>(find(c, "order")->value), 2.0);
+  const auto& k = std::get<VectorList>(find(c, "coefficients")->value);
+  ASSERT_EQ(k.size(), 10u);
+  EXPECT_EQ(k[0], Vec3(1));
+  EXPECT_EQ(k[1], Vec3(0));
+  EXPECT_EQ(k[9], Vec3(-1));
+  EXPECT_EQ(std::get<bool>(find(c, "sturm")->value), true);
 }
 
 TEST(PluginSyntax, AnObjectWhoseFunctionCannotRenderIsLeftOutWithAWarning) {

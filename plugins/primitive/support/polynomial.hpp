@@ -17,7 +17,7 @@
 
 namespace vermeer::plugin_support {
 
-inline constexpr int kMaxPolynomialDegree = 16;
+inline constexpr int kMaxPolynomialDegree = 35;  // POV-Ray's highest poly order
 
 template <class Real>
 Real evaluate_polynomial(const Real* c, int degree, Real x) {
