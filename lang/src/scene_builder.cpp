@@ -252,6 +252,53 @@ Parameter SceneBuilder::positional(const ParameterDeclaration& decl, const std::
   return p;
 }
 
+void SceneBuilder::component_entry(VectorList& list, const std::string& owner, const EItem& block) {
+  // A plugin that declares `component_<shape>` takes `<shape> { ... }`
+  // blocks as components (POV-Ray 3.7 "Blob": `sphere { <C>, Radius,
+  // [strength] S }`). Each becomes one entry of the list: <n, n, n> for its
+  // n values, the values in order (floats as <f, f, f>; `strength S` is its
+  // value), then its transformation as four vectors: the images of x, y
+  // and z and the translation (identity when it has none).
+  std::vector<Vec3> values;
+  Mat4 m(1.0);
+  const std::string where_text = "'" + block.keyword + "' of '" + owner + "'";
+  for (const EItem& item : block.children) {
+    if (item.kind == EItem::Kind::Literals) {
+      const ast::LiteralRun& run = *item.literals;
+      const double* v = run.numbers.data();
+      for (std::size_t i = 0; i < run.sizes.size(); ++i) {
+        const int n = run.sizes[i];
+        values.push_back(n == 1 ? Vec3{v[0]} : Vec3{v[0], v[1], n > 2 ? v[2] : 0.0});
+        v += n;
+      }
+      continue;
+    }
+    if (item.kind == EItem::Kind::Value) {
+      Vec3 x;
+      if (!to_vec3(item.args[0], x)) reporter_.fail(item.where, "expected a number or vector in " + where_text + ", found " + type_name(item.args[0]));
+      values.push_back(x);
+      continue;
+    }
+    if (item.kind == EItem::Kind::Keyword && item.keyword == "strength") {
+      Vec3 x;
+      const Value& v = one_value(item);
+      if (!to_vec3(v, x)) reporter_.fail(item.arg_where[0], "expected a number after 'strength', found " + type_name(v));
+      values.push_back(x);
+      continue;
+    }
+    if (auto t = transform_item(item)) { m = *t * m; continue; }
+    if (item.keyword == "texture" || item.keyword == "pigment" || item.keyword == "finish" || item.keyword == "normal") {
+      reporter_.unsupported("textures of a component (" + where_text + ")", item.where);
+      continue;
+    }
+    reporter_.fail(item.where, "'" + item.keyword + "' is not allowed in " + where_text);
+  }
+  const double n = static_cast<double>(values.size());
+  list.push_back(Vec3{n});
+  for (const Vec3& v : values) list.push_back(v);
+  for (int c = 0; c < 4; ++c) list.push_back(Vec3{m[c][0], m[c][1], m[c][2]});
+}
+
 Parameter SceneBuilder::list_parameter(const ParameterDeclaration& decl, const std::string& owner, const EItem& block) {
   // POV-Ray's list blocks (mesh2's vertex_vectors etc.): the count first,
   // then exactly that many vectors. Literal runs come whole (the bulk of a
@@ -541,6 +588,25 @@ ObjectValue SceneBuilder::primitive(const PluginDeclaration& decl, const EItem& 
       take_positional(item.args[0], item.where);
       continue;
     }
+    if (const ParameterDeclaration* p = decl.find(item.keyword);
+        p && !p->positional && p->type == VM_PARAM_VECTOR_LIST && item.kind == EItem::Kind::Keyword) {
+      // A list keyword followed by values (blob's `component s, r, <c>`):
+      // each occurrence appends its values, floats as <f, f, f>.
+      auto& params = out.parts[0].object.shape.parameters;
+      auto it = std::find_if(params.begin(), params.end(), [&](const Parameter& q) { return q.name == p->name; });
+      if (it == params.end()) {
+        params.push_back(Parameter{p->name, VectorList{}, item.where, true});
+        it = params.end() - 1;
+      }
+      for (std::size_t a = 0; a < item.args.size(); ++a) {
+        Vec3 x;
+        if (!to_vec3(item.args[a], x))
+          reporter_.fail(item.arg_where[a], "expected a number or vector after '" + item.keyword + "' in '" +
+                                                decl.keyword + "', found " + type_name(item.args[a]));
+        std::get<VectorList>(it->value).push_back(x);
+      }
+      continue;
+    }
     if (const ParameterDeclaration* p = decl.find(item.keyword); p && !p->positional && item.kind == EItem::Kind::Keyword) {
       if (item.args.size() > 1 && next < positionals.size()) {
         // POV-Ray's `text { ttf "font.ttf" "string" 1, 0 }` and
@@ -598,6 +664,17 @@ ObjectValue SceneBuilder::primitive(const PluginDeclaration& decl, const EItem& 
     if (const ParameterDeclaration* p = decl.find(item.keyword);
         p && p->type == VM_PARAM_VECTOR_LIST && item.kind == EItem::Kind::Block) {
       add_parameter(out.parts[0].object.shape, list_parameter(*p, decl.keyword, item));
+      continue;
+    }
+    if (const ParameterDeclaration* p = decl.find("component_" + item.keyword);
+        p && p->type == VM_PARAM_VECTOR_LIST && item.kind == EItem::Kind::Block) {
+      auto& params = out.parts[0].object.shape.parameters;
+      auto it = std::find_if(params.begin(), params.end(), [&](const Parameter& q) { return q.name == p->name; });
+      if (it == params.end()) {
+        params.push_back(Parameter{p->name, VectorList{}, item.where, true});
+        it = params.end() - 1;
+      }
+      component_entry(std::get<VectorList>(it->value), decl.keyword, item);
       continue;
     }
     if (object_modifier(out, item)) continue;

@@ -79,6 +79,9 @@ class SceneBuilder {
   Parameter positional(const ParameterDeclaration& decl, const std::string& owner, const Value& value,
                        const SourceLocation& where);
   Parameter list_parameter(const ParameterDeclaration& decl, const std::string& owner, const EItem& block);
+  /// One component block (`sphere { <c>, r, strength s scale 2 }` in a
+  /// blob) appended to the list parameter `component_<keyword>`.
+  void component_entry(VectorList& list, const std::string& owner, const EItem& block);
   void add_parameter(description::PluginCall& call, Parameter p);
   std::string accepted(const PluginDeclaration& decl, bool modifiers) const;
 

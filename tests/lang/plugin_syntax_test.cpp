@@ -39,6 +39,12 @@ const PluginCatalog& shapes() {
     poly.parameters = {param("order", VM_PARAM_INT, true, true), param("coefficients", VM_PARAM_VECTOR_LIST, true, true),
                        param("sturm", VM_PARAM_BOOL, false)};
     c.plugins.push_back(poly);
+    PluginDeclaration blob;
+    blob.kind = VM_PLUGIN_PRIMITIVE;
+    blob.keyword = "blob";
+    blob.parameters = {param("threshold", VM_PARAM_FLOAT, false), param("component_sphere", VM_PARAM_VECTOR_LIST, false),
+                       param("component", VM_PARAM_VECTOR_LIST, false)};
+    c.plugins.push_back(blob);
     return c;
   }();
   return c;
@@ -111,6 +117,30 @@ TEST(PluginSyntax, ALongVectorFillsAPositionalListWithItsNumbers) {
   EXPECT_EQ(k[1], Vec3(0));
   EXPECT_EQ(k[9], Vec3(-1));
   EXPECT_EQ(std::get<bool>(find(c, "sturm")->value), true);
+}
+
+TEST(PluginSyntax, ComponentBlocksAndListKeywordsAppendEntries) {
+  // blob's `sphere { ... }` blocks: value count, values (`strength S` is
+  // its value), then the component's transformation as four vectors.
+  const auto c = only_call(R"(blob { threshold 0.5
+    sphere { <1, 2, 3>, 0.5, strength 2 scale 2 }
+    sphere { 0, 1, -1 }
+    component 1, 0.7, <0, 1, 0> })");
+  const auto& s = std::get<VectorList>(find(c, "component_sphere")->value);
+  ASSERT_EQ(s.size(), 16u);
+  EXPECT_EQ(s[0], Vec3(3));
+  EXPECT_EQ(s[1], Vec3(1, 2, 3));
+  EXPECT_EQ(s[2], Vec3(0.5));
+  EXPECT_EQ(s[3], Vec3(2));
+  EXPECT_EQ(s[4], Vec3(2, 0, 0));  // the image of x under scale 2
+  EXPECT_EQ(s[7], Vec3(0));        // no translation
+  EXPECT_EQ(s[8], Vec3(3));
+  EXPECT_EQ(s[11], Vec3(-1));
+  EXPECT_EQ(s[12], Vec3(1, 0, 0));
+  const auto& k = std::get<VectorList>(find(c, "component")->value);
+  ASSERT_EQ(k.size(), 3u);
+  EXPECT_EQ(k[1], Vec3(0.7));
+  EXPECT_EQ(k[2], Vec3(0, 1, 0));
 }
 
 TEST(PluginSyntax, AnObjectWhoseFunctionCannotRenderIsLeftOutWithAWarning) {
