@@ -43,7 +43,7 @@ bool povray_item_not_rendered_yet(const std::string& object, const std::string& 
   // yet: valid scenes use them, so they are reported once and skipped,
   // where a word POV-Ray does not know there stays an error.
   if (object == "mesh2") return item == "texture_list";
-  if (object == "mesh") return item == "triangle" || item == "smooth_triangle" || item == "texture_list";
+  if (object == "mesh") return item == "texture_list";
   return false;
 }
 

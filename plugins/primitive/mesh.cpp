@@ -1,20 +1,24 @@
 /// @plugin mesh
-/// A triangle mesh read from a file (an extension of POV-Ray's `mesh`):
-/// `mesh { file "model.obj" [smooth] [inside_vector <v>] }`. Formats are
-/// what OpenMesh reads: OBJ, PLY, OFF, STL, OM. Polygons are triangulated
-/// by OpenMesh; zero-area triangles are dropped. A relative path is looked
-/// up next to the scene file that names it, then in the working folder.
-/// POV-Ray's own `mesh { triangle { ... } ... }` form is not supported yet
-/// (the parameter model has no list of blocks); use mesh2.
+/// A triangle mesh (POV-Ray 3.7 documentation, "Mesh"): `mesh { triangle
+/// { <a>, <b>, <c> } smooth_triangle { <a>, <na>, <b>, <nb>, <c>, <nc> } ...
+/// [inside_vector <v>] }`, or, as an extension, read from a file:
+/// `mesh { file "model.obj" [smooth] [inside_vector <v>] }`. File formats
+/// are what OpenMesh reads: OBJ, PLY, OFF, STL, OM; polygons are
+/// triangulated by OpenMesh. A relative path is looked up next to the scene
+/// file that names it, then in the working folder. Zero-area triangles are
+/// dropped (with a warning that counts them when written inline). Textures
+/// on single triangles are not rendered yet (the language warns; the
+/// mesh's texture is used).
 ///
-/// | parameter     | type   | placement | default  | meaning                                          |
-/// |---------------|--------|-----------|----------|--------------------------------------------------|
-/// | file          | string | named     | required | the mesh file                                    |
-/// | smooth        | bool   | named     | off      | interpolate normals: the file's, or computed     |
-/// | inside_vector | vector | named     | <0,0,0>  | direction of the inside test; zero: no inside    |
+/// | parameter                 | type        | placement | default  | meaning                                  |
+/// |---------------------------|-------------|-----------|----------|------------------------------------------|
+/// | component_triangle        | vector list | named     | none     | `triangle { <a>, <b>, <c> }` blocks      |
+/// | component_smooth_triangle | vector list | named     | none     | `smooth_triangle { ... }` blocks         |
+/// | file                      | string      | named     | none     | the mesh file (instead of triangles)     |
+/// | smooth                    | bool        | named     | off      | interpolate a file's normals, or computed ones |
+/// | inside_vector             | vector      | named     | <0,0,0>  | direction of the inside test; zero: no inside |
 ///
-/// A missing or unreadable file, or one with no triangle, is an error at
-/// the `file` parameter.
+/// A missing or unreadable file, or a mesh with no triangle, is an error.
 #include "support/triangle_mesh.hpp"
 
 #include <vermeer/plugin.hpp>
@@ -44,9 +48,17 @@ fs::path resolve(const std::string& name, const SourceLocation& where) {
 class Mesh final : public TriangleMesh {
  public:
   explicit Mesh(const ParameterMap& p) {
-    const std::string name = p.get_string("file");
-    const bool smooth = p.get_bool("smooth");
     inside_vector_ = p.get_vector("inside_vector");
+    const bool smooth = p.get_bool("smooth");
+    const bool inline_triangles = p.has("component_triangle") || p.has("component_smooth_triangle");
+    if (p.given("file") && inline_triangles)
+      throw ParameterError("a mesh takes either a file or triangles, not both", p.where("file"));
+    if (inline_triangles) {
+      read_triangles(p);
+      return;
+    }
+    if (!p.given("file")) throw ParameterError("a mesh needs triangles or a file", p.owner());
+    const std::string name = p.get_string("file");
     const fs::path path = resolve(name, p.where("file"));
     std::error_code ec;
     if (!fs::is_regular_file(path, ec)) throw ParameterError("cannot open mesh file '" + name + "'", p.where("file"));
@@ -87,14 +99,75 @@ class Mesh final : public TriangleMesh {
     if (indices_.empty()) throw ParameterError("mesh file '" + name + "' has no triangle", p.where("file"));
     compute_bounds();
   }
+
+ private:
+  /// The language's entries (scene_builder's component_entry): <n>, the n
+  /// values, then four vectors of a transformation a mesh's triangles never have.
+  void read_triangles(const ParameterMap& p) {
+    struct Face {
+      Vec3 v[3], n[3];
+      bool smooth;
+    };
+    std::vector<Face> faces;
+    for (const char* name : {"component_triangle", "component_smooth_triangle"}) {
+      if (!p.has(name)) continue;
+      const VectorList& list = p.get_vector_list(name);
+      const bool smooth_entry = name[10] == 's';
+      const std::size_t values = smooth_entry ? 6 : 3;
+      for (std::size_t i = 0; i < list.size();) {
+        const std::size_t n = static_cast<std::size_t>(list[i].x);
+        if (n != values || i + 1 + n + 4 > list.size())
+          throw ParameterError(std::string(smooth_entry ? "smooth_triangle takes three corners, each with a normal"
+                                                        : "triangle takes three corners") +
+                                   ", found " + std::to_string(n) + " values",
+                               p.where(name));
+        const Vec3* v = &list[i + 1];
+        Face f{};
+        f.smooth = smooth_entry;
+        for (int k = 0; k < 3; ++k) {
+          f.v[k] = smooth_entry ? v[2 * k] : v[k];
+          f.n[k] = smooth_entry ? v[2 * k + 1] : Vec3{0};
+        }
+        faces.push_back(f);
+        i += 1 + n + 4;
+      }
+    }
+    bool any_smooth = false;
+    for (const Face& f : faces) any_smooth = any_smooth || f.smooth;
+    std::size_t degenerate = 0;
+    for (const Face& f : faces) {
+      const Vec3 normal = glm::cross(f.v[1] - f.v[0], f.v[2] - f.v[0]);
+      if (!(glm::length(normal) > 0)) {
+        ++degenerate;
+        continue;
+      }
+      const auto base = static_cast<std::uint32_t>(positions_.size() / 3);
+      for (int k = 0; k < 3; ++k) positions_.insert(positions_.end(), {f.v[k].x, f.v[k].y, f.v[k].z});
+      indices_.insert(indices_.end(), {base, base + 1, base + 2});
+      if (any_smooth)
+        for (int k = 0; k < 3; ++k)
+          // A flat triangle among smooth ones keeps its face normal; so does
+          // a smooth corner whose normal is zero (POV-Ray's fallback).
+          corner_normals_.push_back(f.smooth && glm::length(f.n[k]) > 0 ? f.n[k] : glm::normalize(normal));
+    }
+    if (degenerate > 0)
+      p.warn("mesh: " + std::to_string(degenerate) + " degenerate triangle" + (degenerate == 1 ? "" : "s") + " dropped",
+             p.owner());
+    if (indices_.empty()) throw ParameterError("the mesh has no triangle with an area", p.owner());
+    compute_bounds();
+  }
 };
 
 const vm_param_decl kParams[] = {
-    vm_param_decl{"file", VM_PARAM_STRING, 0, 1, {0, 0, 0, 0, 0}, nullptr, "the mesh file: OBJ, PLY, OFF, STL or OM"},
+    vm_param_decl{"component_triangle", VM_PARAM_VECTOR_LIST, 0, 0, {0, 0, 0, 0, 0}, nullptr,
+                  "triangle { <a>, <b>, <c> } blocks"},
+    vm_param_decl{"component_smooth_triangle", VM_PARAM_VECTOR_LIST, 0, 0, {0, 0, 0, 0, 0}, nullptr,
+                  "smooth_triangle { <a>, <na>, <b>, <nb>, <c>, <nc> } blocks"},
+    vm_param_decl{"file", VM_PARAM_STRING, 0, 0, {0, 0, 0, 0, 0}, "", "(extension) the mesh file: OBJ, PLY, OFF, STL or OM"},
     flag("smooth", "interpolate vertex normals (the file's, or computed from the faces)"),
     with_default("inside_vector", Vec3{0}, "direction of the ray the inside test casts; zero: nothing is inside"),
 };
 
 }  // namespace
 
-VERMEER_PRIMITIVE_PLUGIN(Mesh, "mesh", "a triangle mesh read from a file (OBJ, PLY, OFF, STL, OM)", kParams)
+VERMEER_PRIMITIVE_PLUGIN(Mesh, "mesh", "a triangle mesh: triangles, or a file (OBJ, PLY, OFF, STL, OM)", kParams)

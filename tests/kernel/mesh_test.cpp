@@ -91,6 +91,48 @@ TEST(Mesh2, InsideVectorMakesAClosedMeshSolid) {
   EXPECT_FALSE(shell->inside({0.1, 0.1, 0.1}));
 }
 
+/// One `triangle { a, b, c }` (or smooth_triangle) entry as the language writes it.
+void entry(VectorList& list, std::initializer_list<Vec3> values) {
+  list.push_back(Vec3{static_cast<double>(values.size())});
+  for (const Vec3& v : values) list.push_back(v);
+  for (int k = 0; k < 4; ++k) list.push_back(Vec3{k == 0, k == 1, k == 2});
+}
+
+TEST(MeshTriangles, InlineTrianglesHitMissAndDropDegenerates) {
+  VectorList flat, smooth;
+  entry(flat, {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}});
+  entry(flat, {{0, 0, 0}, {1, 1, 0}, {1, 1, 0}});  // no area: dropped with a warning
+  entry(smooth, {{0, 0, 0}, {0, 0, -1}, {1, 1, 0}, {0, 0, -1}, {0, 1, 0}, {-1, 0, -1}});
+  auto m = test::plugins().create_primitive(
+      call("mesh", {param("component_triangle", flat), param("component_smooth_triangle", smooth)}));
+  TriangleArrays t;
+  ASSERT_TRUE(m->triangles(t));
+  EXPECT_EQ(t.triangle_count, 2u);
+  SurfaceHit h;
+  ASSERT_TRUE(m->intersect(Ray{{0.7, 0.2, -1}, {0, 0, 1}}, 0, kInfinity, h));
+  EXPECT_DOUBLE_EQ(h.t, 1.0);
+  EXPECT_EQ(glm::normalize(h.normal), Vec3(0, 0, 1));  // the flat triangle's face normal
+  // The smooth triangle's normal leans towards its third corner's.
+  ASSERT_TRUE(m->intersect(Ray{{0.1, 0.8, -1}, {0, 0, 1}}, 0, kInfinity, h));
+  EXPECT_LT(h.normal.x, 0);
+  EXPECT_LT(h.normal.z, 0);
+  EXPECT_FALSE(m->intersect(Ray{{1.5, 0.2, -1}, {0, 0, 1}}, 0, kInfinity, h));
+  // Grazing: in the triangles' plane, nothing.
+  EXPECT_FALSE(m->intersect(Ray{{-1, 0.5, 0}, {1, 0, 0}}, 0, kInfinity, h));
+  EXPECT_FALSE(m->inside(Vec3{0.5, 0.5, 0}));  // no inside_vector: nothing is inside
+}
+
+TEST(MeshTriangles, NeedsTrianglesOrAFileNotBoth) {
+  EXPECT_THROW(test::plugins().create_primitive(call("mesh", {})), KernelError);
+  VectorList flat;
+  entry(flat, {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}});
+  EXPECT_THROW(test::plugins().create_primitive(call("mesh", {param("component_triangle", flat), param("file", std::string("x.obj"))})),
+               KernelError);
+  VectorList wrong;
+  entry(wrong, {{0, 0, 0}, {1, 0, 0}});
+  EXPECT_THROW(test::plugins().create_primitive(call("mesh", {param("component_triangle", wrong)})), KernelError);
+}
+
 TEST(MeshInEmbree, NativeTrianglesRefinedInDouble) {
   description::Scene d;
   d.camera = test::camera({0, 0, -10}, {0, 0, 0});
