@@ -10,7 +10,8 @@
 /// | count            | int         | positional   | required | how many points follow                       |
 /// | points           | vector list | positional   | required | the 2D points, <x, z>                        |
 /// | linear_spline …  | bool        | named        | linear   | how the points make segments                 |
-/// | linear_sweep     | bool        | named        | on       | (conic_sweep is not provided yet)            |
+/// | linear_sweep     | bool        | named        | on       | the curve swept straight along y             |
+/// | conic_sweep      | bool        | named        | off      | the curve scaled by y: a cone from the origin |
 /// | open             | bool        | named        | off      | no caps                                      |
 /// | sturm            | bool        | named        | off      | accepted; roots are always isolated exactly  |
 ///
@@ -23,7 +24,16 @@
 /// polished roots), and the caps where the even-odd count of the curve's
 /// crossings says inside (POV-Ray's in_curve).
 ///
-/// Inside: height1 <= y < height2 and (x, z) inside the curve.
+/// conic_sweep (POV-Ray's CONIC_SWEEP): the section at height y is the
+/// curve scaled by y, a cone with its apex at the origin. The ray and the
+/// origin span a plane with normal m = o x d; the generator through the
+/// curve's point (X, Z) is the line through the origin and (X, 1, Z), which
+/// lies in that plane where m.x X(s) + m.y + m.z Z(s) = 0, a cubic in s.
+/// The ray meets the generator where (o + t d) x g = 0 (t by least squares
+/// over the three components, robust for any direction). Caps at either
+/// height where (x/y, z/y) is inside the curve.
+///
+/// Inside: height1 <= y < height2 and (x, z) (over y for conic_sweep) inside the curve.
 #include "support/hit_list.hpp"
 #include "support/polynomial.hpp"
 
@@ -141,7 +151,7 @@ class Prism final : public Primitive {
   explicit Prism(const ParameterMap& p) : open_(p.get_bool("open")) {
     (void)p.get_bool("sturm");
     (void)p.get_bool("linear_sweep");
-    if (p.get_bool("conic_sweep")) throw ParameterError("conic_sweep is not provided yet", p.where("conic_sweep"));
+    conic_ = p.get_bool("conic_sweep");
     SplineKind kind = SplineKind::Linear;
     int kinds = 0;
     if (p.get_bool("linear_spline")) { kind = SplineKind::Linear; ++kinds; }
@@ -172,6 +182,12 @@ class Prism final : public Primitive {
       lower_ = glm::min(lower_, s.lower);
       upper_ = glm::max(upper_, s.upper);
     }
+    if (conic_) {
+      // The sections scale with y: the bounds of the curve at both heights.
+      const Vec2 a = lower_ * y0_, b = lower_ * y1_, c = upper_ * y0_, d = upper_ * y1_;
+      lower_ = glm::min(glm::min(a, b), glm::min(c, d));
+      upper_ = glm::max(glm::max(a, b), glm::max(c, d));
+    }
     extent_ = std::max({glm::length(glm::abs(lower_)), glm::length(glm::abs(upper_)), std::abs(y0_), std::abs(y1_)});
   }
 
@@ -192,7 +208,9 @@ class Prism final : public Primitive {
   }
 
   bool inside(const Vec3& p) const noexcept override {
-    return p.y >= y0_ && p.y < y1_ && in_curve(p.x, p.z);
+    if (!(p.y >= y0_ && p.y < y1_)) return false;
+    if (!conic_) return in_curve(p.x, p.z);
+    return p.y != 0 && in_curve(p.x / p.y, p.z / p.y);
   }
 
  private:
@@ -216,7 +234,69 @@ class Prism final : public Primitive {
   }
 
   template <int N>
+  void solve_conic(const Ray& ray, double t_min, double t_max, HitList<N>& out) const noexcept {
+    const Vec3& o = ray.origin;
+    const Vec3& d = ray.direction;
+    const double dlen = glm::length(d);
+    if (!(dlen > 0)) return;
+    const double scale = extent_ + glm::length(o);
+    if (!open_ && d.y != 0) {
+      for (int cap = 0; cap < 2; ++cap) {
+        const double y = cap == 0 ? y0_ : y1_;
+        if (y == 0) continue;  // the apex: no cap
+        const double t = (y - o.y) / d.y;
+        const double t_error = gamma_bound(4) * (std::abs(y) + std::abs(o.y)) / std::abs(d.y);
+        if (!(t > t_min + t_error && t < t_max)) continue;
+        const double x = o.x + t * d.x, z = o.z + t * d.z;
+        if (!in_curve(x / y, z / y)) continue;
+        SurfaceHit h;
+        h.t = t;
+        h.point = Vec3{x, y, z};
+        h.point_error = Vec3{gamma_bound(6) * (std::abs(x) + std::abs(o.x) + std::abs(t * d.x)), 0,
+                             gamma_bound(6) * (std::abs(z) + std::abs(o.z) + std::abs(t * d.z))};
+        h.normal = Vec3{0, cap == 0 ? -1.0 : 1.0, 0};
+        out.insert(h, glm::dot(h.normal, d) < 0);
+      }
+    }
+    const Vec3 m = glm::cross(o, d);
+    for (const Segment& s : segments_) {
+      double c[4] = {m.x * s.d.x + m.z * s.d.y + m.y, m.x * s.c.x + m.z * s.c.y, m.x * s.b.x + m.z * s.b.y,
+                     m.x * s.a.x + m.z * s.a.y};
+      double roots[3];
+      const int n = unit_roots(c, roots);
+      for (int i = 0; i < n; ++i) {
+        const Vec2 q = s.at(roots[i]);
+        const Vec3 g{q.x, 1, q.y};
+        const Vec3 dg = glm::cross(d, g);
+        const double dg2 = glm::dot(dg, dg);
+        if (!(dg2 > 0)) continue;  // the ray runs along the generator
+        const double t = -glm::dot(glm::cross(o, g), dg) / dg2;
+        const double glen = glm::length(g);
+        const double t_error = gamma_bound(32) * (scale + std::abs(t) * dlen) * glen * glen / std::sqrt(dg2);
+        if (!(t > t_min + t_error && t < t_max)) continue;
+        const Vec3 p = o + t * d;
+        if (!(p.y >= y0_ && p.y <= y1_)) continue;
+        const Vec2 tangent = s.slope(roots[i]);
+        Vec3 n3{tangent.y, q.y * tangent.x - q.x * tangent.y, -tangent.x};
+        if (!(glm::dot(n3, n3) > 0)) continue;
+        SurfaceHit h;
+        h.t = t;
+        h.point = p;
+        h.point_error = Vec3{gamma_bound(32) * (scale + std::abs(t) * dlen) * glen * glen};
+        const double step = 1e-7 * (extent_ > 0 ? extent_ : 1.0);
+        if (inside(h.point + step * glm::normalize(n3))) n3 = -n3;
+        h.normal = n3;
+        out.insert(h, glm::dot(h.normal, d) < 0);
+      }
+    }
+  }
+
+  template <int N>
   void solve(const Ray& ray, double t_min, double t_max, HitList<N>& out) const noexcept {
+    if (conic_) {
+      solve_conic(ray, t_min, t_max, out);
+      return;
+    }
     const Vec3& o = ray.origin;
     const Vec3& d = ray.direction;
     const double dlen = glm::length(d);
@@ -279,6 +359,7 @@ class Prism final : public Primitive {
   std::vector<Segment> segments_;
   double y0_ = 0, y1_ = 1;
   bool open_;
+  bool conic_ = false;
   Vec2 lower_{kInfinity}, upper_{-kInfinity};
   double extent_ = 0;
 };
@@ -293,7 +374,7 @@ const vm_param_decl kParams[] = {
     flag("cubic_spline", "Catmull-Rom segments; the first and last points are control points"),
     flag("bezier_spline", "cubic Bézier segments, four points each"),
     flag("linear_sweep", "the curve swept straight along y (the default)"),
-    flag("conic_sweep", "the curve swept towards the origin (not provided yet)"),
+    flag("conic_sweep", "the curve scaled by the height: a cone with its apex at the origin"),
     flag("open", "no caps"),
     flag("sturm", "accepted for POV-Ray compatibility; roots are always isolated exactly"),
 };

@@ -119,6 +119,48 @@ TEST(Prism, GrazingRayInTheCapPlane) {
   EXPECT_FALSE(c.entering[1]);
 }
 
+TEST(Prism, ConicSweepScalesTheCurveWithHeight) {
+  // A square of half-width 1 at y = 1, shrinking to the apex at the origin.
+  const VectorList square{Vec3{-1, -1, 0}, Vec3{1, -1, 0}, Vec3{1, 1, 0}, Vec3{-1, 1, 0}, Vec3{-1, -1, 0}};
+  auto p = prism(0.2, 1, square, {param("conic_sweep", true)});
+  SurfaceHit h;
+  // Level ray at y = 0.5 along x: the side at x = -0.5.
+  ASSERT_TRUE(p->intersect(Ray{Vec3{-3, 0.5, 0.1}, Vec3{1, 0, 0}}, 0, kInfinity, h));
+  EXPECT_NEAR(h.t, 2.5, 1e-12);
+  const Vec3 n = glm::normalize(h.normal);
+  EXPECT_NEAR(n.x, -1 / std::sqrt(2.0), 1e-12);
+  EXPECT_NEAR(n.y, -1 / std::sqrt(2.0), 1e-12);  // the section grows with y: the side faces down
+  // Down the axis: the top cap at y = 1, and out of the bottom cap at y = 0.2.
+  Collect c;
+  p->all_hits(Ray{Vec3{0.1, 3, 0.1}, Vec3{0, -1, 0}}, 0, kInfinity, c);
+  ASSERT_EQ(c.hits.size(), 2u);
+  EXPECT_NEAR(c.hits[0].t, 2.0, 1e-12);
+  EXPECT_NEAR(c.hits[1].t, 2.8, 1e-12);
+  // Beside the axis at x = 0.5: inside from y = 0.5 up (the section's half-width is y).
+  EXPECT_TRUE(p->inside(Vec3{0.5, 0.6, 0}));
+  EXPECT_FALSE(p->inside(Vec3{0.5, 0.4, 0}));
+  EXPECT_FALSE(p->inside(Vec3{0.0, 0.1, 0}));  // below height1
+  // Every crossing of random rays agrees with the inside rule.
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  int checked = 0;
+  for (int r = 0; r < 300; ++r) {
+    const Vec3 dir = glm::normalize(Vec3{unit(rng), unit(rng), unit(rng)});
+    const Vec3 target{unit(rng), 0.6 + 0.4 * unit(rng), unit(rng)};
+    const Ray ray{target - 5.0 * dir, dir};
+    Collect all;
+    p->all_hits(ray, 0, kInfinity, all);
+    ASSERT_EQ(all.hits.size() % 2, 0u) << "ray " << r;
+    for (std::size_t i = 0; i + 1 < all.hits.size(); ++i) {
+      if (all.hits[i + 1].t - all.hits[i].t < 1e-6) continue;
+      const Vec3 mid = ray.origin + 0.5 * (all.hits[i].t + all.hits[i + 1].t) * dir;
+      EXPECT_EQ(p->inside(mid), all.entering[i]) << "ray " << r;
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 100);
+}
+
 TEST(Prism, BadCountsAreErrors) {
   EXPECT_THROW(plugins().create_primitive(call("prism", {param("height1", 0.0), param("height2", 1.0), param("count", 4.0),
                                                          param("points", VectorList{Vec3{0}, Vec3{1, 0, 0}, Vec3{0, 1, 0}})})),
