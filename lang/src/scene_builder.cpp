@@ -475,8 +475,15 @@ bool SceneBuilder::object_modifier(ObjectValue& object, const EItem& item, bool 
     if (k == "no_shadow") { const bool on = flag(); for (auto& p : object.parts) p.object.no_shadow = on; return true; }
     if (k == "inverse") { for (auto& p : object.parts) p.object.inverse = !p.object.inverse; return true; }
     if (k == "hollow") { const bool on = flag(); for (auto& p : object.parts) p.object.hollow = on; return true; }
+    if (k == "sturm") {
+      // `object { Quartic sturm }`: POV-Ray's switch to its slower, exact
+      // root solver. Vermeer's polynomial primitives always isolate roots
+      // exactly (support/polynomial.hpp), so there is nothing to switch.
+      (void)flag();
+      return true;
+    }
     if (k == "no_image" || k == "no_reflection" || k == "no_radiosity" || k == "double_illuminate" ||
-        k == "uv_mapping" || k == "sturm" || k == "split_union" || k == "cutaway_textures") {
+        k == "uv_mapping" || k == "split_union" || k == "cutaway_textures") {
       reporter_.unsupported("'" + k + "'", item.where);
       return true;
     }

@@ -153,6 +153,16 @@ TEST(PluginSyntax, AnObjectWhoseFunctionCannotRenderIsLeftOutWithAWarning) {
   EXPECT_NE(all_diagnostics(r).find("cannot be evaluated while rendering"), std::string::npos) << all_diagnostics(r);
 }
 
+TEST(PluginSyntax, SturmOnAnObjectIsAcceptedWithoutAWord) {
+  // Roots are always isolated exactly: `object { Q sturm }` changes nothing.
+  auto r = load(R"(#declare Q = poly { 2, <1, 0, 0, 0, 1, 0, 0, 1, 0, -1> }
+    object { Q sturm translate x })",
+                shape_options());
+  ASSERT_TRUE(r.ok()) << all_diagnostics(r);
+  EXPECT_EQ(r.scene->objects.size(), 1u);
+  EXPECT_EQ(all_diagnostics(r).find("sturm"), std::string::npos) << all_diagnostics(r);
+}
+
 TEST(PluginSyntax, AMissingFileIsAnErrorAtItsName) {
   auto r = load(R"(text { ttf "no_such_font.ttf" "Hi" 0.5, 0 })", shape_options());
   ASSERT_FALSE(r.ok());
