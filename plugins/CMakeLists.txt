@@ -14,6 +14,7 @@ add_custom_target(vermeer_plugins DEPENDS ${VERMEER_PLUGIN_TARGETS})
 # Meshes are built through OpenMesh (Debian libopenmesh-dev).
 target_link_libraries(mesh2 PRIVATE OpenMeshCore)
 target_link_libraries(mesh PRIVATE OpenMeshCore)
+target_link_libraries(bicubic_patch PRIVATE OpenMeshCore)
 # Text outlines are read with FreeType (Debian libfreetype-dev).
 find_package(Freetype REQUIRED)
 target_link_libraries(text PRIVATE Freetype::Freetype)
