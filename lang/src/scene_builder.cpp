@@ -291,6 +291,11 @@ void SceneBuilder::component_entry(VectorList& list, const std::string& owner, c
       reporter_.unsupported("textures of a component (" + where_text + ")", item.where);
       continue;
     }
+    if (item.keyword == "uv_vectors") {
+      // A mesh triangle's own uv coordinates (POV-Ray 3.7 "Mesh").
+      reporter_.unsupported("'uv_vectors' of a component (" + where_text + ")", item.where);
+      continue;
+    }
     reporter_.fail(item.where, "'" + item.keyword + "' is not allowed in " + where_text);
   }
   const double n = static_cast<double>(values.size());
@@ -596,9 +601,12 @@ ObjectValue SceneBuilder::primitive(const PluginDeclaration& decl, const EItem& 
       continue;
     }
     if (const ParameterDeclaration* p = decl.find(item.keyword);
-        p && !p->positional && p->type == VM_PARAM_VECTOR_LIST && item.kind == EItem::Kind::Keyword) {
-      // A list keyword followed by values (blob's `component s, r, <c>`):
-      // each occurrence appends its values, floats as <f, f, f>.
+        p && !p->positional && p->type == VM_PARAM_VECTOR_LIST && item.kind == EItem::Kind::Keyword &&
+        item.args.size() >= 2) {
+      // A list keyword followed by two or more values (blob's `component
+      // s, r, <c>`, bicubic_patch's `uv_vectors <a>, <b>, <c>, <d>`): each
+      // occurrence appends its values, floats as <f, f, f>. (One value is
+      // mesh2's `vertex_vectors 3` without its braces: the error below.)
       auto& params = out.parts[0].object.shape.parameters;
       auto it = std::find_if(params.begin(), params.end(), [&](const Parameter& q) { return q.name == p->name; });
       if (it == params.end()) {

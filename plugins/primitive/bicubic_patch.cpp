@@ -10,6 +10,7 @@
 /// | flatness  | float       | named      | 0        | accepted; the full subdivision is always used  |
 /// | u_steps   | int         | named      | 0        | 2^u_steps columns of quads (up to 2^10)        |
 /// | v_steps   | int         | named      | 0        | 2^v_steps rows of quads (up to 2^10)           |
+/// | uv_vectors| vector list | named      | none     | the texture uv of the corners (0,0), (1,0), (1,1), (0,1) |
 ///
 /// POV-Ray renders a patch as triangles (bezier.cpp, bezier_tree_builder):
 /// it halves the patch u_steps times in u and v_steps times in v (stopping
@@ -20,7 +21,8 @@
 /// 2^u_steps by 2^v_steps quads, the same way, and hands it to the kernel
 /// as native triangles; normals and uv come from the patch's Bernstein
 /// form at the grid points. With the default steps of 0 a patch is its
-/// four corners. A patch has no inside (POV-Ray's Inside_Bicubic_Patch).
+/// four corners. `uv_vectors` maps (u, v) bilinearly onto the four given
+/// corners (POV-Ray's Compute_Texture_UV). A patch has no inside (POV-Ray's Inside_Bicubic_Patch).
 #include "support/triangle_mesh.hpp"
 
 #include <vermeer/plugin.hpp>
@@ -111,6 +113,11 @@ class BicubicPatch final : public TriangleMesh {
     u_steps_ = std::min(u_steps_, 10);
     v_steps_ = std::min(v_steps_, 10);
     for (int i = 0; i < 16; ++i) control_[i / 4][i % 4] = list[static_cast<std::size_t>(i)];
+    if (p.given("uv_vectors")) {
+      const VectorList& st = p.get_vector_list("uv_vectors");
+      if (st.size() != 4) throw ParameterError("uv_vectors takes four corners' uv", p.where("uv_vectors"));
+      for (int k = 0; k < 4; ++k) st_[k] = Vec2{st[static_cast<std::size_t>(k)].x, st[static_cast<std::size_t>(k)].y};
+    }
     build(control_, 0, 1, 0, 1, 0);
     if (indices_.empty()) throw ParameterError("the bicubic_patch has no area", p.where("points"));
     compute_bounds();
@@ -176,12 +183,19 @@ class BicubicPatch final : public TriangleMesh {
         // Where the patch's own normal vanishes (a pole), the face's.
         const Vec3 n = normal_at(uv[k].x, uv[k].y);
         corner_normals_.push_back(glm::length(n) > 0 ? n : face);
-        corner_uvs_.push_back(uv[k]);
+        corner_uvs_.push_back(texture_uv(uv[k]));
       }
     }
   }
 
+  /// POV-Ray's Compute_Texture_UV: bilinear over the uv_vectors corners.
+  Vec2 texture_uv(const Vec2& p) const {
+    const Vec2 a = st_[0] + p.x * (st_[1] - st_[0]), b = st_[3] + p.x * (st_[2] - st_[3]);
+    return a + p.y * (b - a);
+  }
+
   Patch control_;
+  Vec2 st_[4] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
   double flatness_ = 0;
   int u_steps_ = 0, v_steps_ = 0;
 };
@@ -192,6 +206,8 @@ const vm_param_decl kParams[] = {
     with_default("flatness", 0.0, "accepted for POV-Ray compatibility; the full subdivision is used"),
     with_default("u_steps", 0.0, "the patch is halved u_steps times in u: 2^u_steps columns of quads", VM_PARAM_INT),
     with_default("v_steps", 0.0, "the patch is halved v_steps times in v: 2^v_steps rows of quads", VM_PARAM_INT),
+    vm_param_decl{"uv_vectors", VM_PARAM_VECTOR_LIST, 0, 0, {0, 0, 0, 0, 0}, nullptr,
+                  "texture uv of the corners (0,0), (1,0), (1,1), (0,1): four 2D vectors"},
 };
 
 }  // namespace

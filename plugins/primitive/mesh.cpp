@@ -50,7 +50,8 @@ class Mesh final : public TriangleMesh {
   explicit Mesh(const ParameterMap& p) {
     inside_vector_ = p.get_vector("inside_vector");
     const bool smooth = p.get_bool("smooth");
-    const bool inline_triangles = p.has("component_triangle") || p.has("component_smooth_triangle");
+    // (The loader fills an empty list for each undeclared one: ask what the scene gave.)
+    const bool inline_triangles = p.given("component_triangle") || p.given("component_smooth_triangle");
     if (p.given("file") && inline_triangles)
       throw ParameterError("a mesh takes either a file or triangles, not both", p.where("file"));
     if (inline_triangles) {
@@ -110,7 +111,7 @@ class Mesh final : public TriangleMesh {
     };
     std::vector<Face> faces;
     for (const char* name : {"component_triangle", "component_smooth_triangle"}) {
-      if (!p.has(name)) continue;
+      if (!p.given(name)) continue;
       const VectorList& list = p.get_vector_list(name);
       const bool smooth_entry = name[10] == 's';
       const std::size_t values = smooth_entry ? 6 : 3;

@@ -89,6 +89,15 @@ TEST(BicubicPatch, FlatnessStopsTheSubdivisionWhereAPieceIsFlat) {
   EXPECT_EQ(t.triangle_count, 512u);
 }
 
+TEST(BicubicPatch, UvVectorsMapTheCornersBilinearly) {
+  auto p = patch(grid(0), {param("uv_vectors", VectorList{Vec3{0, 0, 0}, Vec3{2, 0, 0}, Vec3{2, 4, 0}, Vec3{0, 4, 0}})});
+  SurfaceHit h;
+  ASSERT_TRUE(p->intersect(Ray{Vec3{0.75, 1.5, -2}, Vec3{0, 0, 1}}, 0, kInfinity, h));
+  EXPECT_NEAR(h.uv.x, 2 * 0.5, 1e-12);
+  EXPECT_NEAR(h.uv.y, 4 * 0.25, 1e-12);
+  EXPECT_THROW(patch(grid(0), {param("uv_vectors", VectorList{Vec3{0}, Vec3{1}})}), KernelError);
+}
+
 TEST(BicubicPatch, BadValuesAreErrors) {
   VectorList few = grid(0);
   VectorList fifteen;
