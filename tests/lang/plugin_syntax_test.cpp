@@ -33,6 +33,18 @@ const PluginCatalog& shapes() {
     iso.parameters = {param("function", VM_PARAM_FUNCTION, false, true), param("contained_by_box", VM_PARAM_VECTOR_LIST, false),
                       param("contained_by_sphere", VM_PARAM_VECTOR_LIST, false), param("threshold", VM_PARAM_FLOAT, false)};
     c.plugins.push_back(iso);
+    PluginDeclaration poly;
+    poly.kind = VM_PLUGIN_PRIMITIVE;
+    poly.keyword = "poly";
+    poly.parameters = {param("order", VM_PARAM_INT, true, true), param("coefficients", VM_PARAM_VECTOR_LIST, true, true),
+                       param("sturm", VM_PARAM_BOOL, false)};
+    c.plugins.push_back(poly);
+    PluginDeclaration blob;
+    blob.kind = VM_PLUGIN_PRIMITIVE;
+    blob.keyword = "blob";
+    blob.parameters = {param("threshold", VM_PARAM_FLOAT, false), param("component_sphere", VM_PARAM_VECTOR_LIST, false),
+                       param("component", VM_PARAM_VECTOR_LIST, false)};
+    c.plugins.push_back(blob);
     return c;
   }();
   return c;
@@ -95,6 +107,42 @@ TEST(PluginSyntax, APositionalListTakesTheValuesLeftAfterAFlag) {
   EXPECT_EQ(std::get<VectorList>(find(d, "points")->value).size(), 2u);
 }
 
+TEST(PluginSyntax, ALongVectorFillsAPositionalListWithItsNumbers) {
+  // POV-Ray's `poly { 2, <10 coefficients> }`: each number joins the list as <f, f, f>.
+  const auto c = only_call("#declare K = -1; poly { 2, <1, 0, 0, 0, 1, 0, 0, 1, 0, K> sturm }");
+  EXPECT_EQ(std::get<double>(find(c, "order")->value), 2.0);
+  const auto& k = std::get<VectorList>(find(c, "coefficients")->value);
+  ASSERT_EQ(k.size(), 10u);
+  EXPECT_EQ(k[0], Vec3(1));
+  EXPECT_EQ(k[1], Vec3(0));
+  EXPECT_EQ(k[9], Vec3(-1));
+  EXPECT_EQ(std::get<bool>(find(c, "sturm")->value), true);
+}
+
+TEST(PluginSyntax, ComponentBlocksAndListKeywordsAppendEntries) {
+  // blob's `sphere { ... }` blocks: value count, values (`strength S` is
+  // its value), then the component's transformation as four vectors.
+  const auto c = only_call(R"(blob { threshold 0.5
+    sphere { <1, 2, 3>, 0.5, strength 2 scale 2 }
+    sphere { 0, 1, -1 }
+    component 1, 0.7, <0, 1, 0> })");
+  const auto& s = std::get<VectorList>(find(c, "component_sphere")->value);
+  ASSERT_EQ(s.size(), 16u);
+  EXPECT_EQ(s[0], Vec3(3));
+  EXPECT_EQ(s[1], Vec3(1, 2, 3));
+  EXPECT_EQ(s[2], Vec3(0.5));
+  EXPECT_EQ(s[3], Vec3(2));
+  EXPECT_EQ(s[4], Vec3(2, 0, 0));  // the image of x under scale 2
+  EXPECT_EQ(s[7], Vec3(0));        // no translation
+  EXPECT_EQ(s[8], Vec3(3));
+  EXPECT_EQ(s[11], Vec3(-1));
+  EXPECT_EQ(s[12], Vec3(1, 0, 0));
+  const auto& k = std::get<VectorList>(find(c, "component")->value);
+  ASSERT_EQ(k.size(), 3u);
+  EXPECT_EQ(k[1], Vec3(0.7));
+  EXPECT_EQ(k[2], Vec3(0, 1, 0));
+}
+
 TEST(PluginSyntax, AnObjectWhoseFunctionCannotRenderIsLeftOutWithAWarning) {
   auto r = load(R"(#declare P = function { pattern { bozo } }
     isosurface { function { P(x, y, z) } }
@@ -103,6 +151,16 @@ TEST(PluginSyntax, AnObjectWhoseFunctionCannotRenderIsLeftOutWithAWarning) {
   ASSERT_TRUE(r.ok()) << all_diagnostics(r);
   EXPECT_EQ(r.scene->objects.size(), 1u);
   EXPECT_NE(all_diagnostics(r).find("cannot be evaluated while rendering"), std::string::npos) << all_diagnostics(r);
+}
+
+TEST(PluginSyntax, SturmOnAnObjectIsAcceptedWithoutAWord) {
+  // Roots are always isolated exactly: `object { Q sturm }` changes nothing.
+  auto r = load(R"(#declare Q = poly { 2, <1, 0, 0, 0, 1, 0, 0, 1, 0, -1> }
+    object { Q sturm translate x })",
+                shape_options());
+  ASSERT_TRUE(r.ok()) << all_diagnostics(r);
+  EXPECT_EQ(r.scene->objects.size(), 1u);
+  EXPECT_EQ(all_diagnostics(r).find("sturm"), std::string::npos) << all_diagnostics(r);
 }
 
 TEST(PluginSyntax, AMissingFileIsAnErrorAtItsName) {
