@@ -128,6 +128,11 @@ double corner(const double* m, double weight, double x, double y, double z) {
 
 }  // namespace
 
+int pov_hash3d(int a, int b, int c) {
+  const auto& h = tables().hash;
+  return h[static_cast<size_t>(h[static_cast<size_t>(h[static_cast<size_t>(a & 0xFFF)] ^ (b & 0xFFF))] ^ (c & 0xFFF))];
+}
+
 double pov_noise(const Vec3& p, int generator) {
   const Lattice l(p);
   const double tx = 1 - l.sx, ty = 1 - l.sy, tz = 1 - l.sz;

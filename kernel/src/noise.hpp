@@ -12,6 +12,10 @@ namespace vermeer {
 /// any other (2, 3.7's default) its range-corrected one.
 double pov_noise(const Vec3& p, int generator);
 
+/// POV-Ray's Hash3d: the noise table's hash of three integers (each taken
+/// modulo 4096), a value in [0, 4096).
+int pov_hash3d(int a, int b, int c);
+
 /// Vector-valued noise (POV-Ray's DNoise), components roughly in [-1, 1].
 Vec3 pov_dnoise(const Vec3& p);
 

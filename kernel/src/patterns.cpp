@@ -3,6 +3,7 @@
 // decide which side of an edge a point falls on (POV-Ray's EPSILON, the
 // brick mortar's fudge, the hexagon grid's factors) are POV-Ray's, so
 // edges land where they land there.
+#include "cell_patterns.hpp"
 #include "noise.hpp"
 #include "pigment.hpp"
 
@@ -233,6 +234,8 @@ double warped_pattern_value(const description::Pigment& pg, const Vec3& p) {
     case Pattern::Wrinkles: return wrinkles(pg, p);
     case Pattern::Ripples: return ripples(pg, p);
     case Pattern::Waves: return waves(pg, p);
+    case Pattern::Crackle: return crackle_value(pg, p);
+    case Pattern::Cells: return cells_value(p);
   }
   return 0.0;
 }

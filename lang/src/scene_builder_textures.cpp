@@ -26,7 +26,8 @@ std::optional<Pattern> pattern_word(const std::string& k) {
       {"bozo", Pattern::Bozo},         {"spotted", Pattern::Spotted},         {"granite", Pattern::Granite},
       {"marble", Pattern::Marble},     {"wood", Pattern::Wood},               {"agate", Pattern::Agate},
       {"bumps", Pattern::Bumps},       {"dents", Pattern::Dents},             {"ripples", Pattern::Ripples},
-      {"waves", Pattern::Waves},       {"wrinkles", Pattern::Wrinkles},
+      {"waves", Pattern::Waves},       {"wrinkles", Pattern::Wrinkles},       {"crackle", Pattern::Crackle},
+      {"cells", Pattern::Cells},
   };
   for (const auto& [word, pattern] : words)
     if (k == word) return pattern;
@@ -44,8 +45,7 @@ std::size_t list_size(Pattern p) {
 }
 
 bool pattern_not_rendered(const std::string& k) {
-  return k == "crackle" ||
-         k == "cells" || k == "spiral1" || k == "spiral2" || k == "average" || k == "mandel" || k == "julia" ||
+  return k == "spiral1" || k == "spiral2" || k == "average" || k == "mandel" || k == "julia" ||
          k == "facets" || k == "function" || k == "pigment_pattern" || k == "image_pattern" || k == "image_map" ||
          k == "uv_mapping" || k == "object" || k == "square" || k == "triangular" || k == "cubic" ||
          k == "tiling" || k == "pavement" || k == "slope" || k == "aoi" || k == "density_file";
@@ -186,6 +186,13 @@ description::Pigment SceneBuilder::pigment(const EItem& block, description::Pigm
         if (*pattern == Pattern::Quilted) base.control0 = base.control1 = 1.0;
         if (*pattern == Pattern::Marble || *pattern == Pattern::Wood) base.wave = description::WaveType::Triangle;
         if (*pattern == Pattern::Agate) base.agate_turb = 1.0;
+        if (*pattern == Pattern::Crackle) {
+          // Parse_Pattern's crackle defaults.
+          base.crackle_form = Vec3(-1.0, 1.0, 0.0);
+          base.crackle_metric = 2.0;
+          base.crackle_offset = 0.0;
+          base.crackle_solid = false;
+        }
         if (*pattern == Pattern::Gradient) {
           Vec3 g;
           if (!to_vec3(one_value(item), g)) reporter_.fail(item.arg_where[0], "expected a vector after 'gradient'");
@@ -257,6 +264,26 @@ description::Pigment SceneBuilder::pigment(const EItem& block, description::Pigm
       if (k == "mortar") { only_with(Pattern::Brick, "brick"); base.mortar = one_float(item); continue; }
       if (k == "control0") { only_with(Pattern::Quilted, "quilted"); base.control0 = one_float(item); continue; }
       if (k == "control1") { only_with(Pattern::Quilted, "quilted"); base.control1 = one_float(item); continue; }
+      if (k == "form") {
+        only_with(Pattern::Crackle, "crackle");
+        if (!to_vec3(one_value(item), base.crackle_form)) reporter_.fail(item.arg_where[0], "expected a vector after 'form'");
+        continue;
+      }
+      if (k == "metric") {
+        // A vector for compatibility, of which POV-Ray uses only x.
+        only_with(Pattern::Crackle, "crackle");
+        Vec3 m;
+        if (!to_vec3(one_value(item), m)) reporter_.fail(item.arg_where[0], "expected a float after 'metric'");
+        if (m.x <= 0.0) reporter_.fail(item.arg_where[0], "the crackle metric must be positive");
+        base.crackle_metric = m.x;
+        continue;
+      }
+      if (k == "offset") { only_with(Pattern::Crackle, "crackle"); base.crackle_offset = one_float(item); continue; }
+      if (k == "solid") {
+        only_with(Pattern::Crackle, "crackle");
+        base.crackle_solid = item.args.empty() || one_float(item) != 0.0;
+        continue;
+      }
       if (k == "quick_color" || k == "quick_colour") continue;
     }
     if (pattern_not_rendered(k) || k == "warp" || k == "pigment_map") {
@@ -606,7 +633,7 @@ description::Normal SceneBuilder::normal(const EItem& block, description::Normal
       reporter_.unsupported("normal '" + k + "'", item.where);
       continue;
     }
-    if (item.kind == EItem::Kind::Keyword && (k == "facets" || k == "crackle" || k == "cells" || k == "average")) {
+    if (item.kind == EItem::Kind::Keyword && (k == "facets" || k == "average")) {
       reporter_.unsupported("normal '" + k + "'", item.where);
       continue;
     }

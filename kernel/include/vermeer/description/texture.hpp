@@ -19,6 +19,8 @@ enum class Pattern {
   // Patterns with a normal of their own ("Normal": bumps, dents, ripples,
   // waves, wrinkles); as pigments they give a value like any other.
   Bumps, Dents, Ripples, Waves, Wrinkles,
+  // Cell patterns ("Crackle", "Cells"): one random point or value per unit cube.
+  Crackle, Cells,
 };
 
 /// "Wave Types": how a pattern's value is shaped before the colour map.
@@ -66,6 +68,13 @@ struct Pigment {
   Vec3 brick_size{8.0, 3.0, 4.5};    ///< brick
   double mortar = 0.5;               ///< brick
   double control0 = 1.0, control1 = 1.0;  ///< quilted
+  /// crackle ("Crackle"): the weights of the distances to the nearest,
+  /// second and third cell points, the Minkowski metric, an offset added
+  /// to each distance, and `solid` (one noise value per cell instead).
+  Vec3 crackle_form{-1.0, 1.0, 0.0};
+  double crackle_metric = 2.0;
+  double crackle_offset = 0.0;
+  bool crackle_solid = false;
   /// Turbulence ("Turbulence"): the warp's amount per axis and its
   /// octaves; marble, wood and agate use it in their own way.
   bool turbulent = false;
