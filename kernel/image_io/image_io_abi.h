@@ -26,7 +26,8 @@ typedef struct vm_image_write_request {
 
 typedef struct vm_image_read_result {
   int width, height, channels;
-  float* pixels;            /* malloc'd; free with vermeer_image_io_free */
+  float* pixels;            /* malloc'd; free with vermeer_image_io_free; alpha unassociated */
+  float file_gamma;         /* how the file encodes its values: 0 sRGB, else a power law (1: linear) */
 } vm_image_read_result;
 
 #define VERMEER_IMAGE_IO_WRITE "vermeer_image_io_write"

@@ -51,9 +51,24 @@ extern "C" __attribute__((visibility("default"))) int vermeer_image_io_write(con
 extern "C" __attribute__((visibility("default"))) int vermeer_image_io_read(const char* path, vm_image_read_result* result,
                                                                             char* error, size_t error_size) {
   try {
-    auto in = OIIO::ImageInput::open(path);
+    // Alpha as the file stores it (PNG and TGA: unassociated), not
+    // premultiplied: POV-Ray reads a pixel's colour apart from its alpha.
+    OIIO::ImageSpec config;
+    config.attribute("oiio:UnassociatedAlpha", 1);
+    auto in = OIIO::ImageInput::open(path, &config);
     if (!in) return fail(error, error_size, OIIO::geterror());
     const OIIO::ImageSpec& spec = in->spec();
+    // The file's transfer curve: floating-point formats and files marked
+    // linear are linear, a gamma the file states (PNG's gAMA) is a power
+    // law, anything else is taken as sRGB (POV-Ray 3.7's default for
+    // 8- and 16-bit files).
+    float file_gamma = 0.0f;
+    const std::string space = spec.get_string_attribute("oiio:ColorSpace");
+    const float gamma = spec.get_float_attribute("oiio:Gamma", 0.0f);
+    if (spec.format.is_floating_point() || space == "Linear" || space == "linear" || space.rfind("lin_", 0) == 0)
+      file_gamma = 1.0f;
+    else if (space != "sRGB" && gamma > 0.0f)
+      file_gamma = gamma;
     const size_t count = static_cast<size_t>(spec.width) * spec.height * spec.nchannels;
     auto* pixels = static_cast<float*>(std::malloc(count * sizeof(float)));
     if (!pixels) return fail(error, error_size, "out of memory");
@@ -65,6 +80,7 @@ extern "C" __attribute__((visibility("default"))) int vermeer_image_io_read(cons
     result->height = spec.height;
     result->channels = spec.nchannels;
     result->pixels = pixels;
+    result->file_gamma = file_gamma;
     return 1;
   } catch (const std::exception& e) {
     return fail(error, error_size, e.what());

@@ -9,7 +9,9 @@ Rgb rgb_transmit(const Color5& c) { return Rgb(c.red, c.green, c.blue) * c.filte
 
 /// The pigment with its pattern placed relative to the object.
 description::Pigment placed(description::Pigment p, const Mat4& texture_to_object) {
-  p.transform = texture_to_object * p.transform;
+  // A uv-mapped pattern lies in the surface's uv space, which no
+  // transform of the texture or object moves.
+  if (!p.uv_mapping) p.transform = texture_to_object * p.transform;
   return p;
 }
 
@@ -35,7 +37,7 @@ void compile_into(CompiledTexture& out, const description::Texture& t, const Mat
     return;
   }
   TextureLayer layer;
-  layer.pigment = compile_pigment(placed(t.pigment, texture_to_object), g.noise_generator, g.number_of_waves);
+  layer.pigment = compile_pigment(placed(t.pigment, texture_to_object), g);
   layer.finish = t.finish;
   if (t.normal.present())
     layer.normal.emplace(t.normal, object_to_world * texture_to_object * t.normal.pattern.transform, g.noise_generator,
@@ -56,8 +58,8 @@ CompiledTexture compile_texture(const description::Texture& texture, const Mat4&
   return out;
 }
 
-double CompiledTexture::map_value(const Vec3& object_point) const {
-  const Vec3 p = Vec3(map_pattern->object_to_pattern * Vec4(object_point, 1.0));
+double CompiledTexture::map_value(const Vec3& object_point, const Vec2& uv) const {
+  const Vec3 p = map_pattern->pattern_point(object_point, uv);
   return shaped_pattern_value(map_pattern->pigment, p);
 }
 
@@ -73,17 +75,17 @@ void search_texture_map(const std::vector<CompiledTexture::Entry>& map, double v
   weight = prev == cur ? 1.0 : (value - map[prev].value) / (map[cur].value - map[prev].value);
 }
 
-Rgb CompiledTexture::shadow_filter(const Vec3& object_point) const {
+Rgb CompiledTexture::shadow_filter(const Vec3& object_point, const Vec2& uv) const {
   if (patterned()) {
     size_t prev, cur;
     double w;
-    search_texture_map(map, map_value(object_point), prev, cur, w);
-    Rgb f = map[cur].texture->shadow_filter(object_point);
-    if (prev != cur) f = w * f + (1.0 - w) * map[prev].texture->shadow_filter(object_point);
+    search_texture_map(map, map_value(object_point, uv), prev, cur, w);
+    Rgb f = map[cur].texture->shadow_filter(object_point, uv);
+    if (prev != cur) f = w * f + (1.0 - w) * map[prev].texture->shadow_filter(object_point, uv);
     return f;
   }
   Rgb f{1.0};
-  for (const auto& layer : layers) f *= rgb_transmit(layer.pigment.at(object_point));
+  for (const auto& layer : layers) f *= rgb_transmit(layer.pigment.at(object_point, uv));
   return f;
 }
 

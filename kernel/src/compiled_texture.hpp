@@ -37,11 +37,11 @@ struct CompiledTexture {
 
   bool patterned() const { return map_pattern.has_value(); }
   /// The value of the map's pattern at a point in the object's space.
-  double map_value(const Vec3& object_point) const;
+  double map_value(const Vec3& object_point, const Vec2& uv = Vec2(0.0)) const;
   /// What a shadow ray lets through at the point: each layer's colour
   /// times filter plus transmit, multiplied (ComputeShadowTexture); a map's
   /// entries blended.
-  Rgb shadow_filter(const Vec3& object_point) const;
+  Rgb shadow_filter(const Vec3& object_point, const Vec2& uv = Vec2(0.0)) const;
   /// Neither filter nor transmit anywhere: a shadow ray that hits is blocked.
   bool opaque() const;
 };

@@ -92,6 +92,7 @@ FloatImage read_image_file(const fs::path& path) {
   image.width = result.width;
   image.height = result.height;
   image.channels = result.channels;
+  image.file_gamma = result.file_gamma;
   image.pixels.assign(result.pixels,
                       result.pixels + static_cast<size_t>(result.width) * result.height * result.channels);
   io.free(result.pixels);

@@ -236,6 +236,7 @@ double warped_pattern_value(const description::Pigment& pg, const Vec3& p) {
     case Pattern::Waves: return waves(pg, p);
     case Pattern::Crackle: return crackle_value(pg, p);
     case Pattern::Cells: return cells_value(p);
+    case Pattern::ImageMap: return 0.0;  // a colour, not a value (PatternedPigment::at)
   }
   return 0.0;
 }

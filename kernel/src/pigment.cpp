@@ -1,5 +1,7 @@
 #include "pigment.hpp"
 
+#include "image_map.hpp"
+
 #include <cmath>
 
 namespace vermeer {
@@ -64,20 +66,34 @@ PatternedPigment::PatternedPigment(const description::Pigment& p) : pigment(p) {
   object_to_pattern = glm::inverse(pigment.transform);
 }
 
-Color5 PatternedPigment::at(const Vec3& object_point) const {
-  const Vec3 p = Vec3(object_to_pattern * Vec4(object_point, 1.0));
+Color5 PatternedPigment::at(const Vec3& object_point, const Vec2& uv) const {
+  const Vec3 p = pattern_point(object_point, uv);
+  if (pigment.pattern == description::Pattern::ImageMap) {
+    // Compute_Pigment's BITMAP_PATTERN: the image's colour at the warped point.
+    if (!image) return {};
+    return image_map_color(pigment.image, *image, warp_pattern_point(pigment, p));
+  }
   return color_map_at(pigment.color_map, shaped_pattern_value(pigment, p));
 }
 
-CompiledPigment compile_pigment(const description::Pigment& pigment, int scene_noise_generator, int number_of_waves) {
+CompiledPigment compile_pigment(const description::Pigment& pigment, const description::GlobalSettings& globals) {
   CompiledPigment c;
   c.color = pigment.color;
   if (pigment.patterned()) {
     c.pattern.emplace(pigment);
-    if (c.pattern->pigment.noise_generator == 0) c.pattern->pigment.noise_generator = scene_noise_generator;
-    c.pattern->pigment.number_of_waves = number_of_waves;
+    if (c.pattern->pigment.noise_generator == 0) c.pattern->pigment.noise_generator = globals.noise_generator;
+    c.pattern->pigment.number_of_waves = globals.number_of_waves;
+    if (pigment.pattern == description::Pattern::ImageMap) c.pattern->image = ImageMapImage::load(pigment.image, globals);
   }
   c.transparent = c.pattern ? c.pattern->pigment.transparent() : pigment.transparent();
+  if (c.pattern && c.pattern->image) {
+    // An image map is transparent where its pixels are, or outside a once image.
+    const auto& im = pigment.image;
+    c.transparent = im.once || im.filter_all != 0.0 || im.transmit_all != 0.0;
+    for (int y = 0; y < c.pattern->image->height() && !c.transparent; ++y)
+      for (int x = 0; x < c.pattern->image->width() && !c.transparent; ++x)
+        c.transparent = c.pattern->image->pixel(x, y).transmit != 0.0;
+  }
   return c;
 }
 

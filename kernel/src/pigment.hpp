@@ -4,11 +4,15 @@
 // documentation "Patterns", "Wave Types", "Color Maps"; pigment.cpp's
 // Compute_Pigment, pattern.cpp's Evaluate_TPat and Search_Blend_Map).
 
+#include <vermeer/description/scene.hpp>
 #include <vermeer/description/texture.hpp>
 
+#include <memory>
 #include <optional>
 
 namespace vermeer {
+
+class ImageMapImage;
 
 /// The raw value of `pigment.pattern` at a point in pattern space.
 double pattern_value(const description::Pigment& pigment, const Vec3& p);
@@ -30,14 +34,21 @@ double shaped_pattern_value(const description::Pigment& pigment, const Vec3& p);
 /// side blended linearly; below the first or above the last, that entry.
 Color5 color_map_at(const std::vector<description::ColorMapEntry>& map, double value);
 
-/// A patterned pigment made ready for shading: the map filled in and the
-/// object-to-pattern matrix inverted once.
+/// A patterned pigment made ready for shading: the map filled in, the
+/// object-to-pattern matrix inverted once, an image_map's file read.
 struct PatternedPigment {
   description::Pigment pigment;
   Mat4 object_to_pattern{1.0};
+  std::shared_ptr<const ImageMapImage> image;  ///< ImageMap
   explicit PatternedPigment(const description::Pigment& p);
-  /// The colour at a point in the object's space.
-  Color5 at(const Vec3& object_point) const;
+  /// The point in pattern space: the object's point, or with uv_mapping
+  /// the surface's (u, v, 0).
+  Vec3 pattern_point(const Vec3& object_point, const Vec2& uv) const {
+    const Vec3 q = pigment.uv_mapping ? Vec3(uv.x, uv.y, 0.0) : object_point;
+    return Vec3(object_to_pattern * Vec4(q, 1.0));
+  }
+  /// The colour at a point in the object's space (uv: the surface's).
+  Color5 at(const Vec3& object_point, const Vec2& uv = Vec2(0.0)) const;
 };
 
 /// Any pigment made ready for shading: a plain colour, or a pattern.
@@ -47,11 +58,12 @@ struct CompiledPigment {
   bool transparent = false;  ///< some colour it can give filters or transmits
 
   /// The colour at a point in the space the pigment was written in.
-  Color5 at(const Vec3& point) const { return pattern ? pattern->at(point) : color; }
+  Color5 at(const Vec3& point, const Vec2& uv = Vec2(0.0)) const { return pattern ? pattern->at(point, uv) : color; }
 };
 
 /// A pattern without a noise generator of its own takes the scene's
-/// (POV-Ray's GetNoiseGen); ripples and waves take the scene's number of waves.
-CompiledPigment compile_pigment(const description::Pigment& pigment, int scene_noise_generator, int number_of_waves);
+/// (POV-Ray's GetNoiseGen); ripples and waves take the scene's number of
+/// waves; an image_map reads its file (in the scene's gamma).
+CompiledPigment compile_pigment(const description::Pigment& pigment, const description::GlobalSettings& globals);
 
 }  // namespace vermeer

@@ -238,7 +238,7 @@ BuiltScene build_kernel_scene(const description::Scene& scene, const PluginRegis
   BuiltScene built;
   built.background = scene.background;
   for (const auto& p : scene.sky_sphere.pigments)
-    built.sky.layers.push_back(compile_pigment(p, scene.globals.noise_generator, scene.globals.number_of_waves));
+    built.sky.layers.push_back(compile_pigment(p, scene.globals));
   built.sky.world_to_sky = glm::inverse(scene.sky_sphere.transform);
   built.sky.emission = scene.sky_sphere.emission;
   for (const auto& fog : scene.fogs)

@@ -67,6 +67,7 @@ double point_hash(const Vec3& p, uint64_t salt) {
 struct ShadingPoint {
   Vec3 point;
   Vec3 object_point;      ///< the hit in the object's space, where pigments are evaluated
+  Vec2 uv;                ///< the surface's uv coordinates, where uv-mapped pigments are evaluated
   Vec3 error;
   Vec3 geometric_normal;  ///< unit, facing the incoming ray
   double depth;           ///< distance from the ray's origin
@@ -139,6 +140,7 @@ class Whitted final : public Integrator {
     sp.index = record.object;
     sp.point = object.transform.point_to_world(record.hit.point);
     sp.object_point = record.hit.point;
+    sp.uv = record.hit.uv;
     sp.error = object.transform.error_to_world(record.hit.point, record.hit.point_error);
     sp.depth = record.t * glm::length(ray.direction);
     Vec3 n = object.transform.normal_to_world(record.hit.normal);
@@ -173,7 +175,7 @@ class Whitted final : public Integrator {
     if (!texture.patterned()) return shade_layers(texture, ray, sp, weight, level, inside, counters);
     size_t prev, cur;
     double w;
-    search_texture_map(texture.map, texture.map_value(sp.object_point), prev, cur, w);
+    search_texture_map(texture.map, texture.map_value(sp.object_point, sp.uv), prev, cur, w);
     TraceResult a = shade_texture(*texture.map[cur].texture, ray, sp, weight, level, inside, counters);
     if (prev != cur) {
       const TraceResult b = shade_texture(*texture.map[prev].texture, ray, sp, weight, level, inside, counters);
@@ -212,7 +214,7 @@ class Whitted final : public Integrator {
       const description::Finish& f = layer.finish;
       const Vec3 N = layer.normal ? layer.normal->perturb(sp.geometric_normal, sp.point) : sp.geometric_normal;
       if (li == 0) top_normal = N;
-      const Color5 colour = layer.pigment.at(sp.object_point);
+      const Color5 colour = layer.pigment.at(sp.object_point, sp.uv);
       const Rgb pigment = rgb_of(colour);
       const double opacity = 1.0 - colour.filter - colour.transmit;
 
@@ -498,7 +500,7 @@ class Whitted final : public Integrator {
         const SceneObject& object = scene_.objects[static_cast<size_t>(record.object)];
         if (object.material.opaque) return Rgb{0};
         const description::Interior& in = object.material.interior;
-        Rgb through = object.material.texture.shadow_filter(record.hit.point);
+        Rgb through = object.material.texture.shadow_filter(record.hit.point, record.hit.uv);
         const Vec3 p = object.transform.point_to_world(record.hit.point);
         const Vec3 e = object.transform.error_to_world(record.hit.point, record.hit.point_error);
         const Vec3 n = object.transform.normal_to_world(record.hit.normal);

@@ -164,7 +164,9 @@ struct string_token : pad<string_literal> {};
 struct color_value : seq<sum> {};
 struct color_modifier : seq<pad<color_component>, must<color_value>> {};
 struct color_prefixed : seq<pad<color_prefix>, must<color_value>, star<color_modifier>> {};
-struct color_modifiers : plus<color_modifier> {};
+struct component_keyword;
+/// Not a component used as a keyword (`png "f.png" filter all 0.5`).
+struct color_modifiers : seq<not_at<component_keyword>, plus<color_modifier>> {};
 struct color_plain : seq<color_value, star<color_modifier>> {};
 struct color_body : sor<color_prefixed, color_modifiers, color_plain> {};
 struct color_keyworded : seq<pad<color_word>, must<color_body>> {};

@@ -119,7 +119,10 @@ class Converter {
       it.kind = ast::Item::Kind::Keyword;
       it.keyword = n.children.at(0)->string();
       if (n.children.at(0)->is_type<g::function_keyword>()) it.keyword = n.children[0]->children.at(0)->string();
-      for (std::size_t i = 1; i < n.children.size(); ++i) it.args.push_back(expr(*n.children[i]));
+      // A colour component used as a keyword (`filter all 0.5`) looked
+      // ahead at the word after it, which left that word's node here.
+      for (std::size_t i = 1; i < n.children.size(); ++i)
+        if (!n.children[i]->is_type<g::statement_word>()) it.args.push_back(expr(*n.children[i]));
       it.after = end_of(n);
       it.found = g::describe_token(n.m_end.data, input_.text.data() + input_.text.size());
     } else if (n.is_type<g::bracket_group>()) {

@@ -804,6 +804,9 @@ description::Scene SceneBuilder::finish(double version, bool version_given, cons
   // whose #version is 3.7 or later (or that has none) is linear, 1.0; in an
   // older scene POV-Ray turns gamma correction off altogether: colours are
   // written to the file as the scene gives them.
+  // Input images: POV-Ray's gamma modes "none" and "3.6" both leave
+  // their values as stored (Parse_Image).
+  if (version_given && version < 3.7 - 1e-9) scene_.globals.decode_image_gamma = false;
   if (!gamma_given_) {
     if (version_given && version < 3.7 - 1e-9) {
       scene_.globals.assumed_gamma = 1.0;

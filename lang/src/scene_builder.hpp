@@ -54,6 +54,8 @@ class SceneBuilder {
   ObjectValue child_object(const EItem& item, const std::string& owner);
   description::Pigment pigment(const EItem& block, description::Pigment base);
   std::vector<description::ColorMapEntry> color_map(const EItem& block);
+  /// `image_map { [type] "file" modifiers }` ("Image Map").
+  description::ImageMap image_map(const EItem& block);
   description::Finish finish_block(const EItem& block, description::Finish base);
   void reflection_block(const EItem& block, description::Finish& finish);
   void irid_block(const EItem& block, description::Finish& finish);

@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <iterator>
 #include <optional>
 #include <utility>
 
@@ -46,8 +48,7 @@ std::size_t list_size(Pattern p) {
 
 bool pattern_not_rendered(const std::string& k) {
   return k == "spiral1" || k == "spiral2" || k == "average" || k == "mandel" || k == "julia" ||
-         k == "facets" || k == "function" || k == "pigment_pattern" || k == "image_pattern" || k == "image_map" ||
-         k == "uv_mapping" || k == "object" || k == "square" || k == "triangular" || k == "cubic" ||
+         k == "facets" || k == "function" || k == "pigment_pattern" || k == "image_pattern" || k == "object" || k == "square" || k == "triangular" || k == "cubic" ||
          k == "tiling" || k == "pavement" || k == "slope" || k == "aoi" || k == "density_file";
 }
 
@@ -144,6 +145,82 @@ std::vector<description::ColorMapEntry> SceneBuilder::color_map(const EItem& blo
   return map;
 }
 
+description::ImageMap SceneBuilder::image_map(const EItem& block) {
+  // image_map { [gif|tga|iff|ppm|pgm|png|jpeg|tiff|sys|exr|hdr|bmp] "file"
+  //   [map_type N] [interpolate N] [once] [filter all F] [transmit all T]
+  //   [gamma G] [use_color] } (Parse_Image_Map). The file type is known
+  // from the file itself; the name is found as an #include file is.
+  static const char* const kTypes[] = {"gif", "tga", "iff", "ppm", "pgm", "png", "jpeg", "tiff", "sys", "exr", "hdr", "bmp"};
+  description::ImageMap m;
+  m.where = block.where;
+  bool named = false;
+  auto take_name = [&](const Value& v, const SourceLocation& where) {
+    const auto* name = std::get_if<std::string>(&v);
+    if (!name) reporter_.fail(where, "expected a file name in 'image_map', found " + type_name(v));
+    std::optional<std::filesystem::path> found;
+    if (find_file_) found = find_file_(*name);
+    else if (std::error_code ec; std::filesystem::is_regular_file(*name, ec)) found = std::filesystem::path(*name);
+    if (!found) reporter_.fail(where, "cannot find image file '" + *name + "'");
+    m.file = found->string();
+    named = true;
+  };
+  const auto& items = block.children;
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    const EItem& item = items[i];
+    const std::string& k = item.keyword;
+    if (item.kind == EItem::Kind::Value) {
+      if (named) reporter_.fail(item.where, "unexpected " + type_name(item.args[0]) + " in 'image_map'");
+      take_name(item.args[0], item.where);
+      continue;
+    }
+    if (item.kind != EItem::Kind::Keyword) reporter_.fail(item.where, "'" + k + "' is not allowed in 'image_map'");
+    if (std::find(std::begin(kTypes), std::end(kTypes), k) != std::end(kTypes)) {
+      if (!item.args.empty()) take_name(item.args[0], item.arg_where[0]);
+      continue;
+    }
+    if (k == "map_type") {
+      const double t = one_float(item);
+      if (t != 0 && t != 1 && t != 2 && t != 5) reporter_.fail(item.arg_where[0], "Invalid map_type value (0, 1, 2 or 5).");
+      m.map_type = static_cast<int>(t);
+    } else if (k == "interpolate") {
+      const double t = one_float(item);
+      if (t != 2 && t != 3 && t != 4) reporter_.fail(item.arg_where[0], "Invalid interpolate value (2, 3 or 4).");
+      m.interpolate = static_cast<int>(t);
+    } else if (k == "once") {
+      m.once = true;
+    } else if (k == "use_color" || k == "use_colour") {
+      continue;
+    } else if (k == "gamma") {
+      m.gamma = one_float(item);
+      if (m.gamma <= 0) reporter_.fail(item.arg_where[0], "the image gamma must be positive");
+    } else if (k == "filter" || k == "transmit") {
+      // `filter all F` (the `all` and its value follow as one keyword), or
+      // `filter N F` for a palette entry.
+      double* target = k == "filter" ? &m.filter_all : &m.transmit_all;
+      if (item.args.empty() && i + 1 < items.size() && items[i + 1].kind == EItem::Kind::Keyword &&
+          items[i + 1].keyword == "all") {
+        const EItem& all = items[++i];
+        if (!all.args.empty()) {
+          *target = one_float(all);
+        } else if (i + 1 < items.size() && items[i + 1].kind == EItem::Kind::Value && to_float(items[i + 1].args[0], *target)) {
+          ++i;
+        } else {
+          reporter_.fail(all.after, "expected a float after 'all'");
+        }
+      } else {
+        reporter_.unsupported("image_map '" + k + "' of one palette entry", item.where);
+      }
+    } else if (k == "use_index" || k == "use_alpha" || k == "premultiplied" || k == "repeat" || k == "offset" ||
+               k == "alpha") {
+      reporter_.unsupported("image_map '" + k + "'", item.where);
+    } else {
+      reporter_.fail(item.where, "'" + k + "' is not allowed in 'image_map'");
+    }
+  }
+  if (!named) reporter_.fail(block.where, "'image_map' needs a file name");
+  return m;
+}
+
 description::Pigment SceneBuilder::pigment(const EItem& block, description::Pigment base) {
   // POV-Ray 3.7 "Pigment" (parser: Parse_Pigment, Parse_Pattern). Its
   // transforms move the pattern; they compose in order into
@@ -173,6 +250,21 @@ description::Pigment SceneBuilder::pigment(const EItem& block, description::Pigm
     if (item.kind == EItem::Kind::Block && (k == "color_map" || k == "colour_map")) {
       base.color_map = color_map(item);
       map_given = true;
+      continue;
+    }
+    if (item.kind == EItem::Kind::Block && k == "image_map") {
+      base.pattern = Pattern::ImageMap;
+      base.image = image_map(item);
+      base.frequency = 1.0;
+      continue;
+    }
+    if (item.kind == EItem::Kind::Keyword && k == "uv_mapping") {
+      // Parse_Pattern's UV_MAP_PATTERN: the rest of the block is a pigment
+      // read at the surface's (u, v, 0); transforms before it and those of
+      // the texture and object around it do not move it.
+      if (!item.args.empty()) reporter_.fail(item.arg_where[0], "'uv_mapping' takes no values");
+      base.uv_mapping = true;
+      base.transform = Mat4(1.0);
       continue;
     }
     if (item.kind == EItem::Kind::Keyword) {
@@ -505,6 +597,27 @@ description::Texture SceneBuilder::texture(const EItem& block, description::Text
   // modifiers and a texture_map (or, for checker, hexagon and brick, the
   // textures listed after the pattern). Transforms written in the texture
   // move all its patterns.
+  for (std::size_t i = 0; i < block.children.size(); ++i) {
+    const EItem& item = block.children[i];
+    if (item.kind != EItem::Kind::Keyword || item.keyword != "uv_mapping") continue;
+    // `texture { uv_mapping ... }` (Parse_Texture): the rest is a texture
+    // whose every pattern is read at the surface's (u, v, 0).
+    EItem rest = block;
+    rest.children.erase(rest.children.begin() + static_cast<std::ptrdiff_t>(i));
+    description::Texture t = texture(rest, base);
+    // Its pigments only: uv-mapped normals are not rendered yet.
+    auto mark = [](auto& self, description::Texture& x) -> void {
+      if (x.patterned()) {
+        x.map_pattern.uv_mapping = true;
+      } else {
+        x.pigment.uv_mapping = true;
+      }
+      for (auto& layer : x.layers) self(self, layer);
+    };
+    mark(mark, t);
+    if (t.normal.present()) reporter_.unsupported("uv_mapping of a normal (mapped as without)", item.where);
+    return t;
+  }
   bool patterned = false;
   for (const auto& item : block.children)
     if ((item.kind == EItem::Kind::Keyword && pattern_word(item.keyword)) ||
@@ -527,7 +640,10 @@ description::Texture SceneBuilder::texture(const EItem& block, description::Text
 }
 
 void SceneBuilder::move_patterns(description::Texture& t, const Mat4& m) {
-  description::for_each_pattern(t, [&](description::Pigment& p) { p.transform = m * p.transform; });
+  // A uv-mapped pattern lies in uv space, which transforms do not move.
+  description::for_each_pattern(t, [&](description::Pigment& p) {
+    if (!p.uv_mapping) p.transform = m * p.transform;
+  });
 }
 
 description::Texture SceneBuilder::patterned_texture(const EItem& block, const description::Texture& base) {
@@ -623,6 +739,7 @@ description::Normal SceneBuilder::normal(const EItem& block, description::Normal
         pattern_items.children.push_back(std::move(stripped));
         continue;
       }
+      if (k == "uv_mapping") { reporter_.unsupported("normal 'uv_mapping' (mapped as without)", item.where); continue; }
       if (k == "bump_size") { base.amount = one_float(item); continue; }
       if (k == "accuracy") { base.accuracy = one_float(item); continue; }
       if (k == "no_bump_scale") { base.no_bump_scale = item.args.empty() || one_float(item) != 0.0; continue; }

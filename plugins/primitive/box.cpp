@@ -51,10 +51,25 @@ class Box final : public Primitive {
     hit.point_error = error;
     hit.normal = Vec3{0};
     hit.normal[c.axis] = c.upper_face ? 1.0 : -1.0;
-    const int u = (c.axis + 1) % 3, v = (c.axis + 2) % 3;
-    const Vec3 size = upper_ - lower_;
-    hit.uv = Vec2{size[u] > 0 ? (p[u] - lower_[u]) / size[u] : 0.0, size[v] > 0 ? (p[v] - lower_[v]) / size[v] : 0.0};
+    hit.uv = cube_map_uv(p, c.axis, c.upper_face);
     return true;
+  }
+
+  /// POV-Ray's Box::UVCoord: the faces unfolded into a cross, a quarter
+  /// of the width and a third of the height each, none mirrored when seen
+  /// from outside.
+  Vec2 cube_map_uv(const Vec3& point, int axis, bool upper) const noexcept {
+    const Vec3 size = upper_ - lower_;
+    Vec3 q = point - lower_;
+    for (int i = 0; i < 3; ++i) q[i] = size[i] > 0 ? q[i] / size[i] : 0.0;
+    switch (axis * 2 + (upper ? 1 : 0)) {
+      case 0: return {q.z / 4.0, 1.0 / 3.0 + q.y / 3.0};
+      case 1: return {3.0 / 4.0 - q.z / 4.0, 1.0 / 3.0 + q.y / 3.0};
+      case 2: return {1.0 / 4.0 + q.x / 4.0, q.z / 3.0};
+      case 3: return {1.0 / 4.0 + q.x / 4.0, 1.0 - q.z / 3.0};
+      case 4: return {1.0 - q.x / 4.0, 1.0 / 3.0 + q.y / 3.0};
+      default: return {1.0 / 4.0 + q.x / 4.0, 1.0 / 3.0 + q.y / 3.0};
+    }
   }
 
   bool occluded(const Ray& ray, double t_min, double t_max) const noexcept override {

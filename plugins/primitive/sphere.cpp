@@ -50,8 +50,17 @@ class Sphere final : public Primitive {
     hit.point = center_ + local;
     hit.point_error = gamma_bound(5) * glm::abs(local) + gamma_bound(1) * glm::abs(hit.point);
     hit.normal = local / radius_;
-    // Spherical uv as POV-Ray's uv_mapping: u around y, v from -y to +y.
-    hit.uv = Vec2{0.5 + std::atan2(local.x, local.z) / (2 * kPi), std::acos(std::clamp(-local.y / radius_, -1.0, 1.0)) / kPi};
+    // POV-Ray's Sphere::UVCoord: u the angle about y from +x toward +z
+    // (0 at the poles), v from -y (0) to +y (1).
+    const Vec3 d = local / radius_;
+    const double around = std::sqrt(d.x * d.x + d.z * d.z);
+    double u = 0.0;
+    if (around > 1e-10) {
+      u = std::acos(std::clamp(d.x / around, -1.0, 1.0));
+      if (d.z < 0.0) u = 2 * kPi - u;
+      u /= 2 * kPi;
+    }
+    hit.uv = Vec2{u, 0.5 + std::asin(std::clamp(d.y, -1.0, 1.0)) / kPi};
     return true;
   }
 

@@ -145,7 +145,9 @@ class Torus final : public Primitive {
     h.point = centre + v;
     h.point_error = gamma_bound(10) * (glm::abs(centre) + glm::abs(v)) + Vec3{gamma_bound(2) * along_ray_error};
     h.normal = v / minor_;
-    h.uv = Vec2{0.5 + std::atan2(p.x, p.z) / (2 * kPi), 0.5 + std::atan2(v.y, rho - major_) / (2 * kPi)};
+    // POV-Ray's Torus::CalcUV: u clockwise about y seen from above, from +x;
+    // v around the tube from its inner edge.
+    h.uv = Vec2{1.0 - (std::atan2(p.z, p.x) + kPi) / (2 * kPi), (std::atan2(v.y, rho - major_) + kPi) / (2 * kPi)};
     return true;
   }
 

@@ -156,9 +156,65 @@ TEST(PigmentScene, DeclaredColourMaps) {
 }
 
 TEST(PigmentScene, PatternsNotRenderedWarnAndStandIn) {
-  auto r = load("sphere { 0, 1 pigment { crackle color_map { [0 rgb 1] [1 rgb 0] } } }");
+  auto r = load("sphere { 0, 1 pigment { pavement color_map { [0 rgb 1] [1 rgb 0] } } }");
   ASSERT_TRUE(r.ok()) << all_diagnostics(r);
-  EXPECT_NE(all_diagnostics(r).find("crackle"), std::string::npos);
+  EXPECT_NE(all_diagnostics(r).find("pavement"), std::string::npos);
+}
+
+TEST(PigmentScene, CrackleAndCells) {
+  auto s = scene("sphere { 0, 1 pigment { crackle } }\n"
+                 "sphere { 0, 1 pigment { crackle form <1, 0, 0> metric <3, 0, 0> offset 0.2 solid } }\n"
+                 "sphere { 0, 1 pigment { cells } }");
+  const auto& a = pigment_of(s, 0);
+  EXPECT_EQ(a.pattern, Pattern::Crackle);
+  EXPECT_EQ(a.crackle_form, Vec3(-1, 1, 0));  // Parse_Pattern's defaults
+  EXPECT_EQ(a.crackle_metric, 2.0);
+  EXPECT_FALSE(a.crackle_solid);
+  const auto& b = pigment_of(s, 1);
+  EXPECT_EQ(b.crackle_form, Vec3(1, 0, 0));
+  EXPECT_EQ(b.crackle_metric, 3.0);  // a vector's x, as POV-Ray
+  EXPECT_EQ(b.crackle_offset, 0.2);
+  EXPECT_TRUE(b.crackle_solid);
+  EXPECT_EQ(pigment_of(s, 2).pattern, Pattern::Cells);
+  auto r = load("sphere { 0, 1 pigment { bozo form <1, 0, 0> } }");
+  EXPECT_FALSE(r.ok());
+  EXPECT_NE(all_diagnostics(r).find("only allowed with crackle"), std::string::npos);
+}
+
+TEST(PigmentScene, ImageMapAndItsModifiers) {
+  auto s = scene("sphere { 0, 1 pigment { image_map { png \"/usr/share/povray-3.7/include/test.png\" map_type 1\n"
+                 "  interpolate 2 once filter all 0.25 transmit all 0.5 } scale 2 } }");
+  const auto& p = pigment_of(s);
+  EXPECT_EQ(p.pattern, Pattern::ImageMap);
+  EXPECT_EQ(p.image.file, "/usr/share/povray-3.7/include/test.png");
+  EXPECT_EQ(p.image.map_type, 1);
+  EXPECT_EQ(p.image.interpolate, 2);
+  EXPECT_TRUE(p.image.once);
+  EXPECT_EQ(p.image.filter_all, 0.25);
+  EXPECT_EQ(p.image.transmit_all, 0.5);
+  EXPECT_TRUE(p.transparent());  // known only once the file is read
+  auto missing = load("sphere { 0, 1 pigment { image_map { png \"no-such-file.png\" } } }");
+  EXPECT_FALSE(missing.ok());
+  EXPECT_NE(all_diagnostics(missing).find("1:41: error: cannot find image file 'no-such-file.png'"), std::string::npos)
+      << all_diagnostics(missing);
+  auto bad = load("sphere { 0, 1 pigment { image_map { png \"/usr/share/povray-3.7/include/test.png\" map_type 3 } } }");
+  EXPECT_FALSE(bad.ok());
+  EXPECT_NE(all_diagnostics(bad).find("Invalid map_type"), std::string::npos);
+}
+
+TEST(PigmentScene, UvMappingKeepsOnlyThePigmentsOwnTransforms) {
+  // The texture's and the object's transforms move 3-D patterns, never a
+  // uv-mapped one: its space is the surface's (u, v).
+  auto s = scene("sphere { 0, 1 texture { pigment { uv_mapping checker scale 0.5 } scale 3 } translate x * 4 }\n"
+                 "sphere { 0, 1 texture { uv_mapping pigment { checker scale 0.5 } } scale 2 }\n"
+                 "sphere { 0, 1 pigment { checker scale 0.5 } scale 2 }");
+  const auto& a = pigment_of(s, 0);
+  EXPECT_TRUE(a.uv_mapping);
+  expect_near(apply(a.transform, {1, 1, 0}), {0.5, 0.5, 0});
+  const auto& b = pigment_of(s, 1);
+  EXPECT_TRUE(b.uv_mapping);
+  expect_near(apply(b.transform, {1, 1, 0}), {0.5, 0.5, 0});
+  EXPECT_FALSE(pigment_of(s, 2).uv_mapping);
 }
 
 }  // namespace

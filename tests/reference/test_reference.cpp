@@ -90,6 +90,9 @@ TEST_P(Reference, MatchesPovray) {
   fs::remove_all(work);
   fs::create_directories(work);
   fs::copy_file(scene.path, work / scene.path.filename());
+  // Image files the scenes read (image_map, bump_map) go along.
+  if (const fs::path images = scene.path.parent_path() / "images"; fs::is_directory(images))
+    fs::copy(images, work / "images", fs::copy_options::recursive);
 
   std::vector<std::string> common = {"+I" + scene.path.filename().string(), "+W" + std::to_string(scene.width),
                                      "+H" + std::to_string(scene.height), "-D", "+FN"};

@@ -21,6 +21,10 @@ struct GlobalSettings {
   /// False for a pre-3.7 scene without assumed_gamma: POV-Ray 3.7 then turns
   /// gamma correction off, and colour values go to the file as they are.
   bool gamma_correction = true;
+  /// Input images (image_map) are decoded from their files' transfer
+  /// curves and re-encoded in assumed_gamma, as POV-Ray 3.7 does; false in
+  /// a pre-3.7 scene, where their values are used as stored.
+  bool decode_image_gamma = true;
   int max_trace_level = 5;
   double adc_bailout = 1.0 / 255.0;
   Rgb ambient_light{1.0};

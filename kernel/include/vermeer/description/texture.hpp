@@ -21,6 +21,21 @@ enum class Pattern {
   Bumps, Dents, Ripples, Waves, Wrinkles,
   // Cell patterns ("Crackle", "Cells"): one random point or value per unit cube.
   Crackle, Cells,
+  // A bitmap's colours ("Image Map"): the pigment's colour comes from the
+  // image, not from a colour map.
+  ImageMap,
+};
+
+/// POV-Ray 3.7 "image_map": the file and how it is laid onto pattern space.
+struct ImageMap {
+  std::string file;             ///< the file found by the language
+  int map_type = 0;             ///< 0 planar, 1 spherical, 2 cylindrical, 5 torus (POV-Ray's numbers)
+  int interpolate = 0;          ///< 0 none, 2 bilinear, 3 bicubic, 4 normalised distance
+  bool once = false;            ///< one copy of the image, clear outside it
+  double filter_all = 0.0;      ///< added to every pixel's filter
+  double transmit_all = 0.0;    ///< added to every pixel's transmit (with the alpha channel's)
+  double gamma = 0.0;           ///< the file's gamma when written (`gamma G`); 0: the file's own
+  SourceLocation where;
 };
 
 /// "Wave Types": how a pattern's value is shaped before the colour map.
@@ -75,6 +90,10 @@ struct Pigment {
   double crackle_metric = 2.0;
   double crackle_offset = 0.0;
   bool crackle_solid = false;
+  ImageMap image;                    ///< ImageMap
+  /// `uv_mapping`: the pattern is read at (u, v, 0), the surface's uv
+  /// coordinates, and `transform` holds only the pigment's own transforms.
+  bool uv_mapping = false;
   /// Turbulence ("Turbulence"): the warp's amount per axis and its
   /// octaves; marble, wood and agate use it in their own way.
   bool turbulent = false;
@@ -97,6 +116,8 @@ struct Pigment {
   /// Whether any colour it can give filters or transmits.
   bool transparent() const {
     if (!patterned()) return color.filter != 0.0 || color.transmit != 0.0;
+    // An image's alpha is known only once its file is read.
+    if (pattern == Pattern::ImageMap) return true;
     for (const auto& e : color_map)
       if (e.color.filter != 0.0 || e.color.transmit != 0.0) return true;
     return false;

@@ -15,7 +15,8 @@ void preload_image_io();
 
 struct FloatImage {
   int width = 0, height = 0, channels = 0;
-  std::vector<float> pixels;  ///< row-major from the top row, channels interleaved
+  std::vector<float> pixels;  ///< row-major from the top row, channels interleaved; alpha unassociated
+  double file_gamma = 0.0;    ///< the file's transfer curve: 0 sRGB, else a power law (1: linear)
 };
 
 /// Any image OpenImageIO reads, as floats (8-bit values scaled to [0,1]).
