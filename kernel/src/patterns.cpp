@@ -6,6 +6,7 @@
 #include "cell_patterns.hpp"
 #include "noise.hpp"
 #include "pigment.hpp"
+#include "warps.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -194,9 +195,11 @@ double waves(const description::Pigment& pg, const Vec3& p) {
 
 }  // namespace
 
-Vec3 warp_pattern_point(const description::Pigment& pg, const Vec3& point) {
-  // The turbulence warp displaces the point in pattern space (warps.cpp,
-  // Warp_EPoint); marble and wood apply theirs themselves.
+Vec3 warp_pattern_point(const description::Pigment& pg, const Vec3& pattern_point) {
+  // Warp blocks first, the last written first (Warp_EPoint walks them from
+  // the newest); the classic turbulence, always innermost, then displaces
+  // the point in pattern space. Marble and wood apply theirs themselves.
+  const Vec3 point = pg.warps.empty() ? pattern_point : apply_warps(pg.warps, pattern_point);
   if (pg.turbulent && pg.pattern != Pattern::Marble && pg.pattern != Pattern::Wood &&
       (pg.turbulence.x != 0.0 || pg.turbulence.y != 0.0 || pg.turbulence.z != 0.0))
     return point + pov_dturbulence(point, pg.octaves, pg.omega, pg.lambda) * pg.turbulence;

@@ -56,6 +56,8 @@ class SceneBuilder {
   std::vector<description::ColorMapEntry> color_map(const EItem& block);
   /// `image_map { [type] "file" modifiers }` ("Image Map").
   description::ImageMap image_map(const EItem& block);
+  /// `warp { turbulence | repeat | black_hole | cylindrical | ... }` ("Warp").
+  description::Warp warp(const EItem& block);
   description::Finish finish_block(const EItem& block, description::Finish base);
   void reflection_block(const EItem& block, description::Finish& finish);
   void irid_block(const EItem& block, description::Finish& finish);

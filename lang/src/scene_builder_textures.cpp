@@ -221,6 +221,107 @@ description::ImageMap SceneBuilder::image_map(const EItem& block) {
   return m;
 }
 
+description::Warp SceneBuilder::warp(const EItem& block) {
+  // Parse_Warp: one kind, then its modifiers.
+  using description::WarpKind;
+  description::Warp w;
+  bool kind_given = false;
+  auto vec = [&](const EItem& item, std::size_t i, const char* what) {
+    Vec3 v;
+    if (item.args.size() <= i || !to_vec3(item.args[i], v))
+      reporter_.fail(item.args.size() > i ? item.arg_where[i] : item.after, std::string("expected ") + what + " after '" + item.keyword + "'");
+    return v;
+  };
+  auto modifier_of = [&](const EItem& item, WarpKind kind, const char* kind_name) {
+    if (!kind_given || w.kind != kind)
+      reporter_.fail(item.where, "'" + item.keyword + "' is only allowed after '" + kind_name + "' in 'warp'");
+  };
+  static const std::pair<const char*, WarpKind> kinds[] = {
+      {"turbulence", WarpKind::Turbulence}, {"repeat", WarpKind::Repeat},       {"black_hole", WarpKind::BlackHole},
+      {"cylindrical", WarpKind::Cylindrical}, {"spherical", WarpKind::Spherical}, {"toroidal", WarpKind::Toroidal},
+      {"planar", WarpKind::Planar},         {"cubic", WarpKind::Cubic},
+  };
+  for (const auto& item : block.children) {
+    const std::string& k = item.keyword;
+    if (item.kind != EItem::Kind::Keyword) reporter_.fail(item.where, "expected a warp type in 'warp'");
+    // black_hole's own repeat and turbulence are modifiers, not kinds.
+    const bool hole_modifier = kind_given && w.kind == WarpKind::BlackHole && (k == "repeat" || k == "turbulence");
+    const auto* kind = std::find_if(std::begin(kinds), std::end(kinds), [&](const auto& e) { return k == e.first; });
+    if (kind != std::end(kinds) && !hole_modifier) {
+      if (kind_given) reporter_.fail(item.where, "a warp takes one type; write another 'warp { }' for '" + k + "'");
+      kind_given = true;
+      w.kind = kind->second;
+      switch (w.kind) {
+        case WarpKind::Turbulence: w.turbulence = vec(item, 0, "a float or vector"); break;
+        case WarpKind::Repeat: {
+          const Vec3 r = vec(item, 0, "a vector");
+          const int axes = (r.x != 0) + (r.y != 0) + (r.z != 0);
+          if (axes > 1) reporter_.fail(item.arg_where[0], "Can only repeat along 1 axis.");
+          if (axes == 0) reporter_.fail(item.arg_where[0], "No axis specified in repeat.");
+          w.axis = r.x != 0 ? 0 : r.y != 0 ? 1 : 2;
+          w.width = r[w.axis];
+          break;
+        }
+        case WarpKind::BlackHole: {
+          w.center = vec(item, 0, "a centre");
+          double radius;
+          if (item.args.size() < 2 || !to_float(item.args[1], radius))
+            reporter_.fail(item.args.size() > 1 ? item.arg_where[1] : item.after, "expected a radius after the black hole's centre");
+          w.radius = radius;
+          break;
+        }
+        case WarpKind::Planar:
+          if (!item.args.empty()) {
+            const Vec3 o = vec(item, 0, "a vector");
+            if (glm::length(o) == 0.0) reporter_.fail(item.arg_where[0], "the planar warp's orientation must not be zero");
+            w.orientation = o / glm::length(o);
+            double off = 0.0;
+            if (item.args.size() > 1 && !to_float(item.args[1], off)) reporter_.fail(item.arg_where[1], "expected a float offset");
+            w.plane_offset = off;
+          }
+          break;
+        default:
+          if (!item.args.empty()) reporter_.fail(item.arg_where[0], "'" + k + "' takes no values here");
+      }
+      continue;
+    }
+    if (k == "octaves") { modifier_of(item, WarpKind::Turbulence, "turbulence"); w.octaves = std::clamp(static_cast<int>(one_float(item)), 1, 10); }
+    else if (k == "omega") { modifier_of(item, WarpKind::Turbulence, "turbulence"); w.omega = one_float(item); }
+    else if (k == "lambda") { modifier_of(item, WarpKind::Turbulence, "turbulence"); w.lambda = one_float(item); }
+    else if (k == "offset") { modifier_of(item, WarpKind::Repeat, "repeat"); w.offset = vec(item, 0, "a vector"); }
+    else if (k == "flip") {
+      modifier_of(item, WarpKind::Repeat, "repeat");
+      const Vec3 f = vec(item, 0, "a vector");
+      w.flip = Vec3(f.x != 0 ? -1.0 : 1.0, f.y != 0 ? -1.0 : 1.0, f.z != 0 ? -1.0 : 1.0);
+    }
+    else if (k == "strength") { modifier_of(item, WarpKind::BlackHole, "black_hole"); w.strength = one_float(item); }
+    else if (k == "falloff") { modifier_of(item, WarpKind::BlackHole, "black_hole"); w.falloff = one_float(item); }
+    else if (k == "inverse") { modifier_of(item, WarpKind::BlackHole, "black_hole"); w.inverse = true; }
+    else if (k == "type") {
+      modifier_of(item, WarpKind::BlackHole, "black_hole");
+      if (one_float(item) != 0.0) reporter_.unsupported("black_hole 'type' other than 0 (no effect, as in POV-Ray 3.7)", item.where);
+    }
+    else if (k == "repeat") { w.repeat = vec(item, 0, "a vector"); }
+    else if (k == "turbulence") { w.uncertainty = vec(item, 0, "a vector"); }
+    else if (k == "orientation") {
+      if (!kind_given || (w.kind != WarpKind::Cylindrical && w.kind != WarpKind::Spherical && w.kind != WarpKind::Toroidal))
+        reporter_.fail(item.where, "'orientation' is only allowed after cylindrical, spherical or toroidal in 'warp'");
+      const Vec3 o = vec(item, 0, "a vector");
+      if (glm::length(o) == 0.0) reporter_.fail(item.arg_where[0], "the warp's orientation must not be zero");
+      w.orientation = o / glm::length(o);
+    }
+    else if (k == "dist_exp") {
+      if (!kind_given || (w.kind != WarpKind::Cylindrical && w.kind != WarpKind::Spherical && w.kind != WarpKind::Toroidal))
+        reporter_.fail(item.where, "'dist_exp' is only allowed after cylindrical, spherical or toroidal in 'warp'");
+      w.dist_exp = one_float(item);
+    }
+    else if (k == "major_radius") { modifier_of(item, WarpKind::Toroidal, "toroidal"); w.major_radius = one_float(item); }
+    else reporter_.fail(item.where, "'" + k + "' is not allowed in 'warp'");
+  }
+  if (!kind_given) reporter_.fail(block.where, "Empty warp statement.");
+  return w;
+}
+
 description::Pigment SceneBuilder::pigment(const EItem& block, description::Pigment base) {
   // POV-Ray 3.7 "Pigment" (parser: Parse_Pigment, Parse_Pattern). Its
   // transforms move the pattern; they compose in order into
@@ -250,6 +351,13 @@ description::Pigment SceneBuilder::pigment(const EItem& block, description::Pigm
     if (item.kind == EItem::Kind::Block && (k == "color_map" || k == "colour_map")) {
       base.color_map = color_map(item);
       map_given = true;
+      continue;
+    }
+    if (item.kind == EItem::Kind::Block && k == "warp") {
+      description::Warp w = warp(item);
+      w.space = base.transform;
+      w.space_inverse = glm::inverse(base.transform);
+      base.warps.push_back(w);
       continue;
     }
     if (item.kind == EItem::Kind::Block && k == "image_map") {
@@ -378,7 +486,7 @@ description::Pigment SceneBuilder::pigment(const EItem& block, description::Pigm
       }
       if (k == "quick_color" || k == "quick_colour") continue;
     }
-    if (pattern_not_rendered(k) || k == "warp" || k == "pigment_map") {
+    if (pattern_not_rendered(k) || k == "pigment_map") {
       // Not rendered yet: the first colour given stands in for the pattern.
       reporter_.unsupported("pigment '" + k + "'", item.where);
       if (pattern_not_rendered(k)) {

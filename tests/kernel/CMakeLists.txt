@@ -26,7 +26,8 @@ set(VERMEER_KERNEL_TESTS
   normal_test
   prism_test
   cell_pattern_test
-  image_map_test)
+  image_map_test
+  warp_test)
 set(VERMEER_KERNEL_TESTS_WITH_PLUGINS primitive_test shapes_test csg_test mesh_test mesh_file_test camera_test
     camera_projection_test effect_plan_test render_test determinism_test appearance_test pattern_test noise_test
     focal_blur_test pixel_sampling_test text_test isosurface_test prism_test)

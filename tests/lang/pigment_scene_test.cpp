@@ -219,3 +219,38 @@ TEST(PigmentScene, UvMappingKeepsOnlyThePigmentsOwnTransforms) {
 
 }  // namespace
 }  // namespace vermeer::lang
+
+namespace vermeer::lang {
+namespace {
+
+TEST(PigmentScene, WarpsKeepTheSpaceTheyWereWrittenIn) {
+  auto s = test::scene(
+      "sphere { 0, 1 pigment { bozo scale 2 warp { repeat x * 3 offset <0, 1, 0> flip z } translate y "
+      "warp { black_hole <1, 0, 0>, 0.5 strength 2 falloff 3 inverse repeat <4, 0, 0> turbulence <1, 0, 0> } } }");
+  const auto& p = s.objects.at(0).texture.pigment;
+  ASSERT_EQ(p.warps.size(), 2u);
+  const auto& r = p.warps[0];
+  EXPECT_EQ(r.kind, description::WarpKind::Repeat);
+  EXPECT_EQ(r.axis, 0);
+  EXPECT_EQ(r.width, 3.0);
+  EXPECT_EQ(r.flip, Vec3(1, 1, -1));
+  EXPECT_EQ(Vec3(r.space * Vec4(1, 1, 1, 1)), Vec3(2, 2, 2));  // after scale 2 only
+  const auto& b = p.warps[1];
+  EXPECT_EQ(b.kind, description::WarpKind::BlackHole);
+  EXPECT_EQ(b.radius, 0.5);
+  EXPECT_EQ(b.strength, 2.0);
+  EXPECT_EQ(b.falloff, 3.0);
+  EXPECT_TRUE(b.inverse);
+  EXPECT_EQ(b.repeat, Vec3(4, 0, 0));
+  EXPECT_EQ(b.uncertainty, Vec3(1, 0, 0));
+  EXPECT_EQ(Vec3(b.space * Vec4(1, 1, 1, 1)), Vec3(2, 3, 2));
+  auto bad = test::load("sphere { 0, 1 pigment { bozo warp { repeat <1, 1, 0> } } }");
+  EXPECT_FALSE(bad.ok());
+  EXPECT_NE(test::all_diagnostics(bad).find("Can only repeat along 1 axis."), std::string::npos);
+  auto empty = test::load("sphere { 0, 1 pigment { bozo warp { octaves 3 } } }");
+  EXPECT_FALSE(empty.ok());
+  EXPECT_NE(test::all_diagnostics(empty).find("only allowed after 'turbulence'"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace vermeer::lang

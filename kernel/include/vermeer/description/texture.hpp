@@ -72,6 +72,38 @@ inline std::vector<ColorMapEntry> default_color_map(Pattern pattern) {
   }
 }
 
+/// POV-Ray 3.7 "warp" ("Warp"): a change of the pattern's point, applied
+/// in the space it was written in, between the transforms around it.
+enum class WarpKind { Turbulence, Repeat, BlackHole, Cylindrical, Spherical, Toroidal, Planar, Cubic };
+
+struct Warp {
+  WarpKind kind = WarpKind::Turbulence;
+  /// Pattern space to the warp's space: the pigment's transform when the
+  /// warp was written (transforms written after it apply before it), and
+  /// its inverse.
+  Mat4 space{1.0}, space_inverse{1.0};
+  // turbulence
+  Vec3 turbulence{0.0};
+  int octaves = 6;
+  double omega = 0.5, lambda = 2.0;
+  // repeat: the axis, the width along it, offset and flip per block
+  int axis = 0;
+  double width = 0.0;
+  Vec3 offset{0.0};
+  Vec3 flip{1.0};                 ///< -1 where an odd block mirrors
+  // black_hole
+  Vec3 center{0.0};
+  double radius = 1.0, strength = 1.0, falloff = 2.0;
+  bool inverse = false;
+  Vec3 repeat{0.0};               ///< 0: one hole
+  Vec3 uncertainty{0.0};          ///< `turbulence` of a repeated hole's centre
+  // cylindrical, spherical, toroidal, planar
+  Vec3 orientation{0.0, 0.0, 1.0};
+  double dist_exp = 0.0;
+  double major_radius = 1.0;      ///< toroidal
+  double plane_offset = 0.0;      ///< planar
+};
+
 /// POV-Ray 3.7 "pigment": one colour, or a pattern whose value picks a
 /// colour from its map.
 struct Pigment {
@@ -98,6 +130,8 @@ struct Pigment {
   /// octaves; marble, wood and agate use it in their own way.
   bool turbulent = false;
   Vec3 turbulence{0.0};
+  /// `warp { }` blocks in the order written; applied from the last.
+  std::vector<Warp> warps;
   int octaves = 6;
   double omega = 0.5, lambda = 2.0;
   double agate_turb = 1.0;           ///< agate
