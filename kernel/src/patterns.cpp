@@ -118,6 +118,25 @@ double turbulence(const description::Pigment& pg, const Vec3& p) {
   return pov_turbulence(p, pg.octaves, pg.omega, pg.lambda, pg.noise_generator);
 }
 
+/// POV-Ray's Triangle_Wave(): 0 -> 1 -> 0 over each unit.
+double triangle_wave(double v) {
+  const double offset = v >= 0.0 ? v - std::floor(v) : v + 1.0 + std::floor(std::abs(v));
+  return offset >= 0.5 ? 2.0 * (1.0 - offset) : 2.0 * offset;
+}
+
+/// "Spiral1" before its wave: the distance from the z axis, z, and the
+/// angle about z times the arms over a turn, plus the classic turbulence's
+/// x amount of turbulence (pattern.cpp's spiral1_pattern).
+double spiral(const description::Pigment& pg, const Vec3& p, bool second) {
+  const double turb = pg.turbulent ? pg.turbulence.x * turbulence(pg, p) : 0.0;
+  const double rad = std::sqrt(p.x * p.x + p.y * p.y);
+  double phi = 0.0;
+  if (rad != 0.0) phi = p.x < 0.0 ? 1.5 * kPi - std::asin(p.y / rad) : 0.5 * kPi + std::asin(p.y / rad);
+  const double v = p.z + rad + pg.arms * phi / (2.0 * kPi) + turb;
+  // "Spiral2": two spirals turning opposite ways.
+  return second ? triangle_wave(rad) + triangle_wave(v) : v;
+}
+
 /// "Granite": six octaves of folded noise at 4 times the scale.
 double granite(const description::Pigment& pg, const Vec3& p) {
   double value = 0.0, freq = 1.0;
@@ -239,6 +258,8 @@ double warped_pattern_value(const description::Pigment& pg, const Vec3& p) {
     case Pattern::Waves: return waves(pg, p);
     case Pattern::Crackle: return crackle_value(pg, p);
     case Pattern::Cells: return cells_value(p);
+    case Pattern::Spiral1: return spiral(pg, p, false);
+    case Pattern::Spiral2: return spiral(pg, p, true);
     case Pattern::ImageMap: return 0.0;  // a colour, not a value (PatternedPigment::at)
   }
   return 0.0;

@@ -29,7 +29,7 @@ std::optional<Pattern> pattern_word(const std::string& k) {
       {"marble", Pattern::Marble},     {"wood", Pattern::Wood},               {"agate", Pattern::Agate},
       {"bumps", Pattern::Bumps},       {"dents", Pattern::Dents},             {"ripples", Pattern::Ripples},
       {"waves", Pattern::Waves},       {"wrinkles", Pattern::Wrinkles},       {"crackle", Pattern::Crackle},
-      {"cells", Pattern::Cells},
+      {"cells", Pattern::Cells},       {"spiral1", Pattern::Spiral1},         {"spiral2", Pattern::Spiral2},
   };
   for (const auto& [word, pattern] : words)
     if (k == word) return pattern;
@@ -47,7 +47,7 @@ std::size_t list_size(Pattern p) {
 }
 
 bool pattern_not_rendered(const std::string& k) {
-  return k == "spiral1" || k == "spiral2" || k == "average" || k == "mandel" || k == "julia" ||
+  return k == "average" || k == "mandel" || k == "julia" ||
          k == "facets" || k == "function" || k == "pigment_pattern" || k == "image_pattern" || k == "object" || k == "square" || k == "triangular" || k == "cubic" ||
          k == "tiling" || k == "pavement" || k == "slope" || k == "aoi" || k == "density_file";
 }
@@ -393,7 +393,11 @@ description::Pigment SceneBuilder::pigment(const EItem& block, description::Pigm
           base.crackle_offset = 0.0;
           base.crackle_solid = false;
         }
-        if (*pattern == Pattern::Gradient) {
+        if (*pattern == Pattern::Spiral1 || *pattern == Pattern::Spiral2) {
+          // `spiral1 N`: the arms, a short in POV-Ray; a triangle wave by default.
+          base.arms = static_cast<int>(static_cast<short>(one_float(item)));
+          base.wave = description::WaveType::Triangle;
+        } else if (*pattern == Pattern::Gradient) {
           Vec3 g;
           if (!to_vec3(one_value(item), g)) reporter_.fail(item.arg_where[0], "expected a vector after 'gradient'");
           const double len = glm::length(g);
@@ -832,7 +836,8 @@ description::Normal SceneBuilder::normal(const EItem& block, description::Normal
       if (auto pattern = pattern_word(k)) {
         // `bumps 0.5`, `gradient x, 0.5`: the amount follows the pattern.
         EItem stripped = item;
-        const std::size_t keep = *pattern == Pattern::Gradient ? 1 : 0;
+        const std::size_t keep =
+            *pattern == Pattern::Gradient || *pattern == Pattern::Spiral1 || *pattern == Pattern::Spiral2 ? 1 : 0;
         if (item.args.size() > keep) {
           double amount;
           if (!to_float(item.args[keep], amount))

@@ -137,5 +137,21 @@ TEST(PatternedPigment, EvaluatesInPatternSpace) {
   EXPECT_EQ(p.at({2.5, 0.5, 0.5}), (Color5{0, 1, 0, 0, 0}));  // ... and green
 }
 
+TEST(Pattern, SpiralsWindAboutZ) {
+  // spiral1: z + distance from z + arms * angle / turn, the angle from -y
+  // (0) through +x (a quarter turn); each arm one unit of value.
+  Pigment s = with(Pattern::Spiral1);
+  s.arms = 4;
+  EXPECT_NEAR(pattern_value(s, {0, -2, 0}), 2.0, 1e-12);
+  EXPECT_NEAR(pattern_value(s, {2, 0, 0}), 2.0 + 1.0, 1e-12);
+  EXPECT_NEAR(pattern_value(s, {0, 2, 0.5}), 0.5 + 2.0 + 2.0, 1e-12);
+  EXPECT_NEAR(pattern_value(s, {-2, 0, 0}), 2.0 + 3.0, 1e-12);
+  // spiral2: the triangle waves of the distance and of spiral1's value.
+  Pigment t = s;
+  t.pattern = Pattern::Spiral2;
+  EXPECT_NEAR(pattern_value(t, {0.25, 0, 0}), 0.5 + 0.5, 1e-12);  // wave(0.25), wave(0.25 + 1)
+  EXPECT_NEAR(pattern_value(t, {0.5, 0, 0}), 1.0 + 1.0, 1e-12);   // wave(0.5), wave(0.5 + 1)
+}
+
 }  // namespace
 }  // namespace vermeer

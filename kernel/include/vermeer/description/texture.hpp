@@ -21,6 +21,8 @@ enum class Pattern {
   Bumps, Dents, Ripples, Waves, Wrinkles,
   // Cell patterns ("Crackle", "Cells"): one random point or value per unit cube.
   Crackle, Cells,
+  // Spirals about the z axis ("Spiral1", "Spiral2"), `arms` of them.
+  Spiral1, Spiral2,
   // A bitmap's colours ("Image Map"): the pigment's colour comes from the
   // image, not from a colour map.
   ImageMap,
@@ -122,6 +124,7 @@ struct Pigment {
   double crackle_metric = 2.0;
   double crackle_offset = 0.0;
   bool crackle_solid = false;
+  int arms = 0;                      ///< spiral1, spiral2
   ImageMap image;                    ///< ImageMap
   /// `uv_mapping`: the pattern is read at (u, v, 0), the surface's uv
   /// coordinates, and `transform` holds only the pigment's own transforms.
