@@ -3,8 +3,10 @@
 // decide which side of an edge a point falls on (POV-Ray's EPSILON, the
 // brick mortar's fudge, the hexagon grid's factors) are POV-Ray's, so
 // edges land where they land there.
+#include "cell_patterns.hpp"
 #include "noise.hpp"
 #include "pigment.hpp"
+#include "warps.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -116,6 +118,25 @@ double turbulence(const description::Pigment& pg, const Vec3& p) {
   return pov_turbulence(p, pg.octaves, pg.omega, pg.lambda, pg.noise_generator);
 }
 
+/// POV-Ray's Triangle_Wave(): 0 -> 1 -> 0 over each unit.
+double triangle_wave(double v) {
+  const double offset = v >= 0.0 ? v - std::floor(v) : v + 1.0 + std::floor(std::abs(v));
+  return offset >= 0.5 ? 2.0 * (1.0 - offset) : 2.0 * offset;
+}
+
+/// "Spiral1" before its wave: the distance from the z axis, z, and the
+/// angle about z times the arms over a turn, plus the classic turbulence's
+/// x amount of turbulence (pattern.cpp's spiral1_pattern).
+double spiral(const description::Pigment& pg, const Vec3& p, bool second) {
+  const double turb = pg.turbulent ? pg.turbulence.x * turbulence(pg, p) : 0.0;
+  const double rad = std::sqrt(p.x * p.x + p.y * p.y);
+  double phi = 0.0;
+  if (rad != 0.0) phi = p.x < 0.0 ? 1.5 * kPi - std::asin(p.y / rad) : 0.5 * kPi + std::asin(p.y / rad);
+  const double v = p.z + rad + pg.arms * phi / (2.0 * kPi) + turb;
+  // "Spiral2": two spirals turning opposite ways.
+  return second ? triangle_wave(rad) + triangle_wave(v) : v;
+}
+
 /// "Granite": six octaves of folded noise at 4 times the scale.
 double granite(const description::Pigment& pg, const Vec3& p) {
   double value = 0.0, freq = 1.0;
@@ -193,9 +214,11 @@ double waves(const description::Pigment& pg, const Vec3& p) {
 
 }  // namespace
 
-Vec3 warp_pattern_point(const description::Pigment& pg, const Vec3& point) {
-  // The turbulence warp displaces the point in pattern space (warps.cpp,
-  // Warp_EPoint); marble and wood apply theirs themselves.
+Vec3 warp_pattern_point(const description::Pigment& pg, const Vec3& pattern_point) {
+  // Warp blocks first, the last written first (Warp_EPoint walks them from
+  // the newest); the classic turbulence, always innermost, then displaces
+  // the point in pattern space. Marble and wood apply theirs themselves.
+  const Vec3 point = pg.warps.empty() ? pattern_point : apply_warps(pg.warps, pattern_point);
   if (pg.turbulent && pg.pattern != Pattern::Marble && pg.pattern != Pattern::Wood &&
       (pg.turbulence.x != 0.0 || pg.turbulence.y != 0.0 || pg.turbulence.z != 0.0))
     return point + pov_dturbulence(point, pg.octaves, pg.omega, pg.lambda) * pg.turbulence;
@@ -233,6 +256,11 @@ double warped_pattern_value(const description::Pigment& pg, const Vec3& p) {
     case Pattern::Wrinkles: return wrinkles(pg, p);
     case Pattern::Ripples: return ripples(pg, p);
     case Pattern::Waves: return waves(pg, p);
+    case Pattern::Crackle: return crackle_value(pg, p);
+    case Pattern::Cells: return cells_value(p);
+    case Pattern::Spiral1: return spiral(pg, p, false);
+    case Pattern::Spiral2: return spiral(pg, p, true);
+    case Pattern::ImageMap: return 0.0;  // a colour, not a value (PatternedPigment::at)
   }
   return 0.0;
 }

@@ -916,6 +916,9 @@ description::Scene SceneBuilder::finish(double version, bool version_given, cons
   // in one without #version, which POV-Ray 3.7 takes as 3.62 (its
   // SceneData::EffectiveLanguageVersion) - gamma correction is off
   // altogether: colours are written to the file as the scene gives them.
+  // Input images: POV-Ray's gamma modes "none" and "3.6" both leave
+  // their values as stored (Parse_Image).
+  if (!version_given || version < 3.7 - 1e-9) scene_.globals.decode_image_gamma = false;
   if (!gamma_given_) {
     if (!version_given || version < 3.7 - 1e-9) {
       scene_.globals.assumed_gamma = 1.0;

@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <iterator>
 #include <optional>
 #include <utility>
 
@@ -26,7 +28,8 @@ std::optional<Pattern> pattern_word(const std::string& k) {
       {"bozo", Pattern::Bozo},         {"spotted", Pattern::Spotted},         {"granite", Pattern::Granite},
       {"marble", Pattern::Marble},     {"wood", Pattern::Wood},               {"agate", Pattern::Agate},
       {"bumps", Pattern::Bumps},       {"dents", Pattern::Dents},             {"ripples", Pattern::Ripples},
-      {"waves", Pattern::Waves},       {"wrinkles", Pattern::Wrinkles},
+      {"waves", Pattern::Waves},       {"wrinkles", Pattern::Wrinkles},       {"crackle", Pattern::Crackle},
+      {"cells", Pattern::Cells},       {"spiral1", Pattern::Spiral1},         {"spiral2", Pattern::Spiral2},
   };
   for (const auto& [word, pattern] : words)
     if (k == word) return pattern;
@@ -44,10 +47,8 @@ std::size_t list_size(Pattern p) {
 }
 
 bool pattern_not_rendered(const std::string& k) {
-  return k == "crackle" ||
-         k == "cells" || k == "spiral1" || k == "spiral2" || k == "average" || k == "mandel" || k == "julia" ||
-         k == "facets" || k == "function" || k == "pigment_pattern" || k == "image_pattern" || k == "image_map" ||
-         k == "uv_mapping" || k == "object" || k == "square" || k == "triangular" || k == "cubic" ||
+  return k == "average" || k == "mandel" || k == "julia" ||
+         k == "facets" || k == "function" || k == "pigment_pattern" || k == "image_pattern" || k == "object" || k == "square" || k == "triangular" || k == "cubic" ||
          k == "tiling" || k == "pavement" || k == "slope" || k == "aoi" || k == "density_file";
 }
 
@@ -144,6 +145,183 @@ std::vector<description::ColorMapEntry> SceneBuilder::color_map(const EItem& blo
   return map;
 }
 
+description::ImageMap SceneBuilder::image_map(const EItem& block) {
+  // image_map { [gif|tga|iff|ppm|pgm|png|jpeg|tiff|sys|exr|hdr|bmp] "file"
+  //   [map_type N] [interpolate N] [once] [filter all F] [transmit all T]
+  //   [gamma G] [use_color] } (Parse_Image_Map). The file type is known
+  // from the file itself; the name is found as an #include file is.
+  static const char* const kTypes[] = {"gif", "tga", "iff", "ppm", "pgm", "png", "jpeg", "tiff", "sys", "exr", "hdr", "bmp"};
+  description::ImageMap m;
+  m.where = block.where;
+  bool named = false;
+  auto take_name = [&](const Value& v, const SourceLocation& where) {
+    const auto* name = std::get_if<std::string>(&v);
+    if (!name) reporter_.fail(where, "expected a file name in 'image_map', found " + type_name(v));
+    std::optional<std::filesystem::path> found;
+    if (find_file_) found = find_file_(*name);
+    else if (std::error_code ec; std::filesystem::is_regular_file(*name, ec)) found = std::filesystem::path(*name);
+    if (!found) reporter_.fail(where, "cannot find image file '" + *name + "'");
+    m.file = found->string();
+    named = true;
+  };
+  const auto& items = block.children;
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    const EItem& item = items[i];
+    const std::string& k = item.keyword;
+    if (item.kind == EItem::Kind::Value) {
+      if (named) reporter_.fail(item.where, "unexpected " + type_name(item.args[0]) + " in 'image_map'");
+      take_name(item.args[0], item.where);
+      continue;
+    }
+    if (item.kind != EItem::Kind::Keyword) reporter_.fail(item.where, "'" + k + "' is not allowed in 'image_map'");
+    if (std::find(std::begin(kTypes), std::end(kTypes), k) != std::end(kTypes)) {
+      if (!item.args.empty()) take_name(item.args[0], item.arg_where[0]);
+      continue;
+    }
+    if (k == "map_type") {
+      const double t = one_float(item);
+      if (t != 0 && t != 1 && t != 2 && t != 5) reporter_.fail(item.arg_where[0], "Invalid map_type value (0, 1, 2 or 5).");
+      m.map_type = static_cast<int>(t);
+    } else if (k == "interpolate") {
+      const double t = one_float(item);
+      if (t != 2 && t != 3 && t != 4) reporter_.fail(item.arg_where[0], "Invalid interpolate value (2, 3 or 4).");
+      m.interpolate = static_cast<int>(t);
+    } else if (k == "once") {
+      m.once = true;
+    } else if (k == "use_color" || k == "use_colour") {
+      continue;
+    } else if (k == "gamma") {
+      m.gamma = one_float(item);
+      if (m.gamma <= 0) reporter_.fail(item.arg_where[0], "the image gamma must be positive");
+    } else if (k == "filter" || k == "transmit") {
+      // `filter all F` (the `all` and its value follow as one keyword), or
+      // `filter N F` for a palette entry.
+      double* target = k == "filter" ? &m.filter_all : &m.transmit_all;
+      if (item.args.empty() && i + 1 < items.size() && items[i + 1].kind == EItem::Kind::Keyword &&
+          items[i + 1].keyword == "all") {
+        const EItem& all = items[++i];
+        if (!all.args.empty()) {
+          *target = one_float(all);
+        } else if (i + 1 < items.size() && items[i + 1].kind == EItem::Kind::Value && to_float(items[i + 1].args[0], *target)) {
+          ++i;
+        } else {
+          reporter_.fail(all.after, "expected a float after 'all'");
+        }
+      } else {
+        reporter_.unsupported("image_map '" + k + "' of one palette entry", item.where);
+      }
+    } else if (k == "use_index" || k == "use_alpha" || k == "premultiplied" || k == "repeat" || k == "offset" ||
+               k == "alpha") {
+      reporter_.unsupported("image_map '" + k + "'", item.where);
+    } else {
+      reporter_.fail(item.where, "'" + k + "' is not allowed in 'image_map'");
+    }
+  }
+  if (!named) reporter_.fail(block.where, "'image_map' needs a file name");
+  return m;
+}
+
+description::Warp SceneBuilder::warp(const EItem& block) {
+  // Parse_Warp: one kind, then its modifiers.
+  using description::WarpKind;
+  description::Warp w;
+  bool kind_given = false;
+  auto vec = [&](const EItem& item, std::size_t i, const char* what) {
+    Vec3 v;
+    if (item.args.size() <= i || !to_vec3(item.args[i], v))
+      reporter_.fail(item.args.size() > i ? item.arg_where[i] : item.after, std::string("expected ") + what + " after '" + item.keyword + "'");
+    return v;
+  };
+  auto modifier_of = [&](const EItem& item, WarpKind kind, const char* kind_name) {
+    if (!kind_given || w.kind != kind)
+      reporter_.fail(item.where, "'" + item.keyword + "' is only allowed after '" + kind_name + "' in 'warp'");
+  };
+  static const std::pair<const char*, WarpKind> kinds[] = {
+      {"turbulence", WarpKind::Turbulence}, {"repeat", WarpKind::Repeat},       {"black_hole", WarpKind::BlackHole},
+      {"cylindrical", WarpKind::Cylindrical}, {"spherical", WarpKind::Spherical}, {"toroidal", WarpKind::Toroidal},
+      {"planar", WarpKind::Planar},         {"cubic", WarpKind::Cubic},
+  };
+  for (const auto& item : block.children) {
+    const std::string& k = item.keyword;
+    if (item.kind != EItem::Kind::Keyword) reporter_.fail(item.where, "expected a warp type in 'warp'");
+    // black_hole's own repeat and turbulence are modifiers, not kinds.
+    const bool hole_modifier = kind_given && w.kind == WarpKind::BlackHole && (k == "repeat" || k == "turbulence");
+    const auto* kind = std::find_if(std::begin(kinds), std::end(kinds), [&](const auto& e) { return k == e.first; });
+    if (kind != std::end(kinds) && !hole_modifier) {
+      if (kind_given) reporter_.fail(item.where, "a warp takes one type; write another 'warp { }' for '" + k + "'");
+      kind_given = true;
+      w.kind = kind->second;
+      switch (w.kind) {
+        case WarpKind::Turbulence: w.turbulence = vec(item, 0, "a float or vector"); break;
+        case WarpKind::Repeat: {
+          const Vec3 r = vec(item, 0, "a vector");
+          const int axes = (r.x != 0) + (r.y != 0) + (r.z != 0);
+          if (axes > 1) reporter_.fail(item.arg_where[0], "Can only repeat along 1 axis.");
+          if (axes == 0) reporter_.fail(item.arg_where[0], "No axis specified in repeat.");
+          w.axis = r.x != 0 ? 0 : r.y != 0 ? 1 : 2;
+          w.width = r[w.axis];
+          break;
+        }
+        case WarpKind::BlackHole: {
+          w.center = vec(item, 0, "a centre");
+          double radius;
+          if (item.args.size() < 2 || !to_float(item.args[1], radius))
+            reporter_.fail(item.args.size() > 1 ? item.arg_where[1] : item.after, "expected a radius after the black hole's centre");
+          w.radius = radius;
+          break;
+        }
+        case WarpKind::Planar:
+          if (!item.args.empty()) {
+            const Vec3 o = vec(item, 0, "a vector");
+            if (glm::length(o) == 0.0) reporter_.fail(item.arg_where[0], "the planar warp's orientation must not be zero");
+            w.orientation = o / glm::length(o);
+            double off = 0.0;
+            if (item.args.size() > 1 && !to_float(item.args[1], off)) reporter_.fail(item.arg_where[1], "expected a float offset");
+            w.plane_offset = off;
+          }
+          break;
+        default:
+          if (!item.args.empty()) reporter_.fail(item.arg_where[0], "'" + k + "' takes no values here");
+      }
+      continue;
+    }
+    if (k == "octaves") { modifier_of(item, WarpKind::Turbulence, "turbulence"); w.octaves = std::clamp(static_cast<int>(one_float(item)), 1, 10); }
+    else if (k == "omega") { modifier_of(item, WarpKind::Turbulence, "turbulence"); w.omega = one_float(item); }
+    else if (k == "lambda") { modifier_of(item, WarpKind::Turbulence, "turbulence"); w.lambda = one_float(item); }
+    else if (k == "offset") { modifier_of(item, WarpKind::Repeat, "repeat"); w.offset = vec(item, 0, "a vector"); }
+    else if (k == "flip") {
+      modifier_of(item, WarpKind::Repeat, "repeat");
+      const Vec3 f = vec(item, 0, "a vector");
+      w.flip = Vec3(f.x != 0 ? -1.0 : 1.0, f.y != 0 ? -1.0 : 1.0, f.z != 0 ? -1.0 : 1.0);
+    }
+    else if (k == "strength") { modifier_of(item, WarpKind::BlackHole, "black_hole"); w.strength = one_float(item); }
+    else if (k == "falloff") { modifier_of(item, WarpKind::BlackHole, "black_hole"); w.falloff = one_float(item); }
+    else if (k == "inverse") { modifier_of(item, WarpKind::BlackHole, "black_hole"); w.inverse = true; }
+    else if (k == "type") {
+      modifier_of(item, WarpKind::BlackHole, "black_hole");
+      if (one_float(item) != 0.0) reporter_.unsupported("black_hole 'type' other than 0 (no effect, as in POV-Ray 3.7)", item.where);
+    }
+    else if (k == "repeat") { w.repeat = vec(item, 0, "a vector"); }
+    else if (k == "turbulence") { w.uncertainty = vec(item, 0, "a vector"); }
+    else if (k == "orientation") {
+      if (!kind_given || (w.kind != WarpKind::Cylindrical && w.kind != WarpKind::Spherical && w.kind != WarpKind::Toroidal))
+        reporter_.fail(item.where, "'orientation' is only allowed after cylindrical, spherical or toroidal in 'warp'");
+      const Vec3 o = vec(item, 0, "a vector");
+      if (glm::length(o) == 0.0) reporter_.fail(item.arg_where[0], "the warp's orientation must not be zero");
+      w.orientation = o / glm::length(o);
+    }
+    else if (k == "dist_exp") {
+      if (!kind_given || (w.kind != WarpKind::Cylindrical && w.kind != WarpKind::Spherical && w.kind != WarpKind::Toroidal))
+        reporter_.fail(item.where, "'dist_exp' is only allowed after cylindrical, spherical or toroidal in 'warp'");
+      w.dist_exp = one_float(item);
+    }
+    else if (k == "major_radius") { modifier_of(item, WarpKind::Toroidal, "toroidal"); w.major_radius = one_float(item); }
+    else reporter_.fail(item.where, "'" + k + "' is not allowed in 'warp'");
+  }
+  if (!kind_given) reporter_.fail(block.where, "Empty warp statement.");
+  return w;
+}
+
 description::Pigment SceneBuilder::pigment(const EItem& block, description::Pigment base) {
   // POV-Ray 3.7 "Pigment" (parser: Parse_Pigment, Parse_Pattern). Its
   // transforms move the pattern; they compose in order into
@@ -175,6 +353,28 @@ description::Pigment SceneBuilder::pigment(const EItem& block, description::Pigm
       map_given = true;
       continue;
     }
+    if (item.kind == EItem::Kind::Block && k == "warp") {
+      description::Warp w = warp(item);
+      w.space = base.transform;
+      w.space_inverse = glm::inverse(base.transform);
+      base.warps.push_back(w);
+      continue;
+    }
+    if (item.kind == EItem::Kind::Block && k == "image_map") {
+      base.pattern = Pattern::ImageMap;
+      base.image = image_map(item);
+      base.frequency = 1.0;
+      continue;
+    }
+    if (item.kind == EItem::Kind::Keyword && k == "uv_mapping") {
+      // Parse_Pattern's UV_MAP_PATTERN: the rest of the block is a pigment
+      // read at the surface's (u, v, 0); transforms before it and those of
+      // the texture and object around it do not move it.
+      if (!item.args.empty()) reporter_.fail(item.arg_where[0], "'uv_mapping' takes no values");
+      base.uv_mapping = true;
+      base.transform = Mat4(1.0);
+      continue;
+    }
     if (item.kind == EItem::Kind::Keyword) {
       if (auto pattern = pattern_word(k)) {
         base.pattern = *pattern;
@@ -186,7 +386,18 @@ description::Pigment SceneBuilder::pigment(const EItem& block, description::Pigm
         if (*pattern == Pattern::Quilted) base.control0 = base.control1 = 1.0;
         if (*pattern == Pattern::Marble || *pattern == Pattern::Wood) base.wave = description::WaveType::Triangle;
         if (*pattern == Pattern::Agate) base.agate_turb = 1.0;
-        if (*pattern == Pattern::Gradient) {
+        if (*pattern == Pattern::Crackle) {
+          // Parse_Pattern's crackle defaults.
+          base.crackle_form = Vec3(-1.0, 1.0, 0.0);
+          base.crackle_metric = 2.0;
+          base.crackle_offset = 0.0;
+          base.crackle_solid = false;
+        }
+        if (*pattern == Pattern::Spiral1 || *pattern == Pattern::Spiral2) {
+          // `spiral1 N`: the arms, a short in POV-Ray; a triangle wave by default.
+          base.arms = static_cast<int>(static_cast<short>(one_float(item)));
+          base.wave = description::WaveType::Triangle;
+        } else if (*pattern == Pattern::Gradient) {
           Vec3 g;
           if (!to_vec3(one_value(item), g)) reporter_.fail(item.arg_where[0], "expected a vector after 'gradient'");
           const double len = glm::length(g);
@@ -257,9 +468,29 @@ description::Pigment SceneBuilder::pigment(const EItem& block, description::Pigm
       if (k == "mortar") { only_with(Pattern::Brick, "brick"); base.mortar = one_float(item); continue; }
       if (k == "control0") { only_with(Pattern::Quilted, "quilted"); base.control0 = one_float(item); continue; }
       if (k == "control1") { only_with(Pattern::Quilted, "quilted"); base.control1 = one_float(item); continue; }
+      if (k == "form") {
+        only_with(Pattern::Crackle, "crackle");
+        if (!to_vec3(one_value(item), base.crackle_form)) reporter_.fail(item.arg_where[0], "expected a vector after 'form'");
+        continue;
+      }
+      if (k == "metric") {
+        // A vector for compatibility, of which POV-Ray uses only x.
+        only_with(Pattern::Crackle, "crackle");
+        Vec3 m;
+        if (!to_vec3(one_value(item), m)) reporter_.fail(item.arg_where[0], "expected a float after 'metric'");
+        if (m.x <= 0.0) reporter_.fail(item.arg_where[0], "the crackle metric must be positive");
+        base.crackle_metric = m.x;
+        continue;
+      }
+      if (k == "offset") { only_with(Pattern::Crackle, "crackle"); base.crackle_offset = one_float(item); continue; }
+      if (k == "solid") {
+        only_with(Pattern::Crackle, "crackle");
+        base.crackle_solid = item.args.empty() || one_float(item) != 0.0;
+        continue;
+      }
       if (k == "quick_color" || k == "quick_colour") continue;
     }
-    if (pattern_not_rendered(k) || k == "warp" || k == "pigment_map") {
+    if (pattern_not_rendered(k) || k == "pigment_map") {
       // Not rendered yet: the first colour given stands in for the pattern.
       reporter_.unsupported("pigment '" + k + "'", item.where);
       if (pattern_not_rendered(k)) {
@@ -478,6 +709,27 @@ description::Texture SceneBuilder::texture(const EItem& block, description::Text
   // modifiers and a texture_map (or, for checker, hexagon and brick, the
   // textures listed after the pattern). Transforms written in the texture
   // move all its patterns.
+  for (std::size_t i = 0; i < block.children.size(); ++i) {
+    const EItem& item = block.children[i];
+    if (item.kind != EItem::Kind::Keyword || item.keyword != "uv_mapping") continue;
+    // `texture { uv_mapping ... }` (Parse_Texture): the rest is a texture
+    // whose every pattern is read at the surface's (u, v, 0).
+    EItem rest = block;
+    rest.children.erase(rest.children.begin() + static_cast<std::ptrdiff_t>(i));
+    description::Texture t = texture(rest, base);
+    // Its pigments only: uv-mapped normals are not rendered yet.
+    auto mark = [](auto& self, description::Texture& x) -> void {
+      if (x.patterned()) {
+        x.map_pattern.uv_mapping = true;
+      } else {
+        x.pigment.uv_mapping = true;
+      }
+      for (auto& layer : x.layers) self(self, layer);
+    };
+    mark(mark, t);
+    if (t.normal.present()) reporter_.unsupported("uv_mapping of a normal (mapped as without)", item.where);
+    return t;
+  }
   bool patterned = false;
   for (const auto& item : block.children)
     if ((item.kind == EItem::Kind::Keyword && pattern_word(item.keyword)) ||
@@ -500,7 +752,10 @@ description::Texture SceneBuilder::texture(const EItem& block, description::Text
 }
 
 void SceneBuilder::move_patterns(description::Texture& t, const Mat4& m) {
-  description::for_each_pattern(t, [&](description::Pigment& p) { p.transform = m * p.transform; });
+  // A uv-mapped pattern lies in uv space, which transforms do not move.
+  description::for_each_pattern(t, [&](description::Pigment& p) {
+    if (!p.uv_mapping) p.transform = m * p.transform;
+  });
 }
 
 description::Texture SceneBuilder::patterned_texture(const EItem& block, const description::Texture& base) {
@@ -581,7 +836,8 @@ description::Normal SceneBuilder::normal(const EItem& block, description::Normal
       if (auto pattern = pattern_word(k)) {
         // `bumps 0.5`, `gradient x, 0.5`: the amount follows the pattern.
         EItem stripped = item;
-        const std::size_t keep = *pattern == Pattern::Gradient ? 1 : 0;
+        const std::size_t keep =
+            *pattern == Pattern::Gradient || *pattern == Pattern::Spiral1 || *pattern == Pattern::Spiral2 ? 1 : 0;
         if (item.args.size() > keep) {
           double amount;
           if (!to_float(item.args[keep], amount))
@@ -596,6 +852,7 @@ description::Normal SceneBuilder::normal(const EItem& block, description::Normal
         pattern_items.children.push_back(std::move(stripped));
         continue;
       }
+      if (k == "uv_mapping") { reporter_.unsupported("normal 'uv_mapping' (mapped as without)", item.where); continue; }
       if (k == "bump_size") { base.amount = one_float(item); continue; }
       if (k == "accuracy") { base.accuracy = one_float(item); continue; }
       if (k == "no_bump_scale") { base.no_bump_scale = item.args.empty() || one_float(item) != 0.0; continue; }
@@ -606,7 +863,7 @@ description::Normal SceneBuilder::normal(const EItem& block, description::Normal
       reporter_.unsupported("normal '" + k + "'", item.where);
       continue;
     }
-    if (item.kind == EItem::Kind::Keyword && (k == "facets" || k == "crackle" || k == "cells" || k == "average")) {
+    if (item.kind == EItem::Kind::Keyword && (k == "facets" || k == "average")) {
       reporter_.unsupported("normal '" + k + "'", item.where);
       continue;
     }

@@ -19,6 +19,25 @@ enum class Pattern {
   // Patterns with a normal of their own ("Normal": bumps, dents, ripples,
   // waves, wrinkles); as pigments they give a value like any other.
   Bumps, Dents, Ripples, Waves, Wrinkles,
+  // Cell patterns ("Crackle", "Cells"): one random point or value per unit cube.
+  Crackle, Cells,
+  // Spirals about the z axis ("Spiral1", "Spiral2"), `arms` of them.
+  Spiral1, Spiral2,
+  // A bitmap's colours ("Image Map"): the pigment's colour comes from the
+  // image, not from a colour map.
+  ImageMap,
+};
+
+/// POV-Ray 3.7 "image_map": the file and how it is laid onto pattern space.
+struct ImageMap {
+  std::string file;             ///< the file found by the language
+  int map_type = 0;             ///< 0 planar, 1 spherical, 2 cylindrical, 5 torus (POV-Ray's numbers)
+  int interpolate = 0;          ///< 0 none, 2 bilinear, 3 bicubic, 4 normalised distance
+  bool once = false;            ///< one copy of the image, clear outside it
+  double filter_all = 0.0;      ///< added to every pixel's filter
+  double transmit_all = 0.0;    ///< added to every pixel's transmit (with the alpha channel's)
+  double gamma = 0.0;           ///< the file's gamma when written (`gamma G`); 0: the file's own
+  SourceLocation where;
 };
 
 /// "Wave Types": how a pattern's value is shaped before the colour map.
@@ -55,6 +74,38 @@ inline std::vector<ColorMapEntry> default_color_map(Pattern pattern) {
   }
 }
 
+/// POV-Ray 3.7 "warp" ("Warp"): a change of the pattern's point, applied
+/// in the space it was written in, between the transforms around it.
+enum class WarpKind { Turbulence, Repeat, BlackHole, Cylindrical, Spherical, Toroidal, Planar, Cubic };
+
+struct Warp {
+  WarpKind kind = WarpKind::Turbulence;
+  /// Pattern space to the warp's space: the pigment's transform when the
+  /// warp was written (transforms written after it apply before it), and
+  /// its inverse.
+  Mat4 space{1.0}, space_inverse{1.0};
+  // turbulence
+  Vec3 turbulence{0.0};
+  int octaves = 6;
+  double omega = 0.5, lambda = 2.0;
+  // repeat: the axis, the width along it, offset and flip per block
+  int axis = 0;
+  double width = 0.0;
+  Vec3 offset{0.0};
+  Vec3 flip{1.0};                 ///< -1 where an odd block mirrors
+  // black_hole
+  Vec3 center{0.0};
+  double radius = 1.0, strength = 1.0, falloff = 2.0;
+  bool inverse = false;
+  Vec3 repeat{0.0};               ///< 0: one hole
+  Vec3 uncertainty{0.0};          ///< `turbulence` of a repeated hole's centre
+  // cylindrical, spherical, toroidal, planar
+  Vec3 orientation{0.0, 0.0, 1.0};
+  double dist_exp = 0.0;
+  double major_radius = 1.0;      ///< toroidal
+  double plane_offset = 0.0;      ///< planar
+};
+
 /// POV-Ray 3.7 "pigment": one colour, or a pattern whose value picks a
 /// colour from its map.
 struct Pigment {
@@ -66,10 +117,24 @@ struct Pigment {
   Vec3 brick_size{8.0, 3.0, 4.5};    ///< brick
   double mortar = 0.5;               ///< brick
   double control0 = 1.0, control1 = 1.0;  ///< quilted
+  /// crackle ("Crackle"): the weights of the distances to the nearest,
+  /// second and third cell points, the Minkowski metric, an offset added
+  /// to each distance, and `solid` (one noise value per cell instead).
+  Vec3 crackle_form{-1.0, 1.0, 0.0};
+  double crackle_metric = 2.0;
+  double crackle_offset = 0.0;
+  bool crackle_solid = false;
+  int arms = 0;                      ///< spiral1, spiral2
+  ImageMap image;                    ///< ImageMap
+  /// `uv_mapping`: the pattern is read at (u, v, 0), the surface's uv
+  /// coordinates, and `transform` holds only the pigment's own transforms.
+  bool uv_mapping = false;
   /// Turbulence ("Turbulence"): the warp's amount per axis and its
   /// octaves; marble, wood and agate use it in their own way.
   bool turbulent = false;
   Vec3 turbulence{0.0};
+  /// `warp { }` blocks in the order written; applied from the last.
+  std::vector<Warp> warps;
   int octaves = 6;
   double omega = 0.5, lambda = 2.0;
   double agate_turb = 1.0;           ///< agate
@@ -88,6 +153,8 @@ struct Pigment {
   /// Whether any colour it can give filters or transmits.
   bool transparent() const {
     if (!patterned()) return color.filter != 0.0 || color.transmit != 0.0;
+    // An image's alpha is known only once its file is read.
+    if (pattern == Pattern::ImageMap) return true;
     for (const auto& e : color_map)
       if (e.color.filter != 0.0 || e.color.transmit != 0.0) return true;
     return false;
