@@ -14,6 +14,9 @@
 //    ("Focal Blur"); otherwise no lens sample is drawn.
 //  - AreaShadows: some shadow-casting light is an area_light: its shadow
 //    rays go to a grid of points ("Area Lights").
+//  - MotionBlur (a Vermeer extension): some object has `motion` and the
+//    camera's shutter is open for a while; otherwise camera rays draw no
+//    time sample (all take the shutter's opening time).
 #include "effect_planner.hpp"
 
 namespace vermeer {
@@ -26,6 +29,7 @@ const char* to_string(Effect effect) {
     case Effect::Antialiasing: return "antialiasing";
     case Effect::DepthOfField: return "depth of field";
     case Effect::AreaShadows: return "area shadows";
+    case Effect::MotionBlur: return "motion blur";
   }
   return "?";
 }
@@ -92,6 +96,23 @@ EffectDecision depth_of_field(const description::Scene& scene, const BuiltScene&
   return d;
 }
 
+EffectDecision motion_blur(const BuiltScene& built) {
+  EffectDecision d{Effect::MotionBlur};
+  const double open = built.camera.shutter_open, close = built.camera.shutter_close;
+  if (built.motions.empty()) {
+    d.reason = "no object has motion";
+  } else if (!(close > open)) {
+    d.reason = std::to_string(built.motions.size()) + " object(s) move, but the shutter opens and closes at once (time " +
+               std::to_string(open) + ")";
+  } else {
+    d.enabled = true;
+    d.reason = std::to_string(built.motions.size()) + " object(s) move over the shutter, times " + std::to_string(open) +
+               " to " + std::to_string(close);
+    d.cause = built.motions;
+  }
+  return d;
+}
+
 }  // namespace
 
 EffectPlan plan_effects(const description::Scene& scene, const BuiltScene& built, const RenderOptions& options) {
@@ -125,6 +146,7 @@ EffectPlan plan_effects(const description::Scene& scene, const BuiltScene& built
   }
   plan.decisions.push_back(aa);
   plan.decisions.push_back(depth_of_field(scene, built));
+  plan.decisions.push_back(motion_blur(built));
   return plan;
 }
 

@@ -82,11 +82,25 @@ class AnyCsgHit final : public CsgSink {
   double t_max_;
 };
 
+/// The ray a solid is intersected with: the query's, or for a moving
+/// solid the query's taken back to shutter time 0 (motion.hpp). An affine
+/// map keeps the ray's parameter t.
+const Ray& solid_ray(const QueryContext& q, const CsgNode& node, Ray& storage) {
+  if (!node.motion) return *q.ray;
+  const Mat4 back = node.motion->inverse_at(q.ray->time);
+  storage.origin = Vec3(back * Vec4(q.ray->origin, 1.0));
+  storage.direction = Vec3(back * Vec4(q.ray->direction, 0.0));
+  storage.time = q.ray->time;
+  return storage;
+}
+
 bool hit_object(const QueryContext& q, int node_index, double t_max, HitRecord& out) {
   const CsgNode& node = q.scene->nodes[static_cast<size_t>(node_index)];
+  Ray storage;
+  const Ray& ray = solid_ray(q, node, storage);
   if (!node.simple()) {
     ClosestCsgHit closest(*q.scene, t_max, q.shadow_casters_only);
-    csg_hits(*q.scene, node_index, *q.ray, q.t_min, t_max, closest);
+    csg_hits(*q.scene, node_index, ray, q.t_min, t_max, closest);
     if (!closest.found) return false;
     out.t = closest.hit.hit.t;
     out.object = closest.hit.object;
@@ -95,7 +109,7 @@ bool hit_object(const QueryContext& q, int node_index, double t_max, HitRecord& 
   }
   const SceneObject& object = q.scene->objects[static_cast<size_t>(node.object)];
   if (q.shadow_casters_only && object.no_shadow) return false;
-  const Ray local = object.transform.ray_to_object(*q.ray);
+  const Ray local = object.transform.ray_to_object(ray);
   SurfaceHit hit;
   if (!object.primitive->intersect(local, q.t_min, t_max, hit)) return false;
   if (!(hit.t > q.t_min && hit.t < t_max)) return false;
@@ -107,18 +121,41 @@ bool hit_object(const QueryContext& q, int node_index, double t_max, HitRecord& 
 
 bool occludes(const QueryContext& q, int node_index, double t_max) {
   const CsgNode& node = q.scene->nodes[static_cast<size_t>(node_index)];
+  Ray storage;
+  const Ray& ray = solid_ray(q, node, storage);
   if (!node.simple()) {
     AnyCsgHit any(*q.scene, t_max);
-    csg_hits(*q.scene, node_index, *q.ray, q.t_min, t_max, any);
+    csg_hits(*q.scene, node_index, ray, q.t_min, t_max, any);
     return any.found;
   }
   const SceneObject& object = q.scene->objects[static_cast<size_t>(node.object)];
   if (object.no_shadow) return false;
-  return object.primitive->occluded(object.transform.ray_to_object(*q.ray), q.t_min, t_max);
+  return object.primitive->occluded(object.transform.ray_to_object(ray), q.t_min, t_max);
 }
 
 void bounds_callback(const RTCBoundsFunctionArguments* args) {
-  *args->bounds_o = static_cast<const EmbreeGeometryRecord*>(args->geometryUserPtr)->bounds;
+  const auto* record = static_cast<const EmbreeGeometryRecord*>(args->geometryUserPtr);
+  *args->bounds_o = record->step_bounds.empty() ? record->bounds : record->step_bounds[args->timeStep];
+}
+
+/// Float bounds of a world box relative to the reference point, rounded
+/// outwards and padded for the float ray's own rounding (origin and
+/// direction are float copies of the double ray) with a relative margin.
+RTCBounds float_bounds(const Bounds3& box, const Vec3& reference) {
+  const Vec3 lo = box.lower - reference;
+  const Vec3 hi = box.upper - reference;
+  const double scale =
+      std::max({std::abs(lo.x), std::abs(lo.y), std::abs(lo.z), std::abs(hi.x), std::abs(hi.y), std::abs(hi.z)});
+  const double pad = scale * 0x1.0p-18;
+  RTCBounds b;
+  b.lower_x = round_down(lo.x - pad);
+  b.lower_y = round_down(lo.y - pad);
+  b.lower_z = round_down(lo.z - pad);
+  b.upper_x = round_up(hi.x + pad);
+  b.upper_y = round_up(hi.y + pad);
+  b.upper_z = round_up(hi.z + pad);
+  b.align0 = b.align1 = 0;
+  return b;
 }
 
 void intersect_callback(const RTCIntersectFunctionNArguments* args) {
@@ -229,11 +266,14 @@ EmbreeScene::EmbreeScene(const BuiltScene& scene, const Vec3& reference) : built
   // scene instanced per copy.
   for (int i : scene.solids) {
     const CsgNode& o = scene.nodes[static_cast<size_t>(i)];
-    if (o.bounded && !o.world_bounds.empty())
-      for (const Vec3& corner : {o.world_bounds.lower - reference_, o.world_bounds.upper - reference_})
+    if (o.bounded && !o.world_bounds.empty()) {
+      const Bounds3 box = o.motion ? o.motion->swept_bounds(o.world_bounds, 0.0, 1.0) : o.world_bounds;
+      for (const Vec3& corner : {box.lower - reference_, box.upper - reference_})
         magnitude_ = std::max({magnitude_, std::abs(corner.x), std::abs(corner.y), std::abs(corner.z)});
+    }
     TriangleArrays mesh;
-    if (o.simple() && o.bounded && scene.objects[static_cast<size_t>(o.object)].primitive->triangles(mesh)) {
+    // A moving mesh is user geometry: its solid is intersected at time 0.
+    if (o.simple() && o.bounded && !o.motion && scene.objects[static_cast<size_t>(o.object)].primitive->triangles(mesh)) {
       const SceneObject& object = scene.objects[static_cast<size_t>(o.object)];
       ++mesh_users_[object.primitive.get()];
       // How far world distances stretch in the mesh's own space (the
@@ -254,30 +294,26 @@ EmbreeScene::EmbreeScene(const BuiltScene& scene, const Vec3& reference) : built
     }
     if (o.world_bounds.empty()) continue;
     TriangleArrays mesh;
-    if (o.simple() && scene.objects[static_cast<size_t>(o.object)].primitive->triangles(mesh)) {
+    if (o.simple() && !o.motion && scene.objects[static_cast<size_t>(o.object)].primitive->triangles(mesh)) {
       EmbreeGeometryRecord g;
       g.node = i;
       g.triangles = true;
       geometries_.push_back(g);
       continue;
     }
-    // Bounds relative to the reference point, rounded outwards and padded
-    // for the float ray's own rounding (origin and direction are float
-    // copies of the double ray) with a relative margin.
-    const Vec3 lo = o.world_bounds.lower - reference_;
-    const Vec3 hi = o.world_bounds.upper - reference_;
-    const double scale = std::max({std::abs(lo.x), std::abs(lo.y), std::abs(lo.z), std::abs(hi.x),
-                                   std::abs(hi.y), std::abs(hi.z)});
-    const double pad = scale * 0x1.0p-18;
     EmbreeGeometryRecord g;
     g.node = i;
-    g.bounds.lower_x = round_down(lo.x - pad);
-    g.bounds.lower_y = round_down(lo.y - pad);
-    g.bounds.lower_z = round_down(lo.z - pad);
-    g.bounds.upper_x = round_up(hi.x + pad);
-    g.bounds.upper_y = round_up(hi.y + pad);
-    g.bounds.upper_z = round_up(hi.z + pad);
-    g.bounds.align0 = g.bounds.align1 = 0;
+    g.bounds = float_bounds(o.world_bounds, reference_);
+    if (o.motion) {
+      // Embree interpolates the boxes of neighbouring time steps linearly;
+      // each step's box holds the solid over both spans it borders, so
+      // the interpolated box holds it at every time between them.
+      const int n = o.motion->time_steps();
+      for (int k = 0; k < n; ++k) {
+        const double t0 = std::max(0.0, (k - 1.0) / (n - 1)), t1 = std::min(1.0, (k + 1.0) / (n - 1));
+        g.step_bounds.push_back(float_bounds(o.motion->swept_bounds(o.world_bounds, t0, t1), reference_));
+      }
+    }
     geometries_.push_back(g);
   }
   for (EmbreeGeometryRecord& g : geometries_) {
@@ -289,6 +325,7 @@ EmbreeScene::EmbreeScene(const BuiltScene& scene, const Vec3& reference) : built
     }
     RTCGeometry geometry = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_USER);
     rtcSetGeometryUserPrimitiveCount(geometry, 1);
+    if (!g.step_bounds.empty()) rtcSetGeometryTimeStepCount(geometry, static_cast<unsigned>(g.step_bounds.size()));
     // The same record is the geometry's user data and the bounds callback's
     // user pointer.
     rtcSetGeometryUserData(geometry, &g);

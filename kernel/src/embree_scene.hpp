@@ -36,6 +36,9 @@ struct EmbreeGeometryRecord {
   int node;
   RTCBounds bounds;         ///< user geometry only
   bool triangles = false;   ///< native Embree triangles (a primitive's triangles())
+  /// A moving solid's bounds at each Embree time step (its motion blur);
+  /// empty for a static solid, which has `bounds`.
+  std::vector<RTCBounds> step_bounds;
 };
 
 class EmbreeScene {

@@ -20,6 +20,14 @@
 // low sampling densities", SIGGRAPH 1987, for the idea of refining where
 // the samples disagree).
 //
+// With motion blur (a Vermeer extension) each camera ray takes a time in
+// the shutter: sample i of a pixel the i-th point of the van der Corput
+// sequence, digitally shifted per pixel, so the times of a pixel's first
+// 2^k samples lie one in each 2^-k of the shutter (a lens ray n of focal
+// blur the n-th point of the base-3 Halton sequence, rotated, which the
+// base-2 lens points do not correlate with). A scene without motion draws
+// no time.
+//
 // With focal blur each of those samples is itself POV-Ray's adaptive
 // average of lens samples (TraceRayWithFocalBlur): each lens ray jittered
 // within a pixel around the sample's position, its lens point from the
@@ -66,6 +74,9 @@ class RenderedScene final : public KernelScene {
     plan_ = plan_effects(scene, built_, options);
     integrator_ = make_whitted_integrator(built_, *accel_, plan_);
     if (plan_.enabled(Effect::DepthOfField)) focal_blur_.emplace(built_.camera.camera->lens_sampling());
+    motion_blur_ = plan_.enabled(Effect::MotionBlur);
+    shutter_open_ = built_.camera.shutter_open;
+    shutter_span_ = built_.camera.shutter_close - built_.camera.shutter_open;
     stats_.objects = built_.objects.size();
     stats_.lights = built_.lights.size();
     stats_.unbounded_objects = accel_->unbounded_count();
@@ -82,29 +93,64 @@ class RenderedScene final : public KernelScene {
   /// for it, at film position (fx, fy) in pixels from the top-left.
   TraceResult sample(const Sampler& sampler, int x, int y, uint32_t index, double fx, double fy, int width,
                      int height, RayCounters& counters) const noexcept {
-    if (!focal_blur_) return trace(fx, fy, Vec2{0.5}, width, height, counters);
-    return blurred(sampler, x, y, index, fx, fy, width, height, counters);
+    if (focal_blur_) return blurred(sampler, x, y, index, fx, fy, width, height, counters);
+    double time = shutter_open_;
+    if (motion_blur_) {
+      const auto shift = static_cast<uint32_t>(sampler.get_1d(static_cast<uint32_t>(x), static_cast<uint32_t>(y), 0,
+                                                              kTimeShiftDimension) * 0x1.0p32);
+      time = shutter_time((reverse_bits(index) ^ shift) * 0x1.0p-32, counters);
+    }
+    return trace(fx, fy, Vec2{0.5}, time, width, height, counters);
   }
+
+  /// A time in the shutter for u in [0, 1).
+  double shutter_time(double u, RayCounters& counters) const noexcept {
+    ++counters.timed;
+    return shutter_open_ + shutter_span_ * u;
+  }
+
+  static uint32_t reverse_bits(uint32_t v) {
+    v = ((v >> 1) & 0x55555555u) | ((v & 0x55555555u) << 1);
+    v = ((v >> 2) & 0x33333333u) | ((v & 0x33333333u) << 2);
+    v = ((v >> 4) & 0x0f0f0f0fu) | ((v & 0x0f0f0f0fu) << 4);
+    v = ((v >> 8) & 0x00ff00ffu) | ((v & 0x00ff00ffu) << 8);
+    return (v >> 16) | (v << 16);
+  }
+
+  /// The radical inverse of n in base 3 (Halton's second dimension).
+  static double radical_inverse_3(uint32_t n) {
+    double inverse = 0, scale = 1.0 / 3.0;
+    for (; n > 0; n /= 3, scale /= 3.0) inverse += (n % 3) * scale;
+    return inverse;
+  }
+
+  // Dimensions of the deterministic sampler: 0-1 are the antialiasing
+  // jitter, 2 + 2n the film jitter of lens sample n, and these the digital
+  // shifts of the lens sequence and of the time sequences.
+  static constexpr uint32_t kShiftDimension = 0xfffffff0u;
+  static constexpr uint32_t kTimeShiftDimension = 0xfffffff4u;
 
   /// POV-Ray's TraceRayWithFocalBlur: lens samples in batches until the
   /// confidence test passes or the most are taken.
   TraceResult blurred(const Sampler& sampler, int x, int y, uint32_t index, double fx, double fy, int width,
                       int height, RayCounters& counters) const noexcept {
-    // Dimensions of the deterministic sampler: 0-1 are the antialiasing
-    // jitter, 2 + 2n the film jitter of lens sample n, and these two the
-    // digital shift of the lens sequence.
-    constexpr uint32_t kShiftDimension = 0xfffffff0u;
     const auto ux = static_cast<uint32_t>(x), uy = static_cast<uint32_t>(y);
     const auto shift_x = static_cast<uint32_t>(sampler.get_1d(ux, uy, index, kShiftDimension) * 0x1.0p32);
     const auto shift_y = static_cast<uint32_t>(sampler.get_1d(ux, uy, index, kShiftDimension + 1) * 0x1.0p32);
+    const double time_shift = motion_blur_ ? sampler.get_1d(ux, uy, index, kTimeShiftDimension + 1) : 0.0;
     const FocalBlurSchedule& schedule = *focal_blur_;
     std::array<double, 4> sum{}, sum_squares{};
     int n = 0;
     for (int level = 0; n < schedule.max_samples(); ++level) {
       for (int i = schedule.batch(level); i > 0 && n < schedule.max_samples(); --i, ++n) {
         const Vec2 jitter = sampler.get_2d(ux, uy, index, 2 + 2 * static_cast<uint32_t>(n));
+        double time = shutter_open_;
+        if (motion_blur_) {
+          const double u = radical_inverse_3(static_cast<uint32_t>(n)) + time_shift;
+          time = shutter_time(u < 1.0 ? u : u - 1.0, counters);
+        }
         const TraceResult r = trace(fx + jitter.x - 0.5, fy + jitter.y - 0.5,
-                                    sobol_2d(static_cast<uint32_t>(n), shift_x, shift_y), width, height, counters);
+                                    sobol_2d(static_cast<uint32_t>(n), shift_x, shift_y), time, width, height, counters);
         ++counters.lens;
         const std::array<double, 4> c{r.color.x, r.color.y, r.color.z, r.transmit};
         for (size_t k = 0; k < 4; ++k) {
@@ -121,12 +167,13 @@ class RenderedScene final : public KernelScene {
   }
 
   /// One camera ray at film position (fx, fy) in pixels, through the lens
-  /// point (in [0,1)^2; the centre for a pinhole).
-  TraceResult trace(double fx, double fy, const Vec2& lens, int width, int height,
+  /// point (in [0,1)^2; the centre for a pinhole), at a shutter time.
+  TraceResult trace(double fx, double fy, const Vec2& lens, double time, int width, int height,
                     RayCounters& counters) const noexcept {
     CameraSample cs;
     cs.film = Vec2{fx / width, fy / height};
     cs.lens = lens;
+    cs.time = time;
     Ray ray;
     if (!built_.camera.camera->generate_ray(cs, ray)) {
       // No ray for this position (outside a fisheye's circle): black and
@@ -136,6 +183,7 @@ class RenderedScene final : public KernelScene {
       r.transmit = 1.0;
       return r;
     }
+    ray.time = time;
     ray.origin = built_.camera.transform.point_to_world(ray.origin);
     ray.direction = built_.camera.transform.vector_to_world(ray.direction);
     return integrator_->trace_camera_ray(ray, counters);
@@ -158,6 +206,8 @@ class RenderedScene final : public KernelScene {
   EffectPlan plan_;
   std::unique_ptr<Integrator> integrator_;
   std::optional<FocalBlurSchedule> focal_blur_;  ///< set when the plan has depth of field
+  bool motion_blur_ = false;  ///< the plan has motion blur: camera rays take sampled times
+  double shutter_open_ = 0, shutter_span_ = 0;
   BuildStatistics stats_;
 };
 

@@ -68,7 +68,24 @@ class TreeBuilder {
     const description::Interior* interior = object.interior.where.known() ? &object.interior : inherited_interior;
     no_shadow = no_shadow || object.no_shadow;
     flipped = flipped != object.inverse;
+    // Motion is taken at the solid: the accelerator moves a solid as a
+    // whole, so a part of a CSG that is one solid cannot move on its own.
+    const std::shared_ptr<const MotionPath> outer_motion = motion_;
+    const bool outer_may_move = may_move_;
+    if (object.motion.moves()) {
+      if (!may_move_)
+        throw KernelError("motion on a part of an intersection, difference or merge, of a clipped, bounded or "
+                          "inverted union, or on a clipping or bounding object is not supported: give the motion to "
+                          "the whole object",
+                          object.motion.where);
+      motion_ = MotionPath::compose(object.motion, parent, motion_);
+      built_.motions.push_back(object.motion.where);
+    }
+    // The parts of a union the accelerator splits are solids of their own.
+    may_move_ = may_move_ && object.kind == description::ObjectKind::Union && object.clipped_by.empty() &&
+                object.bounded_by.empty() && !object.inverse;
     CsgNode node;
+    node.motion = motion_;
     node.inverse = object.inverse;
     switch (object.kind) {
       case description::ObjectKind::Primitive: node.op = CsgNode::Op::Leaf; break;
@@ -89,6 +106,7 @@ class TreeBuilder {
       o.hollow = hollow_ || object.hollow;
       o.inverse = flipped;
       o.where = object.shape.where;
+      o.motion = motion_;
       const Bounds3 local = o.primitive->bounds();
       o.bounded = local.finite() || local.empty();
       if (o.bounded) o.world_bounds = transform_bounds(local, o.transform);
@@ -107,6 +125,7 @@ class TreeBuilder {
       hollow_ = hollow_outside;
       combine_bounds(node);
     }
+    may_move_ = false;
     for (const auto& clip : object.clipped_by) node.clips.push_back(build(clip, world, texture, texture_world, interior, no_shadow, false));
     for (const auto& bound : object.bounded_by) node.bounded_by.push_back(build(bound, world, texture, texture_world, interior, no_shadow, false));
     for (int c : node.clips) restrict_bounds(node, c);
@@ -124,6 +143,8 @@ class TreeBuilder {
         node.bounded = true;
       }
     }
+    motion_ = outer_motion;
+    may_move_ = outer_may_move;
     built_.nodes.push_back(std::move(node));
     return static_cast<int>(built_.nodes.size()) - 1;
   }
@@ -229,6 +250,8 @@ class TreeBuilder {
   const PluginRegistry& plugins_;
   BuiltScene& built_;
   bool hollow_ = false;  ///< some CSG ancestor is hollow
+  std::shared_ptr<const MotionPath> motion_;  ///< the motion of the solid being built (null: static)
+  bool may_move_ = true;  ///< the node being built would be a solid (top level, or a part of a split union)
   const description::GlobalSettings& globals_;
 };
 
@@ -248,6 +271,8 @@ BuiltScene build_kernel_scene(const description::Scene& scene, const PluginRegis
   built.camera.camera = plugins.create_camera(scene.camera.projection);
   if (!built.camera.camera) throw KernelError("the camera plugin created no camera", scene.camera.projection.where);
   built.camera.transform = Transform(scene.camera.transform);
+  built.camera.shutter_open = scene.camera.shutter_open;
+  built.camera.shutter_close = scene.camera.shutter_close;
   {
     Ray centre;
     CameraSample sample;

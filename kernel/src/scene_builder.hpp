@@ -3,6 +3,7 @@
 // built into plugin objects, each with its double-precision placement.
 
 #include "compiled_texture.hpp"
+#include "motion.hpp"
 #include "transform.hpp"
 
 #include <vermeer/description/scene.hpp>
@@ -37,9 +38,17 @@ struct SceneObject {
   /// number of inverses and subtracted (difference) positions above it.
   bool inverse = false;
   bool bounded = true;     ///< false for planes and the like: kept out of the BVH
-  Bounds3 world_bounds;    ///< meaningful when bounded
+  Bounds3 world_bounds;    ///< meaningful when bounded (at shutter time 0 when it moves)
+  /// The motion of the solid it belongs to (motion.hpp); null when static.
+  std::shared_ptr<const MotionPath> motion;
   SourceLocation where;
 };
+
+/// The object's placement at shutter time `time`: its own transform, moved
+/// by its solid's motion.
+inline Transform placement(const SceneObject& object, double time) {
+  return object.motion ? Transform(object.motion->at(time) * object.transform.to_world()) : object.transform;
+}
 
 /// A node of the object tree (csg.hpp): a leaf names a SceneObject, a CSG
 /// node its children; both may carry clip and bounding nodes and inverse.
@@ -52,7 +61,10 @@ struct CsgNode {
   std::vector<int> bounded_by; ///< bounded_by nodes
   bool inverse = false;        ///< this node's own `inverse`
   bool bounded = true;         ///< false when some part is unbounded: kept out of the BVH
-  Bounds3 world_bounds;        ///< meaningful when bounded; empty: never hit
+  Bounds3 world_bounds;        ///< meaningful when bounded; empty: never hit (at time 0 when moving)
+  /// Set on the nodes of a moving solid (the same path on all of them): the
+  /// accelerator takes rays back to time 0 with it.
+  std::shared_ptr<const MotionPath> motion;
   /// A leaf without clip or bounding objects: intersected directly, no CSG walk.
   bool simple() const { return op == Op::Leaf && clips.empty() && bounded_by.empty(); }
 };
@@ -69,6 +81,8 @@ struct SceneCamera {
   PluginObject<Camera> camera;
   Transform transform;
   Vec3 position{0};  ///< world position of the centre ray's origin: the Embree reference point
+  double shutter_open = 0.0;   ///< the times camera rays take (description::Camera)
+  double shutter_close = 1.0;
 };
 
 /// The sky sphere's pigments, bottom first, read at a ray's direction
@@ -86,6 +100,8 @@ struct BuiltScene {
   /// (not clipped, bounded or inverted) split into their parts, as POV-Ray's
   /// split_union does.
   std::vector<int> solids;
+  /// Where the scene's `motion` blocks are (empty: nothing moves).
+  std::vector<SourceLocation> motions;
   std::vector<SceneLight> lights;
   SceneCamera camera;
   Color5 background;

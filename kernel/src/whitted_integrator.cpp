@@ -69,7 +69,9 @@ struct ShadingPoint {
   Vec3 object_point;      ///< the hit in the object's space, where pigments are evaluated
   Vec3 error;
   Vec3 geometric_normal;  ///< unit, facing the incoming ray
+  Vec3 pattern_point;     ///< the hit at shutter time 0, where world-space patterns (normals) are read
   double depth;           ///< distance from the ray's origin
+  double time;            ///< the ray's shutter time, which the rays it spawns keep
   int index;              ///< the object, which also names its interior
   const SceneObject* object;
 };
@@ -134,14 +136,18 @@ class Whitted final : public Integrator {
       return sky;
     }
     const SceneObject& object = scene_.objects[static_cast<size_t>(record.object)];
+    // A moving object stands where its motion has taken it at the ray's time.
+    const Transform placed = placement(object, ray.time);
     ShadingPoint sp;
     sp.object = &object;
     sp.index = record.object;
-    sp.point = object.transform.point_to_world(record.hit.point);
+    sp.point = placed.point_to_world(record.hit.point);
+    sp.pattern_point = object.motion ? object.transform.point_to_world(record.hit.point) : sp.point;
     sp.object_point = record.hit.point;
-    sp.error = object.transform.error_to_world(record.hit.point, record.hit.point_error);
+    sp.error = placed.error_to_world(record.hit.point, record.hit.point_error);
     sp.depth = record.t * glm::length(ray.direction);
-    Vec3 n = object.transform.normal_to_world(record.hit.normal);
+    sp.time = ray.time;
+    Vec3 n = placed.normal_to_world(record.hit.normal);
     const double len = glm::length(n);
     n = len > 0 ? n / len : -glm::normalize(ray.direction);
     if (object.inverse) n = -n;
@@ -210,7 +216,7 @@ class Whitted final : public Integrator {
     for (size_t li = 0; li < texture.layers.size() && li < kMaxLayers && trans > bailout_; ++li) {
       const TextureLayer& layer = texture.layers[li];
       const description::Finish& f = layer.finish;
-      const Vec3 N = layer.normal ? layer.normal->perturb(sp.geometric_normal, sp.point) : sp.geometric_normal;
+      const Vec3 N = layer.normal ? layer.normal->perturb(sp.geometric_normal, sp.pattern_point) : sp.geometric_normal;
       if (li == 0) top_normal = N;
       const Color5 colour = layer.pigment.at(sp.object_point);
       const Rgb pigment = rgb_of(colour);
@@ -483,7 +489,7 @@ class Whitted final : public Integrator {
   /// over the distance it travels inside.
   Rgb shadow(const ShadingPoint& sp, const Vec3& L, double distance, Rgb color, InteriorList inside,
              RayCounters& /*counters*/) const noexcept {
-    Ray ray{offset_ray_origin(sp.point, sp.error, sp.geometric_normal, L), L, 0.0};
+    Ray ray{offset_ray_origin(sp.point, sp.error, sp.geometric_normal, L), L, sp.time};
     if constexpr (!kRefraction) {
       // Every pigment is opaque: any hit blocks the light.
       return accel_.occluded(ray, 0.0, distance) ? Rgb{0} : color;
@@ -499,9 +505,10 @@ class Whitted final : public Integrator {
         if (object.material.opaque) return Rgb{0};
         const description::Interior& in = object.material.interior;
         Rgb through = object.material.texture.shadow_filter(record.hit.point);
-        const Vec3 p = object.transform.point_to_world(record.hit.point);
-        const Vec3 e = object.transform.error_to_world(record.hit.point, record.hit.point_error);
-        const Vec3 n = object.transform.normal_to_world(record.hit.normal);
+        const Transform placed = placement(object, sp.time);
+        const Vec3 p = placed.point_to_world(record.hit.point);
+        const Vec3 e = placed.error_to_world(record.hit.point, record.hit.point_error);
+        const Vec3 n = placed.normal_to_world(record.hit.normal);
         if (in.caustics != 0.0) {
           const double nl = glm::length(n);
           const double cosine = nl > 0 ? std::abs(glm::dot(n, L)) / nl : 0.0;

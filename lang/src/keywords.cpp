@@ -132,6 +132,13 @@ constexpr Group kGroups[] = {
      "perspective"},
     {"Scene", WordKind::Statement, KeywordStatus::Works, "focal blur of the perspective camera",
      "aperture focal_point blur_samples confidence variance"},
+    {"Vermeer extensions", WordKind::Statement, KeywordStatus::Works,
+     "not in POV-Ray 3.7; object modifier `motion { translate <v> rotate <deg> scale <f> }`: the extra transform "
+     "reached at time 1, each step growing linearly from time 0 (docs/user-guide.md, \"Motion blur\")",
+     "motion"},
+    {"Vermeer extensions", WordKind::Statement, KeywordStatus::Works,
+     "not in POV-Ray 3.7; camera `shutter <open, close>`, 0 <= open <= close <= 1, default <0, 1>: the times "
+     "the image sees", "shutter"},
 };
 
 std::vector<std::string> split(const char* words) {

@@ -147,6 +147,34 @@ std::optional<Mat4> SceneBuilder::transform_item(const EItem& item) {
   return std::nullopt;
 }
 
+description::Motion SceneBuilder::motion(const EItem& block) {
+  // motion { translate <v> rotate <degrees> scale <factors> ... } (a
+  // Vermeer extension): the steps the object has taken by shutter time 1.
+  description::Motion m;
+  m.where = block.where;
+  for (const auto& item : block.children) {
+    const std::string& k = item.keyword;
+    description::MotionStep step;
+    if (item.kind != EItem::Kind::Keyword || (k != "translate" && k != "rotate" && k != "scale"))
+      reporter_.fail(item.where, "'motion' takes translate, rotate and scale, found " +
+                                     (item.kind == EItem::Kind::Value ? type_name(item.args[0]) : "'" + k + "'"));
+    const Value& v = one_value(item);
+    if (!to_vec3(v, step.amount))
+      reporter_.fail(item.arg_where[0], "expected a vector after '" + k + "', found " + type_name(v));
+    step.kind = k == "translate" ? description::MotionStep::Kind::Translate
+                : k == "rotate"  ? description::MotionStep::Kind::Rotate
+                                 : description::MotionStep::Kind::Scale;
+    if (step.kind == description::MotionStep::Kind::Scale)
+      for (int i = 0; i < 3; ++i)
+        if (!(step.amount[i] > 0.0))
+          reporter_.fail(item.arg_where[0], "a motion's scale factors must be above 0 (the object would pass through "
+                                            "nothing on the way)");
+    m.steps.push_back(step);
+  }
+  if (m.steps.empty()) reporter_.fail(block.where, "'motion' needs at least one translate, rotate or scale");
+  return m;
+}
+
 Mat4 SceneBuilder::transform_block(const EItem& block) {
   // transform { Name, rotate..., inverse }: composed in order; `inverse`
   // inverts what came before it.
@@ -360,8 +388,23 @@ bool SceneBuilder::object_modifier(ObjectValue& object, const EItem& item, bool 
   if (auto m = transform_item(item)) {
     // Transforms after a texture move it too: the pigment's transform is
     // kept relative to the object, so it follows the object's.
-    for (auto& part : object.parts) part.object.transform = *m * part.object.transform;
+    for (auto& part : object.parts) {
+      part.object.transform = *m * part.object.transform;
+      // A motion stays where it was written among the transforms: those
+      // after it move it too (description/motion.hpp).
+      if (part.object.motion.moves()) part.object.motion.after = *m * part.object.motion.after;
+    }
     for (auto& light : object.lights) light.transform = *m * light.transform;
+    return true;
+  }
+  if (item.kind == EItem::Kind::Block && k == "motion") {
+    const description::Motion m = motion(item);
+    for (auto& part : object.parts) {
+      if (part.object.motion.moves())
+        reporter_.fail(item.where, "an object has one 'motion'; this one already has one at " +
+                                       part.object.motion.where.file + ":" + std::to_string(part.object.motion.where.line));
+      part.object.motion = m;
+    }
     return true;
   }
   if (item.kind == EItem::Kind::Block && (k == "pigment" || k == "finish" || k == "texture" || k == "normal")) {

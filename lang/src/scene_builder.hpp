@@ -75,6 +75,8 @@ class SceneBuilder {
   void global_settings(const EItem& block);
   std::optional<Mat4> transform_item(const EItem& item);
   Mat4 transform_block(const EItem& block);
+  /// `motion { ... }`, a Vermeer extension (description/motion.hpp).
+  description::Motion motion(const EItem& block);
   Parameter parameter(const ParameterDeclaration& decl, const std::string& owner, const EItem& item);
   Parameter positional(const ParameterDeclaration& decl, const std::string& owner, const Value& value,
                        const SourceLocation& where);

@@ -55,6 +55,20 @@ description::Camera SceneBuilder::camera(const EItem& block) {
       continue;
     }
     if (auto m = transform_item(item)) { cam.transform = *m * cam.transform; continue; }
+    if (k == "shutter" && item.kind == EItem::Kind::Keyword) {
+      // shutter <open, close> (a Vermeer extension, description/motion.hpp).
+      const Value& v = one_value(item);
+      const auto* vec = std::get_if<Vector>(&v);
+      if (!vec || vec->size < 2)
+        reporter_.fail(item.arg_where[0], "expected <open, close> after 'shutter', found " + type_name(v));
+      const double open = vec->c[0], close = vec->c[1];
+      if (!(open >= 0.0 && open <= close && close <= 1.0))
+        reporter_.fail(item.arg_where[0], "'shutter' needs 0 <= open <= close <= 1 (motion is given at time 1)");
+      cam.shutter_open = open;
+      cam.shutter_close = close;
+      cam.shutter_where = item.where;
+      continue;
+    }
     if (other_type || item.kind == EItem::Kind::Block) {
       if (item.kind == EItem::Kind::Block) reporter_.unsupported("camera '" + k + "'", item.where);
       continue;

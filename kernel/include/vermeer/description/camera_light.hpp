@@ -15,6 +15,12 @@ namespace vermeer::description {
 struct Camera {
   PluginCall projection;  ///< keyword "perspective" unless the scene names another
   Mat4 transform{1.0};    ///< applied to the rays the projection makes
+  /// `shutter <open, close>` (a Vermeer extension, motion.hpp): the times
+  /// the exposure spans, 0 <= open <= close <= 1; camera rays take times
+  /// spread over it when some object moves.
+  double shutter_open = 0.0;
+  double shutter_close = 1.0;
+  SourceLocation shutter_where;
 };
 
 struct Light {

@@ -8,6 +8,7 @@
 #include <vermeer/parameters.hpp>
 #include <vermeer/source_location.hpp>
 #include <vermeer/description/interior.hpp>
+#include <vermeer/description/motion.hpp>
 #include <vermeer/description/plugin_call.hpp>
 #include <vermeer/description/texture.hpp>
 
@@ -48,6 +49,9 @@ struct Object {
   /// bounded_by: a ray that misses all of these skips the object (POV-Ray's
   /// manual bounding; may cut the object off if too small, as in POV-Ray).
   std::vector<Object> bounded_by;
+  /// Motion over the shutter (a Vermeer extension, motion.hpp); applies to
+  /// the whole subtree.
+  Motion motion;
 };
 
 /// Calls f on `object` and on each of its descendants (CSG children; not the

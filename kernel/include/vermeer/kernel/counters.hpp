@@ -17,12 +17,14 @@ struct RayCounters {
   uint64_t samples = 0;        ///< film samples (camera rays that reached the film)
   uint64_t non_finite = 0;     ///< samples that came out NaN/inf and were dropped
   uint64_t lens = 0;           ///< camera rays through a lens sample (focal blur)
+  uint64_t timed = 0;          ///< camera rays at a sampled shutter time (motion blur)
 
   RayCounters& operator+=(const RayCounters& o) {
     camera += o.camera; shadow += o.shadow; area_shadow += o.area_shadow; reflection += o.reflection; refraction += o.refraction;
     bailed_out += o.bailed_out; depth_limited += o.depth_limited; samples += o.samples;
     non_finite += o.non_finite;
     lens += o.lens;
+    timed += o.timed;
     return *this;
   }
 };

@@ -10,7 +10,7 @@
 
 namespace vermeer {
 
-enum class Effect { Shadows, Reflection, Refraction, Antialiasing, DepthOfField, AreaShadows };
+enum class Effect { Shadows, Reflection, Refraction, Antialiasing, DepthOfField, AreaShadows, MotionBlur };
 
 struct EffectDecision {
   Effect effect;
