@@ -17,6 +17,9 @@
 //  - MotionBlur (a Vermeer extension): some object has `motion` and the
 //    camera's shutter is open for a while; otherwise camera rays draw no
 //    time sample (all take the shutter's opening time).
+//  - Glossy (a Vermeer extension): some reflecting finish has a reflection
+//    blur, or some transmitting object's interior a blur: those surfaces
+//    spread their rays over a lobe (glossy.hpp).
 #include "effect_planner.hpp"
 
 namespace vermeer {
@@ -30,6 +33,7 @@ const char* to_string(Effect effect) {
     case Effect::DepthOfField: return "depth of field";
     case Effect::AreaShadows: return "area shadows";
     case Effect::MotionBlur: return "motion blur";
+    case Effect::Glossy: return "glossy";
   }
   return "?";
 }
@@ -113,6 +117,38 @@ EffectDecision motion_blur(const BuiltScene& built) {
   return d;
 }
 
+/// A reflecting finish with a blur in any layer or map entry of the texture.
+const description::Finish* blurred_reflection(const description::Texture& t) {
+  if (!t.patterned() && t.finish.reflects() && t.finish.reflection_blur > 0.0) return &t.finish;
+  for (const auto& e : t.texture_map)
+    if (const auto* f = blurred_reflection(e.texture)) return f;
+  for (const auto& layer : t.layers)
+    if (const auto* f = blurred_reflection(layer)) return f;
+  return nullptr;
+}
+
+EffectDecision glossy(const description::Scene& scene) {
+  EffectDecision d{Effect::Glossy};
+  size_t reflecting = 0, refracting = 0;
+  for (const auto& top : scene.objects)
+    description::for_each_object(top, [&](const description::Object& object) {
+      const description::Texture& t = object.texture;
+      if (const description::Finish* f = blurred_reflection(t)) {
+        d.cause.push_back(f->where);
+        ++reflecting;
+      }
+      if (t.transmits() && object.interior.blur > 0.0 && object.interior.ior != 1.0) {
+        d.cause.push_back(object.interior.where);
+        ++refracting;
+      }
+    });
+  d.enabled = !d.cause.empty();
+  d.reason = d.enabled ? std::to_string(reflecting) + " finish(es) with blurred reflection, " +
+                             std::to_string(refracting) + " interior(s) with blurred refraction"
+                       : "no reflection or interior has a blur above 0";
+  return d;
+}
+
 }  // namespace
 
 EffectPlan plan_effects(const description::Scene& scene, const BuiltScene& built, const RenderOptions& options) {
@@ -147,6 +183,7 @@ EffectPlan plan_effects(const description::Scene& scene, const BuiltScene& built
   plan.decisions.push_back(aa);
   plan.decisions.push_back(depth_of_field(scene, built));
   plan.decisions.push_back(motion_blur(built));
+  plan.decisions.push_back(glossy(scene));
   return plan;
 }
 

@@ -23,7 +23,9 @@
 // traced and contributes black.
 #include "whitted_integrator.hpp"
 
+#include "glossy.hpp"
 #include "interior_list.hpp"
+#include "lens_sampler.hpp"
 #include "noise.hpp"
 #include "reflectance.hpp"
 #include "spawn.hpp"
@@ -311,10 +313,59 @@ class Whitted final : public Integrator {
       else r -= 2.0 * into * raw;
     }
     r = glm::normalize(r);
-    Ray next{offset_ray_origin(sp.point, sp.error, raw, r), r, ray.time};
-    Rgb c = secondary(next, weight, level, true, inside, counters.reflection, counters).color;
+    Rgb c;
+    if (f.reflection_blur > 0.0) {
+      c = glossy(sp, r, f.reflection_blur, f.reflection_samples, 1.0, 0x676c6f7373790001ull + level, weight, level,
+                 inside, counters.reflection, counters)
+              .color;
+    } else {
+      Ray next{offset_ray_origin(sp.point, sp.error, raw, r), r, ray.time};
+      c = secondary(next, weight, level, true, inside, counters.reflection, counters).color;
+    }
     if (f.irid > 0.0) c *= iridescence(f, r, dir, N);
     return c;
+  }
+
+  /// Glossy reflection or refraction (glossy.hpp): the weighted mean of
+  /// rays over the Phong lobe about `axis`, those that would cross the
+  /// surface to the wrong side (`side` +1: the side the incoming ray came
+  /// from, -1: through) weighing 0. The lobe points are a Sobol
+  /// (0,2)-sequence digitally shifted by a hash of the point, so the rays
+  /// are stratified over the lobe and the image does not depend on
+  /// threads (DESIGN-NOTES 5). A glossy surface seen through another
+  /// glossy ray takes one ray, so nested glossiness does not multiply.
+  TraceResult glossy(const ShadingPoint& sp, const Vec3& axis, double blur, int samples, double side, uint64_t salt,
+                     double weight, int level, const InteriorList& inside, uint64_t& kind,
+                     RayCounters& counters) const noexcept {
+    const Vec3& raw = sp.geometric_normal;
+    const double exponent = glossy_exponent(blur);
+    thread_local int glossy_depth = 0;
+    const int n = glossy_depth > 0 ? 1 : std::max(samples, 1);
+    const auto shift_x = static_cast<uint32_t>(point_hash(sp.point, salt) * 0x1.0p32);
+    const auto shift_y = static_cast<uint32_t>(point_hash(sp.point, salt ^ 0x9e3779b97f4a7c15ull) * 0x1.0p32);
+    TraceResult sum;
+    int taken = 0;
+    ++glossy_depth;
+    for (int i = 0; i < n; ++i) {
+      const Vec3 w = sample_phong_lobe(axis, exponent, sobol_2d(static_cast<uint32_t>(i), shift_x, shift_y));
+      if (!(glm::dot(w, raw) * side > 0.0)) continue;  // importance weight 0
+      Ray next{offset_ray_origin(sp.point, sp.error, raw, w), w, sp.time};
+      ++counters.glossy;
+      const TraceResult r = secondary(next, weight, level, true, inside, kind, counters);
+      sum.color += r.color;
+      sum.transmit += r.transmit;
+      ++taken;
+    }
+    if (taken == 0) {
+      // Every sample crossed the surface (a wide lobe at a grazing angle): the axis itself.
+      Ray next{offset_ray_origin(sp.point, sp.error, raw, axis), axis, sp.time};
+      sum = secondary(next, weight, level, true, inside, kind, counters);
+      taken = 1;
+    }
+    --glossy_depth;
+    sum.color /= static_cast<double>(taken);
+    sum.transmit /= taken;
+    return sum;
   }
 
   /// The transmitted ray (POV-Ray's ComputeRefraction): which interiors it
@@ -353,6 +404,12 @@ class Whitted final : public Integrator {
       out.color = reflection(ray, dir, sp, N, top_finish, weight, level, inside, counters);
       out.transmit = 0;
       return true;
+    }
+    const description::Interior& interior = scene_.objects[static_cast<size_t>(id)].material.interior;
+    if (interior.blur > 0.0) {
+      out = glossy(sp, refracted, interior.blur, interior.blur_samples, -1.0, 0x676c6f7373790100ull + level, weight,
+                   level, next_inside, counters.refraction, counters);
+      return false;
     }
     Ray next{offset_ray_origin(sp.point, sp.error, raw, refracted), refracted, ray.time};
     out = secondary(next, weight, level, true, next_inside, counters.refraction, counters);

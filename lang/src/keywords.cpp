@@ -139,6 +139,10 @@ constexpr Group kGroups[] = {
     {"Vermeer extensions", WordKind::Statement, KeywordStatus::Works,
      "not in POV-Ray 3.7; camera `shutter <open, close>`, 0 <= open <= close <= 1, default <0, 1>: the times "
      "the image sees", "shutter"},
+    {"Vermeer extensions", WordKind::Statement, KeywordStatus::Works,
+     "not in POV-Ray 3.7; glossy reflection and refraction: `reflection { C blur B samples N }`, "
+     "`interior { ior I blur B samples N }`, B from 0 (sharp) to 1, N rays (default 8) at the first glossy "
+     "surface (docs/user-guide.md, \"Glossy reflection and refraction\")", "blur"},
 };
 
 std::vector<std::string> split(const char* words) {

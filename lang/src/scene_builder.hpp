@@ -55,6 +55,9 @@ class SceneBuilder {
   description::Pigment pigment(const EItem& block, description::Pigment base);
   std::vector<description::ColorMapEntry> color_map(const EItem& block);
   description::Finish finish_block(const EItem& block, description::Finish base);
+  /// Glossy `blur` and `samples` in reflection and interior (a Vermeer extension).
+  double glossy_blur(const EItem& item);
+  int glossy_samples(const EItem& item);
   void reflection_block(const EItem& block, description::Finish& finish);
   void irid_block(const EItem& block, description::Finish& finish);
   description::Interior interior(const EItem& block, description::Interior base);

@@ -374,6 +374,7 @@ void SceneBuilder::reflection_block(const EItem& block, description::Finish& f) 
   int colours = 0;
   f.reflection_falloff = 1.0;
   f.reflection_fresnel = false;
+  f.reflection_blur = 0.0;
   for (const auto& item : block.children) {
     if (item.kind == EItem::Kind::Value) {
       Color5 c;
@@ -399,11 +400,30 @@ void SceneBuilder::reflection_block(const EItem& block, description::Finish& f) 
       f.reflection_exponent = one_float(item);
     } else if (k == "metallic") {
       f.reflection_metallic = item.args.empty() ? 1.0 : one_float(item);
+    } else if (k == "blur") {
+      f.reflection_blur = glossy_blur(item);  // a Vermeer extension
+    } else if (k == "samples") {
+      f.reflection_samples = glossy_samples(item);
     } else {
-      reporter_.fail(item.where, "'" + k + "' is not allowed in 'reflection'; it takes fresnel, falloff, exponent, metallic");
+      reporter_.fail(item.where, "'" + k + "' is not allowed in 'reflection'; it takes fresnel, falloff, exponent, "
+                                 "metallic, and Vermeer's blur and samples");
     }
   }
   if (colours == 0) reporter_.fail(block.where, "'reflection' needs a colour");
+}
+
+double SceneBuilder::glossy_blur(const EItem& item) {
+  const double b = one_float(item);
+  if (!(b >= 0.0 && b <= 1.0))
+    reporter_.fail(item.arg_where[0], "'blur' must be between 0 (a sharp mirror or clear glass) and 1");
+  return b;
+}
+
+int SceneBuilder::glossy_samples(const EItem& item) {
+  const double n = one_float(item);
+  if (!(n >= 1.0 && n <= 1024.0) || n != std::floor(n))
+    reporter_.fail(item.arg_where[0], "'samples' must be a whole number from 1 to 1024");
+  return static_cast<int>(n);
 }
 
 void SceneBuilder::irid_block(const EItem& block, description::Finish& f) {
@@ -460,6 +480,10 @@ description::Interior SceneBuilder::interior(const EItem& block, description::In
     else if (k == "fade_color" || k == "fade_colour") {
       const Color5 c = one_color(item);
       base.fade_color = Rgb(c.red, c.green, c.blue);
+    } else if (k == "blur") {
+      base.blur = glossy_blur(item);  // a Vermeer extension
+    } else if (k == "samples") {
+      base.blur_samples = glossy_samples(item);
     } else if (k == "refraction") {
       base.refraction = one_float(item);
       reporter_.warn(item.where, "'refraction' is unnecessary to turn on refraction; to attenuate, use fade_power and fade_distance");

@@ -25,10 +25,11 @@ set(VERMEER_KERNEL_TESTS
   isosurface_test
   normal_test
   prism_test
-  motion_blur_test)
+  motion_blur_test
+  glossy_test)
 set(VERMEER_KERNEL_TESTS_WITH_PLUGINS primitive_test shapes_test csg_test mesh_test mesh_file_test camera_test
     camera_projection_test effect_plan_test render_test determinism_test appearance_test pattern_test noise_test
-    focal_blur_test pixel_sampling_test text_test isosurface_test prism_test motion_blur_test)
+    focal_blur_test pixel_sampling_test text_test isosurface_test prism_test motion_blur_test glossy_test)
 
 foreach(test IN LISTS VERMEER_KERNEL_TESTS)
   vermeer_add_test(${test} SOURCES ${test}.cpp LIBS vermeer::kernel)

@@ -19,6 +19,11 @@ struct Interior {
   double fade_power = 0.0;      ///< falloff exponent; 1000 and above: exponential
   Rgb fade_color{0.0};          ///< colour light fades to (black by default)
   double refraction = 1.0;      ///< POV-Ray 3.1's `refraction` multiplier of refracted light
+  /// `interior { ior I blur B samples N }` (a Vermeer extension): glossy
+  /// refraction, the refracted ray spread over a Phong lobe of angular
+  /// spread B (0: clear, at most 1), N rays at a first glossy surface.
+  double blur = 0.0;
+  int blur_samples = 8;
   SourceLocation where;
 };
 

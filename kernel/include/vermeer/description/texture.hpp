@@ -117,6 +117,12 @@ struct Finish {
   double reflection_falloff = 1.0;
   double reflection_exponent = 1.0;
   double reflection_metallic = 0.0;
+  /// `reflection { C blur B samples N }` (a Vermeer extension): glossy
+  /// reflection, the mirrored ray spread over a Phong lobe of angular
+  /// spread B (0: a perfect mirror, at most 1), N rays at a first glossy
+  /// surface (one below another glossy ray).
+  double reflection_blur = 0.0;
+  int reflection_samples = 8;
   bool conserve_energy = false;     ///< transmitted light loses what is reflected
   double irid = 0.0;                ///< iridescence amount ("Iridescence")
   double irid_thickness = 0.0;

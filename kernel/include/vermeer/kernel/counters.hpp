@@ -18,6 +18,7 @@ struct RayCounters {
   uint64_t non_finite = 0;     ///< samples that came out NaN/inf and were dropped
   uint64_t lens = 0;           ///< camera rays through a lens sample (focal blur)
   uint64_t timed = 0;          ///< camera rays at a sampled shutter time (motion blur)
+  uint64_t glossy = 0;         ///< reflected and refracted rays sampled from a glossy lobe (also in `reflection`, `refraction`)
 
   RayCounters& operator+=(const RayCounters& o) {
     camera += o.camera; shadow += o.shadow; area_shadow += o.area_shadow; reflection += o.reflection; refraction += o.refraction;
@@ -25,6 +26,7 @@ struct RayCounters {
     non_finite += o.non_finite;
     lens += o.lens;
     timed += o.timed;
+    glossy += o.glossy;
     return *this;
   }
 };

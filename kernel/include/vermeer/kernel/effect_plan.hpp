@@ -10,7 +10,7 @@
 
 namespace vermeer {
 
-enum class Effect { Shadows, Reflection, Refraction, Antialiasing, DepthOfField, AreaShadows, MotionBlur };
+enum class Effect { Shadows, Reflection, Refraction, Antialiasing, DepthOfField, AreaShadows, MotionBlur, Glossy };
 
 struct EffectDecision {
   Effect effect;
