@@ -186,6 +186,14 @@ class RenderedScene final : public KernelScene {
     ray.time = time;
     ray.origin = built_.camera.transform.point_to_world(ray.origin);
     ray.direction = built_.camera.transform.vector_to_world(ray.direction);
+    if (built_.camera.normal) {
+      // POV-Ray's camera ray perturbation (tracepixel.cpp, end of
+      // CreateCameraRay): the unit world direction tilted as a normal by
+      // the pattern at the screen point (x0, y0, 0), x0 and y0 the
+      // centred film coordinates in [-0.5, 0.5].
+      ray.direction = built_.camera.normal->perturb(glm::normalize(ray.direction),
+                                                    Vec3{cs.film.x - 0.5, 0.5 - cs.film.y, 0.0});
+    }
     return integrator_->trace_camera_ray(ray, counters);
   }
 

@@ -273,6 +273,9 @@ BuiltScene build_kernel_scene(const description::Scene& scene, const PluginRegis
   built.camera.transform = Transform(scene.camera.transform);
   built.camera.shutter_open = scene.camera.shutter_open;
   built.camera.shutter_close = scene.camera.shutter_close;
+  if (scene.camera.normal.present())
+    built.camera.normal = std::make_shared<CompiledNormal>(scene.camera.normal, scene.camera.normal.pattern.transform,
+                                                           scene.globals.noise_generator, scene.globals.number_of_waves);
   {
     Ray centre;
     CameraSample sample;

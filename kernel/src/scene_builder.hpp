@@ -81,6 +81,8 @@ struct SceneCamera {
   PluginObject<Camera> camera;
   Transform transform;
   Vec3 position{0};  ///< world position of the centre ray's origin: the Embree reference point
+  /// The camera's normal pattern (description::Camera::normal); null without one.
+  std::shared_ptr<const CompiledNormal> normal;
   double shutter_open = 0.0;   ///< the times camera rays take (description::Camera)
   double shutter_close = 1.0;
 };

@@ -69,6 +69,12 @@ description::Camera SceneBuilder::camera(const EItem& block) {
       cam.shutter_where = item.where;
       continue;
     }
+    if (item.kind == EItem::Kind::Block && k == "normal") {
+      // Camera ray perturbation ("Camera Ray Perturbation"): the pattern is
+      // read at screen points, so the camera's transforms do not move it.
+      cam.normal = normal(item, cam.normal);
+      continue;
+    }
     if (other_type || item.kind == EItem::Kind::Block) {
       if (item.kind == EItem::Kind::Block) reporter_.unsupported("camera '" + k + "'", item.where);
       continue;

@@ -1,7 +1,7 @@
 vermeer_add_test(vermeer_lang_tests
   SOURCES grammar_test.cpp evaluator_test.cpp scene_test.cpp errors_test.cpp appearance_scene_test.cpp csg_scene_test.cpp values_test.cpp
     pigment_scene_test.cpp token_conditional_test.cpp plugin_syntax_test.cpp texture_scene_test.cpp
-    motion_scene_test.cpp glossy_scene_test.cpp
+    motion_scene_test.cpp glossy_scene_test.cpp camera_normal_scene_test.cpp
   LIBS vermeer::lang taocpp::pegtl)
 target_include_directories(vermeer_lang_tests PRIVATE ${PROJECT_SOURCE_DIR}/lang/src)
 

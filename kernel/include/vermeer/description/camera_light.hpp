@@ -6,6 +6,7 @@
 #include <vermeer/parameters.hpp>
 #include <vermeer/source_location.hpp>
 #include <vermeer/description/plugin_call.hpp>
+#include <vermeer/description/texture.hpp>
 
 #include <string>
 #include <vector>
@@ -21,6 +22,10 @@ struct Camera {
   double shutter_open = 0.0;
   double shutter_close = 1.0;
   SourceLocation shutter_where;
+  /// The camera's `normal { ... }` (POV-Ray 3.7 "Camera Ray Perturbation"):
+  /// a pattern read at the screen point (x0, y0, 0) tilts each camera ray's
+  /// direction; not moved by the camera's transforms.
+  Normal normal;
 };
 
 struct Light {
