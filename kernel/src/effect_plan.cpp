@@ -14,6 +14,12 @@
 //    ("Focal Blur"); otherwise no lens sample is drawn.
 //  - AreaShadows: some shadow-casting light is an area_light: its shadow
 //    rays go to a grid of points ("Area Lights").
+//  - MotionBlur (a Vermeer extension): some object has `motion` and the
+//    camera's shutter is open for a while; otherwise camera rays draw no
+//    time sample (all take the shutter's opening time).
+//  - Glossy (a Vermeer extension): some reflecting finish has a reflection
+//    blur, or some transmitting object's interior a blur: those surfaces
+//    spread their rays over a lobe (glossy.hpp).
 #include "effect_planner.hpp"
 
 namespace vermeer {
@@ -26,6 +32,8 @@ const char* to_string(Effect effect) {
     case Effect::Antialiasing: return "antialiasing";
     case Effect::DepthOfField: return "depth of field";
     case Effect::AreaShadows: return "area shadows";
+    case Effect::MotionBlur: return "motion blur";
+    case Effect::Glossy: return "glossy";
   }
   return "?";
 }
@@ -92,6 +100,55 @@ EffectDecision depth_of_field(const description::Scene& scene, const BuiltScene&
   return d;
 }
 
+EffectDecision motion_blur(const BuiltScene& built) {
+  EffectDecision d{Effect::MotionBlur};
+  const double open = built.camera.shutter_open, close = built.camera.shutter_close;
+  if (built.motions.empty()) {
+    d.reason = "no object has motion";
+  } else if (!(close > open)) {
+    d.reason = std::to_string(built.motions.size()) + " object(s) move, but the shutter opens and closes at once (time " +
+               std::to_string(open) + ")";
+  } else {
+    d.enabled = true;
+    d.reason = std::to_string(built.motions.size()) + " object(s) move over the shutter, times " + std::to_string(open) +
+               " to " + std::to_string(close);
+    d.cause = built.motions;
+  }
+  return d;
+}
+
+/// A reflecting finish with a blur in any layer or map entry of the texture.
+const description::Finish* blurred_reflection(const description::Texture& t) {
+  if (!t.patterned() && t.finish.reflects() && t.finish.reflection_blur > 0.0) return &t.finish;
+  for (const auto& e : t.texture_map)
+    if (const auto* f = blurred_reflection(e.texture)) return f;
+  for (const auto& layer : t.layers)
+    if (const auto* f = blurred_reflection(layer)) return f;
+  return nullptr;
+}
+
+EffectDecision glossy(const description::Scene& scene) {
+  EffectDecision d{Effect::Glossy};
+  size_t reflecting = 0, refracting = 0;
+  for (const auto& top : scene.objects)
+    description::for_each_object(top, [&](const description::Object& object) {
+      const description::Texture& t = object.texture;
+      if (const description::Finish* f = blurred_reflection(t)) {
+        d.cause.push_back(f->where);
+        ++reflecting;
+      }
+      if (t.transmits() && object.interior.blur > 0.0 && object.interior.ior != 1.0) {
+        d.cause.push_back(object.interior.where);
+        ++refracting;
+      }
+    });
+  d.enabled = !d.cause.empty();
+  d.reason = d.enabled ? std::to_string(reflecting) + " finish(es) with blurred reflection, " +
+                             std::to_string(refracting) + " interior(s) with blurred refraction"
+                       : "no reflection or interior has a blur above 0";
+  return d;
+}
+
 }  // namespace
 
 EffectPlan plan_effects(const description::Scene& scene, const BuiltScene& built, const RenderOptions& options) {
@@ -125,6 +182,8 @@ EffectPlan plan_effects(const description::Scene& scene, const BuiltScene& built
   }
   plan.decisions.push_back(aa);
   plan.decisions.push_back(depth_of_field(scene, built));
+  plan.decisions.push_back(motion_blur(built));
+  plan.decisions.push_back(glossy(scene));
   return plan;
 }
 

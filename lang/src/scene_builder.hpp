@@ -60,6 +60,9 @@ class SceneBuilder {
   /// `warp { turbulence | repeat | black_hole | cylindrical | ... }` ("Warp").
   description::Warp warp(const EItem& block);
   description::Finish finish_block(const EItem& block, description::Finish base);
+  /// Glossy `blur` and `samples` in reflection and interior (a Vermeer extension).
+  double glossy_blur(const EItem& item);
+  int glossy_samples(const EItem& item);
   void reflection_block(const EItem& block, description::Finish& finish);
   void irid_block(const EItem& block, description::Finish& finish);
   description::Interior interior(const EItem& block, description::Interior base);
@@ -80,6 +83,8 @@ class SceneBuilder {
   void global_settings(const EItem& block);
   std::optional<Mat4> transform_item(const EItem& item);
   Mat4 transform_block(const EItem& block);
+  /// `motion { ... }`, a Vermeer extension (description/motion.hpp).
+  description::Motion motion(const EItem& block);
   Parameter parameter(const ParameterDeclaration& decl, const std::string& owner, const EItem& item);
   Parameter positional(const ParameterDeclaration& decl, const std::string& owner, const Value& value,
                        const SourceLocation& where);

@@ -6,6 +6,7 @@
 #include <vermeer/parameters.hpp>
 #include <vermeer/source_location.hpp>
 #include <vermeer/description/plugin_call.hpp>
+#include <vermeer/description/texture.hpp>
 
 #include <string>
 #include <vector>
@@ -15,6 +16,16 @@ namespace vermeer::description {
 struct Camera {
   PluginCall projection;  ///< keyword "perspective" unless the scene names another
   Mat4 transform{1.0};    ///< applied to the rays the projection makes
+  /// `shutter <open, close>` (a Vermeer extension, motion.hpp): the times
+  /// the exposure spans, 0 <= open <= close <= 1; camera rays take times
+  /// spread over it when some object moves.
+  double shutter_open = 0.0;
+  double shutter_close = 1.0;
+  SourceLocation shutter_where;
+  /// The camera's `normal { ... }` (POV-Ray 3.7 "Camera Ray Perturbation"):
+  /// a pattern read at the screen point (x0, y0, 0) tilts each camera ray's
+  /// direction; not moved by the camera's transforms.
+  Normal normal;
 };
 
 struct Light {
