@@ -252,7 +252,8 @@ class Lathe final : public Primitive {
       const double ns = s - (g1 * j22 - j12 * g2) / det, nt = tl - (j11 * g2 - j21 * g1) / det;
       double n1, n2;
       residual(ns, nt, n1, n2);
-      if (!(std::abs(n1) + std::abs(n2) < std::abs(g1) + std::abs(g2))) break;
+      // G2 is an area: over the lathe's size it weighs as a length, as G1 does, at any scale.
+      if (!(std::abs(n1) + std::abs(n2) / extent_ < std::abs(g1) + std::abs(g2) / extent_)) break;
       s = ns;
       tl = nt;
       g1 = n1;
@@ -261,14 +262,18 @@ class Lathe final : public Primitive {
     if (s < -1e-9 || s > 1 + 1e-9) return;  // polished off the segment: its neighbour has it
     const double t = tl + shift;
     const Vec3 p = o + tl * d;
+    const double rho = std::sqrt(p.x * p.x + p.z * p.z);
+    // What Newton left: the height and the radius (r^2 - rho^2 over r + rho) the point is off by.
+    const double radius_sum = std::abs(seg.at(s).x) + rho;
+    const double residual_length = std::abs(g1) + (radius_sum > 0 ? std::abs(g2) / radius_sum : std::sqrt(std::abs(g2)));
     const double scale = extent_ + glm::length(p);
-    const double t_error = gamma_bound(32) * (scale + std::abs(tl) * dlen) / dlen + shift_error + gamma_bound(4) * std::abs(t);
+    const double point_error = gamma_bound(32) * (scale + std::abs(tl) * dlen) + 2 * residual_length;
+    const double t_error = point_error / dlen + shift_error + gamma_bound(4) * std::abs(t);
     if (!(t > t_min + t_error && t < t_max)) return;
     SurfaceHit h;
     h.t = t;
     h.point = p;
-    h.point_error = Vec3{gamma_bound(32) * (scale + std::abs(tl) * dlen)};
-    const double rho = std::sqrt(p.x * p.x + p.z * p.z);
+    h.point_error = Vec3{point_error};
     const Vec2 dq = seg.slope(s);
     const Vec3 e = rho > 0 ? Vec3{p.x / rho, 0, p.z / rho} : Vec3{1, 0, 0};
     Vec3 normal{dq.y * e.x, -dq.x, dq.y * e.z};

@@ -14,6 +14,7 @@
 
 #include <cmath>
 #include <functional>
+#include <string>
 #include <vector>
 
 namespace vermeer {
@@ -498,6 +499,86 @@ TEST_P(SpawnedRays, Quadric) {
     return quadric(1.0 / (r * r), {0, 0, 0}, {0, 0, 0}, -1);
   }, 800);
 }
+
+TEST_P(SpawnedRays, QuarticTorus) {
+  // The torus as a general quartic (poly plugin): coefficients of the
+  // expanded (|p|^2 + R^2 - r^2)^2 - 4 R^2 (x^2 + z^2) range over scale^4.
+  const double scale = GetParam();
+  run_spawn(scale, [&](const Sampler& s, uint32_t i, Vec3& c, double& size) {
+    c = Vec3{0};
+    size = scale;
+    const double R = scale * (0.5 + 0.5 * s.get_1d(i, 2, 0, 0)), r = scale * (0.1 + 0.3 * s.get_1d(i, 2, 0, 1));
+    const double k = R * R - r * r;
+    // POV-Ray's order for order 4: x^4 is 0, x^2 y^2 4, x^2 z^2 7, x^2 9,
+    // y^4 20, y^2 z^2 23, y^2 25, z^4 30, z^2 32, constant 34.
+    std::vector<double> q(35, 0.0);
+    q[0] = q[20] = q[30] = 1;
+    q[4] = q[7] = q[23] = 2;
+    q[9] = q[32] = 2 * k - 4 * R * R;
+    q[25] = 2 * k;
+    q[34] = k * k;
+    VectorList list;
+    for (double v : q) list.push_back(Vec3{v});
+    return test::plugins().create_primitive(call("quartic", {param("coefficients", list)}));
+  }, 300);
+}
+
+TEST_P(SpawnedRays, Blob) {
+  const double scale = GetParam();
+  run_spawn(scale, [&](const Sampler& s, uint32_t i, Vec3& c, double& size) {
+    c = random_centre(scale, s, i);
+    size = scale;
+    VectorList spheres;
+    for (int k = 0; k < 3; ++k) {
+      const Vec3 at = c + scale * 0.6 * Vec3{s.get_1d(i, 3 + k, 0, 0) - 0.5, s.get_1d(i, 3 + k, 0, 1) - 0.5, s.get_1d(i, 3 + k, 0, 2) - 0.5};
+      spheres.push_back(Vec3{3});
+      spheres.push_back(at);
+      spheres.push_back(Vec3{scale * (0.4 + 0.3 * s.get_1d(i, 3 + k, 0, 3))});
+      spheres.push_back(Vec3{1});
+      for (int m = 0; m < 4; ++m) spheres.push_back(Vec3{m == 0, m == 1, m == 2});
+    }
+    return test::plugins().create_primitive(call("blob", {param("threshold", 0.5), param("component_sphere", spheres)}));
+  }, 300);
+}
+
+void run_revolution(const char* keyword, double scale) {
+  {
+    run_spawn(scale, [&](const Sampler& s, uint32_t i, Vec3& c, double& size) {
+      c = Vec3{0, 0.5 * scale, 0};
+      size = scale;
+      const double a = 0.3 + 0.4 * s.get_1d(i, 2, 0, 0), b = 0.3 + 0.4 * s.get_1d(i, 2, 0, 1);
+      VectorList points = std::string(keyword) == "lathe"
+                              ? VectorList{Vec3{0, 0, 0}, Vec3{a, 0, 0}, Vec3{b, 0.5, 0}, Vec3{a, 1, 0}, Vec3{0, 1, 0}}
+                              : VectorList{Vec3{a, -0.5, 0}, Vec3{a, 0, 0}, Vec3{b, 0.5, 0}, Vec3{a, 1, 0}, Vec3{b, 1.5, 0}};
+      VectorList scaled;
+      for (const Vec3& q : points) scaled.push_back(q * scale);
+      return test::plugins().create_primitive(
+          call(keyword, {param("count", static_cast<double>(scaled.size())), param("points", scaled)}));
+    }, 300);
+  }
+}
+
+TEST_P(SpawnedRays, Polygon) {
+  const double scale = GetParam();
+  run_spawn(scale, [&](const Sampler& s, uint32_t i, Vec3& c, double& size) {
+    c = random_centre(scale, s, i);
+    size = scale;
+    // A tilted square with a square hole, in the plane through c.
+    const Vec3 n = unit(Vec3{s.get_1d(i, 2, 0, 0) - 0.5, s.get_1d(i, 2, 0, 1) - 0.5, s.get_1d(i, 2, 0, 2) - 0.5});
+    const Vec3 u = unit(glm::cross(n, std::abs(n.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0})), v = glm::cross(n, u);
+    VectorList points;
+    for (double r : {1.0, 0.3})
+      for (int k = 0; k <= 4; ++k) {
+        const double a = (k % 4 == 0 || k % 4 == 3) ? -r : r, b = (k % 4 < 2) ? -r : r;
+        points.push_back(c + scale * (a * u + b * v));
+      }
+    return test::plugins().create_primitive(
+        call("polygon", {param("count", static_cast<double>(points.size())), param("points", points)}));
+  }, 200);  // some rays pass through the hole
+}
+
+TEST_P(SpawnedRays, Lathe) { run_revolution("lathe", GetParam()); }
+TEST_P(SpawnedRays, Sor) { run_revolution("sor", GetParam()); }
 
 // The superellipsoid has no size of its own (its scale is the object
 // transform's), so it is tested at its own size only.
