@@ -26,10 +26,11 @@ set(VERMEER_KERNEL_TESTS
   normal_test
   prism_test
   motion_blur_test
-  glossy_test)
+  glossy_test
+  realistic_camera_test)
 set(VERMEER_KERNEL_TESTS_WITH_PLUGINS primitive_test shapes_test csg_test mesh_test mesh_file_test camera_test
     camera_projection_test effect_plan_test render_test determinism_test appearance_test pattern_test noise_test
-    focal_blur_test pixel_sampling_test text_test isosurface_test prism_test motion_blur_test glossy_test)
+    focal_blur_test pixel_sampling_test text_test isosurface_test prism_test motion_blur_test glossy_test realistic_camera_test)
 
 foreach(test IN LISTS VERMEER_KERNEL_TESTS)
   vermeer_add_test(${test} SOURCES ${test}.cpp LIBS vermeer::kernel)
@@ -41,3 +42,7 @@ foreach(test IN LISTS VERMEER_KERNEL_TESTS_WITH_PLUGINS)
 endforeach()
 target_link_libraries(image_output_test PRIVATE OpenImageIO::OpenImageIO)
 target_link_libraries(mesh_file_test PRIVATE OpenMeshCore)
+# The realistic camera's lens tracer is header-only beside its plugin; the
+# test reads the double Gauss of the examples.
+target_include_directories(realistic_camera_test PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/../../plugins/camera")
+target_compile_definitions(realistic_camera_test PRIVATE VERMEER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
