@@ -76,6 +76,15 @@ void search_texture_map(const std::vector<CompiledTexture::Entry>& map, double v
 }
 
 Rgb CompiledTexture::shadow_filter(const Vec3& object_point, const Vec2& uv) const {
+  if (averaged()) {
+    Rgb f{0.0};
+    double total = 0.0;
+    for (const auto& e : map) {
+      f += e.value * e.texture->shadow_filter(object_point, uv);
+      total += e.value;
+    }
+    return total != 0.0 ? f / total : f;
+  }
   if (patterned()) {
     size_t prev, cur;
     double w;

@@ -36,6 +36,8 @@ struct CompiledTexture {
   std::vector<Entry> map;
 
   bool patterned() const { return map_pattern.has_value(); }
+  /// `average`: the map's entries are averaged by weight, not picked by a value.
+  bool averaged() const { return map_pattern && map_pattern->pigment.pattern == description::Pattern::Average; }
   /// The value of the map's pattern at a point in the object's space.
   double map_value(const Vec3& object_point, const Vec2& uv = Vec2(0.0)) const;
   /// What a shadow ray lets through at the point: each layer's colour

@@ -94,6 +94,16 @@ Vec3 CompiledNormal::tilt(Vec3 n, const Vec3& point) const {
   const description::Pigment& pg = normal_.pattern;
   const Vec3 p = warp_pattern_point(pg, point);
   const double amount = normal_.amount;
+  if (!map_.empty() && pg.pattern == Pattern::Average) {
+    // average: every entry's normal, weighed by its value.
+    Vec3 sum{0.0};
+    double total = 0.0;
+    for (const auto& e : map_) {
+      sum += e.value * e.normal->perturb(n, p);
+      total += e.value;
+    }
+    return total != 0.0 ? sum / total : n;
+  }
   if (!map_.empty()) {
     // normal_map: the pattern's value blends the entries' normals, each
     // read in this pattern's space.

@@ -260,7 +260,8 @@ double warped_pattern_value(const description::Pigment& pg, const Vec3& p) {
     case Pattern::Cells: return cells_value(p);
     case Pattern::Spiral1: return spiral(pg, p, false);
     case Pattern::Spiral2: return spiral(pg, p, true);
-    case Pattern::ImageMap: return 0.0;  // a colour, not a value (PatternedPigment::at)
+    case Pattern::ImageMap: return 0.0;
+    case Pattern::Average: return 0.0;  // its map's entries are averaged, not picked  // a colour, not a value (PatternedPigment::at)
   }
   return 0.0;
 }

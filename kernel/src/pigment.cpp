@@ -73,6 +73,36 @@ Color5 PatternedPigment::at(const Vec3& object_point, const Vec2& uv) const {
     if (!image) return {};
     return image_map_color(pigment.image, *image, warp_pattern_point(pigment, p));
   }
+  if (!map.empty()) {
+    // A pigment map (Compute_Pigment, Do_Average_Pigments): the entries
+    // either side of the value, or for average all of them by weight, each
+    // read at this pattern's warped point.
+    const Vec3 w = warp_pattern_point(pigment, p);
+    auto blend = [](Color5 a, const Color5& b, double f) {
+      return Color5{a.red + f * b.red, a.green + f * b.green, a.blue + f * b.blue, a.filter + f * b.filter,
+                    a.transmit + f * b.transmit};
+    };
+    if (pigment.pattern == description::Pattern::Average) {
+      Color5 sum{};
+      double total = 0.0;
+      for (const auto& e : map) {
+        sum = blend(sum, e.pigment->at(w, uv), e.value);
+        total += e.value;
+      }
+      return total != 0.0 ? blend(Color5{}, sum, 1.0 / total) : sum;
+    }
+    const double value = shaped_warped_value(pigment, w);
+    std::size_t cur = map.size() - 1, prev = cur;
+    if (value < map.back().value) {
+      cur = prev = 0;
+      while (value > map[cur].value) prev = cur++;
+    }
+    if (value == map[cur].value) prev = cur;
+    const Color5 upper = map[cur].pigment->at(w, uv);
+    if (prev == cur) return upper;
+    const double f = (value - map[prev].value) / (map[cur].value - map[prev].value);
+    return blend(blend(Color5{}, map[prev].pigment->at(w, uv), 1.0 - f), upper, f);
+  }
   return color_map_at(pigment.color_map, shaped_pattern_value(pigment, p));
 }
 
@@ -84,6 +114,8 @@ CompiledPigment compile_pigment(const description::Pigment& pigment, const descr
     if (c.pattern->pigment.noise_generator == 0) c.pattern->pigment.noise_generator = globals.noise_generator;
     c.pattern->pigment.number_of_waves = globals.number_of_waves;
     if (pigment.pattern == description::Pattern::ImageMap) c.pattern->image = ImageMapImage::load(pigment.image, globals);
+    for (const auto& e : pigment.pigment_map)
+      c.pattern->map.push_back({e.value, std::make_shared<const CompiledPigment>(compile_pigment(e.pigment, globals))});
   }
   c.transparent = c.pattern ? c.pattern->pigment.transparent() : pigment.transparent();
   if (c.pattern && c.pattern->image) {

@@ -13,6 +13,7 @@
 namespace vermeer {
 
 class ImageMapImage;
+struct CompiledPigment;
 
 /// The raw value of `pigment.pattern` at a point in pattern space.
 double pattern_value(const description::Pigment& pigment, const Vec3& p);
@@ -40,6 +41,13 @@ struct PatternedPigment {
   description::Pigment pigment;
   Mat4 object_to_pattern{1.0};
   std::shared_ptr<const ImageMapImage> image;  ///< ImageMap
+  /// pigment_map: the entries, compiled, each read at this pattern's
+  /// warped point.
+  struct Entry {
+    double value;
+    std::shared_ptr<const CompiledPigment> pigment;
+  };
+  std::vector<Entry> map;
   explicit PatternedPigment(const description::Pigment& p);
   /// The point in pattern space: the object's point, or with uv_mapping
   /// the surface's (u, v, 0).

@@ -173,6 +173,22 @@ class Whitted final : public Integrator {
   TraceResult shade_texture(const CompiledTexture& texture, const Ray& ray, const ShadingPoint& sp, double weight,
                             int level, const InteriorList& inside, RayCounters& counters) const noexcept {
     if (!texture.patterned()) return shade_layers(texture, ray, sp, weight, level, inside, counters);
+    if (texture.averaged()) {
+      // "average": every entry's lit colour, weighed by its value.
+      TraceResult sum;
+      double total = 0.0;
+      for (const auto& e : texture.map) {
+        const TraceResult r = shade_texture(*e.texture, ray, sp, weight, level, inside, counters);
+        sum.color += e.value * r.color;
+        sum.transmit += e.value * r.transmit;
+        total += e.value;
+      }
+      if (total != 0.0) {
+        sum.color /= total;
+        sum.transmit /= total;
+      }
+      return sum;
+    }
     size_t prev, cur;
     double w;
     search_texture_map(texture.map, texture.map_value(sp.object_point, sp.uv), prev, cur, w);

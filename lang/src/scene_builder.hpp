@@ -65,6 +65,7 @@ class SceneBuilder {
   description::Texture texture(const EItem& block, description::Texture base);
   description::Texture patterned_texture(const EItem& block, const description::Texture& base);
   std::vector<description::TextureMapEntry> texture_map(const EItem& block);
+  std::vector<description::PigmentMapEntry> pigment_map(const EItem& block);
   /// Applies `m` to every pattern a transform of the texture moves.
   static void move_patterns(description::Texture& t, const Mat4& m);
   description::Normal normal(const EItem& block, description::Normal base);

@@ -30,6 +30,7 @@ std::optional<Pattern> pattern_word(const std::string& k) {
       {"bumps", Pattern::Bumps},       {"dents", Pattern::Dents},             {"ripples", Pattern::Ripples},
       {"waves", Pattern::Waves},       {"wrinkles", Pattern::Wrinkles},       {"crackle", Pattern::Crackle},
       {"cells", Pattern::Cells},       {"spiral1", Pattern::Spiral1},         {"spiral2", Pattern::Spiral2},
+      {"average", Pattern::Average},
   };
   for (const auto& [word, pattern] : words)
     if (k == word) return pattern;
@@ -47,7 +48,7 @@ std::size_t list_size(Pattern p) {
 }
 
 bool pattern_not_rendered(const std::string& k) {
-  return k == "average" || k == "mandel" || k == "julia" ||
+  return k == "mandel" || k == "julia" ||
          k == "facets" || k == "function" || k == "pigment_pattern" || k == "image_pattern" || k == "object" || k == "square" || k == "triangular" || k == "cubic" ||
          k == "tiling" || k == "pavement" || k == "slope" || k == "aoi" || k == "density_file";
 }
@@ -328,6 +329,7 @@ description::Pigment SceneBuilder::pigment(const EItem& block, description::Pigm
   // `transform` (pattern space to the space the pigment is written in).
   base.where = block.where;
   bool map_given = !base.color_map.empty() && base.patterned();
+  bool listed_pigments = false;
   for (const auto& item : block.children) {
     const std::string& k = item.keyword;
     if (item.kind == EItem::Kind::Value) {
@@ -351,6 +353,21 @@ description::Pigment SceneBuilder::pigment(const EItem& block, description::Pigm
     if (item.kind == EItem::Kind::Block && (k == "color_map" || k == "colour_map")) {
       base.color_map = color_map(item);
       map_given = true;
+      continue;
+    }
+    if (item.kind == EItem::Kind::Block && k == "pigment_map") {
+      base.pigment_map = pigment_map(item);
+      continue;
+    }
+    if (item.kind == EItem::Kind::Block && k == "pigment" && base.patterned()) {
+      // The list form, `checker pigment { A } pigment { B }`: entries at
+      // 0, 1, 2 (Parse_Blend_List); a first one replaces any map.
+      if (!listed_pigments) base.pigment_map.clear();
+      listed_pigments = true;
+      description::PigmentMapEntry e;
+      e.value = static_cast<double>(base.pigment_map.size());
+      e.pigment = pigment(item, description::Pigment{});
+      base.pigment_map.push_back(std::move(e));
       continue;
     }
     if (item.kind == EItem::Kind::Block && k == "warp") {
@@ -490,7 +507,7 @@ description::Pigment SceneBuilder::pigment(const EItem& block, description::Pigm
       }
       if (k == "quick_color" || k == "quick_colour") continue;
     }
-    if (pattern_not_rendered(k) || k == "pigment_map") {
+    if (pattern_not_rendered(k)) {
       // Not rendered yet: the first colour given stands in for the pattern.
       reporter_.unsupported("pigment '" + k + "'", item.where);
       if (pattern_not_rendered(k)) {
@@ -798,6 +815,16 @@ description::Texture SceneBuilder::patterned_texture(const EItem& block, const d
   return t;
 }
 
+std::vector<description::PigmentMapEntry> SceneBuilder::pigment_map(const EItem& block) {
+  static constexpr EntryMapSyntax kSyntax{"pigment_map", "pigment", "expected '[ value pigment ]' in 'pigment_map'",
+                                          "a pigment map entry is '[ value pigment { ... } ]'",
+                                          "a pigment map needs at least one entry", 256,
+                                          "pigment map too long (at most 256 entries)"};
+  return read_entry_map<description::PigmentMapEntry>(
+      block, kSyntax, reporter_, [&](const EItem& declared) { return pigment_map(declared); },
+      [&](const EItem& body, description::PigmentMapEntry& e) { e.pigment = pigment(body, description::Pigment{}); });
+}
+
 std::vector<description::TextureMapEntry> SceneBuilder::texture_map(const EItem& block) {
   static constexpr EntryMapSyntax kSyntax{"texture_map", "texture", "expected '[ value texture ]' in 'texture_map'",
                                           "a texture map entry is '[ value texture { ... } ]'",
@@ -863,7 +890,7 @@ description::Normal SceneBuilder::normal(const EItem& block, description::Normal
       reporter_.unsupported("normal '" + k + "'", item.where);
       continue;
     }
-    if (item.kind == EItem::Kind::Keyword && (k == "facets" || k == "average")) {
+    if (item.kind == EItem::Kind::Keyword && (k == "facets")) {
       reporter_.unsupported("normal '" + k + "'", item.where);
       continue;
     }

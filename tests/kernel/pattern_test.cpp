@@ -137,6 +137,36 @@ TEST(PatternedPigment, EvaluatesInPatternSpace) {
   EXPECT_EQ(p.at({2.5, 0.5, 0.5}), (Color5{0, 1, 0, 0, 0}));  // ... and green
 }
 
+TEST(PatternedPigment, PigmentMapBlendsEntriesAndAverageWeighsThem) {
+  auto plain = [](double r) {
+    Pigment p;
+    p.color = Color5{r, 0, 0, 0, 0};
+    return p;
+  };
+  Pigment g = with(Pattern::Gradient);
+  g.gradient = Vec3(1, 0, 0);
+  g.pigment_map = {{0.0, plain(0.0)}, {1.0, plain(1.0)}};
+  const description::GlobalSettings globals;
+  const CompiledPigment c = compile_pigment(g, globals);
+  EXPECT_NEAR(c.at({0.25, 0, 0}).red, 0.25, 1e-12);
+  EXPECT_NEAR(c.at({0.75, 0, 0}).red, 0.75, 1e-12);
+  // An entry that is itself patterned is read at the map's point.
+  Pigment inner = with(Pattern::Checker);
+  inner.color_map = {{0, Color5{0, 0, 0, 0, 0}}, {1, Color5{0, 1, 0, 0, 0}}};
+  g.pigment_map = {{0.0, inner}, {1.0, inner}};
+  EXPECT_EQ(compile_pigment(g, globals).at({0.5, 0.5, 0.5}).green, 0.0);
+  EXPECT_EQ(compile_pigment(g, globals).at({0.5, 1.5, 0.5}).green, 1.0);
+  // average: weights 1 and 3.
+  Pigment a = with(Pattern::Average);
+  a.pigment_map = {{1.0, plain(0.0)}, {3.0, plain(1.0)}};
+  EXPECT_NEAR(compile_pigment(a, globals).at({0.3, 0.1, 0.7}).red, 0.75, 1e-12);
+  // Transparent when an entry is.
+  Pigment t = plain(1.0);
+  t.color.transmit = 0.5;
+  a.pigment_map.push_back({1.0, t});
+  EXPECT_TRUE(a.transparent());
+}
+
 TEST(Pattern, SpiralsWindAboutZ) {
   // spiral1: z + distance from z + arms * angle / turn, the angle from -y
   // (0) through +x (a quarter turn); each arm one unit of value.

@@ -254,3 +254,30 @@ TEST(PigmentScene, WarpsKeepTheSpaceTheyWereWrittenIn) {
 
 }  // namespace
 }  // namespace vermeer::lang
+
+namespace vermeer::lang {
+namespace {
+
+TEST(PigmentScene, PigmentMapsListsAndAverage) {
+  auto s = test::scene(
+      "#declare P = pigment { bozo }\n"
+      "sphere { 0, 1 pigment { gradient y pigment_map { [0 P] [0.5 rgb <1, 0, 0>] [1 checker scale 2] } } }\n"
+      "sphere { 0, 1 pigment { checker pigment { P } pigment { rgb 1 } } }\n"
+      "sphere { 0, 1 pigment { average pigment_map { [1 P] [3 P] } } }");
+  const auto& a = s.objects.at(0).texture.pigment;
+  ASSERT_EQ(a.pigment_map.size(), 3u);
+  EXPECT_EQ(a.pigment_map[0].pigment.pattern, Pattern::Bozo);
+  EXPECT_EQ(a.pigment_map[1].value, 0.5);
+  EXPECT_EQ(a.pigment_map[1].pigment.color, (Color5{1, 0, 0, 0, 0}));
+  EXPECT_EQ(a.pigment_map[2].pigment.pattern, Pattern::Checker);
+  const auto& b = s.objects.at(1).texture.pigment;
+  ASSERT_EQ(b.pigment_map.size(), 2u);
+  EXPECT_EQ(b.pigment_map[1].value, 1.0);
+  EXPECT_EQ(b.pigment_map[1].pigment.color, (Color5{1, 1, 1, 0, 0}));
+  const auto& c = s.objects.at(2).texture.pigment;
+  EXPECT_EQ(c.pattern, Pattern::Average);
+  EXPECT_EQ(c.pigment_map[1].value, 3.0);
+}
+
+}  // namespace
+}  // namespace vermeer::lang

@@ -23,6 +23,9 @@ enum class Pattern {
   Crackle, Cells,
   // Spirals about the z axis ("Spiral1", "Spiral2"), `arms` of them.
   Spiral1, Spiral2,
+  // "Average": the entries of the pigment, texture or normal map averaged,
+  // each weighed by its value.
+  Average,
   // A bitmap's colours ("Image Map"): the pigment's colour comes from the
   // image, not from a colour map.
   ImageMap,
@@ -106,6 +109,8 @@ struct Warp {
   double plane_offset = 0.0;      ///< planar
 };
 
+struct PigmentMapEntry;
+
 /// POV-Ray 3.7 "pigment": one colour, or a pattern whose value picks a
 /// colour from its map.
 struct Pigment {
@@ -113,6 +118,9 @@ struct Pigment {
   Pattern pattern = Pattern::Plain;
   /// Ascending values; the language fills in the pattern's default map.
   std::vector<ColorMapEntry> color_map;
+  /// pigment_map ("Pigment Maps"): when not empty, the value blends these
+  /// pigments, read at this pattern's point (after its warps) instead of colours.
+  std::vector<PigmentMapEntry> pigment_map;
   Vec3 gradient{0.0, 1.0, 0.0};      ///< gradient: unit direction
   Vec3 brick_size{8.0, 3.0, 4.5};    ///< brick
   double mortar = 0.5;               ///< brick
@@ -151,15 +159,27 @@ struct Pigment {
 
   bool patterned() const { return pattern != Pattern::Plain; }
   /// Whether any colour it can give filters or transmits.
-  bool transparent() const {
-    if (!patterned()) return color.filter != 0.0 || color.transmit != 0.0;
-    // An image's alpha is known only once its file is read.
-    if (pattern == Pattern::ImageMap) return true;
-    for (const auto& e : color_map)
-      if (e.color.filter != 0.0 || e.color.transmit != 0.0) return true;
+  bool transparent() const;
+};
+
+struct PigmentMapEntry {
+  double value = 0.0;
+  Pigment pigment;
+};
+
+inline bool Pigment::transparent() const {
+  if (!patterned()) return color.filter != 0.0 || color.transmit != 0.0;
+  // An image's alpha is known only once its file is read.
+  if (pattern == Pattern::ImageMap) return true;
+  if (!pigment_map.empty()) {
+    for (const auto& e : pigment_map)
+      if (e.pigment.transparent()) return true;
     return false;
   }
-};
+  for (const auto& e : color_map)
+    if (e.color.filter != 0.0 || e.color.transmit != 0.0) return true;
+  return false;
+}
 
 /// POV-Ray 3.7 "finish", with its documented defaults ("Finish"). The
 /// language has already applied `albedo` (diffuse, phong and specular
