@@ -261,6 +261,11 @@ double warped_pattern_value(const description::Pigment& pg, const Vec3& p) {
     case Pattern::Spiral1: return spiral(pg, p, false);
     case Pattern::Spiral2: return spiral(pg, p, true);
     case Pattern::ImageMap: return 0.0;
+    case Pattern::Function: {
+      // function_pattern: values above 1 wrap; below 0 the wave's modulus does.
+      const double v = pg.function ? (*pg.function)(p.x, p.y, p.z) : 0.0;
+      return v > 1.0 ? std::fmod(v, 1.0) : v;
+    }
     case Pattern::Average: return 0.0;  // its map's entries are averaged, not picked  // a colour, not a value (PatternedPigment::at)
   }
   return 0.0;

@@ -49,7 +49,7 @@ std::size_t list_size(Pattern p) {
 
 bool pattern_not_rendered(const std::string& k) {
   return k == "mandel" || k == "julia" ||
-         k == "facets" || k == "function" || k == "pigment_pattern" || k == "image_pattern" || k == "object" || k == "square" || k == "triangular" || k == "cubic" ||
+         k == "facets" || k == "pigment_pattern" || k == "image_pattern" || k == "object" || k == "square" || k == "triangular" || k == "cubic" ||
          k == "tiling" || k == "pavement" || k == "slope" || k == "aoi" || k == "density_file";
 }
 
@@ -340,6 +340,7 @@ description::Pigment SceneBuilder::pigment(const EItem& block, description::Pigm
         map_given = base.patterned();
         continue;
       }
+
       // A bare float or vector is not a colour here: POV-Ray 3.7 rejects
       // `pigment { 3 }` and `pigment { <1,0,0> }` (only `color 3` promotes).
       Color5 c;
@@ -353,6 +354,18 @@ description::Pigment SceneBuilder::pigment(const EItem& block, description::Pigm
     if (item.kind == EItem::Kind::Block && (k == "color_map" || k == "colour_map")) {
       base.color_map = color_map(item);
       map_given = true;
+      continue;
+    }
+    if (item.kind == EItem::Kind::Block && k == "function" && !item.args.empty()) {
+      // `pigment { function { ... } }` ("Function as pattern"): the
+      // function's value at the pattern's point.
+      const auto* f = std::get_if<FunctionValue>(&item.args[0]);
+      if (!f || !f->program) {
+        reporter_.unsupported("pigment function" + (f ? " (" + f->compile_error + ")" : std::string()), item.where);
+        continue;
+      }
+      base.pattern = Pattern::Function;
+      base.function = f->program;
       continue;
     }
     if (item.kind == EItem::Kind::Block && k == "pigment_map") {
@@ -855,6 +868,7 @@ description::Normal SceneBuilder::normal(const EItem& block, description::Normal
       }
       double amount;
       if (to_float(item.args[0], amount)) { base.amount = amount; continue; }  // `function { ... } 0.2`
+
       // function, pigment_pattern ...: not rendered yet.
       reporter_.unsupported("normal pattern " + type_name(item.args[0]), item.where);
       continue;

@@ -167,6 +167,19 @@ TEST(PatternedPigment, PigmentMapBlendsEntriesAndAverageWeighsThem) {
   EXPECT_TRUE(a.transparent());
 }
 
+TEST(Pattern, FunctionPatternWrapsAboveOne) {
+  // A function x + y, as a stack program: push x, push y, add.
+  auto f = std::make_shared<Function>();
+  f->parameters = {"x", "y", "z"};
+  f->code = {{FunctionOpCode::Argument, 0}, {FunctionOpCode::Argument, 1}, {FunctionOpCode::Add, 0}};
+  Pigment pg = with(Pattern::Function);
+  pg.function = f;
+  EXPECT_NEAR(pattern_value(pg, {0.25, 0.5, 9}), 0.75, 1e-12);
+  EXPECT_NEAR(pattern_value(pg, {1.0, 0.5, 0}), 0.5, 1e-12);   // 1.5 wraps
+  EXPECT_NEAR(pattern_value(pg, {0.5, 0.5, 0}), 1.0, 1e-12);   // 1 itself stays
+  EXPECT_NEAR(pattern_value(pg, {-0.5, 0.25, 0}), -0.25, 1e-12);  // below 0: the wave's modulus wraps it
+}
+
 TEST(Pattern, SpiralsWindAboutZ) {
   // spiral1: z + distance from z + arms * angle / turn, the angle from -y
   // (0) through +x (a quarter turn); each arm one unit of value.

@@ -2,6 +2,7 @@
 // Textures in the scene description: pigment, finish, texture.
 
 #include <vermeer/color.hpp>
+#include <vermeer/function.hpp>
 #include <vermeer/math.hpp>
 #include <vermeer/parameters.hpp>
 #include <vermeer/source_location.hpp>
@@ -23,6 +24,8 @@ enum class Pattern {
   Crackle, Cells,
   // Spirals about the z axis ("Spiral1", "Spiral2"), `arms` of them.
   Spiral1, Spiral2,
+  // A user function of x, y, z ("Function as pattern").
+  Function,
   // "Average": the entries of the pigment, texture or normal map averaged,
   // each weighed by its value.
   Average,
@@ -133,6 +136,7 @@ struct Pigment {
   double crackle_offset = 0.0;
   bool crackle_solid = false;
   int arms = 0;                      ///< spiral1, spiral2
+  FunctionRef function;              ///< Function: compiled where it was declared
   ImageMap image;                    ///< ImageMap
   /// `uv_mapping`: the pattern is read at (u, v, 0), the surface's uv
   /// coordinates, and `transform` holds only the pigment's own transforms.
