@@ -118,6 +118,50 @@ double turbulence(const description::Pigment& pg, const Vec3& p) {
   return pov_turbulence(p, pg.octaves, pg.omega, pg.lambda, pg.noise_generator);
 }
 
+/// "Mandel" and "Julia" (pattern.cpp's mandel_pattern, julia_pattern and
+/// the fractal exterior and interior colours): z -> z^2 + c from z = c
+/// (mandel, c the point) or z the point (julia), until |z| > 2.
+double fractal(const description::Pigment& pg, const Vec3& p, bool julia) {
+  const double x = julia ? pg.julia_c.x : p.x, y = julia ? pg.julia_c.y : p.y;
+  double a = p.x, b = p.y, a2 = a * a, b2 = b * b;
+  double mindist2 = a2 + b2;
+  const int n = pg.iterations;
+  for (int i = 0; i < n; ++i) {
+    b = 2.0 * a * b + y;
+    a = a2 - b2 + x;
+    a2 = a * a;
+    b2 = b * b;
+    const double d2 = a2 + b2;
+    if (d2 < mindist2) mindist2 = d2;
+    if (d2 > 4.0) {
+      const double f = pg.exterior_factor;
+      switch (pg.exterior_type) {
+        case 0: return f;
+        case 1: return static_cast<double>(i) / n;
+        case 2: return a * f;
+        case 3: return b * f;
+        case 4: return a * a * f;
+        case 5: return b * b * f;
+        case 6: return std::sqrt(a * a + b * b) * f;
+        case 7: return static_cast<double>(static_cast<unsigned>(i) % static_cast<unsigned>(f)) / f;
+        case 8: return static_cast<double>(static_cast<unsigned>(i) % static_cast<unsigned>(1 + f)) / f;
+        default: return 0.0;
+      }
+    }
+  }
+  const double f = pg.interior_factor;
+  switch (pg.interior_type) {
+    case 0: return f;
+    case 1: return std::sqrt(mindist2) * f;
+    case 2: return a * f;
+    case 3: return b * f;
+    case 4: return a * a * f;
+    case 5: return b * b * f;
+    case 6: return a * a + b * b * f;  // sic: POV-Ray scales only b^2
+    default: return 0.0;
+  }
+}
+
 /// POV-Ray's Triangle_Wave(): 0 -> 1 -> 0 over each unit.
 double triangle_wave(double v) {
   const double offset = v >= 0.0 ? v - std::floor(v) : v + 1.0 + std::floor(std::abs(v));
@@ -266,6 +310,8 @@ double warped_pattern_value(const description::Pigment& pg, const Vec3& p) {
       const double v = pg.function ? (*pg.function)(p.x, p.y, p.z) : 0.0;
       return v > 1.0 ? std::fmod(v, 1.0) : v;
     }
+    case Pattern::Mandel: return fractal(pg, p, false);
+    case Pattern::Julia: return fractal(pg, p, true);
     case Pattern::Average: return 0.0;  // its map's entries are averaged, not picked  // a colour, not a value (PatternedPigment::at)
   }
   return 0.0;

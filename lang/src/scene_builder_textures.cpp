@@ -30,7 +30,7 @@ std::optional<Pattern> pattern_word(const std::string& k) {
       {"bumps", Pattern::Bumps},       {"dents", Pattern::Dents},             {"ripples", Pattern::Ripples},
       {"waves", Pattern::Waves},       {"wrinkles", Pattern::Wrinkles},       {"crackle", Pattern::Crackle},
       {"cells", Pattern::Cells},       {"spiral1", Pattern::Spiral1},         {"spiral2", Pattern::Spiral2},
-      {"average", Pattern::Average},
+      {"average", Pattern::Average},   {"mandel", Pattern::Mandel},           {"julia", Pattern::Julia},
   };
   for (const auto& [word, pattern] : words)
     if (k == word) return pattern;
@@ -48,8 +48,7 @@ std::size_t list_size(Pattern p) {
 }
 
 bool pattern_not_rendered(const std::string& k) {
-  return k == "mandel" || k == "julia" ||
-         k == "facets" || k == "pigment_pattern" || k == "image_pattern" || k == "object" || k == "square" || k == "triangular" || k == "cubic" ||
+  return          k == "facets" || k == "pigment_pattern" || k == "image_pattern" || k == "object" || k == "square" || k == "triangular" || k == "cubic" ||
          k == "tiling" || k == "pavement" || k == "slope" || k == "aoi" || k == "density_file";
 }
 
@@ -423,7 +422,24 @@ description::Pigment SceneBuilder::pigment(const EItem& block, description::Pigm
           base.crackle_offset = 0.0;
           base.crackle_solid = false;
         }
-        if (*pattern == Pattern::Spiral1 || *pattern == Pattern::Spiral2) {
+        if (*pattern == Pattern::Mandel || *pattern == Pattern::Julia) {
+          // `mandel N`, `julia <re, im>, N` (Parse_Pattern's defaults).
+          base.exterior_type = 1;
+          base.interior_type = 0;
+          base.exterior_factor = base.interior_factor = 1.0;
+          const std::size_t count_at = *pattern == Pattern::Julia ? 1 : 0;
+          if (*pattern == Pattern::Julia) {
+            Vec3 v(0.0);
+            if (item.args.empty() || !to_vec3(item.args[0], v))
+              reporter_.fail(item.args.empty() ? item.after : item.arg_where[0], "expected <real, imaginary> after 'julia'");
+            base.julia_c = Vec2(v.x, v.y);
+          }
+          double n;
+          if (item.args.size() <= count_at || !to_float(item.args[count_at], n))
+            reporter_.fail(item.args.size() > count_at ? item.arg_where[count_at] : item.after,
+                           "expected the number of iterations after '" + k + "'");
+          base.iterations = static_cast<int>(n);
+        } else if (*pattern == Pattern::Spiral1 || *pattern == Pattern::Spiral2) {
           // `spiral1 N`: the arms, a short in POV-Ray; a triangle wave by default.
           base.arms = static_cast<int>(static_cast<short>(one_float(item)));
           base.wave = description::WaveType::Triangle;
@@ -516,6 +532,25 @@ description::Pigment SceneBuilder::pigment(const EItem& block, description::Pigm
       if (k == "solid") {
         only_with(Pattern::Crackle, "crackle");
         base.crackle_solid = item.args.empty() || one_float(item) != 0.0;
+        continue;
+      }
+      if (k == "exterior" || k == "interior") {
+        if (base.pattern != Pattern::Mandel && base.pattern != Pattern::Julia)
+          reporter_.fail(item.where, "'" + k + "' is only allowed with mandel or julia");
+        double type, factor;
+        if (item.args.size() != 2 || !to_float(item.args[0], type) || !to_float(item.args[1], factor))
+          reporter_.fail(item.where, "'" + k + "' takes a type and a factor");
+        const int max = k == "exterior" ? 8 : 6;
+        if (type < 0 || type > max)
+          reporter_.fail(item.arg_where[0], "Invalid fractal pattern " + k + " type. Valid types are 0 to " + std::to_string(max) + ".");
+        (k == "exterior" ? base.exterior_type : base.interior_type) = static_cast<int>(type);
+        (k == "exterior" ? base.exterior_factor : base.interior_factor) = factor;
+        continue;
+      }
+      if (k == "exponent") {
+        if (base.pattern != Pattern::Mandel && base.pattern != Pattern::Julia)
+          reporter_.fail(item.where, "'exponent' is only allowed with mandel or julia");
+        if (one_float(item) != 2.0) reporter_.unsupported("fractal 'exponent' other than 2 (rendered with 2)", item.where);
         continue;
       }
       if (k == "quick_color" || k == "quick_colour") continue;
@@ -877,8 +912,11 @@ description::Normal SceneBuilder::normal(const EItem& block, description::Normal
       if (auto pattern = pattern_word(k)) {
         // `bumps 0.5`, `gradient x, 0.5`: the amount follows the pattern.
         EItem stripped = item;
-        const std::size_t keep =
-            *pattern == Pattern::Gradient || *pattern == Pattern::Spiral1 || *pattern == Pattern::Spiral2 ? 1 : 0;
+        const std::size_t keep = *pattern == Pattern::Julia ? 2
+                                 : *pattern == Pattern::Gradient || *pattern == Pattern::Spiral1 ||
+                                           *pattern == Pattern::Spiral2 || *pattern == Pattern::Mandel
+                                     ? 1
+                                     : 0;
         if (item.args.size() > keep) {
           double amount;
           if (!to_float(item.args[keep], amount))

@@ -180,6 +180,24 @@ TEST(Pattern, FunctionPatternWrapsAboveOne) {
   EXPECT_NEAR(pattern_value(pg, {-0.5, 0.25, 0}), -0.25, 1e-12);  // below 0: the wave's modulus wraps it
 }
 
+TEST(Pattern, MandelAndJuliaCountIterationsOutsideAndGiveTheFactorInside) {
+  Pigment m = with(Pattern::Mandel);
+  m.iterations = 10;
+  EXPECT_EQ(pattern_value(m, {0, 0, 0}), 1.0);   // in the set: interior type 0, factor 1
+  // c = 1: z runs 1, 2, 5: |z|^2 = 25 > 4 at the second step (index 1).
+  EXPECT_NEAR(pattern_value(m, {1, 0, 0}), 0.1, 1e-12);
+  m.exterior_type = 6;   // |z| at escape times the factor
+  m.exterior_factor = 0.5;
+  EXPECT_NEAR(pattern_value(m, {1, 0, 0}), 2.5, 1e-12);
+  m.interior_type = 1;   // the nearest |z| reached, times the factor
+  m.interior_factor = 2.0;
+  EXPECT_NEAR(pattern_value(m, {0, 0, 0}), 0.0, 1e-12);
+  Pigment j = with(Pattern::Julia);
+  j.iterations = 10;
+  j.julia_c = Vec2(1, 0);
+  EXPECT_NEAR(pattern_value(j, {0, 0, 0}), 0.2, 1e-12);  // z runs 0, 1, 2, 5: one step behind mandel at c = 1
+}
+
 TEST(Pattern, SpiralsWindAboutZ) {
   // spiral1: z + distance from z + arms * angle / turn, the angle from -y
   // (0) through +x (a quarter turn); each arm one unit of value.

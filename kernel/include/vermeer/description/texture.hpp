@@ -26,6 +26,8 @@ enum class Pattern {
   Spiral1, Spiral2,
   // A user function of x, y, z ("Function as pattern").
   Function,
+  // Fractals in the x-y plane ("Mandel", "Julia"): z -> z^2 + c.
+  Mandel, Julia,
   // "Average": the entries of the pigment, texture or normal map averaged,
   // each weighed by its value.
   Average,
@@ -136,6 +138,12 @@ struct Pigment {
   double crackle_offset = 0.0;
   bool crackle_solid = false;
   int arms = 0;                      ///< spiral1, spiral2
+  /// mandel, julia: iterations, julia's c, and the value outside (exterior
+  /// type 0-8 and factor) and inside (interior type 0-6 and factor) the set.
+  int iterations = 0;
+  Vec2 julia_c{0.0};
+  int exterior_type = 1, interior_type = 0;
+  double exterior_factor = 1.0, interior_factor = 1.0;
   FunctionRef function;              ///< Function: compiled where it was declared
   ImageMap image;                    ///< ImageMap
   /// `uv_mapping`: the pattern is read at (u, v, 0), the surface's uv
