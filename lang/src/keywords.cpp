@@ -117,13 +117,20 @@ constexpr Group kGroups[] = {
      "normal bump_size slope_map normal_map accuracy no_bump_scale texture_map material"},
     {"Patterns", WordKind::Statement, KeywordStatus::Works, "",
      "checker gradient hexagon brick radial onion spherical cylindrical planar boxed leopard quilted bozo spotted "
-     "granite marble wood agate bumps dents ripples waves wrinkles"},
+     "granite marble wood agate bumps dents ripples waves wrinkles crackle cells spiral1 spiral2 mandel julia average"},
+    {"Patterns", WordKind::Statement, KeywordStatus::Works,
+     "crackle's form, metric, offset, solid; fractals' exterior and interior; image_map (PNG, JPEG, TGA, EXR, ...: "
+     "map_type 0, 1, 2, 5, interpolate, once, filter all, transmit all, gamma); uv_mapping of pigments (sphere, box, "
+     "torus, mesh2 uv_vectors); warp (turbulence, repeat, black_hole, cylindrical, spherical, toroidal, planar, cubic); "
+     "pigment_map and the pigment list form",
+     "form metric solid exterior image_map map_type interpolate once uv_mapping warp black_hole toroidal dist_exp "
+     "major_radius pigment_map"},
     {"Scene", WordKind::Statement, KeywordStatus::Works, "pigments layered over the background", "sky_sphere"},
     {"Textures", WordKind::Statement, KeywordStatus::Works, "",
      "finish ambient diffuse brilliance phong phong_size specular roughness reflection emission"},
     {"Textures", WordKind::Statement, KeywordStatus::ParsedOnly, "",
      "interior media fog rainbow photons radiosity light_group color_map colour_map "
-     "pigment_map material_map density density_map"},
+     "material_map density density_map"},
     {"Scene", WordKind::Statement, KeywordStatus::Works, "", "camera light_source background"},
     {"Scene", WordKind::Statement, KeywordStatus::Partial, "assumed_gamma, max_trace_level, adc_bailout, ambient_light",
      "global_settings"},
