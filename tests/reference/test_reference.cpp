@@ -13,6 +13,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -90,9 +92,12 @@ TEST_P(Reference, MatchesPovray) {
   fs::remove_all(work);
   fs::create_directories(work);
   fs::copy_file(scene.path, work / scene.path.filename());
-  // Image files the scenes read (image_map, bump_map) go along.
-  if (const fs::path images = scene.path.parent_path() / "images"; fs::is_directory(images))
-    fs::copy(images, work / "images", fs::copy_options::recursive);
+  // Image files the scenes read (image_map) are made there by
+  // make_images.sh (oiiotool); none is committed.
+  if (const fs::path maker = scene.path.parent_path() / "make_images.sh"; fs::exists(maker)) {
+    const std::string command = "bash '" + maker.string() + "' '" + work.string() + "' 2>&1";
+    ASSERT_EQ(std::system(command.c_str()), 0) << command;
+  }
 
   std::vector<std::string> common = {"+I" + scene.path.filename().string(), "+W" + std::to_string(scene.width),
                                      "+H" + std::to_string(scene.height), "-D", "+FN"};
