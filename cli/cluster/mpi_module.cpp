@@ -9,6 +9,7 @@
 #include <mpi.h>
 
 #include <atomic>
+#include <chrono>
 #include <climits>
 #include <thread>
 #include <vector>
@@ -48,12 +49,28 @@ int world_rank() {
   return rank;
 }
 
+/// Waits for `request` without spinning: Open MPI's blocking calls poll
+/// a core at full speed, and the server thread shares rank 0's machine
+/// with its render threads (on 2 cores, np 2 was no faster than np 1).
+/// A short sleep between tests costs a unit at most ~0.1 ms of latency.
+void wait_gently(MPI_Request& request, MPI_Status* status) {
+  int flag = 0;
+  for (int tries = 0;; ++tries) {
+    MPI_Test(&request, &flag, status);
+    if (flag) return;
+    if (tries < 16) std::this_thread::yield();
+    else std::this_thread::sleep_for(std::chrono::microseconds(50));
+  }
+}
+
 /// Rank 0's server: one answer per request until every other rank is done.
 void serve(int others) {
   for (int done = 0; done < others;) {
     long long message = 0;
     MPI_Status status;
-    MPI_Recv(&message, 1, MPI_LONG_LONG, MPI_ANY_SOURCE, MPI_ANY_TAG, units_comm, &status);
+    MPI_Request request;
+    MPI_Irecv(&message, 1, MPI_LONG_LONG, MPI_ANY_SOURCE, MPI_ANY_TAG, units_comm, &request);
+    wait_gently(request, &status);
     if (status.MPI_TAG == kTagDone) {
       ++done;
       continue;
@@ -76,8 +93,10 @@ void units_begin() {
 long long units_next() {
   if (world_rank() == 0) return counter.fetch_add(1);
   long long request = 0, value = 0;
+  MPI_Request reply;
+  MPI_Irecv(&value, 1, MPI_LONG_LONG, 0, kTagReply, units_comm, &reply);
   MPI_Send(&request, 1, MPI_LONG_LONG, 0, kTagRequest, units_comm);
-  MPI_Recv(&value, 1, MPI_LONG_LONG, 0, kTagReply, units_comm, MPI_STATUS_IGNORE);
+  wait_gently(reply, MPI_STATUS_IGNORE);
   return value;
 }
 
