@@ -71,6 +71,8 @@ struct ShadingPoint {
   Vec3 object_point;      ///< the hit in the object's space, where pigments are evaluated
   Vec2 uv;                ///< the surface's uv coordinates, where uv-mapped pigments are evaluated
   Vec3 error;
+  Vec3 shadow_origin;     ///< where shadow rays start: the point, or on a smooth mesh the point lifted to its curved surface
+  Vec3 shadow_error;      ///< the bound on shadow_origin's error
   Vec3 geometric_normal;  ///< unit, facing the incoming ray
   Vec3 pattern_point;     ///< the hit at shutter time 0, where world-space patterns (normals) are read
   double depth;           ///< distance from the ray's origin
@@ -154,12 +156,28 @@ class Whitted final : public Integrator {
     Vec3 n = placed.normal_to_world(record.hit.normal);
     const double len = glm::length(n);
     n = len > 0 ? n / len : -glm::normalize(ray.direction);
+    const bool seen_from_front = glm::dot(n, ray.direction) < 0;  // the side the primitive's normal points to
     if (object.inverse) n = -n;
     if (glm::dot(n, ray.direction) > 0) n = -n;  // face the viewer (POV-Ray flips the normal)
     sp.geometric_normal = n;
+    set_shadow_origin(placed, seen_from_front ? record.hit.lift_front : record.hit.lift_back, sp);
     TraceResult result = shade(ray, sp, weight, level + 1, inside, counters);
     if (!scene_.fogs.empty()) apply_fog(ray, sp.depth, inside, result);
     return result;
+  }
+
+  /// Shadow rays from a surface with interpolated normals start on the
+  /// curved surface the normals describe, on the viewer's side (Hanika
+  /// 2021; see SurfaceHit::lift_front). The lifted point's error is the
+  /// hit point's, once for the point and once for the lift computed from
+  /// it, plus the rounding of the lift and of the sum.
+  static void set_shadow_origin(const Transform& placed, const Vec3& object_lift, ShadingPoint& sp) noexcept {
+    sp.shadow_origin = sp.point;
+    sp.shadow_error = sp.error;
+    if (object_lift == Vec3{0}) return;
+    const Vec3 lift = placed.vector_to_world(object_lift);
+    sp.shadow_origin = sp.point + lift;
+    sp.shadow_error = 2.0 * sp.error + gamma_bound(8) * (glm::abs(sp.point) + glm::abs(lift));
   }
 
   /// The index of refraction Fresnel reflection sees at this surface
@@ -564,7 +582,7 @@ class Whitted final : public Integrator {
   /// over the distance it travels inside.
   Rgb shadow(const ShadingPoint& sp, const Vec3& L, double distance, Rgb color, InteriorList inside,
              RayCounters& /*counters*/) const noexcept {
-    Ray ray{offset_ray_origin(sp.point, sp.error, sp.geometric_normal, L), L, sp.time};
+    Ray ray{offset_ray_origin(sp.shadow_origin, sp.shadow_error, sp.geometric_normal, L), L, sp.time};
     if constexpr (!kRefraction) {
       // Every pigment is opaque: any hit blocks the light.
       return accel_.occluded(ray, 0.0, distance) ? Rgb{0} : color;

@@ -15,8 +15,11 @@
 /// Watertight intersection as the triangle; the reported normal is the
 /// barycentric interpolation of the unit corner normals (POV-Ray's
 /// Smooth_Triangle_Normal interpolates in a coordinate plane, which is the
-/// same affine weighting); the geometric normal where they cancel. No
-/// inside, as for triangles.
+/// same affine weighting); the geometric normal where they cancel. Shadow
+/// rays leave from the curved surface the normals describe (Hanika 2021,
+/// support/terminator_lift.hpp), not from the flat facet. No inside, as for
+/// triangles.
+#include "support/terminator_lift.hpp"
 #include "support/triangle_math.hpp"
 
 #include <vermeer/plugin.hpp>
@@ -51,6 +54,7 @@ class SmoothTriangle final : public Primitive {
     if (!(glm::length(n) > 0)) n = geometric_;
     hit.normal = n;
     hit.uv = Vec2{h.b1, h.b2};
+    set_terminator_lifts(hit, {p0_, p1_, p2_}, {n0_, n1_, n2_}, {h.b0, h.b1, h.b2});
     return true;
   }
   bool occluded(const Ray& ray, double t_min, double t_max) const noexcept override {

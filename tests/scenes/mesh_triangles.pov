@@ -1,4 +1,7 @@
-// reference: psnr 90 ssim 0.9999
+// reference: psnr 55 ssim 0.9995
+// (90 dB before shadow rays left smooth triangles from the curved surface
+// their normals describe, Hanika 2021: the octahedron's terminator now shows
+// no facets, where POV-Ray 3.7's does - docs/robustness.md section 9)
 // mesh with inline triangles: a flat pyramid, a smooth octahedron
 // (smooth_triangle normals pointing away from the centre), and a closed
 // mesh with inside_vector cut by a sphere in a difference.

@@ -17,6 +17,14 @@ struct SurfaceHit {
   Vec3 point_error{0};  ///< per-axis bound on |computed point - exact point|
   Vec3 normal{0};       ///< object-space geometric normal pointing out of the solid; need not be unit
   Vec2 uv{0};
+  /// Surfaces whose `normal` is interpolated (smooth triangles, meshes with
+  /// normals): the displacement from `point` to the curved surface those
+  /// normals describe, on the side the normal points to and on the other.
+  /// Shadow rays start there, so a coarse smooth mesh shows no faceted
+  /// shadow terminator (Hanika 2021; plugins/primitive/support/terminator_lift.hpp).
+  /// Zero for surfaces whose normal is their true normal.
+  Vec3 lift_front{0};
+  Vec3 lift_back{0};
 };
 
 /// Receives the crossings of a ray with a primitive's surface, one at a

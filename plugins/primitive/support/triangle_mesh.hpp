@@ -5,6 +5,7 @@
 // the inside_vector rule, and an OpenMesh mesh type in double. The
 // constructors of mesh2.cpp and mesh.cpp fill the arrays.
 
+#include "terminator_lift.hpp"
 #include "triangle_math.hpp"
 
 #include <vermeer/primitive.hpp>
@@ -89,8 +90,12 @@ class TriangleMesh : public Primitive {
     hit.t = h.t;
     hit.point = triangle_point(h, p0, p1, p2, hit.point_error);
     Vec3 n{0};
-    if (!corner_normals_.empty())
-      n = h.b0 * corner_normals_[3 * i] + h.b1 * corner_normals_[3 * i + 1] + h.b2 * corner_normals_[3 * i + 2];
+    hit.lift_front = hit.lift_back = Vec3{0};
+    if (!corner_normals_.empty()) {
+      const Vec3 corner_normals[3] = {corner_normals_[3 * i], corner_normals_[3 * i + 1], corner_normals_[3 * i + 2]};
+      n = h.b0 * corner_normals[0] + h.b1 * corner_normals[1] + h.b2 * corner_normals[2];
+      set_terminator_lifts(hit, {p0, p1, p2}, corner_normals, {h.b0, h.b1, h.b2});
+    }
     if (!(glm::length(n) > 0)) n = glm::cross(p1 - p0, p2 - p0);
     hit.normal = n;
     hit.uv = corner_uvs_.empty()
