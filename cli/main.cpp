@@ -68,7 +68,7 @@ int run_subcommands(int argc, char** argv, const PipelineContext& context) {
                         "an array, mesh list or string with more elements than this is an error (default 100000000)")
         ->check(CLI::PositiveNumber);
     command->add_option("--max-image-pixels", request.max_image_pixels,
-                        "a larger image (+W times +H) is refused (default 67108864)")
+                        "a larger image, rendered (+W times +H) or read (image maps), is refused (default 67108864)")
         ->check(CLI::PositiveNumber);
     command->allow_extras();
   };

@@ -360,6 +360,7 @@ int run_pipeline(const RenderRequest& request, PipelineMode mode, const Pipeline
                  request.width, request.height, static_cast<unsigned long long>(request.max_image_pixels));
     return kExitUsage;
   }
+  set_input_image_pixel_limit(request.max_image_pixels);
   std::optional<PixelRect> region;
   try {
     region = render_region(request);

@@ -36,7 +36,9 @@ typedef struct vm_image_read_result {
 
 /* Each returns 1 on success, 0 with a message in error[0..error_size). */
 typedef int (*vm_image_write_fn)(const vm_image_write_request* request, char* error, size_t error_size);
-typedef int (*vm_image_read_fn)(const char* path, vm_image_read_result* result, char* error, size_t error_size);
+/* read refuses (before allocating) an image of more than max_pixels pixels; 0: no limit. */
+typedef int (*vm_image_read_fn)(const char* path, unsigned long long max_pixels, vm_image_read_result* result,
+                                char* error, size_t error_size);
 typedef void (*vm_image_free_fn)(float* pixels);
 
 #ifdef __cplusplus

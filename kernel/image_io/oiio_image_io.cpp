@@ -48,8 +48,9 @@ extern "C" __attribute__((visibility("default"))) int vermeer_image_io_write(con
   }
 }
 
-extern "C" __attribute__((visibility("default"))) int vermeer_image_io_read(const char* path, vm_image_read_result* result,
-                                                                            char* error, size_t error_size) {
+extern "C" __attribute__((visibility("default"))) int vermeer_image_io_read(const char* path, unsigned long long max_pixels,
+                                                                            vm_image_read_result* result, char* error,
+                                                                            size_t error_size) {
   try {
     // Alpha as the file stores it (PNG and TGA: unassociated), not
     // premultiplied: POV-Ray reads a pixel's colour apart from its alpha.
@@ -69,6 +70,14 @@ extern "C" __attribute__((visibility("default"))) int vermeer_image_io_read(cons
       file_gamma = 1.0f;
     else if (space != "sRGB" && gamma > 0.0f)
       file_gamma = gamma;
+    if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0) return fail(error, error_size, "the image is empty");
+    const unsigned long long image_pixels = static_cast<unsigned long long>(spec.width) * static_cast<unsigned long long>(spec.height);
+    if (max_pixels != 0 && image_pixels > max_pixels) {
+      const std::string message = std::to_string(spec.width) + " x " + std::to_string(spec.height) +
+                                  " pixels is more than the limit of " + std::to_string(max_pixels) +
+                                  " (raise it with --max-image-pixels)";
+      return fail(error, error_size, message);
+    }
     const size_t count = static_cast<size_t>(spec.width) * spec.height * spec.nchannels;
     auto* pixels = static_cast<float*>(std::malloc(count * sizeof(float)));
     if (!pixels) return fail(error, error_size, "out of memory");

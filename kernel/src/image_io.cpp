@@ -7,6 +7,8 @@
 
 #include <dlfcn.h>
 
+#include <atomic>
+
 #include <future>
 #include <mutex>
 #include <string>
@@ -82,11 +84,18 @@ const ImageIoModule& image_io_module() {
   return outcome.module;
 }
 
+namespace {
+std::atomic<unsigned long long> g_input_pixel_limit{1ull << 26};
+}  // namespace
+
+void set_input_image_pixel_limit(unsigned long long pixels) { g_input_pixel_limit = pixels; }
+unsigned long long input_image_pixel_limit() { return g_input_pixel_limit; }
+
 FloatImage read_image_file(const fs::path& path) {
   const ImageIoModule& io = image_io_module();
   vm_image_read_result result{};
   char error[1024] = "";
-  if (!io.read(path.c_str(), &result, error, sizeof error))
+  if (!io.read(path.c_str(), g_input_pixel_limit, &result, error, sizeof error))
     throw KernelError("cannot read image '" + path.string() + "': " + error);
   FloatImage image;
   image.width = result.width;

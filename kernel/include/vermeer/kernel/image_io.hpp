@@ -20,8 +20,16 @@ struct FloatImage {
 };
 
 /// Any image OpenImageIO reads, as floats (8-bit values scaled to [0,1]).
-/// Throws KernelError naming the file.
+/// Throws KernelError naming the file; also for an image of more pixels
+/// than the input-image limit, found from its header before any pixel is
+/// read (a hostile file cannot make the reader allocate gigabytes).
 FloatImage read_image_file(const std::filesystem::path& path);
+
+/// The most pixels read_image_file accepts in one image (image maps, height
+/// fields); 0: no limit. Process-wide, like the image module itself: the
+/// command line sets it from --max-image-pixels. Default 2^26.
+void set_input_image_pixel_limit(unsigned long long pixels);
+unsigned long long input_image_pixel_limit();
 
 /// Writes values in [0,1] as 8 bits per channel, the format chosen by the
 /// extension. Throws KernelError naming the file. (Renders go through
