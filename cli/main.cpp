@@ -67,6 +67,10 @@ int run_subcommands(int argc, char** argv, const PipelineContext& context) {
     command->add_option("--max-elements", request.limits.elements,
                         "an array, mesh list or string with more elements than this is an error (default 100000000)")
         ->check(CLI::PositiveNumber);
+    command->add_option("--state-seconds", request.state_seconds,
+                        "under mpirun: rank 0 writes the render state of the finished tiles this often, so a job "
+                        "that loses a rank can be continued with +C (default 10)")
+        ->check(CLI::PositiveNumber);
     command->add_option("--max-image-pixels", request.max_image_pixels,
                         "a larger image, rendered (+W times +H) or read (image maps), is refused (default 67108864)")
         ->check(CLI::PositiveNumber);

@@ -2,6 +2,7 @@
 
 #include "animation.hpp"
 #include "cluster/cluster.hpp"
+#include "cluster/unit_collector.hpp"
 #include "geometry_queries.hpp"
 #include "povray_options.hpp"
 #include "render_state.hpp"
@@ -19,6 +20,7 @@
 #include <vermeer/lang/load.hpp>
 
 #include <atomic>
+#include <map>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -120,6 +122,26 @@ bool all_ranks_ready(Cluster& cluster, bool ready) {
   bool all = true;
   for (const std::string& v : votes) all = all && v == "1";
   return cluster.broadcast(all ? 1 : 0) == 1;
+}
+
+/// What a stopped cluster job leaves unfinished, and which rank had each
+/// unit in hand: with a rank lost, its units are the ones named.
+void report_lost_units(const RenderCheckpoint& checkpoint, const Cluster& cluster, const PixelRect& region) {
+  std::map<int, std::vector<int>> in_hand;
+  int not_handed_out = 0;
+  for (int u = 0; u < checkpoint.unit_count(); ++u) {
+    if (checkpoint.finished[static_cast<size_t>(u)] || checkpoint.unit_rect(u).intersect(region).empty()) continue;
+    const int owner = cluster.unit_owner(u);
+    if (owner < 0) ++not_handed_out;
+    else in_hand[owner].push_back(u);
+  }
+  std::fputs("vermeer: the job stopped;", stderr);
+  for (const auto& [rank, units] : in_hand) {
+    std::fprintf(stderr, " rank %d had tile%s", rank, units.size() > 1 ? "s" : "");
+    for (int u : units) std::fprintf(stderr, " %d", u);
+    std::fputs(";", stderr);
+  }
+  std::fprintf(stderr, " %d tile%s not handed out yet\n", not_handed_out, not_handed_out == 1 ? " was" : "s were");
 }
 
 RenderOptions render_options(const RenderRequest& request, const std::optional<PixelRect>& region) {
@@ -232,31 +254,51 @@ int render_frame(const Session& session, const AnimationFrame& frame) {
   // Continue_Trace: the state a stopped render left, if it is this one's.
   const std::uint64_t fingerprint =
       render_fingerprint(loaded.source_digest, options, frame.clock, request.declares);
+  // Sharing a frame, only the leader continues the state (it hands out
+  // only the units not finished); the others learn whether it could.
   RenderCheckpoint checkpoint;
-  if (request.resume && request.write_output) {
+  bool state_ok = true;
+  if (request.resume && request.write_output && speaks) {
     if (std::filesystem::exists(state)) {
       try {
         checkpoint = read_checkpoint(state, fingerprint);
       } catch (const KernelError& e) {
         std::fprintf(stderr, "vermeer: error: %s\n(remove it, or render without +C / --resume, to start again)\n",
                      e.what());
-        return kExitUsage;
+        state_ok = false;
       }
-      if (!request.quiet)
+      if (state_ok && !request.quiet)
         std::fprintf(stderr, "vermeer: resuming %s: %d of %d tiles were finished\n", image.string().c_str(),
                      checkpoint.finished_count(), checkpoint.unit_count());
     } else if (!request.quiet) {
       std::fprintf(stderr, "vermeer: no render state %s; rendering from the start\n", state.string().c_str());
     }
   }
+  if (session.share_units ? !all_ranks_ready(session.cluster, state_ok) : !state_ok) return kExitUsage;
 
   ProgressReporter progress(ProgressReporter::style_for_stderr(request.quiet || !speaks));
   options.progress = [&progress](double fraction) { progress.update(fraction); };
   InterruptGuard interrupt_guard;
   options.cancel = &g_interrupted;
+  // Sharing a frame: every finished unit goes to the leader as soon as it
+  // is done, and the leader keeps the render state on disk now and then,
+  // so a job that loses a rank can be continued with +C.
+  std::unique_ptr<UnitCollector> collector;
   if (session.share_units) {
-    session.cluster.units_begin();
-    options.next_unit = [&session] { return session.cluster.next_unit(); };
+    Cluster& cluster = session.cluster;
+    if (cluster.leader()) {
+      collector = std::make_unique<UnitCollector>(checkpoint);
+      cluster.units_begin(checkpoint.finished,
+                          [&collector](int rank, const std::string& bytes) { collector->take_remote(rank, bytes); });
+      options.unit_finished = [&collector, &checkpoint](int unit) { collector->take_own(checkpoint, unit); };
+      if (request.write_output)
+        collector->save_every(std::chrono::milliseconds(static_cast<long long>(request.state_seconds * 1000)), state,
+                              fingerprint);
+    } else {
+      cluster.units_begin({}, nullptr);
+      options.unit_finished = [&cluster, &checkpoint](int unit) { cluster.send_unit(unit_bytes(checkpoint, unit)); };
+    }
+    options.next_unit = [&cluster] { return cluster.next_unit(); };
   }
 
   const auto render_start = Clock::now();
@@ -268,20 +310,30 @@ int render_frame(const Session& session, const AnimationFrame& frame) {
     if (session.share_units) session.cluster.abort(kExitSceneError);
     return kExitSceneError;
   }
+  const bool interrupted = stats.render.cancelled || g_interrupted.load();
   if (session.share_units) {
-    // Every rank's finished units to the leader, which writes the image.
-    session.cluster.units_end();
-    if (stats.render.cancelled || g_interrupted.load()) session.cluster.abort(kExitInterrupted);
-    const std::vector<std::string> parts = session.cluster.gather(checkpoint_bytes(checkpoint, fingerprint));
-    if (!session.cluster.leader()) return kExitOk;
+    Cluster& cluster = session.cluster;
+    if (!cluster.leader()) {
+      if (!interrupted) {
+        cluster.units_end();
+        return kExitOk;
+      }
+      // Stopped (mpirun stops every rank when one dies): the leader keeps
+      // what it has; leaving without MPI_Finalize waits for no one.
+      std::fflush(stderr);
+      std::_Exit(kExitInterrupted);
+    }
+    // The leader: every other rank's units are in the collector.
+    if (interrupted) cluster.units_stop();
+    else cluster.units_end();
     try {
-      for (size_t rank = 1; rank < parts.size(); ++rank)
-        merge_checkpoint(checkpoint,
-                         checkpoint_from_bytes(parts[rank], fingerprint, "the units of rank " + std::to_string(rank)));
+      RenderCheckpoint collected = collector->finish();
+      if (collected.film.width() != 0) checkpoint = std::move(collected);  // else nothing was finished anywhere
     } catch (const KernelError& e) {
       std::fprintf(stderr, "vermeer: error: %s\n", e.what());
-      return kExitSceneError;
+      cluster.abort(kExitSceneError);
     }
+    if (interrupted) report_lost_units(checkpoint, cluster, session.region.value_or(PixelRect{0, 0, request.width, request.height}));
   }
   const Film& film = checkpoint.film;
   stats.render_seconds = seconds_since(render_start);
@@ -289,7 +341,7 @@ int render_frame(const Session& session, const AnimationFrame& frame) {
   progress.finish();
   const OutputOptions output = output_options(request, *loaded.scene);
   const PixelRect whole{0, 0, request.width, request.height};
-  if (stats.render.cancelled || g_interrupted.load()) {
+  if (interrupted) {
     if (!request.write_output || !checkpoint.resumable) {
       std::fputs(checkpoint.resumable ? "vermeer: interrupted; no image written\n"
                                       : "vermeer: interrupted; progressive rendering cannot be continued, no image written\n",
@@ -380,10 +432,6 @@ int run_pipeline(const RenderRequest& request, PipelineMode mode, const Pipeline
     return kExitUsage;
   }
   Cluster& cluster = *cluster_holder;
-  if (cluster.distributed() && request.resume) {
-    std::fputs("vermeer: error: +C (--resume) is not supported under mpirun yet; resume on one machine\n", stderr);
-    return kExitUsage;
-  }
   if (cluster.distributed() && request.target_error > 0) {
     std::fputs("vermeer: error: progressive rendering (--target-error) is not supported under mpirun\n", stderr);
     return kExitUsage;
@@ -426,6 +474,9 @@ int run_pipeline(const RenderRequest& request, PipelineMode mode, const Pipeline
     if (animation.on && !request.quiet && (!session.share_units || cluster.leader()))
       std::fprintf(stderr, "vermeer: frame %d (clock %g)\n", frame.number, frame.clock);
     const int code = render_frame(session, frame);
+    // An interrupted job ends every rank at once: MPI_Finalize would wait
+    // for ranks that are gone.
+    if (code == kExitInterrupted && cluster.distributed()) cluster.abort(code);
     if (code != kExitOk) return code;
   }
   return kExitOk;

@@ -45,6 +45,9 @@ struct RenderRequest {
   /// --max-image-pixels: a larger +W x +H is refused before anything is
   /// allocated (the film keeps about 100 bytes a pixel).
   std::uint64_t max_image_pixels = std::uint64_t{1} << 26;
+  /// Under mpirun, sharing a frame: how often rank 0 writes the render
+  /// state of the units finished so far (a job that dies can be continued).
+  double state_seconds = 10.0;
   /// POV-Ray's +SR/+ER/+SC/+EC (Start_Row, End_Row, Start_Column,
   /// End_Column) as given; see render_region().
   std::optional<double> start_row, end_row, start_column, end_column;

@@ -62,18 +62,41 @@ Cluster::~Cluster() {
   // The module stays loaded: Open MPI's own threads may still run in it.
 }
 
-void Cluster::units_begin() {
-  if (module_) module_->api->units_begin();
+void Cluster::units_begin(const std::vector<unsigned char>& finished, UnitTaker take) {
+  if (!module_) return;
+  take_ = std::move(take);
+  module_->api->units_begin(
+      finished.empty() ? nullptr : finished.data(), static_cast<long long>(finished.size()),
+      [](void* context, int rank, const char* data, long long size) {
+        auto& taker = *static_cast<UnitTaker*>(context);
+        if (taker) taker(rank, std::string(data, static_cast<size_t>(size)));
+      },
+      &take_);
 }
 
 void Cluster::units_end() {
   if (module_) module_->api->units_end();
 }
 
+void Cluster::units_stop() {
+  if (module_ && leader()) module_->api->units_stop();
+}
+
 int Cluster::next_unit() {
   if (!module_) return -1;
   std::lock_guard guard(module_->lock);
   return static_cast<int>(module_->api->units_next());
+}
+
+void Cluster::send_unit(const std::string& bytes) {
+  if (!module_ || leader()) return;
+  std::lock_guard guard(module_->lock);
+  module_->api->units_send(bytes.data(), static_cast<long long>(bytes.size()));
+}
+
+int Cluster::unit_owner(int unit) const {
+  if (!module_ || !leader()) return -1;
+  return module_->api->units_owner(unit);
 }
 
 std::vector<std::string> Cluster::gather(const std::string& mine) {

@@ -1,11 +1,13 @@
 #pragma once
 // The processes of one render: a cluster of one, or - when `vermeer` was
 // started by mpirun - every MPI rank, through the MPI module. Every rank
-// parses and builds the scene; the units of each frame are drawn from one
-// shared counter (dynamic: a fast rank simply draws more), and rank 0
-// gathers the finished units and writes the image. The units do not
-// depend on who renders them, so the image is the same for any number
-// of ranks.
+// parses and builds the scene; the units of each frame are handed out by
+// rank 0 one at a time (dynamic: a fast rank simply draws more), each
+// rank sends every unit to rank 0 as soon as it is finished, and rank 0
+// writes the image. The units do not depend on who renders them, so the
+// image is the same for any number of ranks; and rank 0 always holds
+// every finished unit, so a job that loses a rank loses only the units
+// that rank had in hand.
 
 #include <functional>
 #include <memory>
@@ -30,13 +32,24 @@ class Cluster {
   bool leader() const { return rank_ == 0; }
   bool distributed() const { return size_ > 1; }
 
-  /// Collective, around one frame's render: the shared unit counter
-  /// starts at 0, and next_unit() draws from it until units_end().
-  void units_begin();
+  /// Receives, on rank 0's server thread, each unit another rank finished.
+  using UnitTaker = std::function<void(int rank, const std::string& bytes)>;
+
+  /// Collective, around one frame's render: rank 0 hands out the units
+  /// not marked in `finished` (rank 0's; may be empty), and next_unit()
+  /// draws from them until units_end(). On rank 0 `take` receives the
+  /// other ranks' finished units as they arrive.
+  void units_begin(const std::vector<unsigned char>& finished, UnitTaker take);
   void units_end();
-  /// The next unit of this frame, drawn from the shared counter
-  /// (thread-safe; one MPI call at a time).
+  /// Rank 0: stops serving units at once (the job is ending); then only
+  /// abort() is left to call.
+  void units_stop();
+  /// The next unit of this frame (thread-safe; one MPI call at a time).
   int next_unit();
+  /// Not rank 0: a finished unit's bytes to rank 0 (thread-safe).
+  void send_unit(const std::string& bytes);
+  /// Rank 0: the rank unit u was handed to, -1 if none.
+  int unit_owner(int unit) const;
   /// Collective: every rank's bytes; on rank 0 indexed by rank, elsewhere empty.
   std::vector<std::string> gather(const std::string& mine);
   /// Collective: rank 0's value on every rank.
@@ -48,6 +61,7 @@ class Cluster {
  private:
   struct Module;
   std::unique_ptr<Module> module_;
+  UnitTaker take_;
   int rank_ = 0, size_ = 1;
 };
 

@@ -11,15 +11,14 @@
 #include <atomic>
 #include <chrono>
 #include <climits>
+#include <mutex>
 #include <thread>
 #include <vector>
 
 namespace {
 
-constexpr int kTagRequest = 1, kTagReply = 2, kTagDone = 3;
+constexpr int kTagRequest = 1, kTagReply = 2, kTagDone = 3, kTagResult = 4;
 
-std::atomic<long long> counter{0};
-std::thread server;
 // The unit service talks on a communicator of its own, so its any-tag
 // receive never takes another message (a gather's) meant for rank 0.
 MPI_Comm units_comm = MPI_COMM_NULL;
@@ -49,49 +48,109 @@ int world_rank() {
   return rank;
 }
 
-/// Waits for `request` without spinning: Open MPI's blocking calls poll
-/// a core at full speed, and the server thread shares rank 0's machine
-/// with its render threads (on 2 cores, np 2 was no faster than np 1).
-/// A short sleep between tests costs a unit at most ~0.1 ms of latency.
+/// Rank 0's queue: the next unit not finished already, and who has it.
+class UnitQueue {
+ public:
+  void reset(const unsigned char* skip, long long count) {
+    std::lock_guard guard(mutex_);
+    skip_.assign(skip, skip + (skip ? count : 0));
+    cursor_ = 0;
+    owner_.clear();
+  }
+  long long hand_out(int rank) {
+    std::lock_guard guard(mutex_);
+    while (cursor_ < static_cast<long long>(skip_.size()) && skip_[static_cast<size_t>(cursor_)]) ++cursor_;
+    const long long unit = cursor_++;
+    if (unit < (1 << 26)) {  // the counter runs past the last unit once per render thread
+      if (static_cast<long long>(owner_.size()) <= unit) owner_.resize(static_cast<size_t>(unit) + 1, -1);
+      owner_[static_cast<size_t>(unit)] = rank;
+    }
+    return unit;
+  }
+  int owner(long long unit) {
+    std::lock_guard guard(mutex_);
+    return unit >= 0 && unit < static_cast<long long>(owner_.size()) ? owner_[static_cast<size_t>(unit)] : -1;
+  }
+
+ private:
+  std::mutex mutex_;
+  std::vector<unsigned char> skip_;
+  long long cursor_ = 0;
+  std::vector<int> owner_;
+};
+
+UnitQueue queue;
+std::thread server;
+std::atomic<bool> stopping{false};
+vm_mpi_take_fn take_unit = nullptr;
+void* take_context = nullptr;
+
+/// Waits without spinning: Open MPI's blocking calls poll a core at full
+/// speed, and the server thread shares rank 0's machine with its render
+/// threads (on 2 cores, np 2 was no faster than np 1). A short sleep
+/// between polls costs a unit at most ~0.1 ms of latency.
+void pause_gently(int tries) {
+  if (tries < 16) std::this_thread::yield();
+  else std::this_thread::sleep_for(std::chrono::microseconds(50));
+}
+
 void wait_gently(MPI_Request& request, MPI_Status* status) {
   int flag = 0;
   for (int tries = 0;; ++tries) {
     MPI_Test(&request, &flag, status);
     if (flag) return;
-    if (tries < 16) std::this_thread::yield();
-    else std::this_thread::sleep_for(std::chrono::microseconds(50));
+    pause_gently(tries);
   }
 }
 
-/// Rank 0's server: one answer per request until every other rank is done.
+/// Rank 0's server: answers requests and takes finished units until every
+/// other rank is done, or until told to stop.
 void serve(int others) {
-  for (int done = 0; done < others;) {
-    long long message = 0;
+  int done = 0, tries = 0;
+  while (done < others && !stopping.load()) {
+    int flag = 0;
     MPI_Status status;
-    MPI_Request request;
-    MPI_Irecv(&message, 1, MPI_LONG_LONG, MPI_ANY_SOURCE, MPI_ANY_TAG, units_comm, &request);
-    wait_gently(request, &status);
+    MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, units_comm, &flag, &status);
+    if (!flag) {
+      pause_gently(tries++);
+      continue;
+    }
+    tries = 0;
+    const int from = status.MPI_SOURCE;
+    if (status.MPI_TAG == kTagResult) {
+      int size = 0;
+      MPI_Get_count(&status, MPI_CHAR, &size);
+      std::vector<char> bytes(static_cast<size_t>(size));
+      MPI_Recv(bytes.data(), size, MPI_CHAR, from, kTagResult, units_comm, MPI_STATUS_IGNORE);
+      if (take_unit) take_unit(take_context, from, bytes.data(), size);
+      continue;
+    }
+    long long message = 0;
+    MPI_Recv(&message, 1, MPI_LONG_LONG, from, status.MPI_TAG, units_comm, MPI_STATUS_IGNORE);
     if (status.MPI_TAG == kTagDone) {
       ++done;
       continue;
     }
-    const long long value = counter.fetch_add(1);
-    MPI_Send(&value, 1, MPI_LONG_LONG, status.MPI_SOURCE, kTagReply, units_comm);
+    const long long value = queue.hand_out(from);
+    MPI_Send(&value, 1, MPI_LONG_LONG, from, kTagReply, units_comm);
   }
 }
 
-void units_begin() {
+void units_begin(const unsigned char* skip, long long count, vm_mpi_take_fn take, void* context) {
   MPI_Barrier(MPI_COMM_WORLD);
   if (world_rank() == 0) {
     int ranks = 1;
     MPI_Comm_size(MPI_COMM_WORLD, &ranks);
-    counter = 0;
+    queue.reset(skip, count);
+    take_unit = take;
+    take_context = context;
+    stopping = false;
     server = std::thread(serve, ranks - 1);
   }
 }
 
 long long units_next() {
-  if (world_rank() == 0) return counter.fetch_add(1);
+  if (world_rank() == 0) return queue.hand_out(0);
   long long request = 0, value = 0;
   MPI_Request reply;
   MPI_Irecv(&value, 1, MPI_LONG_LONG, 0, kTagReply, units_comm, &reply);
@@ -100,14 +159,25 @@ long long units_next() {
   return value;
 }
 
+void units_send(const char* data, long long size) {
+  MPI_Send(data, static_cast<int>(size), MPI_CHAR, 0, kTagResult, units_comm);
+}
+
 void units_end() {
   if (world_rank() == 0) {
-    server.join();
+    if (server.joinable()) server.join();
   } else {
     const long long done = 0;
     MPI_Send(&done, 1, MPI_LONG_LONG, 0, kTagDone, units_comm);
   }
 }
+
+void units_stop() {
+  stopping = true;
+  if (server.joinable()) server.join();
+}
+
+int units_owner(long long unit) { return queue.owner(unit); }
 
 int gather(const char* data, long long size, vm_mpi_take_fn take, void* context) {
   int rank = 0, ranks = 1;
@@ -139,8 +209,9 @@ int gather(const char* data, long long size, vm_mpi_take_fn take, void* context)
 
 void broadcast_int(int* value) { MPI_Bcast(value, 1, MPI_INT, 0, MPI_COMM_WORLD); }
 
-const vm_mpi_api kApi = {VERMEER_MPI_ABI_VERSION, init, finalize, abort_all, barrier, units_begin,
-                         units_next, units_end, gather, broadcast_int};
+const vm_mpi_api kApi = {VERMEER_MPI_ABI_VERSION, init,       finalize,   abort_all,   barrier,
+                         units_begin,             units_next, units_send, units_end,   units_stop,
+                         units_owner,             gather,     broadcast_int};
 
 }  // namespace
 

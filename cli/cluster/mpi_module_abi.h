@@ -9,7 +9,7 @@
 extern "C" {
 #endif
 
-#define VERMEER_MPI_ABI_VERSION 1
+#define VERMEER_MPI_ABI_VERSION 2
 #define VERMEER_MPI_ENTRY "vermeer_mpi_api"
 
 typedef void (*vm_mpi_take_fn)(void* context, int rank, const char* data, long long size);
@@ -21,15 +21,26 @@ typedef struct vm_mpi_api {
   void (*finalize)(void);
   void (*abort)(int code);
   void (*barrier)(void);
-  /* The frame's unit counter, held by rank 0 (a master queue): begin and
+  /* The frame's units, handed out by rank 0 (a master queue): begin and
    * end are collective and bracket one frame's render; in between next
-   * returns the counter's value and adds one, for every process at once.
-   * Rank 0 reads it directly; every other rank asks rank 0, whose server
-   * thread answers until each of them has said it is done. No MPI call is
-   * made on rank 0's other threads meanwhile (MPI_THREAD_SERIALIZED). */
-  void (*units_begin)(void);
+   * returns the next unit to render for whichever process asks, skipping
+   * the ones rank 0 was given as finished (`skip`: `count` flags, 1 =
+   * finished; may be null), and an index past the last when none is left.
+   * Rank 0 draws directly; every other rank asks rank 0, whose server
+   * thread answers until each of them has said it is done. Every other
+   * rank sends each unit it finishes with send; rank 0's server thread
+   * hands it to take(context, rank, bytes, size) as it arrives. No MPI
+   * call is made on rank 0's other threads meanwhile
+   * (MPI_THREAD_SERIALIZED). */
+  void (*units_begin)(const unsigned char* skip, long long count, vm_mpi_take_fn take, void* context);
   long long (*units_next)(void);
+  void (*units_send)(const char* data, long long size);
   void (*units_end)(void);
+  /* Rank 0 only: stop serving at once, without waiting for the other
+   * ranks (the job is ending: interrupted, or a rank died). */
+  void (*units_stop)(void);
+  /* Rank 0 only: the rank unit u was last handed to, -1 if none. */
+  int (*units_owner)(long long unit);
   /* Collective: every rank gives its bytes; rank 0's take() is called once
    * per rank, in rank order. */
   int (*gather)(const char* data, long long size, vm_mpi_take_fn take, void* context);

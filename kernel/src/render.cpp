@@ -281,6 +281,7 @@ void RenderedScene::render(const RenderOptions& options, RenderStatistics& stats
           }
           body(u, local);
           checkpoint.finished[static_cast<size_t>(u)] = 1;
+          if (options.unit_finished) options.unit_finished(u);
         }
       });
       return;
@@ -294,7 +295,10 @@ void RenderedScene::render(const RenderOptions& options, RenderStatistics& stats
           return;
         }
         body(u, local);
-        if (record) checkpoint.finished[static_cast<size_t>(u)] = 1;
+        if (record) {
+          checkpoint.finished[static_cast<size_t>(u)] = 1;
+          if (options.unit_finished) options.unit_finished(u);
+        }
       }
     });
   };

@@ -200,4 +200,42 @@ void merge_checkpoint(RenderCheckpoint& into, const RenderCheckpoint& from) {
   }
 }
 
+namespace {
+constexpr uint32_t kUnitMark = 0x756e6974u;  // "unit"
+}  // namespace
+
+std::string unit_bytes(const RenderCheckpoint& checkpoint, int unit) {
+  Writer w;
+  w.put(kUnitMark);
+  const int32_t header[4] = {unit, checkpoint.film.width(), checkpoint.film.height(), checkpoint.unit_size};
+  w.put_bytes(header, sizeof header);
+  const PixelRect r = checkpoint.unit_rect(unit);
+  for (int y = r.y0; y < r.y1; ++y)
+    for (int x = r.x0; x < r.x1; ++x) put_accumulator(w, checkpoint.film.accumulator(x, y));
+  return std::move(w.bytes());
+}
+
+void merge_unit_bytes(RenderCheckpoint& into, const std::string& bytes, const std::string& what) {
+  Reader r(bytes, what);
+  if (r.get<uint32_t>() != kUnitMark) r.fail("it is not a finished unit");
+  int32_t header[4];
+  r.get_bytes(header, sizeof header);
+  const auto [unit, width, height, unit_size] = header;
+  if (width <= 0 || height <= 0 || unit_size <= 0) r.fail("its image layout is inconsistent");
+  if (into.film.width() == 0) {
+    into.film = Film(width, height);
+    into.unit_size = unit_size;
+    into.units_x = (width + unit_size - 1) / unit_size;
+    into.units_y = (height + unit_size - 1) / unit_size;
+    into.finished.assign(static_cast<size_t>(into.unit_count()), 0);
+  }
+  if (width != into.film.width() || height != into.film.height() || unit_size != into.unit_size || unit < 0 ||
+      unit >= into.unit_count())
+    r.fail("it is a unit of another image");
+  const PixelRect rect = into.unit_rect(unit);
+  for (int y = rect.y0; y < rect.y1; ++y)
+    for (int x = rect.x0; x < rect.x1; ++x) into.film.accumulator(x, y) = get_accumulator(r);
+  into.finished[static_cast<size_t>(unit)] = 1;
+}
+
 }  // namespace vermeer

@@ -2,7 +2,9 @@
 // renders units drawn from rank 0's queue, rank 0 writes the image, and
 // the file is byte for byte the single-process render's, for N = 1, 2, 4;
 // an animation's frames are spread over the ranks and equal the
-// single-process frames; a scene error stops every rank, with one message.
+// single-process frames; a scene error stops every rank, with one message;
+// a rank killed mid-render loses only the tiles it had, and +C finishes
+// the image from rank 0's render state, byte for byte.
 
 #include "process.hpp"
 
@@ -10,6 +12,7 @@
 
 #include <unistd.h>
 
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 
@@ -111,6 +114,73 @@ TEST_F(Cluster, ASceneErrorStopsEveryRankWithOneMessage) {
   ASSERT_NE(first, std::string::npos) << r.err;
   EXPECT_EQ(r.err.find(message, first + 1), std::string::npos) << "printed more than once:\n" << r.err;
   EXPECT_FALSE(fs::exists(dir_ / "bad.png"));
+}
+
+// A slower frame (about 3 s of one core): an area light's 24 x 24 grid.
+const char* kSlowScene = R"(#version 3.7;
+global_settings { assumed_gamma 1 }
+camera { location <0, 2, -6> look_at 0 }
+light_source { <4, 8, -4> rgb 1 area_light 2*x, 2*z, 24, 24 }
+plane { y, -1 pigment { checker rgb 1 rgb 0.2 } }
+#for (I, -2, 2)
+  sphere { <I * 1.1, 0, 0>, 0.5 pigment { rgb <0.8, 0.4, 0.2> } finish { reflection 0.3 phong 0.5 } }
+#end
+)";
+
+TEST_F(Cluster, ARankThatDiesLosesOnlyItsTilesAndResumeFinishesTheImage) {
+  std::ofstream(dir_ / "slow.pov") << kSlowScene;
+  const std::vector<std::string> settings = {"+A0.0", "+W480", "+H360", "+WT1", "+FN16", "slow.pov"};
+  auto with = [&](std::vector<std::string> a, const std::string& out) {
+    a.insert(a.end(), settings.begin(), settings.end());
+    a.push_back("+O" + out);
+    return a;
+  };
+  ASSERT_EQ(vermeer(with({"render", "-q"}, "whole.png")).exit_code, 0);
+
+  // Three ranks, rank 0 writing its render state every 0.3 s; once the
+  // first is written, rank 1 is killed (SIGKILL: it leaves nothing behind).
+  // Its process is found by its MPI rank and its working directory.
+  std::string command = std::string(VERMEER_MPIRUN) + (geteuid() == 0 ? " --allow-run-as-root" : "") +
+                        " --oversubscribe -np 3 " + VERMEER_EXECUTABLE + " render --state-seconds 0.3";
+  for (const std::string& a : settings) command += " " + a;
+  command += " +Oout.png 2> mpirun.err &";
+  const std::string script = command + R"sh(
+job=$!
+for i in $(seq 1200); do [ -f out.png.state ] && break; sleep 0.05; done
+here=$(pwd -P)
+for p in $(pgrep -f "render --state-seconds"); do
+  if [ "$(readlink /proc/$p/cwd)" = "$here" ] && tr '\0' '\n' < /proc/$p/environ 2>/dev/null | grep -qx OMPI_COMM_WORLD_RANK=1; then
+    kill -9 $p && echo killed
+  fi
+done
+wait $job
+echo "mpirun exit $?"
+)sh";
+  const auto run = run_process({"bash", "-c", script}, dir_, std::chrono::seconds(300));
+  ASSERT_NE(run.out.find("killed"), std::string::npos) << run.out << read("mpirun.err");
+  EXPECT_EQ(run.out.find("mpirun exit 0"), std::string::npos) << "the job went on without its rank";
+  ASSERT_TRUE(fs::exists(dir_ / "out.png.state")) << read("mpirun.err");
+  fs::copy_file(dir_ / "out.png.state", dir_ / "kept.state");
+
+  // On one machine: only the missing tiles, and exactly the whole image.
+  const auto resumed = vermeer(with({"render", "+C"}, "out.png"));
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  int finished = -1, all = -1;
+  const size_t at = resumed.err.find("vermeer: resuming out.png: ");
+  ASSERT_NE(at, std::string::npos) << resumed.err;
+  ASSERT_EQ(std::sscanf(resumed.err.c_str() + at, "vermeer: resuming out.png: %d of %d tiles", &finished, &all), 2);
+  EXPECT_GT(finished, 0);
+  EXPECT_LT(finished, all);
+  EXPECT_TRUE(read("out.png") == read("whole.png")) << "the resumed image differs from the uninterrupted one";
+  EXPECT_FALSE(fs::exists(dir_ / "out.png.state"));
+
+  // Or on the cluster again, from the same state.
+  fs::remove(dir_ / "out.png");
+  fs::copy_file(dir_ / "kept.state", dir_ / "out.png.state");
+  const auto again = mpirun(2, with({"render", "+C", "-q"}, "out.png"));
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_TRUE(read("out.png") == read("whole.png")) << "resumed on 2 ranks, the image differs";
+  EXPECT_FALSE(fs::exists(dir_ / "out.png.state"));
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include <atomic>
 #include <filesystem>
 #include <fstream>
+#include <mutex>
 
 namespace vermeer {
 namespace {
@@ -148,6 +149,41 @@ TEST(Checkpoint, ADamagedOrForeignFileIsRefused) {
   RenderCheckpoint c = checkpoint;
   RenderStatistics stats;
   EXPECT_THROW(k->render(other, stats, c), KernelError);
+}
+
+// Units passed on one by one as they finish (how a cluster's ranks send
+// their work to rank 0) rebuild the whole film, in any order of arrival.
+TEST(Checkpoint, FinishedUnitsPassedOnAsTheyFinishRebuildTheFilm) {
+  const RenderOptions base = options(Method::Method1);
+  const auto k = build_scene(scene(), plugins(), base);
+  RenderStatistics stats;
+  const Film whole = k->render(base, stats);
+
+  RenderOptions o = base;
+  RenderCheckpoint rendering;
+  std::mutex lock;
+  std::vector<std::string> sent;
+  o.unit_finished = [&](int unit) {
+    std::string bytes = unit_bytes(rendering, unit);
+    std::lock_guard guard(lock);
+    sent.push_back(std::move(bytes));
+  };
+  k->render(o, stats, rendering);
+  ASSERT_EQ(static_cast<int>(sent.size()), rendering.unit_count());
+
+  RenderCheckpoint collected;  // takes its layout from the first unit
+  for (size_t i = sent.size(); i-- > 0;) merge_unit_bytes(collected, sent[i], "a unit");
+  EXPECT_TRUE(collected.complete());
+  expect_same_film(whole, collected.film);
+
+  EXPECT_THROW(merge_unit_bytes(collected, "not a unit", "junk"), KernelError);
+  EXPECT_THROW(merge_unit_bytes(collected, sent[0].substr(0, sent[0].size() / 2), "half a unit"), KernelError);
+  RenderCheckpoint other;
+  other.film = Film(10, 10);
+  other.unit_size = 32;
+  other.units_x = other.units_y = 1;
+  other.finished.assign(1, 0);
+  EXPECT_THROW(merge_unit_bytes(other, sent[0], "a unit of another image"), KernelError);
 }
 
 class Region : public ::testing::TestWithParam<Method> {};

@@ -61,6 +61,14 @@ RenderCheckpoint checkpoint_from_bytes(const std::string& bytes, uint64_t finger
 /// KernelError otherwise).
 void merge_checkpoint(RenderCheckpoint& into, const RenderCheckpoint& from);
 
+/// One finished unit's pixels as bytes, with the image's layout (to pass
+/// a unit on as soon as it is done), and into another checkpoint, marking
+/// it finished there; a checkpoint with no film yet takes the unit's
+/// layout. Throws KernelError naming `what` when the bytes are not a unit
+/// or are one of another layout.
+std::string unit_bytes(const RenderCheckpoint& checkpoint, int unit);
+void merge_unit_bytes(RenderCheckpoint& into, const std::string& bytes, const std::string& what);
+
 /// Reads a checkpoint back. Throws KernelError naming the file when it
 /// cannot be read, is damaged or truncated, or was written with another
 /// fingerprint (another scene or other settings).

@@ -58,6 +58,12 @@ struct RenderOptions {
   /// draws from one shared counter and renders what it draws. Unset: this
   /// render does every unit. Not with progressive rendering.
   std::function<int()> next_unit;
+  /// Called from the render thread that finished unit u, once the unit's
+  /// pixels in the checkpoint's film are final and marked finished (they
+  /// are not touched again by this render): for passing finished work on
+  /// as it completes (to the process that writes the image, or to a
+  /// periodic render state).
+  std::function<void(int unit)> unit_finished;
   /// Called now and then from render threads with the finished fraction.
   std::function<void(double)> progress;
   /// Set to true from elsewhere (a signal handler) to stop early.
