@@ -29,3 +29,10 @@ add_executable(bench_parse_file parse_file.cpp)
 target_link_libraries(bench_parse_file PRIVATE vermeer::lang vermeer::kernel)
 add_dependencies(bench_parse_file vermeer_plugins)
 vermeer_warnings(bench_parse_file)
+
+# How the ways of sharing a frame's units between processes balance, on
+# measured unit costs (docs/distributed.md).
+add_executable(bench_cluster_balance cluster_balance.cpp)
+target_link_libraries(bench_cluster_balance PRIVATE vermeer::lang vermeer::kernel)
+add_dependencies(bench_cluster_balance vermeer_plugins)
+vermeer_warnings(bench_cluster_balance)
