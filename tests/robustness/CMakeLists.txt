@@ -13,7 +13,7 @@ add_dependencies(robustness_referee_test vermeer_plugins)
 
 # Whole renders, POV-Ray's beside ours for docs/robustness.md (no CGAL).
 vermeer_add_test(robustness_render_test
-  SOURCES watertight_image_test.cpp invariance_test.cpp edge_cases_test.cpp
+  SOURCES watertight_image_test.cpp invariance_test.cpp edge_cases_test.cpp primitive_invariance_test.cpp
   LIBS vermeer::kernel vermeer::lang vermeer_cli_lib)
 target_include_directories(robustness_render_test PRIVATE "${PROJECT_SOURCE_DIR}/kernel/src" "${PROJECT_SOURCE_DIR}/tests/kernel")
 target_compile_definitions(robustness_render_test PRIVATE VERMEER_BINARY_DIR="${PROJECT_BINARY_DIR}")
