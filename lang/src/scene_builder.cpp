@@ -568,7 +568,15 @@ void SceneBuilder::clip_or_bound(ObjectValue& object, const EItem& block) {
         continue;
       }
       ObjectValue value = child_object(item, block.keyword);
-      for (auto& p : value.parts) list.push_back(std::move(p.object));
+      // The description keeps clip and bounding objects in the object's
+      // space, but POV-Ray moves them only with the transforms written
+      // after them (Parse_Object_Mods transforms the object and its clip
+      // list as they come): the ones before are undone here.
+      const Mat4 undo = glm::inverse(part.object.transform);
+      for (auto& p : value.parts) {
+        p.object.transform = undo * p.object.transform;
+        list.push_back(std::move(p.object));
+      }
     }
   }
   if (block.children.empty()) reporter_.fail(block.where, "'" + block.keyword + "' needs at least one object");

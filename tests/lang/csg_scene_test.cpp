@@ -56,6 +56,25 @@ TEST(Csg, ClippedByAndBoundedByHoldObjects) {
   EXPECT_EQ(o.bounded_by[0].shape.keyword, "box");
 }
 
+TEST(Csg, ClipAndBoundObjectsMoveOnlyWithTheTransformsAfterThem) {
+  // POV-Ray transforms an object and its clip list as each transform is
+  // read: `scale 3` before the clip leaves the clip alone, `translate x`
+  // after it moves both. The description keeps clips in the object's space.
+  auto s = scene("sphere { 0, 1 scale 3 clipped_by { box { -1, 1 } } bounded_by { sphere { 0, 2 } } translate x }");
+  const auto& o = s.objects[0];
+  ASSERT_EQ(o.clipped_by.size(), 1u);
+  ASSERT_EQ(o.bounded_by.size(), 1u);
+  const Mat4 world_clip = o.transform * o.clipped_by[0].transform;
+  const Mat4 world_bound = o.transform * o.bounded_by[0].transform;
+  const Vec4 corner = world_clip * Vec4{1, 1, 1, 1};
+  EXPECT_NEAR(corner.x, 2, 1e-12);
+  EXPECT_NEAR(corner.y, 1, 1e-12);
+  EXPECT_NEAR(corner.z, 1, 1e-12);
+  const Vec4 centre = world_bound * Vec4{0, 0, 0, 1};
+  EXPECT_NEAR(centre.x, 1, 1e-12);
+  EXPECT_NEAR((world_bound * Vec4{0, 2, 0, 1}).y, 2, 1e-12);  // not scaled by 3
+}
+
 TEST(Csg, ClippedByBoundedByReusesTheBounds) {
   auto s = scene("sphere { 0, 1 bounded_by { box { -0.5, 0.5 } } clipped_by { bounded_by } }");
   const auto& o = s.objects[0];
