@@ -14,7 +14,9 @@ target_compile_features(vermeer_sdk INTERFACE cxx_std_20)
 # The image-file module: the only code that links OpenImageIO, loaded at
 # run time (see image_io/image_io_abi.h for why).
 add_library(vermeer_image_io MODULE image_io/oiio_image_io.cpp)
-target_link_libraries(vermeer_image_io PRIVATE OpenImageIO::OpenImageIO)
+# libpng (which OpenImageIO reads PNG with) for palette indices (height fields).
+find_package(PNG REQUIRED)
+target_link_libraries(vermeer_image_io PRIVATE OpenImageIO::OpenImageIO PNG::PNG)
 set_target_properties(vermeer_image_io PROPERTIES PREFIX "" CXX_VISIBILITY_PRESET hidden
   LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
 vermeer_warnings(vermeer_image_io)

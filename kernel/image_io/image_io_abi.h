@@ -28,6 +28,9 @@ typedef struct vm_image_read_result {
   int width, height, channels;
   float* pixels;            /* malloc'd; free with vermeer_image_io_free; alpha unassociated */
   float file_gamma;         /* how the file encodes its values: 0 sRGB, else a power law (1: linear) */
+  int bits_per_sample;      /* the file's depth per channel (8, 16; 32 for floating point) */
+  unsigned char* indices;   /* a palette file's (PNG colour type 3) indices, one per pixel from the top
+                               row, malloc'd (free with vermeer_image_io_free); NULL for other files */
 } vm_image_read_result;
 
 #define VERMEER_IMAGE_IO_WRITE "vermeer_image_io_write"
@@ -37,7 +40,7 @@ typedef struct vm_image_read_result {
 /* Each returns 1 on success, 0 with a message in error[0..error_size). */
 typedef int (*vm_image_write_fn)(const vm_image_write_request* request, char* error, size_t error_size);
 typedef int (*vm_image_read_fn)(const char* path, vm_image_read_result* result, char* error, size_t error_size);
-typedef void (*vm_image_free_fn)(float* pixels);
+typedef void (*vm_image_free_fn)(void* memory);
 
 #ifdef __cplusplus
 }

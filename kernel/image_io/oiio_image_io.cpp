@@ -3,6 +3,7 @@
 #include "image_io_abi.h"
 
 #include <OpenImageIO/imageio.h>
+#include <png.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -22,6 +23,57 @@ OIIO::TypeDesc type_of(int type) {
     case VM_IMAGE_FLOAT: return OIIO::TypeDesc::FLOAT;
     default: return OIIO::TypeDesc::UINT8;
   }
+}
+
+/// A palette PNG's indices, one byte per pixel, or nullptr when the file
+/// is not a palette PNG. OpenImageIO expands a palette to its colours, but
+/// POV-Ray's height fields take the index as the height ("Height Field":
+/// "the palette index is used"), so those files are read once more with
+/// libpng, which OpenImageIO uses for PNG itself.
+unsigned char* palette_indices(const char* path, int width, int height) {
+  std::FILE* file = std::fopen(path, "rb");
+  if (!file) return nullptr;
+  unsigned char signature[8];
+  if (std::fread(signature, 1, 8, file) != 8 || png_sig_cmp(signature, 0, 8) != 0) {
+    std::fclose(file);
+    return nullptr;
+  }
+  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_infop info = png ? png_create_info_struct(png) : nullptr;
+  unsigned char* volatile indices = nullptr;
+  png_bytep* volatile rows = nullptr;
+  if (!png || !info || setjmp(png_jmpbuf(png))) {
+    // libpng reports errors by longjmp: nothing is returned then.
+    std::free(indices);
+    std::free(rows);
+    png_destroy_read_struct(png ? &png : nullptr, info ? &info : nullptr, nullptr);
+    std::fclose(file);
+    return nullptr;
+  }
+  png_init_io(png, file);
+  png_set_sig_bytes(png, 8);
+  png_read_info(png, info);
+  if (png_get_color_type(png, info) != PNG_COLOR_TYPE_PALETTE || static_cast<int>(png_get_image_width(png, info)) != width ||
+      static_cast<int>(png_get_image_height(png, info)) != height) {
+    png_destroy_read_struct(&png, &info, nullptr);
+    std::fclose(file);
+    return nullptr;
+  }
+  png_set_packing(png);  // 1-, 2- and 4-bit indices to one byte each
+  png_read_update_info(png, info);
+  indices = static_cast<unsigned char*>(std::malloc(static_cast<size_t>(width) * height));
+  rows = static_cast<png_bytep*>(std::malloc(sizeof(png_bytep) * height));
+  if (indices && rows) {
+    for (int y = 0; y < height; ++y) rows[y] = indices + static_cast<size_t>(y) * width;
+    png_read_image(png, rows);
+  } else {
+    std::free(indices);
+    indices = nullptr;
+  }
+  std::free(rows);
+  png_destroy_read_struct(&png, &info, nullptr);
+  std::fclose(file);
+  return indices;
 }
 
 }  // namespace
@@ -81,6 +133,9 @@ extern "C" __attribute__((visibility("default"))) int vermeer_image_io_read(cons
     result->channels = spec.nchannels;
     result->pixels = pixels;
     result->file_gamma = file_gamma;
+    result->bits_per_sample =
+        spec.format.is_floating_point() ? 32 : spec.get_int_attribute("oiio:BitsPerSample", static_cast<int>(spec.format.size()) * 8);
+    result->indices = std::string(in->format_name()) == "png" ? palette_indices(path, spec.width, spec.height) : nullptr;
     return 1;
   } catch (const std::exception& e) {
     return fail(error, error_size, e.what());
@@ -89,4 +144,4 @@ extern "C" __attribute__((visibility("default"))) int vermeer_image_io_read(cons
   }
 }
 
-extern "C" __attribute__((visibility("default"))) void vermeer_image_io_free(float* pixels) { std::free(pixels); }
+extern "C" __attribute__((visibility("default"))) void vermeer_image_io_free(void* memory) { std::free(memory); }

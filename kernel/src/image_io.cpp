@@ -96,6 +96,11 @@ FloatImage read_image_file(const fs::path& path) {
   image.pixels.assign(result.pixels,
                       result.pixels + static_cast<size_t>(result.width) * result.height * result.channels);
   io.free(result.pixels);
+  image.bits_per_sample = result.bits_per_sample;
+  if (result.indices) {
+    image.palette_indices.assign(result.indices, result.indices + static_cast<size_t>(result.width) * result.height);
+    io.free(result.indices);
+  }
   return image;
 }
 

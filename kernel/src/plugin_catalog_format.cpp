@@ -93,6 +93,7 @@ std::string placeholder(vm_param_type type) {
     case VM_PARAM_VECTOR_LIST: return "{ COUNT, <VECTOR>, ... }";
     case VM_PARAM_FILE: return "\"FILE\"";
     case VM_PARAM_FUNCTION: return "{ FUNCTION }";
+    case VM_PARAM_IMAGE: return "\"IMAGE FILE\"";
   }
   return "VALUE";
 }
@@ -134,6 +135,7 @@ std::string format_parameter_value(const ParameterValue& value) {
     std::string operator()(bool b) const { return b ? "on" : "off"; }
     std::string operator()(const VectorList& l) const { return cat({"{ ", std::to_string(l.size()), " vectors }"}); }
     std::string operator()(const FunctionRef& f) const { return f ? "a function" : "none"; }
+    std::string operator()(const ImageRef& i) const { return i ? "an image" : "none"; }
   };
   return std::visit(Visitor{}, value);
 }

@@ -20,6 +20,7 @@
 #include <vermeer/kernel/error.hpp>
 #include <vermeer/kernel/plugin_docs.hpp>
 #include <vermeer/kernel/plugin_registry.hpp>
+#include <vermeer/kernel/image_io.hpp>
 
 #include "shared_library.hpp"
 
@@ -58,7 +59,7 @@ bool known_kind(vm_plugin_kind kind) {
   return kind == VM_PLUGIN_PRIMITIVE || kind == VM_PLUGIN_CAMERA || kind == VM_PLUGIN_LIGHT;
 }
 
-bool known_type(vm_param_type type) { return type >= VM_PARAM_FLOAT && type <= VM_PARAM_FUNCTION; }
+bool known_type(vm_param_type type) { return type >= VM_PARAM_FLOAT && type <= VM_PARAM_IMAGE; }
 
 bool is_whole(double value) {
   // The range check keeps the later cast to int (ParameterMap::get_int) defined.
@@ -85,6 +86,7 @@ ParameterValue default_of(const vm_param_decl& decl) {
     case VM_PARAM_VECTOR_LIST: return VectorList{};
     case VM_PARAM_FILE: return text_or_empty(decl.default_string);  // the extension tried when none is given
     case VM_PARAM_FUNCTION: return FunctionRef{};
+    case VM_PARAM_IMAGE: return ImageRef{};
   }
   return 0.0;
 }
@@ -163,6 +165,7 @@ const char* value_kind(const ParameterValue& value) {
     const char* operator()(bool) const { return "a boolean"; }
     const char* operator()(const VectorList&) const { return "a vector list"; }
     const char* operator()(const FunctionRef&) const { return "a function"; }
+    const char* operator()(const ImageRef&) const { return "an image"; }
   };
   return std::visit(Visitor{}, value);
 }
@@ -178,6 +181,7 @@ const char* expected_kind(vm_param_type type) {
     case VM_PARAM_VECTOR_LIST: return "a vector list";
     case VM_PARAM_FILE: return "a file name";
     case VM_PARAM_FUNCTION: return "a function";
+    case VM_PARAM_IMAGE: return "an image file name";
   }
   return "a value";
 }
@@ -234,6 +238,27 @@ ParameterValue checked_value(const std::string& keyword, const ParameterDeclarat
       throw mistyped();
     case VM_PARAM_FUNCTION:
       if (const FunctionRef* f = std::get_if<FunctionRef>(&v); f && *f) return v;
+      throw mistyped();
+    case VM_PARAM_IMAGE:
+      // The kernel reads the file the language found, through its
+      // image-file module, so the plugin never links an image library.
+      if (const ImageRef* i = std::get_if<ImageRef>(&v); i && *i) return v;
+      if (const std::string* path = std::get_if<std::string>(&v)) {
+        FloatImage file;
+        try {
+          file = read_image_file(*path);
+        } catch (const KernelError& e) {
+          throw KernelError(keyword + ": " + e.what(), where);
+        }
+        auto image = std::make_shared<Image>();
+        image->width = file.width;
+        image->height = file.height;
+        image->channels = file.channels;
+        image->bits_per_sample = file.bits_per_sample;
+        image->pixels = std::move(file.pixels);
+        image->palette_indices = std::move(file.palette_indices);
+        return ImageRef(std::move(image));
+      }
       throw mistyped();
   }
   throw mistyped();

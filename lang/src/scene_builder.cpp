@@ -47,6 +47,13 @@ bool povray_item_not_rendered_yet(const std::string& object, const std::string& 
   return false;
 }
 
+bool povray_form_not_rendered_yet(const std::string& object, const std::string& item) {
+  // Forms of an object that its plugin does not take yet: the whole object
+  // is reported once and left out (a height field from a function is made
+  // from a pigment function, which does not run while rendering yet).
+  return object == "height_field" && item == "function";
+}
+
 bool ignored_statement(const std::string& k) {
   return k == "media" || k == "rainbow" || k == "photons" ||
          k == "density_map" || k == "light_group" ||
@@ -247,7 +254,8 @@ Parameter SceneBuilder::positional(const ParameterDeclaration& decl, const std::
     }
     case VM_PARAM_VECTOR_LIST:
       reporter_.fail(where, "'" + decl.name + "' of '" + owner + "' is a list: write '" + decl.name + " { count, <...>, ... }'");
-    case VM_PARAM_FILE: {
+    case VM_PARAM_FILE:
+    case VM_PARAM_IMAGE: {  // an image's file is found here; the kernel reads it
       const auto* s = std::get_if<std::string>(&v);
       if (!s) wrong("a file name");
       // The declared default is an extension tried when the name has none
@@ -678,10 +686,14 @@ ObjectValue SceneBuilder::primitive(const PluginDeclaration& decl, const EItem& 
       continue;
     }
     if (const ParameterDeclaration* p = decl.find(item.keyword); p && !p->positional && item.kind == EItem::Kind::Keyword) {
-      if (item.args.size() > 1 && next < positionals.size()) {
-        // POV-Ray's `text { ttf "font.ttf" "string" 1, 0 }` and
-        // `prism { linear_spline 0, 1, 4, ... }`: the values after a
-        // keyword's own (a flag has none) go on to the positionals, in order.
+      double as_float;
+      const bool flag_then_value = p->type == VM_PARAM_BOOL && item.args.size() == 1 && !to_float(item.args[0], as_float);
+      if ((item.args.size() > 1 || flag_then_value) && next < positionals.size()) {
+        // POV-Ray's `text { ttf "font.ttf" "string" 1, 0 }`,
+        // `prism { linear_spline 0, 1, 4, ... }` and `height_field { png
+        // "file.png" }`: the values after a keyword's own (a flag has none;
+        // a flag's one value that is not a number is not its own) go on to
+        // the positionals, in order.
         std::size_t first = 1;
         if (p->type == VM_PARAM_BOOL) {
           add_parameter(out.parts[0].object.shape, Parameter{p->name, true, item.where, true});
@@ -751,6 +763,10 @@ ObjectValue SceneBuilder::primitive(const PluginDeclaration& decl, const EItem& 
     if (povray_item_not_rendered_yet(decl.keyword, item.keyword)) {
       reporter_.unsupported("'" + item.keyword + "' in '" + decl.keyword + "'", item.where);
       continue;
+    }
+    if (povray_form_not_rendered_yet(decl.keyword, item.keyword)) {
+      reporter_.unsupported("'" + decl.keyword + " { " + item.keyword + " ... }'", item.where);
+      return {};
     }
     reporter_.fail(item.where, "'" + decl.keyword + "' does not accept '" + item.keyword + "'; it accepts " +
                                    accepted(decl, true));

@@ -37,11 +37,12 @@ set(VERMEER_KERNEL_TESTS
   motion_blur_test
   glossy_test
   realistic_camera_test
-  julia_fractal_test)
+  julia_fractal_test
+  height_field_test)
 set(VERMEER_KERNEL_TESTS_WITH_PLUGINS primitive_test shapes_test csg_test mesh_test mesh_file_test camera_test
     camera_projection_test effect_plan_test render_test determinism_test render_checkpoint_test appearance_test pattern_test noise_test
     focal_blur_test pixel_sampling_test text_test isosurface_test prism_test poly_test blob_test revolution_test polygon_test
-    bicubic_patch_test motion_blur_test glossy_test realistic_camera_test julia_fractal_test)
+    bicubic_patch_test motion_blur_test glossy_test realistic_camera_test julia_fractal_test height_field_test)
 
 foreach(test IN LISTS VERMEER_KERNEL_TESTS)
   vermeer_add_test(${test} SOURCES ${test}.cpp LIBS vermeer::kernel)
@@ -53,6 +54,9 @@ foreach(test IN LISTS VERMEER_KERNEL_TESTS_WITH_PLUGINS)
 endforeach()
 target_link_libraries(image_output_test PRIVATE OpenImageIO::OpenImageIO)
 target_link_libraries(mesh_file_test PRIVATE OpenMeshCore)
+# Palette PNGs are written with libpng (OpenImageIO writes no palettes).
+find_package(PNG REQUIRED)
+target_link_libraries(height_field_test PRIVATE PNG::PNG)
 # The realistic camera's lens tracer is header-only beside its plugin; the
 # test reads the double Gauss of the examples.
 target_include_directories(realistic_camera_test PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/../../plugins/camera")

@@ -63,5 +63,14 @@ TEST(PrimitiveInvariance, JuliaFractalsRenderTheSameAtEveryScale) {
     pigment { rgb <0.9, 0.5, 0.6> } rotate <135, -30, 0> translate <1.6, 0.2, 0.5> })");
 }
 
+TEST(PrimitiveInvariance, HeightFieldsRenderTheSameAtEveryScale) {
+  // Natively (Embree's triangles refined in double) and walked (clipped).
+  expect_invariant("height-field", R"(
+  height_field { png "plasma3.png" smooth pigment { rgb <1, 0.7, 0.4> }
+    translate <-0.5, -1.2, -0.5> scale <3, 1, 3> translate <-1.6, 0, 0.5> }
+  height_field { png "plasma3.png" clipped_by { sphere { <0.5, 0, 0.5>, 0.45 } }
+    pigment { rgb <0.4, 0.9, 0.5> } translate <-0.5, -1.2, -0.5> scale <3, 1.5, 3> translate <1.6, 0, 0.5> })");
+}
+
 }  // namespace
 }  // namespace vermeer

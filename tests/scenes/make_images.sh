@@ -16,3 +16,8 @@ oiiotool --pattern fill:left=0.05,0.01,0.01:right=0.3,0.9,0.9 32x16 3 -d half -o
 # clear at the bottom (PNG with alpha).
 oiiotool --pattern checker:width=4:height=4:color1=0.2,0.8,0.3,1:color2=1,1,1,1 32x32 4 \
   --pattern fill:top=1,1,1,1:bottom=1,1,1,0 32x32 4 --mul -d uint8 -o alpha.png
+# Height fields: a 16-bit grey saddle (grey x 65535) and an 8-bit colour
+# ramp whose red is the high byte and green the low (POV-Ray's
+# image_height_at), 48 x 40.
+oiiotool --pattern fill:topleft=0.1:topright=0.9:bottomleft=0.7:bottomright=0.2 48x40 1 -d uint16 -o saddle16.png
+oiiotool --pattern fill:topleft=0.2,0.9,0:topright=0.8,0.1,0:bottomleft=0.5,0.5,0:bottomright=0.3,0.7,0 48x40 3 -d uint8 -o bytes.png

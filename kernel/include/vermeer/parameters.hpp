@@ -5,6 +5,7 @@
 
 #include <vermeer/color.hpp>
 #include <vermeer/function.hpp>
+#include <vermeer/image.hpp>
 #include <vermeer/math.hpp>
 #include <vermeer/plugin_abi.h>
 #include <vermeer/source_location.hpp>
@@ -64,8 +65,10 @@ class VectorList {
 /// A parameter's value; the alternative follows the declared vm_param_type:
 /// FLOAT and INT -> double, VECTOR -> Vec3, COLOR -> Color5, STRING ->
 /// std::string, BOOL -> bool, VECTOR_LIST -> VectorList, FILE -> std::string
-/// (the found path), FUNCTION -> FunctionRef (function.hpp; compared by identity).
-using ParameterValue = std::variant<double, Vec3, Color5, std::string, bool, VectorList, FunctionRef>;
+/// (the found path), FUNCTION -> FunctionRef (function.hpp; compared by identity),
+/// IMAGE -> the found path in the description, an ImageRef (image.hpp; compared
+/// by identity) once the kernel has read the file for the plugin.
+using ParameterValue = std::variant<double, Vec3, Color5, std::string, bool, VectorList, FunctionRef, ImageRef>;
 
 struct Parameter {
   std::string name;
@@ -131,6 +134,8 @@ class ParameterMap {
   std::string get_file(const std::string& name) const { return get<std::string>(name, "a file name"); }
   /// A VM_PARAM_FUNCTION parameter; never null when given.
   const FunctionRef& get_function(const std::string& name) const { return get<FunctionRef>(name, "a function"); }
+  /// A VM_PARAM_IMAGE parameter: the file's pixels; never null when given.
+  const ImageRef& get_image(const std::string& name) const { return get<ImageRef>(name, "an image"); }
 
   /// Where a parameter was written (or the owning block, if it was defaulted).
   SourceLocation where(const std::string& name) const {

@@ -19,9 +19,10 @@ extern "C" {
 
 /* Bump on any change to this file or to the C++ interfaces the created
  * objects implement (primitive.hpp, camera.hpp, light.hpp, parameters.hpp). */
-#define VERMEER_PLUGIN_ABI_VERSION 7u  /* 2: Primitive::all_hits; 3: triangles, VM_PARAM_VECTOR_LIST;
+#define VERMEER_PLUGIN_ABI_VERSION 8u  /* 2: Primitive::all_hits; 3: triangles, VM_PARAM_VECTOR_LIST;
                                           4: ParameterMap::warn; 5: VM_PARAM_FILE, VM_PARAM_FUNCTION (vermeer/function.hpp);
-                                          6: VectorList shared (copy on write); 7: Light::area_grid */
+                                          6: VectorList shared (copy on write); 7: Light::area_grid;
+                                          8: VM_PARAM_IMAGE (vermeer/image.hpp) */
 
 #define VERMEER_PLUGIN_ENTRY_SYMBOL "vermeer_plugin_descriptor"
 
@@ -55,7 +56,12 @@ typedef enum vm_param_type {
    * (POV-Ray 3.7, "User-Defined Functions"), compiled by the language; the
    * value is a vermeer::FunctionRef the plugin evaluates (function.hpp).
    * Named only. No default. */
-  VM_PARAM_FUNCTION = 9
+  VM_PARAM_FUNCTION = 9,
+  /* An image file, found as VM_PARAM_FILE is; the kernel reads it (through
+   * its image-file module) and the plugin gets its pixels, a
+   * vermeer::ImageRef (image.hpp). An unreadable file is the scene's error
+   * at the name. default_string as for VM_PARAM_FILE. */
+  VM_PARAM_IMAGE = 10
 } vm_param_type;
 
 typedef struct vm_param_decl {

@@ -56,6 +56,7 @@ inline const char* to_string(vm_param_type type) {
     case VM_PARAM_VECTOR_LIST: return "vector list";
     case VM_PARAM_FILE: return "file";
     case VM_PARAM_FUNCTION: return "function";
+    case VM_PARAM_IMAGE: return "image";
   }
   return "?";
 }

@@ -30,6 +30,15 @@ class HitList {
   const SurfaceHit& operator[](int i) const { return hits_[i]; }
   bool entering(int i) const { return entering_[i]; }
 
+  /// Drops the nearest hit.
+  void pop_front() {
+    for (int i = 1; i < count_; ++i) {
+      hits_[i - 1] = hits_[i];
+      entering_[i - 1] = entering_[i];
+    }
+    if (count_ > 0) --count_;
+  }
+
   bool first(SurfaceHit& out) const {
     if (count_ == 0) return false;
     out = hits_[0];

@@ -17,6 +17,10 @@ struct FloatImage {
   int width = 0, height = 0, channels = 0;
   std::vector<float> pixels;  ///< row-major from the top row, channels interleaved; alpha unassociated
   double file_gamma = 0.0;    ///< the file's transfer curve: 0 sRGB, else a power law (1: linear)
+  int bits_per_sample = 8;    ///< the file's depth per channel (32: floating point)
+  /// A palette PNG's indices, one per pixel from the top row; empty for
+  /// other files (pixels then hold the palette's colours).
+  std::vector<unsigned char> palette_indices;
 };
 
 /// Any image OpenImageIO reads, as floats (8-bit values scaled to [0,1]).
