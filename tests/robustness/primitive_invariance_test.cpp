@@ -72,5 +72,13 @@ TEST(PrimitiveInvariance, HeightFieldsRenderTheSameAtEveryScale) {
     pigment { rgb <0.4, 0.9, 0.5> } translate <-0.5, -1.2, -0.5> scale <3, 1.5, 3> translate <1.6, 0, 0.5> })");
 }
 
+TEST(PrimitiveInvariance, SphereSweepsRenderTheSameAtEveryScale) {
+  expect_invariant("sphere-sweep", R"(
+  sphere_sweep { linear_spline 4, <-3, -1, 0>, 0.3, <-2, 0.5, 0>, 0.5, <-1, -0.5, 0.5>, 0.2, <-1.5, 0, 2>, 0.4
+    pigment { rgb <1, 0.6, 0.2> } finish { phong 0.6 } }
+  sphere_sweep { cubic_spline 5, <0, -1, 0>, 0.2, <0.5, 0, -0.5>, 0.3, <1.2, 1, 0>, 0.45, <2, 0, 0.5>, 0.2,
+    <2.5, 0.5, 1.5>, 0.35 pigment { rgb <0.3, 0.8, 0.4> } finish { phong 0.6 } })");
+}
+
 }  // namespace
 }  // namespace vermeer
