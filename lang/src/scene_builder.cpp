@@ -606,6 +606,12 @@ ObjectValue SceneBuilder::child_object(const EItem& item, const std::string& own
 }
 
 ObjectValue SceneBuilder::primitive(const PluginDeclaration& decl, const EItem& block) {
+  // `mesh { Declared_Mesh texture { ... } }`: POV-Ray reads a declared
+  // object in place of any shape's values (Parse_Object_Id in each
+  // Parse_<shape>) and applies the modifiers to a copy, as `object` does.
+  if (!block.children.empty() && block.children[0].kind == EItem::Kind::Value &&
+      std::holds_alternative<ObjectValue>(block.children[0].args[0]))
+    return object(block);
   ObjectPart part;
   part.object.shape.keyword = decl.keyword;
   part.object.shape.where = block.where;

@@ -35,6 +35,18 @@ TEST(Csg, NestedAndDeclaredObjects) {
   ASSERT_EQ(d.children[2].children.size(), 2u);
 }
 
+TEST(Csg, AShapeKeywordTakesADeclaredObjectAsObjectDoes) {
+  // POV-Ray's `mesh { Declared_Mesh texture { ... } }` (Parse_Object_Id).
+  auto s = scene(R"(#declare M = sphere { 0, 2 }
+    sphere { M pigment { rgb <1, 0, 0> } translate z })");
+  ASSERT_EQ(s.objects.size(), 1u);
+  const auto& o = s.objects[0];
+  EXPECT_EQ(o.shape.keyword, "sphere");
+  EXPECT_TRUE(o.textured);
+  EXPECT_NEAR(o.texture.pigment.color.red, 1, 1e-12);
+  EXPECT_NEAR(o.transform[3][2], 1, 1e-12);
+}
+
 TEST(Csg, InverseHollowAndNoShadowAreFlagsOfTheNode) {
   auto s = scene("intersection { sphere { 0, 1 } sphere { x, 1 inverse } inverse hollow no_shadow }");
   const auto& o = s.objects[0];
