@@ -80,5 +80,11 @@ TEST(PrimitiveInvariance, SphereSweepsRenderTheSameAtEveryScale) {
     <2.5, 0.5, 1.5>, 0.35 pigment { rgb <0.3, 0.8, 0.4> } finish { phong 0.6 } })");
 }
 
+TEST(PrimitiveInvariance, OvoidsRenderTheSameAtEveryScale) {
+  expect_invariant("ovus", R"(
+  ovus { 1, 0.6 pigment { rgb <1, 0.6, 0.2> } finish { phong 0.6 } translate <-1.6, -0.2, 0> }
+  ovus { 0.6, 1.1 pigment { rgb <0.3, 0.8, 0.4> } finish { phong 0.6 } rotate z * 30 translate <1.4, -0.5, 0.5> })");
+}
+
 }  // namespace
 }  // namespace vermeer
