@@ -42,8 +42,9 @@ bool povray_item_not_rendered_yet(const std::string& object, const std::string& 
   // Parts of POV-Ray's syntax for an object whose plugin does not take them
   // yet: valid scenes use them, so they are reported once and skipped,
   // where a word POV-Ray does not know there stays an error.
-  if (object == "mesh2") return item == "texture_list";
-  if (object == "mesh") return item == "texture_list";
+  // None at present (mesh2's texture_list is read by SceneBuilder::primitive).
+  (void)object;
+  (void)item;
   return false;
 }
 
@@ -340,7 +341,8 @@ void SceneBuilder::component_entry(VectorList& list, const std::string& owner, c
   for (int c = 0; c < 4; ++c) list.push_back(Vec3{m[c][0], m[c][1], m[c][2]});
 }
 
-Parameter SceneBuilder::list_parameter(const ParameterDeclaration& decl, const std::string& owner, const EItem& block) {
+Parameter SceneBuilder::list_parameter(const ParameterDeclaration& decl, const std::string& owner, const EItem& block,
+                                       std::vector<double>* face_textures) {
   // POV-Ray's list blocks (mesh2's vertex_vectors etc.): the count first,
   // then exactly that many vectors. Literal runs come whole (the bulk of a
   // large mesh) and are read without a value per entry.
@@ -364,7 +366,8 @@ Parameter SceneBuilder::list_parameter(const ParameterDeclaration& decl, const s
     // after its vector (POV-Ray 3.7, "mesh2"): per-face textures are not
     // rendered yet, so the indices are reported once and skipped.
     if (decl.name == "face_indices" && !list.empty()) {
-      reporter_.unsupported("per-face texture indices in 'face_indices'", where);
+      if (face_textures) face_textures->push_back(f);
+      else reporter_.unsupported("per-face texture indices in 'face_indices'", where);
       return;
     }
     reporter_.fail(where, "expected a vector in '" + decl.name + "' of '" + owner + "', found a float");
@@ -622,6 +625,10 @@ ObjectValue SceneBuilder::primitive(const PluginDeclaration& decl, const EItem& 
   ObjectValue out;
   out.parts.push_back(std::move(part));
   std::size_t next = 0;
+  // mesh2's texture_list and the faces' indices into it.
+  std::vector<description::Texture> texture_list;
+  std::vector<double> face_textures;
+  SourceLocation texture_list_where, face_textures_where;
   // One positional value, in order. A positional vector list is the last
   // positional and takes every value left (prism's and lathe's points
   // after their count; the plugin checks the count).
@@ -751,7 +758,35 @@ ObjectValue SceneBuilder::primitive(const PluginDeclaration& decl, const EItem& 
     }
     if (const ParameterDeclaration* p = decl.find(item.keyword);
         p && p->type == VM_PARAM_VECTOR_LIST && item.kind == EItem::Kind::Block) {
-      add_parameter(out.parts[0].object.shape, list_parameter(*p, decl.keyword, item));
+      const bool faces = item.keyword == "face_indices";
+      add_parameter(out.parts[0].object.shape,
+                    list_parameter(*p, decl.keyword, item, faces ? &face_textures : nullptr));
+      if (faces) face_textures_where = item.where;
+      continue;
+    }
+    if (item.keyword == "texture_list" && item.kind == EItem::Kind::Block &&
+        (decl.keyword == "mesh2" || decl.keyword == "mesh")) {
+      // POV-Ray 3.7 "mesh2": `texture_list { N, texture { ... } ... }`,
+      // each texture in the object's space as it is here.
+      texture_list_where = item.where;
+      double count = -1;
+      for (const EItem& t : item.children) {
+        description::Texture texture;
+        if (t.kind == EItem::Kind::Block && t.keyword == "texture") {
+          texture = this->texture(t, default_texture_);
+        } else if (t.kind == EItem::Kind::Value && count < 0 && to_float(t.args[0], count)) {
+          continue;
+        } else if (const auto* v = t.kind == EItem::Kind::Value ? std::get_if<TextureValue>(&t.args[0]) : nullptr) {
+          texture = v->texture;
+        } else {
+          reporter_.fail(t.where, "expected a texture in 'texture_list'");
+        }
+        move_patterns(texture, glm::inverse(out.parts[0].object.transform));
+        texture_list.push_back(std::move(texture));
+      }
+      if (count != static_cast<double>(texture_list.size()))
+        reporter_.fail(item.where, "'texture_list' says " + std::to_string(static_cast<long long>(count)) +
+                                       " textures but has " + std::to_string(texture_list.size()));
       continue;
     }
     if (const ParameterDeclaration* p = decl.find("component_" + item.keyword);
@@ -776,6 +811,22 @@ ObjectValue SceneBuilder::primitive(const PluginDeclaration& decl, const EItem& 
     }
     reporter_.fail(item.where, "'" + decl.keyword + "' does not accept '" + item.keyword + "'; it accepts " +
                                    accepted(decl, true));
+  }
+  if (!face_textures.empty()) {
+    // Faces that all name one texture of the list wear it, as if it were
+    // the object's (a triangle's own texture wins over the object's in
+    // POV-Ray); faces with different textures are not rendered so yet.
+    const double first = face_textures.front();
+    const bool uniform = std::all_of(face_textures.begin(), face_textures.end(), [&](double f) { return f == first; });
+    if (uniform && first >= 0 && first < static_cast<double>(texture_list.size()) && first == std::floor(first)) {
+      ObjectPart& part = out.parts[0];
+      part.object.texture = texture_list[static_cast<std::size_t>(first)];  // already relative to the object
+      part.textured = true;
+      part.object.textured = true;
+    } else {
+      reporter_.unsupported("faces with different textures of 'texture_list'",
+                            face_textures_where.known() ? face_textures_where : texture_list_where);
+    }
   }
   return out;
 }

@@ -89,7 +89,11 @@ class SceneBuilder {
   Parameter parameter(const ParameterDeclaration& decl, const std::string& owner, const EItem& item);
   Parameter positional(const ParameterDeclaration& decl, const std::string& owner, const Value& value,
                        const SourceLocation& where);
-  Parameter list_parameter(const ParameterDeclaration& decl, const std::string& owner, const EItem& block);
+  /// `face_textures`, when given, receives face_indices' texture_list
+  /// indices (one or three per face, in order) instead of their being
+  /// reported as not rendered.
+  Parameter list_parameter(const ParameterDeclaration& decl, const std::string& owner, const EItem& block,
+                           std::vector<double>* face_textures = nullptr);
   /// One component block (`sphere { <c>, r, strength s scale 2 }` in a
   /// blob) appended to the list parameter `component_<keyword>`.
   void component_entry(VectorList& list, const std::string& owner, const EItem& block);

@@ -45,6 +45,17 @@ const PluginCatalog& shapes() {
     blob.parameters = {param("threshold", VM_PARAM_FLOAT, false), param("component_sphere", VM_PARAM_VECTOR_LIST, false),
                        param("component", VM_PARAM_VECTOR_LIST, false)};
     c.plugins.push_back(blob);
+    PluginDeclaration mesh2;
+    mesh2.kind = VM_PLUGIN_PRIMITIVE;
+    mesh2.keyword = "mesh2";
+    mesh2.parameters = {param("vertex_vectors", VM_PARAM_VECTOR_LIST, false), param("face_indices", VM_PARAM_VECTOR_LIST, false)};
+    c.plugins.push_back(mesh2);
+    PluginDeclaration hf;
+    hf.kind = VM_PLUGIN_PRIMITIVE;
+    hf.keyword = "height_field";
+    hf.parameters = {param("file", VM_PARAM_IMAGE, true, true), param("png", VM_PARAM_BOOL, false),
+                     param("smooth", VM_PARAM_BOOL, false)};
+    c.plugins.push_back(hf);
     return c;
   }();
   return c;
@@ -217,6 +228,38 @@ TEST(PluginSyntax, AShapeModifierFillsTheListParameterNamedAfterIt) {
   const auto s = only_call(R"(isosurface { function { x } contained_by { sphere { <0, 1, 0>, 3 } } })");
   ASSERT_NE(find(s, "contained_by_sphere"), nullptr);
   EXPECT_EQ(std::get<VectorList>(find(s, "contained_by_sphere")->value)[1], Vec3(3));
+}
+
+TEST(PluginSyntax, Mesh2FacesThatAllNameOneTextureOfTheListWearIt) {
+  const std::string mesh = R"(mesh2 { vertex_vectors { 3, <0, 0, 0>, x, y }
+    texture_list { 2, texture { pigment { rgb <1, 0, 0> } } texture { pigment { rgb <0, 0, 1> } } }
+    face_indices { 1, <0, 1, 2>, 1 } })";
+  auto s = scene(mesh, shape_options());
+  ASSERT_EQ(s.objects.size(), 1u);
+  EXPECT_TRUE(s.objects[0].textured);
+  EXPECT_NEAR(s.objects[0].texture.pigment.color.blue, 1, 1e-12);
+  EXPECT_EQ(find(s.objects[0].shape, "face_indices") != nullptr, true);
+  // Faces with different textures: reported once as not rendered.
+  const auto r = load(R"(mesh2 { vertex_vectors { 4, <0, 0, 0>, x, y, z }
+    texture_list { 2, texture { pigment { rgb <1, 0, 0> } } texture { pigment { rgb <0, 0, 1> } } }
+    face_indices { 2, <0, 1, 2>, 0, <0, 2, 3>, 1 } })", shape_options());
+  EXPECT_TRUE(r.ok()) << all_diagnostics(r);
+  EXPECT_NE(all_diagnostics(r).find("different textures"), std::string::npos) << all_diagnostics(r);
+  // A count that does not match is an error.
+  const auto bad = load(R"(mesh2 { vertex_vectors { 3, <0, 0, 0>, x, y } texture_list { 3, texture { pigment { rgb 1 } } } })",
+                        shape_options());
+  EXPECT_FALSE(bad.ok());
+}
+
+TEST(PluginSyntax, AFileTypeFlagBeforeTheImageNameGoesOnToIt) {
+  // `height_field { png "plasma3.png" smooth }`: the flag is on and the name
+  // is the positional image (found on the library path).
+  auto c = only_call(R"(height_field { png "plasma3.png" smooth })");
+  const Parameter* file = find(c, "file");
+  ASSERT_NE(file, nullptr);
+  EXPECT_NE(std::get<std::string>(file->value).find("plasma3.png"), std::string::npos);
+  ASSERT_NE(find(c, "png"), nullptr);
+  EXPECT_TRUE(std::get<bool>(find(c, "png")->value));
 }
 
 }  // namespace
