@@ -42,9 +42,17 @@ bool povray_item_not_rendered_yet(const std::string& object, const std::string& 
   // Parts of POV-Ray's syntax for an object whose plugin does not take them
   // yet: valid scenes use them, so they are reported once and skipped,
   // where a word POV-Ray does not know there stays an error.
-  if (object == "mesh2") return item == "texture_list";
-  if (object == "mesh") return item == "texture_list";
+  // None at present (mesh2's texture_list is read by SceneBuilder::primitive).
+  (void)object;
+  (void)item;
   return false;
+}
+
+bool povray_form_not_rendered_yet(const std::string& object, const std::string& item) {
+  // Forms of an object that its plugin does not take yet: the whole object
+  // is reported once and left out (a height field from a function is made
+  // from a pigment function, which does not run while rendering yet).
+  return object == "height_field" && item == "function";
 }
 
 bool ignored_statement(const std::string& k) {
@@ -247,7 +255,8 @@ Parameter SceneBuilder::positional(const ParameterDeclaration& decl, const std::
     }
     case VM_PARAM_VECTOR_LIST:
       reporter_.fail(where, "'" + decl.name + "' of '" + owner + "' is a list: write '" + decl.name + " { count, <...>, ... }'");
-    case VM_PARAM_FILE: {
+    case VM_PARAM_FILE:
+    case VM_PARAM_IMAGE: {  // an image's file is found here; the kernel reads it
       const auto* s = std::get_if<std::string>(&v);
       if (!s) wrong("a file name");
       // The declared default is an extension tried when the name has none
@@ -332,7 +341,8 @@ void SceneBuilder::component_entry(VectorList& list, const std::string& owner, c
   for (int c = 0; c < 4; ++c) list.push_back(Vec3{m[c][0], m[c][1], m[c][2]});
 }
 
-Parameter SceneBuilder::list_parameter(const ParameterDeclaration& decl, const std::string& owner, const EItem& block) {
+Parameter SceneBuilder::list_parameter(const ParameterDeclaration& decl, const std::string& owner, const EItem& block,
+                                       std::vector<double>* face_textures) {
   // POV-Ray's list blocks (mesh2's vertex_vectors etc.): the count first,
   // then exactly that many vectors. Literal runs come whole (the bulk of a
   // large mesh) and are read without a value per entry.
@@ -356,7 +366,8 @@ Parameter SceneBuilder::list_parameter(const ParameterDeclaration& decl, const s
     // after its vector (POV-Ray 3.7, "mesh2"): per-face textures are not
     // rendered yet, so the indices are reported once and skipped.
     if (decl.name == "face_indices" && !list.empty()) {
-      reporter_.unsupported("per-face texture indices in 'face_indices'", where);
+      if (face_textures) face_textures->push_back(f);
+      else reporter_.unsupported("per-face texture indices in 'face_indices'", where);
       return;
     }
     reporter_.fail(where, "expected a vector in '" + decl.name + "' of '" + owner + "', found a float");
@@ -568,7 +579,15 @@ void SceneBuilder::clip_or_bound(ObjectValue& object, const EItem& block) {
         continue;
       }
       ObjectValue value = child_object(item, block.keyword);
-      for (auto& p : value.parts) list.push_back(std::move(p.object));
+      // The description keeps clip and bounding objects in the object's
+      // space, but POV-Ray moves them only with the transforms written
+      // after them (Parse_Object_Mods transforms the object and its clip
+      // list as they come): the ones before are undone here.
+      const Mat4 undo = glm::inverse(part.object.transform);
+      for (auto& p : value.parts) {
+        p.object.transform = undo * p.object.transform;
+        list.push_back(std::move(p.object));
+      }
     }
   }
   if (block.children.empty()) reporter_.fail(block.where, "'" + block.keyword + "' needs at least one object");
@@ -590,6 +609,12 @@ ObjectValue SceneBuilder::child_object(const EItem& item, const std::string& own
 }
 
 ObjectValue SceneBuilder::primitive(const PluginDeclaration& decl, const EItem& block) {
+  // `mesh { Declared_Mesh texture { ... } }`: POV-Ray reads a declared
+  // object in place of any shape's values (Parse_Object_Id in each
+  // Parse_<shape>) and applies the modifiers to a copy, as `object` does.
+  if (!block.children.empty() && block.children[0].kind == EItem::Kind::Value &&
+      std::holds_alternative<ObjectValue>(block.children[0].args[0]))
+    return object(block);
   ObjectPart part;
   part.object.shape.keyword = decl.keyword;
   part.object.shape.where = block.where;
@@ -600,6 +625,10 @@ ObjectValue SceneBuilder::primitive(const PluginDeclaration& decl, const EItem& 
   ObjectValue out;
   out.parts.push_back(std::move(part));
   std::size_t next = 0;
+  // mesh2's texture_list and the faces' indices into it.
+  std::vector<description::Texture> texture_list;
+  std::vector<double> face_textures;
+  SourceLocation texture_list_where, face_textures_where;
   // One positional value, in order. A positional vector list is the last
   // positional and takes every value left (prism's and lathe's points
   // after their count; the plugin checks the count).
@@ -670,10 +699,14 @@ ObjectValue SceneBuilder::primitive(const PluginDeclaration& decl, const EItem& 
       continue;
     }
     if (const ParameterDeclaration* p = decl.find(item.keyword); p && !p->positional && item.kind == EItem::Kind::Keyword) {
-      if (item.args.size() > 1 && next < positionals.size()) {
-        // POV-Ray's `text { ttf "font.ttf" "string" 1, 0 }` and
-        // `prism { linear_spline 0, 1, 4, ... }`: the values after a
-        // keyword's own (a flag has none) go on to the positionals, in order.
+      double as_float;
+      const bool flag_then_value = p->type == VM_PARAM_BOOL && item.args.size() == 1 && !to_float(item.args[0], as_float);
+      if ((item.args.size() > 1 || flag_then_value) && next < positionals.size()) {
+        // POV-Ray's `text { ttf "font.ttf" "string" 1, 0 }`,
+        // `prism { linear_spline 0, 1, 4, ... }` and `height_field { png
+        // "file.png" }`: the values after a keyword's own (a flag has none;
+        // a flag's one value that is not a number is not its own) go on to
+        // the positionals, in order.
         std::size_t first = 1;
         if (p->type == VM_PARAM_BOOL) {
           add_parameter(out.parts[0].object.shape, Parameter{p->name, true, item.where, true});
@@ -725,7 +758,35 @@ ObjectValue SceneBuilder::primitive(const PluginDeclaration& decl, const EItem& 
     }
     if (const ParameterDeclaration* p = decl.find(item.keyword);
         p && p->type == VM_PARAM_VECTOR_LIST && item.kind == EItem::Kind::Block) {
-      add_parameter(out.parts[0].object.shape, list_parameter(*p, decl.keyword, item));
+      const bool faces = item.keyword == "face_indices";
+      add_parameter(out.parts[0].object.shape,
+                    list_parameter(*p, decl.keyword, item, faces ? &face_textures : nullptr));
+      if (faces) face_textures_where = item.where;
+      continue;
+    }
+    if (item.keyword == "texture_list" && item.kind == EItem::Kind::Block &&
+        (decl.keyword == "mesh2" || decl.keyword == "mesh")) {
+      // POV-Ray 3.7 "mesh2": `texture_list { N, texture { ... } ... }`,
+      // each texture in the object's space as it is here.
+      texture_list_where = item.where;
+      double count = -1;
+      for (const EItem& t : item.children) {
+        description::Texture texture;
+        if (t.kind == EItem::Kind::Block && t.keyword == "texture") {
+          texture = this->texture(t, default_texture_);
+        } else if (t.kind == EItem::Kind::Value && count < 0 && to_float(t.args[0], count)) {
+          continue;
+        } else if (const auto* v = t.kind == EItem::Kind::Value ? std::get_if<TextureValue>(&t.args[0]) : nullptr) {
+          texture = v->texture;
+        } else {
+          reporter_.fail(t.where, "expected a texture in 'texture_list'");
+        }
+        move_patterns(texture, glm::inverse(out.parts[0].object.transform));
+        texture_list.push_back(std::move(texture));
+      }
+      if (count != static_cast<double>(texture_list.size()))
+        reporter_.fail(item.where, "'texture_list' says " + std::to_string(static_cast<long long>(count)) +
+                                       " textures but has " + std::to_string(texture_list.size()));
       continue;
     }
     if (const ParameterDeclaration* p = decl.find("component_" + item.keyword);
@@ -744,8 +805,28 @@ ObjectValue SceneBuilder::primitive(const PluginDeclaration& decl, const EItem& 
       reporter_.unsupported("'" + item.keyword + "' in '" + decl.keyword + "'", item.where);
       continue;
     }
+    if (povray_form_not_rendered_yet(decl.keyword, item.keyword)) {
+      reporter_.unsupported("'" + decl.keyword + " { " + item.keyword + " ... }'", item.where);
+      return {};
+    }
     reporter_.fail(item.where, "'" + decl.keyword + "' does not accept '" + item.keyword + "'; it accepts " +
                                    accepted(decl, true));
+  }
+  if (!face_textures.empty()) {
+    // Faces that all name one texture of the list wear it, as if it were
+    // the object's (a triangle's own texture wins over the object's in
+    // POV-Ray); faces with different textures are not rendered so yet.
+    const double first = face_textures.front();
+    const bool uniform = std::all_of(face_textures.begin(), face_textures.end(), [&](double f) { return f == first; });
+    if (uniform && first >= 0 && first < static_cast<double>(texture_list.size()) && first == std::floor(first)) {
+      ObjectPart& part = out.parts[0];
+      part.object.texture = texture_list[static_cast<std::size_t>(first)];  // already relative to the object
+      part.textured = true;
+      part.object.textured = true;
+    } else {
+      reporter_.unsupported("faces with different textures of 'texture_list'",
+                            face_textures_where.known() ? face_textures_where : texture_list_where);
+    }
   }
   return out;
 }
