@@ -15,7 +15,14 @@ add_library(vermeer_cli_lib STATIC
   compare/compare_command.cpp
   compare/compare_report.cpp
   compare/corpus.cpp
-  compare/povray_cache.cpp)
+  compare/povray_cache.cpp
+  sweep/bitmap_font.cpp
+  sweep/sweep_parameter.cpp
+  sweep/sweep_measure.cpp
+  sweep/sweep_plot.cpp
+  sweep/sweep_report.cpp
+  sweep/povray_sweep.cpp
+  sweep/sweep_command.cpp)
 target_include_directories(vermeer_cli_lib PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(vermeer_cli_lib PRIVATE ${CMAKE_DL_LIBS})
 

@@ -5,6 +5,7 @@
 #include "compare/povray_cache.hpp"
 #include "pipeline.hpp"
 #include "povray_options.hpp"
+#include "sweep/sweep_command.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -108,6 +109,26 @@ int run_subcommands(int argc, char** argv, const PipelineContext& context) {
   CLI::App* plan = app.add_subcommand("plan", "print which effects the scene calls for, why, and where");
   add_common(plan);
 
+  sweep::SweepRequest sweep_request;
+  std::vector<std::string> vary;
+  std::string sweep_dir, sweep_reference;
+  std::string vary_help = "NAME=V1,V2,...: one curve, the scene rendered at each value (repeatable). NAME is one of:";
+  for (const auto& p : sweep::parameters()) vary_help += std::string("\n  ") + p.name + ": " + p.help;
+  CLI::App* sweep_command = app.add_subcommand(
+      "sweep", "render a scene at several accuracy settings: error against time, as CSV, plot and HTML");
+  add_common(sweep_command);
+  sweep_command->add_option("--vary", vary, vary_help)->required()->allow_extra_args(false);
+  sweep_command->add_option("--reference", sweep_reference,
+                            "measure every render against this image (default: each curve its own render a step "
+                            "beyond its most accurate value)");
+  sweep_command->add_option("-o,--output", sweep_dir, "folder for sweep.csv, sweep.svg, sweep.png, index.html (default: <scene>-sweep)");
+  sweep_command->add_option("--threads", request.threads, "render threads (default: all cores)")->check(CLI::NonNegativeNumber);
+  sweep_command->add_option("--repeat", sweep_request.repeat, "renders per setting, keeping the fastest time (default 1)")
+      ->check(CLI::PositiveNumber);
+  sweep_command->add_flag("--povray", sweep_request.povray, "add POV-Ray's own curves for the settings it has");
+  sweep_command->add_option("--povray-executable", sweep_request.povray_executable, "POV-Ray's executable (default: povray on PATH)");
+  sweep_command->add_flag("--quiet,-q", request.quiet, "no progress lines");
+
   bool markdown = false;
   CLI::App* plugins = app.add_subcommand("plugins", "list the plugins that loaded, with their parameters");
   plugins->add_option("--plugin-path", request.plugin_paths, "folder searched for plugins (repeatable)");
@@ -171,6 +192,26 @@ int run_subcommands(int argc, char** argv, const PipelineContext& context) {
     return run_compare(compare_request, context);
   }
 
+  if (sweep_command->parsed()) {
+    std::vector<std::string> rest = sweep_command->remaining();
+    povray_arguments.insert(povray_arguments.end(), rest.begin(), rest.end());
+    const int width = request.width, height = request.height;
+    try {
+      apply_povray_arguments(povray_arguments, request);
+      for (const std::string& v : vary) sweep_request.curves.push_back(sweep::parse_vary(v));
+    } catch (const OptionError& e) {
+      return usage_error(e.what());
+    } catch (const sweep::SweepError& e) {
+      return usage_error(e.what());
+    }
+    if (sweep_command->count("--width")) request.width = width;
+    if (sweep_command->count("--height")) request.height = height;
+    sweep_request.render = request;
+    sweep_request.output_dir = sweep_dir;
+    if (!sweep_reference.empty()) sweep_request.reference = sweep_reference;
+    return sweep::run_sweep(sweep_request, context);
+  }
+
   CLI::App* command = render->parsed() ? render : plan->parsed() ? plan : check;
   // Options this form does not know are taken as POV-Ray switches.
   std::vector<std::string> rest = command->remaining();
@@ -206,7 +247,7 @@ int run_povray_form(int argc, char** argv, const PipelineContext& context) {
 
 int main(int argc, char** argv) {
   const PipelineContext context{executable_path(argv[0])};
-  static const std::set<std::string> kSubcommands = {"render", "check", "plan", "plugins", "compare", "--help", "-h", "--version"};
+  static const std::set<std::string> kSubcommands = {"render", "check", "plan", "plugins", "compare", "sweep", "--help", "-h", "--version"};
   if (argc < 2) return usage_error("no scene file given");
   if (kSubcommands.count(argv[1])) return run_subcommands(argc, argv, context);
   return run_povray_form(argc, argv, context);

@@ -4,7 +4,13 @@
 
 #include "render_request.hpp"
 
+#include <vermeer/kernel/image_output.hpp>
+#include <vermeer/kernel/plugin_registry.hpp>
+#include <vermeer/kernel/renderer.hpp>
+#include <vermeer/lang/load.hpp>
+
 #include <filesystem>
+#include <optional>
 
 namespace vermeer::cli {
 
@@ -20,6 +26,14 @@ enum class PipelineMode {
 struct PipelineContext {
   std::filesystem::path executable;  ///< for the plugin search path
 };
+
+/// What every command that renders shares (vermeer sweep too): the plugins
+/// from the request's folders and the built-in ones, the language's
+/// options, the kernel's render options and the image's output options.
+void load_plugins(PluginRegistry& registry, const RenderRequest& request, const PipelineContext& context);
+lang::LoadOptions load_options(const RenderRequest& request, const PluginCatalog& catalog);
+RenderOptions render_options(const RenderRequest& request, const std::optional<PixelRect>& region);
+OutputOptions output_options(const RenderRequest& request, const description::Scene& scene);
 
 int run_pipeline(const RenderRequest& request, PipelineMode mode, const PipelineContext& context);
 

@@ -226,7 +226,8 @@ void RenderedScene::render(const RenderOptions& options, RenderStatistics& stats
   // POV-Ray's antialiasing, unless --spp or --target-error replaces it.
   const bool antialias =
       plan_.enabled(Effect::Antialiasing) && options.samples_per_pixel == 0 && options.target_error <= 0;
-  if (options.samples_per_pixel > 0) stratified_grid_side(options.samples_per_pixel);  // refuses a non-square count
+  if (options.samples_per_pixel > 0 && !options.independent_samples)
+    stratified_grid_side(options.samples_per_pixel);  // refuses a non-square count
   const bool method1 = antialias && options.antialias_method != 2;
   const int passes = antialias && options.antialias_method == 2 ? 2 : 1;  // tile passes, for progress
   const Sampler sampler(options.seed);
@@ -314,6 +315,17 @@ void RenderedScene::render(const RenderOptions& options, RenderStatistics& stats
 
   // --spp: every pixel a k x k grid of jittered strata, no adaptive test.
   auto run_stratified = [&] {
+    if (options.independent_samples) {
+      // Every sample anywhere in the pixel, as if no strata were drawn.
+      const auto n = static_cast<uint32_t>(options.samples_per_pixel);
+      for_each_tile([&](int x, int y, RayCounters& local) {
+        for (uint32_t index = 0; index < n; ++index) {
+          const Vec2 o = sampler.get_2d(static_cast<uint32_t>(x), static_cast<uint32_t>(y), index, 0);
+          deposit(film, x, y, sample(sampler, x, y, index, x + o.x, y + o.y, width, height, local), local);
+        }
+      });
+      return;
+    }
     const int k = stratified_grid_side(options.samples_per_pixel);
     for_each_tile([&](int x, int y, RayCounters& local) {
       for (int j = 0; j < k; ++j)

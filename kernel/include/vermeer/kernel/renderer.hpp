@@ -35,6 +35,10 @@ struct RenderOptions {
   /// --spp N: every pixel N samples on a sqrt(N) x sqrt(N) jittered grid
   /// (N a square), instead of POV-Ray's sampling; 0: POV-Ray's sampling.
   int samples_per_pixel = 0;
+  /// With samples_per_pixel: that many independent uniform samples in each
+  /// pixel (any count) instead of the jittered strata - what stratification
+  /// buys, measured by `vermeer sweep --vary random=...` (docs/accuracy.md).
+  bool independent_samples = false;
   /// --target-error E: progressive rendering in stratified rounds (2 x 2
   /// jittered per round) until the film's own estimated RMSE - the root
   /// mean over pixels of the variance of each pixel's mean - is at most E,
