@@ -9,7 +9,10 @@
 namespace vermeer::cli::sweep {
 namespace {
 
-enum class Kind { SquareCount, Count, Fraction };
+enum class Kind { SquareCount, Count, Fraction, Choice };
+
+/// The values of a Choice parameter, in the order 0, 1, ...
+const std::vector<std::string> kFresnelValues = {"schlick", "exact"};
 
 struct Definition {
   ParameterHelp help;
@@ -27,6 +30,8 @@ const std::vector<Definition>& definitions() {
       {{"bailout", "adc_bailout X (0 < X < 1)"}, Kind::Fraction},
       {{"blur", "focal blur: exactly N lens samples per camera sample (blur_samples N, N)"}, Kind::Count},
       {{"glossy", "every glossy reflection's and refraction's samples N"}, Kind::Count},
+      {{"fresnel", "reflection { ... fresnel }: schlick (Schlick's approximation) or exact (the Fresnel equations)"},
+       Kind::Choice},
   };
   return list;
 }
@@ -102,7 +107,15 @@ const std::vector<ParameterHelp>& parameters() {
   return list;
 }
 
-std::string to_string(const Setting& setting) { return setting.parameter + "=" + format_value(setting.value); }
+std::string value_name(const std::string& parameter, double value) {
+  if (parameter == "fresnel") {
+    const auto i = static_cast<size_t>(value);
+    if (value >= 0 && i < kFresnelValues.size()) return kFresnelValues[i];
+  }
+  return format_value(value);
+}
+
+std::string to_string(const Setting& setting) { return setting.parameter + "=" + value_name(setting.parameter, setting.value); }
 
 Curve parse_vary(const std::string& text) {
   const auto equals = text.find('=');
@@ -118,6 +131,17 @@ Curve parse_vary(const std::string& text) {
   while (start <= list.size()) {
     const size_t comma = std::min(list.find(',', start), list.size());
     const std::string item = list.substr(start, comma - start);
+    if (definition->kind == Kind::Choice) {
+      const auto at = std::find(kFresnelValues.begin(), kFresnelValues.end(), item);
+      if (at == kFresnelValues.end())
+        throw SweepError("--vary '" + text + "': " + curve.parameter + " takes schlick or exact, got '" + item + "'");
+      const double v = static_cast<double>(at - kFresnelValues.begin());
+      if (std::find(curve.values.begin(), curve.values.end(), v) != curve.values.end())
+        throw SweepError("--vary '" + text + "': " + item + " is given twice");
+      curve.values.push_back(v);
+      start = comma + 1;
+      continue;
+    }
     char* end = nullptr;
     const double v = std::strtod(item.c_str(), &end);
     if (item.empty() || end != item.c_str() + item.size() || !std::isfinite(v))
@@ -131,6 +155,8 @@ Curve parse_vary(const std::string& text) {
       case Kind::Count:
         if (v < 1 || v != std::floor(v) || v > 1e6)
           throw SweepError("--vary '" + text + "': " + curve.parameter + " takes whole numbers from 1, got " + item);
+        break;
+      case Kind::Choice:
         break;
       case Kind::Fraction:
         if (!(v > 0 && v < 1))
@@ -175,6 +201,16 @@ void apply(const Setting& setting, description::Scene& scene, RenderOptions& opt
       throw SweepError("--vary blur: the camera has no aperture, so no focal blur to sample");
     set_parameter(camera, "blur_samples", v);
     set_parameter(camera, "blur_samples_2", v);
+  } else if (name == "fresnel") {
+    bool any = false;
+    std::function<void(const description::Texture&)> look = [&](const description::Texture& t) {
+      any = any || t.finish.reflection_fresnel;
+      for (const description::Texture& layer : t.layers) look(layer);
+      for (const auto& entry : t.texture_map) look(entry.texture);
+    };
+    for_each_object(scene.objects, [&](description::Object& o) { look(o.texture); });
+    if (!any) throw SweepError("--vary fresnel: no reflection in the scene follows Fresnel's law (reflection { ... fresnel })");
+    scene.globals.schlick_fresnel = v == 0;
   } else if (name == "glossy") {
     bool any = false;
     // Every layer and map entry of every texture.
@@ -201,6 +237,7 @@ void apply(const Setting& setting, description::Scene& scene, RenderOptions& opt
 
 Setting reference_setting(const Curve& curve) {
   const std::string& name = curve.parameter;
+  if (name == "fresnel") return {name, 1};  // the exact equations
   if (name == "bailout") return {name, *std::min_element(curve.values.begin(), curve.values.end()) / 10};
   const double highest = *std::max_element(curve.values.begin(), curve.values.end());
   if (name == "spp" || name == "random" || name == "grid") return {"spp", highest * 4};

@@ -52,10 +52,14 @@ void apply(const Setting& setting, description::Scene& scene, RenderOptions& opt
 /// The setting a step beyond the curve's most accurate value, rendered as
 /// the curve's reference: four times the samples (the strata's side
 /// doubled) for the sampling parameters, twice the area-light grid, blur
-/// samples and trace depth, a tenth of the smallest adc_bailout. The pixel
+/// samples and trace depth, a tenth of the smallest adc_bailout, the exact
+/// Fresnel equations. The pixel
 /// sampling curves (spp, random, grid) share the jittered one's reference:
 /// the same integral, estimated without bias.
 Setting reference_setting(const Curve& curve);
+
+/// A value as written: "16", "0.01", "schlick".
+std::string value_name(const std::string& parameter, double value);
 
 /// "spp=16", as it names images and CSV rows.
 std::string to_string(const Setting& setting);

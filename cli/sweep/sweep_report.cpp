@@ -59,7 +59,8 @@ std::string sweep_csv(const std::vector<SweepRow>& rows) {
       "renderer,parameter,value,settings,seconds,rmse,estimated_rmse,camera_rays,shadow_rays,secondary_rays,image,"
       "reference\n";
   for (const SweepRow& r : rows) {
-    out += csv_field(r.renderer) + "," + csv_field(r.parameter) + "," + number(r.value) + "," + csv_field(r.settings) +
+    out += csv_field(r.renderer) + "," + csv_field(r.parameter) + "," +
+           (r.renderer == "vermeer" ? value_name(r.parameter, r.value) : number(r.value)) + "," + csv_field(r.settings) +
            "," + number(r.seconds) + "," + number(r.rmse) + "," + (r.estimated_rmse ? number(*r.estimated_rmse) : "") +
            "," + std::to_string(r.camera_rays) + "," + std::to_string(r.shadow_rays) + "," +
            std::to_string(r.secondary_rays) + "," + csv_field(r.image) + "," + csv_field(r.reference) + "\n";
@@ -79,7 +80,7 @@ Plot sweep_plot(const std::string& title, const std::vector<SweepRow>& rows) {
       plot.curves.push_back(PlotCurve{name, {}, r.renderer != "vermeer"});
       curve = &plot.curves.back();
     }
-    curve->points.push_back(PlotPoint{r.seconds, r.rmse, number(r.value)});
+    curve->points.push_back(PlotPoint{r.seconds, r.rmse, r.renderer == "vermeer" ? value_name(r.parameter, r.value) : number(r.value)});
   }
   return plot;
 }
@@ -105,7 +106,7 @@ std::string sweep_html(const std::string& title, const std::vector<SweepRow>& ro
              "</p>\n<table><tr><th>" + html_escape(r.parameter) +
              "</th><th>settings</th><th>seconds</th><th>RMSE</th><th>estimated RMSE</th><th>image</th></tr>\n";
     }
-    out += "<tr><td>" + number(r.value) + "</td><td>" + html_escape(r.settings) + "</td><td>" + number(r.seconds) +
+    out += "<tr><td>" + (r.renderer == "vermeer" ? value_name(r.parameter, r.value) : number(r.value)) + "</td><td>" + html_escape(r.settings) + "</td><td>" + number(r.seconds) +
            "</td><td>" + number(r.rmse) + "</td><td>" + (r.estimated_rmse ? number(*r.estimated_rmse) : "") +
            "</td><td class=\"img\"><a href=\"" + html_escape(r.image) + "\"><img src=\"" + html_escape(r.image) +
            "\" width=\"160\" alt=\"" + html_escape(r.settings) + "\"></a></td></tr>\n";

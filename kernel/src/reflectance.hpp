@@ -33,12 +33,31 @@ inline double fresnel_reflectance(double cos_incidence, double relative_ior) {
   return std::clamp(0.5 * a * a * (1.0 + b * b), 0.0, 1.0);
 }
 
+/// Schlick's approximation of the same reflectance (C. Schlick, "An
+/// Inexpensive BRDF Model for Physically-based Rendering", Computer Graphics
+/// Forum 13(3), 1994): R0 + (1 - R0)(1 - c)^5 with R0 = ((n - 1)/(n + 1))^2;
+/// leaving a denser medium (n < 1) it takes the cosine of the transmitted
+/// angle, and is 1 past the critical angle, as the exact equations are.
+inline double schlick_reflectance(double cos_incidence, double relative_ior) {
+  double c = cos_incidence;
+  if (relative_ior < 1.0) {
+    const double sin2_t = (1.0 - c * c) / (relative_ior * relative_ior);
+    if (!(sin2_t < 1.0)) return 1.0;
+    c = std::sqrt(1.0 - sin2_t);
+  }
+  const double r0 = (relative_ior - 1.0) / (relative_ior + 1.0);
+  const double m = std::clamp(1.0 - c, 0.0, 1.0);
+  return std::clamp(r0 * r0 + (1.0 - r0 * r0) * m * m * m * m * m, 0.0, 1.0);
+}
+
 /// How much a finish reflects at this angle, and the weight its reflected
 /// ray carries (`weight` in, multiplied on the way out). `relative_ior`
-/// matters only for fresnel.
-inline Rgb reflectivity(const description::Finish& f, double cos_incidence, double relative_ior, double& weight) {
+/// matters only for fresnel; `schlick` picks Schlick's approximation.
+inline Rgb reflectivity(const description::Finish& f, double cos_incidence, double relative_ior, double& weight,
+                        bool schlick = false) {
   if (f.reflection_fresnel) {
-    const double r = fresnel_reflectance(cos_incidence, relative_ior);
+    const double r = schlick ? schlick_reflectance(cos_incidence, relative_ior)
+                             : fresnel_reflectance(cos_incidence, relative_ior);
     const Rgb out = r * f.reflection_max + (1.0 - r) * f.reflection_min;
     weight *= max3(out);
     return out;

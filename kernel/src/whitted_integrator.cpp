@@ -249,7 +249,7 @@ class Whitted final : public Integrator {
       if constexpr (kReflection) {
         const double cos_incidence = -glm::dot(dir, N);
         lr.reflectivity = reflectivity(f, cos_incidence, f.reflection_fresnel ? relative_ior(inside, sp.index) : 1.0,
-                                       lr.weight);
+                                       lr.weight, scene_.globals.schlick_fresnel);
         if (f.reflection_metallic != 0.0)
           lr.reflectivity = metallic_tint(lr.reflectivity, pigment, f.reflection_metallic, metallic_fresnel(cos_incidence));
       }

@@ -35,6 +35,24 @@ TEST(SweepVary, ParsesAParameterAndItsValues) {
   EXPECT_EQ(parse_vary("bailout=0.1,0.01").values, (std::vector<double>{0.1, 0.01}));
 }
 
+TEST(SweepVary, ApproximationsAreNamedChoices) {
+  const Curve c = parse_vary("fresnel=schlick,exact");
+  EXPECT_EQ(c.values, (std::vector<double>{0, 1}));
+  EXPECT_EQ(to_string(Setting{"fresnel", 0}), "fresnel=schlick");
+  EXPECT_EQ(reference_setting(c), (Setting{"fresnel", 1})) << "the exact equations are the reference";
+  EXPECT_NE(error_of("fresnel=fast,exact").find("takes schlick or exact, got 'fast'"), std::string::npos);
+  description::Scene scene;
+  RenderOptions options;
+  EXPECT_THROW(apply({"fresnel", 0}, scene, options), SweepError) << "nothing reflects by Fresnel's law";
+  scene.objects.emplace_back();
+  scene.objects.back().texture.layers.emplace_back();
+  scene.objects.back().texture.layers.back().finish.reflection_fresnel = true;  // found in a lower layer too
+  apply({"fresnel", 0}, scene, options);
+  EXPECT_TRUE(scene.globals.schlick_fresnel);
+  apply({"fresnel", 1}, scene, options);
+  EXPECT_FALSE(scene.globals.schlick_fresnel);
+}
+
 TEST(SweepVary, BadInputIsAnErrorThatSaysWhy) {
   EXPECT_NE(error_of("spp").find("expected NAME=V1,V2"), std::string::npos);
   EXPECT_NE(error_of("colour=1,2").find("unknown parameter 'colour'"), std::string::npos);

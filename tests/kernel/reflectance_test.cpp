@@ -36,6 +36,23 @@ TEST(Fresnel, HeadOnGlassReflectsFourPercent) {
   EXPECT_DOUBLE_EQ(fresnel_reflectance(0.1, 0.5), 1.0);
 }
 
+TEST(Schlick, AgreesHeadOnAndAtGrazingAndStaysCloseBetween) {
+  for (double n : {1.33, 1.5, 2.4, 1 / 1.5}) {
+    EXPECT_NEAR(schlick_reflectance(1.0, n), fresnel_reflectance(1.0, n), 1e-12) << n;
+    double worst = 0;
+    for (double c = 0.0; c <= 1.0; c += 0.01) worst = std::max(worst, std::abs(schlick_reflectance(c, n) - fresnel_reflectance(c, n)));
+    // Schlick's error peaks near grazing (entering) or near the critical
+    // angle (leaving): measured 0.060 (water), 0.036 (glass), 0.074
+    // (diamond), 0.032 (leaving glass); docs/accuracy.md measures it in images.
+    EXPECT_LT(worst, 0.08) << n;
+    EXPECT_GT(worst, 1e-4) << "an approximation, not the same formula";
+  }
+  EXPECT_NEAR(schlick_reflectance(0.0, 1.5), 1.0, 1e-12);
+  // Past the critical angle leaving glass, both reflect everything.
+  EXPECT_DOUBLE_EQ(schlick_reflectance(0.3, 1 / 1.5), 1.0);
+  EXPECT_DOUBLE_EQ(fresnel_reflectance(0.3, 1 / 1.5), 1.0);
+}
+
 TEST(Reflectivity, FalloffGoesFromMinFacingToMaxGrazing) {
   description::Finish f;
   f.reflection_min = Rgb(0.2);

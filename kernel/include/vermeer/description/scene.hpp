@@ -27,6 +27,10 @@ struct GlobalSettings {
   bool decode_image_gamma = true;
   int max_trace_level = 5;
   double adc_bailout = 1.0 / 255.0;
+  /// Schlick's approximation in place of the exact Fresnel equations for
+  /// `reflection { ... fresnel }`: an accuracy setting `vermeer sweep --vary
+  /// fresnel=schlick,exact` measures (no scene syntax sets it).
+  bool schlick_fresnel = false;
   Rgb ambient_light{1.0};
   Rgb irid_wavelength{0.70, 0.52, 0.48};  ///< POV-Ray 3.7's defaults (scene.cpp), in micrometres
   int number_of_waves = 10;  ///< wave sources of ripples and waves (POV-Ray's default 10)
