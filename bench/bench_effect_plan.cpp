@@ -77,6 +77,7 @@ RenderOptions options() {
   RenderOptions o;
   o.width = 160;
   o.height = 120;
+  o.threads = 1;  // one thread: steadier figures on a shared machine; the paths' cost is per ray
   return o;
 }
 
