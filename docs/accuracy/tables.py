@@ -6,7 +6,8 @@ Usage: docs/accuracy/tables.py /tmp/vermeer-accuracy NAME...
 Per curve: its first and last render (seconds, RMSE), and the exchange
 rate k in RMSE ~ seconds^-k fitted over its renders (least squares in
 log-log; renders with an RMSE of 0 left out): doubling the time divides the
-error by 2^k."""
+error by 2^k; "time flat" where the slowest render took less than 1.5 times
+the fastest (the setting changes the error, not the time)."""
 import csv
 import math
 import sys
@@ -38,11 +39,15 @@ def main():
         for key, rs in curves.items():
             pts = [(float(r["seconds"]), float(r["rmse"])) for r in rs]
             k = fit(pts)
+            times = [t for t, _ in pts]
+            # A curve whose renders all take about as long says nothing of a
+            # rate: its setting changes the error, not the time.
+            flat = max(times) < 1.5 * min(times)
             values = ", ".join(r["value"] for r in rs)
             first, last = rs[0], rs[-1]
             print(f"| {key} | {values} | {float(first['seconds']):.3g}, {float(first['rmse']):.3g} | "
                   f"{float(last['seconds']):.3g}, {float(last['rmse']):.3g} | "
-                  f"{'-' if k is None else f'{k:.2f}'} | {rs[0]['reference']} |")
+                  f"{'-' if k is None else ('time flat' if flat else f'{k:.2f}')} | {rs[0]['reference']} |")
 
 
 main()
