@@ -2,6 +2,7 @@
 // files it writes, and the rates at which its measured error falls.
 
 #include "process.hpp"
+#include "sweep/povray_sweep.hpp"
 #include "sweep/sweep_parameter.hpp"
 #include "sweep/sweep_plot.hpp"
 #include "sweep/sweep_report.hpp"
@@ -177,6 +178,30 @@ TEST(SweepReport, TheCsvHasAHeaderAndOneLinePerRowWithItsFields) {
   EXPECT_EQ(b, "vermeer,spp,16,spp=16,0.5,0.01,,0,0,0,images/spp-16.png,vermeer at spp=64");
 }
 
+TEST(PovraySweep, EachCurveHasPovRaysOwnSettingsWhereItHasThem) {
+  const PovrayCurves spp = povray_curves(parse_vary("spp=1,4,16,64,256"));
+  ASSERT_EQ(spp.curves.size(), 2u) << "+R grids and +A thresholds";
+  ASSERT_EQ(spp.curves[0].size(), 4u) << "256 samples would need +R16, past POV-Ray's 9";
+  EXPECT_EQ(spp.curves[0][2].switches, (std::vector<std::string>{"+A0.0", "+AM1", "+R4", "+J"}));
+  EXPECT_EQ(spp.curves[0][2].value, 16);
+  EXPECT_EQ(spp.reference.switches[2], "+R9");
+  EXPECT_EQ(povray_curves(parse_vary("grid=1,4")).curves[0][1].switches.back(), "-J");
+  const PovrayCurves depth = povray_curves(parse_vary("depth=1,5"));
+  ASSERT_EQ(depth.curves.size(), 1u);
+  EXPECT_EQ(depth.curves[0][1].global_settings, "max_trace_level 5");
+  EXPECT_EQ(depth.reference.global_settings, "max_trace_level 10");
+  EXPECT_EQ(povray_curves(parse_vary("bailout=0.1,0.01")).reference.global_settings, "adc_bailout 0.001");
+  for (const char* none : {"area=2,4", "blur=4,8", "random=1,4", "glossy=2,4", "fresnel=schlick,exact"})
+    EXPECT_TRUE(povray_curves(parse_vary(none)).curves.empty()) << none;
+}
+
+TEST(PovraySweep, ReadsPovRaysTraceTime) {
+  EXPECT_DOUBLE_EQ(povray_trace_seconds("Render Time:\n  Photon Time:      No photons\n"
+                                        "  Trace Time:       0 hours  0 minutes  1 seconds (1.234 seconds)\n"),
+                   1.234);
+  EXPECT_LT(povray_trace_seconds("no statistics"), 0);
+}
+
 // ---- end to end ---------------------------------------------------------
 
 class SweepCommand : public ::testing::Test {
@@ -336,6 +361,41 @@ TEST_F(SweepCommand, BadVaryInputIsAUsageErrorAndWritesNothing) {
   EXPECT_FALSE(fs::exists(dir_ / "out" / "sweep.csv"));
   // No --vary at all.
   EXPECT_EQ(vermeer({"sweep", "s.pov"}).exit_code, 2);
+}
+
+// Two mirrors facing each other, a ball between: each trace level adds a
+// visible reflection, so the depth curve falls step by step.
+const char* kMirrors = R"(#version 3.7;
+global_settings { assumed_gamma 1 }
+camera { location <0, 0.5, -3> look_at <0, 0.3, 0> }
+light_source { <2, 4, -3> color rgb 1 }
+plane { z, 2 pigment { rgb 0.2 } finish { reflection 0.8 } }
+plane { z, -4 pigment { rgb 0.2 } finish { reflection 0.8 } }
+plane { y, -1 pigment { checker rgb 1 rgb 0.1 } }
+sphere { <0, 0.3, 0>, 0.8 pigment { rgb <1, 0.3, 0.2> } finish { phong 0.5 } }
+)";
+
+TEST_F(SweepCommand, PovRaysDepthCurveMeetsVermeersWhereTheImagesMatch) {
+  write("m.pov", kMirrors);
+  const auto r = vermeer({"sweep", "m.pov", "--vary", "depth=1,2,3,5", "--povray", "+W48", "+H36", "-o", "out", "-q"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto rows = csv(dir_ / "out" / "sweep.csv");
+  ASSERT_EQ(rows.size(), 8u);
+  for (size_t i = 0; i < 4; ++i) {
+    const auto& v = rows[i];
+    const auto& p = rows[i + 4];
+    EXPECT_EQ(v.at("renderer"), "vermeer");
+    EXPECT_EQ(p.at("renderer"), "povray");
+    EXPECT_EQ(p.at("settings"), "global_settings { max_trace_level " + v.at("value") + " }");
+    EXPECT_EQ(p.at("reference"), "POV-Ray at max_trace_level 10");
+    EXPECT_TRUE(fs::exists(dir_ / "out" / p.at("image"))) << p.at("image");
+    // Each measured against its own depth-10 render, the two renderers'
+    // errors agree (measured: 0.163888 / 0.163889, 0.104021 / 0.10402,
+    // 0.0613268 / 0.0613276, 0.0264813 / 0.0264822; bound 1 %).
+    const double a = std::stod(v.at("rmse")), b = std::stod(p.at("rmse"));
+    EXPECT_NEAR(a, b, 0.01 * b) << "depth " << v.at("value");
+  }
+  EXPECT_GT(std::stod(rows[0].at("rmse")), 2 * std::stod(rows[2].at("rmse"))) << "depth buys error here";
 }
 
 TEST_F(SweepCommand, AGivenReferenceMustMatchTheImageSize) {
