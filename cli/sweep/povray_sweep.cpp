@@ -141,7 +141,11 @@ std::vector<SweepRow> PovraySweep::run(const RenderRequest& request, const Curve
   if (given) {
     reference = *given;
   } else {
-    const Run ref = render(request, curves.reference);
+    std::string key = curves.reference.global_settings;
+    for (const auto& sw : curves.reference.switches) key += " " + sw;
+    auto it = references_.find(key);
+    if (it == references_.end()) it = references_.emplace(key, render(request, curves.reference)).first;
+    const Run& ref = it->second;
     reference = ref.image;
     reference_name = "POV-Ray at " + (curves.reference.switches.empty() ? curves.reference.global_settings
                                                                           : curves.reference.switches[2] + " +A0.0");

@@ -19,6 +19,7 @@
 #include "../render_request.hpp"
 
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -63,6 +64,9 @@ class PovraySweep {
   Run render(const RenderRequest& request, const PovraySetting& setting);
 
   std::string executable_;
+  /// References already rendered, by their switches and global_settings
+  /// (the spp and grid curves share one).
+  std::map<std::string, Run> references_;
   double timeout_;
   std::filesystem::path folder_;
   bool say_;
