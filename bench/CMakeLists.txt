@@ -24,12 +24,6 @@ target_compile_definitions(bench_geometry PRIVATE VERMEER_PLUGIN_BUILD_DIR="${VE
 add_dependencies(bench_geometry vermeer_plugins)
 vermeer_warnings(bench_geometry)
 
-# Parse time of scene files, against POV-Ray's in parse_vs_povray.sh.
-add_executable(bench_parse_file parse_file.cpp)
-target_link_libraries(bench_parse_file PRIVATE vermeer::lang vermeer::kernel)
-add_dependencies(bench_parse_file vermeer_plugins)
-vermeer_warnings(bench_parse_file)
-
 # The effect plan's own cost, and what leaving unused effects out saves (issue #9).
 add_executable(bench_effect_plan bench_effect_plan.cpp)
 target_link_libraries(bench_effect_plan PRIVATE vermeer::kernel benchmark::benchmark embree)
@@ -37,3 +31,10 @@ target_include_directories(bench_effect_plan PRIVATE "${PROJECT_SOURCE_DIR}/kern
 target_compile_definitions(bench_effect_plan PRIVATE VERMEER_PLUGIN_BUILD_DIR="${VERMEER_PLUGIN_OUTPUT_DIR}")
 add_dependencies(bench_effect_plan vermeer_plugins)
 vermeer_warnings(bench_effect_plan)
+
+# Parse time of scene files, against POV-Ray's in parse_vs_povray.sh.
+add_executable(bench_parse_file parse_file.cpp)
+target_link_libraries(bench_parse_file PRIVATE vermeer::lang vermeer::kernel)
+add_dependencies(bench_parse_file vermeer_plugins)
+vermeer_warnings(bench_parse_file)
+

@@ -27,58 +27,6 @@
 #include <thread>
 
 namespace vermeer::cli {
-
-void load_plugins(PluginRegistry& registry, const RenderRequest& request, const PipelineContext& context) {
-  // Folders named on the command line come first, so a user's plugin is
-  // found before a built-in one of the same name is reported as duplicate.
-  for (const auto& folder : request.plugin_paths) registry.load_directory(folder);
-  for (const auto& folder : PluginRegistry::default_search_path(context.executable))
-    registry.load_directory(folder);
-}
-
-lang::LoadOptions load_options(const RenderRequest& request, const PluginCatalog& catalog) {
-  lang::LoadOptions options;
-  options.library_paths = request.library_paths;
-  options.library_paths.push_back(lang::default_library_path());
-  options.declares = request.declares;
-  options.limits = request.limits;
-  options.plugins = &catalog;
-  options.image_width = request.width;
-  options.image_height = request.height;
-  // #write may write beside the image (and #read read back from there).
-  if (request.write_output) options.output_folder = output_path(request).parent_path();
-  if (options.output_folder.empty()) options.output_folder = std::filesystem::current_path();
-  return options;
-}
-
-RenderOptions render_options(const RenderRequest& request, const std::optional<PixelRect>& region) {
-  RenderOptions options;
-  options.width = request.width;
-  options.height = request.height;
-  options.threads = request.threads;
-  options.antialias = request.antialias;
-  options.antialias_threshold = request.antialias_threshold;
-  options.antialias_depth = request.antialias_depth;
-  options.antialias_jitter = request.antialias_jitter;
-  options.antialias_method = request.antialias_method;
-  options.samples_per_pixel = request.samples_per_pixel;
-  options.target_error = request.target_error;
-  options.time_budget = request.time_budget;
-  options.max_samples_per_pixel = request.max_samples_per_pixel;
-  options.region = region;
-  return options;
-}
-
-OutputOptions output_options(const RenderRequest& request, const description::Scene& scene) {
-  OutputOptions output;
-  output.assumed_gamma = scene.globals.assumed_gamma;
-  output.gamma_correction = scene.globals.gamma_correction;
-  output.file_gamma = request.file_gamma;
-  output.alpha = request.alpha;
-  output.bits_per_channel = request.bits_per_channel;
-  return output;
-}
-
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -106,6 +54,29 @@ class InterruptGuard {
   void (*previous_int_)(int) = SIG_DFL;
   void (*previous_term_)(int) = SIG_DFL;
 };
+
+void load_plugins(PluginRegistry& registry, const RenderRequest& request, const PipelineContext& context) {
+  // Folders named on the command line come first, so a user's plugin is
+  // found before a built-in one of the same name is reported as duplicate.
+  for (const auto& folder : request.plugin_paths) registry.load_directory(folder);
+  for (const auto& folder : PluginRegistry::default_search_path(context.executable))
+    registry.load_directory(folder);
+}
+
+lang::LoadOptions load_options(const RenderRequest& request, const PluginCatalog& catalog) {
+  lang::LoadOptions options;
+  options.library_paths = request.library_paths;
+  options.library_paths.push_back(lang::default_library_path());
+  options.declares = request.declares;
+  options.limits = request.limits;
+  options.plugins = &catalog;
+  options.image_width = request.width;
+  options.image_height = request.height;
+  // #write may write beside the image (and #read read back from there).
+  if (request.write_output) options.output_folder = output_path(request).parent_path();
+  if (options.output_folder.empty()) options.output_folder = std::filesystem::current_path();
+  return options;
+}
 
 void print_diagnostics(const lang::LoadResult& result) {
   for (const auto& d : result.diagnostics) std::fputs(lang::format(d).c_str(), stderr);
@@ -149,6 +120,34 @@ bool all_ranks_ready(Cluster& cluster, bool ready) {
   bool all = true;
   for (const std::string& v : votes) all = all && v == "1";
   return cluster.broadcast(all ? 1 : 0) == 1;
+}
+
+RenderOptions render_options(const RenderRequest& request, const std::optional<PixelRect>& region) {
+  RenderOptions options;
+  options.width = request.width;
+  options.height = request.height;
+  options.threads = request.threads;
+  options.antialias = request.antialias;
+  options.antialias_threshold = request.antialias_threshold;
+  options.antialias_depth = request.antialias_depth;
+  options.antialias_jitter = request.antialias_jitter;
+  options.antialias_method = request.antialias_method;
+  options.samples_per_pixel = request.samples_per_pixel;
+  options.target_error = request.target_error;
+  options.time_budget = request.time_budget;
+  options.max_samples_per_pixel = request.max_samples_per_pixel;
+  options.region = region;
+  return options;
+}
+
+OutputOptions output_options(const RenderRequest& request, const description::Scene& scene) {
+  OutputOptions output;
+  output.assumed_gamma = scene.globals.assumed_gamma;
+  output.gamma_correction = scene.globals.gamma_correction;
+  output.file_gamma = request.file_gamma;
+  output.alpha = request.alpha;
+  output.bits_per_channel = request.bits_per_channel;
+  return output;
 }
 
 /// Writes the image, or prints why it cannot; false on failure.
@@ -443,6 +442,24 @@ int list_plugins(const RenderRequest& request, const PipelineContext& context, b
       markdown ? describe_plugins_markdown(registry.catalog()) : describe_plugins_text(registry.catalog());
   std::fputs(text.c_str(), stdout);
   return kExitOk;
+}
+
+}  // namespace vermeer::cli
+
+namespace vermeer::cli {
+
+// The shared steps, for the other commands that render (vermeer sweep).
+void load_request_plugins(PluginRegistry& registry, const RenderRequest& request, const PipelineContext& context) {
+  load_plugins(registry, request, context);
+}
+lang::LoadOptions request_load_options(const RenderRequest& request, const PluginCatalog& catalog) {
+  return load_options(request, catalog);
+}
+RenderOptions request_render_options(const RenderRequest& request, const std::optional<PixelRect>& region) {
+  return render_options(request, region);
+}
+OutputOptions request_output_options(const RenderRequest& request, const description::Scene& scene) {
+  return output_options(request, scene);
 }
 
 }  // namespace vermeer::cli

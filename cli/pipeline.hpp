@@ -30,10 +30,10 @@ struct PipelineContext {
 /// What every command that renders shares (vermeer sweep too): the plugins
 /// from the request's folders and the built-in ones, the language's
 /// options, the kernel's render options and the image's output options.
-void load_plugins(PluginRegistry& registry, const RenderRequest& request, const PipelineContext& context);
-lang::LoadOptions load_options(const RenderRequest& request, const PluginCatalog& catalog);
-RenderOptions render_options(const RenderRequest& request, const std::optional<PixelRect>& region);
-OutputOptions output_options(const RenderRequest& request, const description::Scene& scene);
+void load_request_plugins(PluginRegistry& registry, const RenderRequest& request, const PipelineContext& context);
+lang::LoadOptions request_load_options(const RenderRequest& request, const PluginCatalog& catalog);
+RenderOptions request_render_options(const RenderRequest& request, const std::optional<PixelRect>& region);
+OutputOptions request_output_options(const RenderRequest& request, const description::Scene& scene);
 
 int run_pipeline(const RenderRequest& request, PipelineMode mode, const PipelineContext& context);
 

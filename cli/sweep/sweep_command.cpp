@@ -75,18 +75,18 @@ int run_sweep(const SweepRequest& request, const PipelineContext& context) {
       }
   PluginRegistry registry;
   try {
-    load_plugins(registry, r, context);
+    load_request_plugins(registry, r, context);
   } catch (const KernelError& e) {
     std::fputs(format_error(e.what(), e.where()).c_str(), stderr);
     return kExitSceneError;
   }
   preload_image_io();
-  const lang::LoadResult loaded = lang::load_scene(r.input, load_options(r, registry.catalog()));
+  const lang::LoadResult loaded = lang::load_scene(r.input, request_load_options(r, registry.catalog()));
   for (const auto& d : loaded.diagnostics) std::fputs(lang::format(d).c_str(), stderr);
   if (!loaded.ok()) return kExitSceneError;
   const description::Scene& scene = *loaded.scene;
-  const RenderOptions defaults = render_options(r, std::nullopt);
-  const OutputOptions output = output_options(r, scene);
+  const RenderOptions defaults = request_render_options(r, std::nullopt);
+  const OutputOptions output = request_output_options(r, scene);
 
   const std::filesystem::path folder =
       request.output_dir.empty() ? std::filesystem::path(std::filesystem::path(r.input).replace_extension("").string() + "-sweep")
