@@ -37,4 +37,3 @@ add_executable(bench_parse_file parse_file.cpp)
 target_link_libraries(bench_parse_file PRIVATE vermeer::lang vermeer::kernel)
 add_dependencies(bench_parse_file vermeer_plugins)
 vermeer_warnings(bench_parse_file)
-
