@@ -497,3 +497,21 @@ int list_plugins(const RenderRequest& request, const PipelineContext& context, b
 }
 
 }  // namespace vermeer::cli
+
+namespace vermeer::cli {
+
+// The shared steps, for the other commands that render (vermeer sweep).
+void load_request_plugins(PluginRegistry& registry, const RenderRequest& request, const PipelineContext& context) {
+  load_plugins(registry, request, context);
+}
+lang::LoadOptions request_load_options(const RenderRequest& request, const PluginCatalog& catalog) {
+  return load_options(request, catalog);
+}
+RenderOptions request_render_options(const RenderRequest& request, const std::optional<PixelRect>& region) {
+  return render_options(request, region);
+}
+OutputOptions request_output_options(const RenderRequest& request, const description::Scene& scene) {
+  return output_options(request, scene);
+}
+
+}  // namespace vermeer::cli
