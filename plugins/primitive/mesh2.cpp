@@ -97,7 +97,11 @@ class Mesh2 final : public TriangleMesh {
       if (!fh.is_valid()) {
         // A complex edge: the face gets its own vertices.
         std::vector<OMesh::VertexHandle> own;
-        for (int k = 0; k < 3; ++k) own.push_back(mesh.add_vertex(mesh.point(handles[static_cast<std::size_t>(idx[k])])));
+        for (int k = 0; k < 3; ++k) {
+          // A copy: add_vertex may grow the point array the reference would point into.
+          const OMesh::Point q = mesh.point(handles[static_cast<std::size_t>(idx[k])]);
+          own.push_back(mesh.add_vertex(q));
+        }
         fh = mesh.add_face(own);
         if (!fh.is_valid()) continue;
       }

@@ -61,6 +61,49 @@ TEST(Mesh2, KeepsFacesOpenMeshCallsComplex) {
   EXPECT_EQ(t.triangle_count, 3u);
 }
 
+TEST(Mesh2, FacesGivenTheirOwnVerticesKeepTheirPositions) {
+  // Many faces on one edge, the same way round: each after the first gets
+  // copies of its vertices, which grows OpenMesh's point array while a
+  // copy is made (reading the point through a reference into that array
+  // once gave garbage vertices, renders that changed from run to run).
+  VectorList v{{0, 0, 0}, {1, 0, 0}};
+  VectorList f;
+  for (int i = 0; i < 300; ++i) {
+    v.push_back(Vec3{0.5, std::cos(0.02 * i), std::sin(0.02 * i)});
+    f.push_back(Vec3{0, 1, double(i + 2)});
+  }
+  auto m = mesh2({param("vertex_vectors", v), param("face_indices", f)});
+  TriangleArrays t;
+  ASSERT_TRUE(m->triangles(t));
+  ASSERT_EQ(t.triangle_count, 300u);
+  for (std::size_t k = 0; k < t.triangle_count; ++k) {
+    // Each triangle is (0,0,0), (1,0,0) and a point of the unit circle at x = 0.5.
+    int on_circle = 0, at_ends = 0;
+    for (int c = 0; c < 3; ++c) {
+      const double* p = t.positions + 3 * t.indices[3 * k + c];
+      const Vec3 q{p[0], p[1], p[2]};
+      if (q == Vec3{0, 0, 0} || q == Vec3{1, 0, 0}) ++at_ends;
+      else if (q.x == 0.5 && std::abs(q.y * q.y + q.z * q.z - 1) < 1e-12) ++on_circle;
+    }
+    EXPECT_EQ(at_ends, 2) << "triangle " << k;
+    EXPECT_EQ(on_circle, 1) << "triangle " << k;
+  }
+  // The smallest case (an open tetrahedron with one face the wrong way
+  // round), built many times: every vertex where it was given.
+  const VectorList tv{{0, 0, 0}, {1, 0, 0}, {0.5, 1.2, 0}, {0.5, 0.4, -0.8}};
+  for (int round = 0; round < 200; ++round) {
+    auto small = mesh2({param("vertex_vectors", tv), param("face_indices", VectorList{{0, 1, 2}, {0, 3, 2}, {1, 2, 3}})});
+    TriangleArrays st;
+    ASSERT_TRUE(small->triangles(st));
+    ASSERT_EQ(st.triangle_count, 3u);
+    for (std::size_t c = 0; c < 3 * st.triangle_count; ++c) {
+      const double* p = st.positions + 3 * st.indices[c];
+      const Vec3 q{p[0], p[1], p[2]};
+      ASSERT_TRUE(q == tv[0] || q == tv[1] || q == tv[2] || q == tv[3]) << "round " << round << ": " << q.x << ", " << q.y << ", " << q.z;
+    }
+  }
+}
+
 TEST(Mesh2, NormalsInterpolateAndTheTriangleTestIsStrict) {
   std::vector<Parameter> ps = square();
   ps.push_back(param("normal_vectors", VectorList{{0, 0, -1}, {1, 0, -1}, {1, 0, -1}, {0, 0, -1}}));

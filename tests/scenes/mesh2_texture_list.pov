@@ -2,9 +2,7 @@
 // mesh2's texture_list (POV-Ray 3.7 "Mesh2") where every face names the
 // same texture (as the mesh_camera demos' meshes do): the faces wear it,
 // its checker in the mesh's space (moved by the transforms after it); a
-// second mesh uses three indices per face, all the same (its faces are
-// consistently oriented: a mesh2 with a complex edge renders differently
-// from run to run, a kernel/OpenMesh issue reported to the lead).
+// second mesh uses three indices per face, all the same.
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
 camera { location <0, 1.5, -4> look_at <0, 0.6, 0> }
