@@ -18,6 +18,6 @@ mesh2 {
 mesh2 {
   vertex_vectors { 4, <0, 0, 0>, <1, 0, 0>, <0.5, 1.2, 0>, <0.5, 0.4, -0.8> }
   texture_list { 1, texture { pigment { rgb <0.3, 0.9, 0.3> } finish { phong 0.8 } } }
-  face_indices { 3, <0, 1, 2>, 0, 0, 0, <0, 3, 2>, 0, 0, 0, <1, 2, 3>, 0, 0, 0 }
+  face_indices { 3, <0, 1, 2>, 0, 0, 0, <0, 2, 3>, 0, 0, 0, <2, 1, 3>, 0, 0, 0 }
   scale 1.2 rotate y * -30 translate <0.8, 0, -0.2>
 }
