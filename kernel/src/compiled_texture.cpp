@@ -1,5 +1,7 @@
 #include "compiled_texture.hpp"
 
+#include "function_binding.hpp"
+
 #include <vermeer/description/scene.hpp>
 
 namespace vermeer {
@@ -24,6 +26,7 @@ void compile_into(CompiledTexture& out, const description::Texture& t, const Mat
     map.map_pattern.emplace(pattern);
     if (map.map_pattern->pigment.noise_generator == 0) map.map_pattern->pigment.noise_generator = g.noise_generator;
     map.map_pattern->pigment.number_of_waves = g.number_of_waves;
+    map.map_pattern->pigment.function = bind_function(pattern.function, g);
     for (const auto& e : t.texture_map)
       map.map.push_back({e.value, std::make_shared<CompiledTexture>(
                                       compile_texture(e.texture, pattern.transform, object_to_world, g))});

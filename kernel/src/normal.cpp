@@ -4,6 +4,7 @@
 // patterns bumps, dents, ripples, waves, wrinkles, quilted).
 #include "normal.hpp"
 
+#include "function_binding.hpp"
 #include "noise.hpp"
 
 #include <cmath>
@@ -56,6 +57,10 @@ CompiledNormal::CompiledNormal(const description::Normal& normal, const Mat4& pa
     : normal_(normal) {
   if (normal_.pattern.noise_generator == 0) normal_.pattern.noise_generator = scene_noise_generator;
   normal_.pattern.number_of_waves = number_of_waves;
+  description::GlobalSettings globals;
+  globals.noise_generator = scene_noise_generator;
+  globals.number_of_waves = number_of_waves;
+  normal_.pattern.function = bind_function(normal_.pattern.function, globals);
   outer_to_pattern_ = glm::inverse(pattern_to_outer);
   const glm::dmat3 linear(pattern_to_outer);
   normal_to_pattern_ = glm::transpose(linear);

@@ -1,5 +1,6 @@
 #include "pigment.hpp"
 
+#include "function_binding.hpp"
 #include "image_map.hpp"
 
 #include <cmath>
@@ -113,6 +114,7 @@ CompiledPigment compile_pigment(const description::Pigment& pigment, const descr
     c.pattern.emplace(pigment);
     if (c.pattern->pigment.noise_generator == 0) c.pattern->pigment.noise_generator = globals.noise_generator;
     c.pattern->pigment.number_of_waves = globals.number_of_waves;
+    c.pattern->pigment.function = bind_function(pigment.function, globals);
     if (pigment.pattern == description::Pattern::ImageMap) c.pattern->image = ImageMapImage::load(pigment.image, globals);
     for (const auto& e : pigment.pigment_map)
       c.pattern->map.push_back({e.value, std::make_shared<const CompiledPigment>(compile_pigment(e.pigment, globals))});

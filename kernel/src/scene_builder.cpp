@@ -3,6 +3,8 @@
 // kernel adds placement, material and flags from the description.
 #include "scene_builder.hpp"
 
+#include "function_binding.hpp"
+
 #include <vermeer/kernel/error.hpp>
 
 #include <cmath>
@@ -170,7 +172,11 @@ class TreeBuilder {
                                               fingerprint(call))];
     for (const auto& [known, primitive] : candidates)
       if (same_values(*known, call)) return primitive;
-    PluginObject<Primitive> created = plugins_.create_primitive(call, &built_.warnings);
+    // A function that reads pigments gets them bound before the plugin sees it.
+    description::PluginCall bound = call;
+    for (auto& parameter : bound.parameters)
+      if (auto* f = std::get_if<FunctionRef>(&parameter.value)) *f = bind_function(*f, globals_);
+    PluginObject<Primitive> created = plugins_.create_primitive(bound, &built_.warnings);
     if (!created) throw KernelError("the primitive plugin created no object", call.where);
     std::shared_ptr<const Primitive> shared(std::move(created));
     candidates.emplace_back(&call, shared);

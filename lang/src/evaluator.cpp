@@ -184,6 +184,12 @@ EItem Evaluator::evaluate_block(const ast::Item& item) {
       return std::nullopt;
     });
     f.program = std::move(compiled.program);
+    if (item.items.size() == 1 && item.items[0].kind == ast::Item::Kind::Block && item.items[0].keyword == "pigment") {
+      // A pigment function: its pigment, read by the functions that call it.
+      if (auto v = builder_.value_of(evaluate_block(item.items[0])))
+        if (const auto* p = std::get_if<PigmentValue>(&*v))
+          f.pigment = std::make_shared<const description::Pigment>(p->pigment);
+    }
     f.compile_error = std::move(compiled.error);
     f.compile_error_where = compiled.error_where;
     out.args.push_back(std::move(f));

@@ -19,18 +19,26 @@ struct CompileError {
 struct Code {
   std::vector<Op> ops;
   std::vector<double> constants;
+  std::vector<FunctionPigmentRead> reads;  ///< what each Read op reads
 
   void constant(double v) {
     ops.push_back({C::Constant, static_cast<std::int32_t>(constants.size())});
     constants.push_back(v);
   }
+  void read(FunctionPigmentRead r) {
+    ops.push_back({C::Read, static_cast<std::int32_t>(reads.size())});
+    reads.push_back(std::move(r));
+  }
   void append(const Code& other) {
     const auto base = static_cast<std::int32_t>(constants.size());
+    const auto read_base = static_cast<std::int32_t>(reads.size());
     for (Op op : other.ops) {
       if (op.code == C::Constant) op.index += base;
+      if (op.code == C::Read) op.index += read_base;
       ops.push_back(op);
     }
     constants.insert(constants.end(), other.constants.begin(), other.constants.end());
+    reads.insert(reads.end(), other.reads.begin(), other.reads.end());
   }
   void op(C code, std::int32_t index = 0) { ops.push_back({code, index}); }
 };
@@ -102,6 +110,7 @@ class Compiler {
         return out;
       case K::Call: return call(e);
       case K::MacroCall: return user_call(e);
+      case K::Dot: return member(e);
       default:
         throw CompileError{"this expression is not available in a function that renders (floats only)", e.where};
     }
@@ -150,6 +159,54 @@ class Compiler {
     throw CompileError{"'" + f + "' is not available in a function that renders", e.where};
   }
 
+  /// `F(x, y, z).red` of a pigment function F: a Read of that component
+  /// at the point its three operands give (fncode.cpp's member access:
+  /// x, y, z, t are red, green, blue, filter; gray weighs red, green and
+  /// blue by 0.297, 0.589, 0.114).
+  Code member(const ast::Expr& e) {
+    const ast::Expr& of = e.operands.at(0);
+    const FunctionValue* f = nullptr;
+    std::optional<Value> v;
+    if (of.kind == ast::Expr::Kind::Identifier) {
+      // A declared vector or colour's component is a constant.
+      const std::optional<Value> vec = lookup_(of);
+      static const std::map<std::string, int> index = {{"x", 0}, {"u", 0}, {"red", 0}, {"y", 1}, {"v", 1}, {"green", 1},
+                                                       {"z", 2}, {"blue", 2}, {"t", 3}, {"filter", 3}, {"transmit", 4}};
+      const auto* vv = vec ? std::get_if<Vector>(&*vec) : nullptr;
+      if (const auto it = index.find(e.text); vv && it != index.end() && it->second < vv->size) {
+        Code out;
+        out.constant(vv->c[static_cast<std::size_t>(it->second)]);
+        return out;
+      }
+    }
+    if (of.kind == ast::Expr::Kind::MacroCall) {
+      ast::Expr name;
+      name.kind = ast::Expr::Kind::Identifier;
+      name.text = of.text;
+      name.where = of.where;
+      v = lookup_(name);
+      if (v) f = std::get_if<FunctionValue>(&*v);
+    }
+    if (!f || !f->pigment)
+      throw CompileError{"'." + e.text + "' in a function that renders reads a pigment function's colour only", e.where};
+    using R = FunctionPigmentRead;
+    static const std::map<std::string, R::Component> members = {
+        {"x", R::Red},     {"u", R::Red},   {"red", R::Red},   {"y", R::Green},       {"v", R::Green},
+        {"green", R::Green}, {"z", R::Blue}, {"blue", R::Blue}, {"t", R::Filter},      {"filter", R::Filter},
+        {"transmit", R::Transmit}, {"gray", R::Gray}, {"grey", R::Gray}};
+    const auto it = members.find(e.text);
+    if (it == members.end())
+      throw CompileError{"Invalid member access: valid member names are x, y, z, t, u, v, red, green, blue, grey, filter and transmit",
+                         e.where};
+    if (of.operands.size() != 3)
+      throw CompileError{"pigment function '" + of.text + "' takes 3 argument(s), " + std::to_string(of.operands.size()) + " given",
+                         of.where};
+    Code out;
+    for (const auto& a : of.operands) out.append(expr(a));
+    out.read({f->pigment, it->second});
+    return out;
+  }
+
   /// A call of a declared function: its program, inlined, with each of its
   /// arguments replaced by the code of the caller's operand.
   Code user_call(const ast::Expr& e) {
@@ -174,6 +231,7 @@ class Compiler {
     for (const Op& op : callee.code) {
       if (op.code == C::Argument) out.append(operands.at(static_cast<std::size_t>(op.index)));
       else if (op.code == C::Constant) out.constant(callee.constants.at(static_cast<std::size_t>(op.index)));
+      else if (op.code == C::Read) out.read(callee.pigment_reads.at(static_cast<std::size_t>(op.index)));
       else out.ops.push_back(op);
     }
     return out;
@@ -222,6 +280,7 @@ CompiledFunction compile_function(const std::vector<std::string>& params, const 
       program->parameters = names;
       program->code = std::move(code.ops);
       program->constants = std::move(code.constants);
+      program->pigment_reads = std::move(code.reads);
     }
     if (program->stack_depth() > Function::kMaxStack)
       throw CompileError{"this function nests deeper than " + std::to_string(Function::kMaxStack) +

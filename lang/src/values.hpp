@@ -75,6 +75,9 @@ struct FunctionValue {
   /// while rendering (VM_PARAM_FUNCTION; function_compiler.hpp); null with
   /// the reason in compile_error when it cannot run there.
   std::shared_ptr<const Function> program;
+  /// `function { pigment { ... } }`: the pigment, read by other functions
+  /// as `F(x, y, z).red` (FunctionPigmentRead); program is null.
+  std::shared_ptr<const description::Pigment> pigment;
   std::string compile_error;
   SourceLocation compile_error_where;
 };

@@ -1,5 +1,6 @@
 // Pigment patterns and colour maps at chosen points, against values worked
 // out by hand from POV-Ray 3.7's definitions ("Patterns", "Color Maps").
+#include "function_binding.hpp"
 #include "pigment.hpp"
 
 #include <gtest/gtest.h>
@@ -212,6 +213,31 @@ TEST(Pattern, SpiralsWindAboutZ) {
   t.pattern = Pattern::Spiral2;
   EXPECT_NEAR(pattern_value(t, {0.25, 0, 0}), 0.5 + 0.5, 1e-12);  // wave(0.25), wave(0.25 + 1)
   EXPECT_NEAR(pattern_value(t, {0.5, 0, 0}), 1.0 + 1.0, 1e-12);   // wave(0.5), wave(0.5 + 1)
+}
+
+TEST(Pattern, BoundPigmentReadsEvaluateTheirPigmentsComponents) {
+  // function { P(x, y, z).green + P(x, y, z).gray } with P a gradient from
+  // black to <1, 0.5, 0.25>: the kernel binds both reads to one pigment.
+  Pigment p = with(Pattern::Gradient);
+  p.gradient = Vec3(1, 0, 0);
+  p.color_map = {{0.0, Color5{0, 0, 0, 0, 0}}, {1.0, Color5{1, 0.5, 0.25, 0, 0.5}}};
+  auto described = std::make_shared<const Pigment>(p);
+  auto f = std::make_shared<Function>();
+  f->parameters = {"x", "y", "z"};
+  using C = FunctionOpCode;
+  f->code = {{C::Argument, 0}, {C::Argument, 1}, {C::Argument, 2}, {C::Read, 0},
+             {C::Argument, 0}, {C::Argument, 1}, {C::Argument, 2}, {C::Read, 1}, {C::Add, 0}};
+  f->pigment_reads = {{described, FunctionPigmentRead::Green}, {described, FunctionPigmentRead::Gray}};
+  EXPECT_EQ((*f)(0.5, 0, 0), 0.0);  // unbound: reads give 0
+  const FunctionRef bound = bind_function(f, description::GlobalSettings{});
+  ASSERT_NE(bound, f);
+  ASSERT_EQ(bound->sources.size(), 2u);
+  const double gray = 0.297 * 0.5 + 0.589 * 0.25 + 0.114 * 0.125;
+  EXPECT_NEAR((*bound)(0.5, 3, -2), 0.25 + gray, 1e-12);
+  EXPECT_NEAR((*bound)(0.0, 0, 0), 0.0, 1e-12);
+  // A function that reads no pigment is returned as it is.
+  auto plain = std::make_shared<const Function>();
+  EXPECT_EQ(bind_function(plain, description::GlobalSettings{}), plain);
 }
 
 }  // namespace

@@ -206,6 +206,32 @@ TEST(PluginSyntax, FunctionsIncInternalsAreEvaluated) {
   EXPECT_DOUBLE_EQ(f(3, 0, 4), (5 - 2) + 5);
 }
 
+TEST(PluginSyntax, PigmentFunctionsAreReadByComponentThroughInlinedCalls) {
+  // `F(x, y, z).red` of a pigment function: a Read of that component at the
+  // point the operands give, its pigment described; inlined through G.
+  const auto c = only_call(R"(#declare P = pigment { gradient x color_map { [0 rgb 0] [1 rgb <1, 0.5, 0>] } }
+    #declare F = function { pigment { P } }
+    #declare G = function { F(x, 2 * y, z).gray }
+    isosurface { function { F(x, y, z).red + G(x, y, z) * 3 + F(z, y, x).t } })");
+  const Function& f = function_of(c);
+  ASSERT_EQ(f.pigment_reads.size(), 3u);
+  EXPECT_EQ(f.pigment_reads[0].component, FunctionPigmentRead::Red);
+  EXPECT_EQ(f.pigment_reads[1].component, FunctionPigmentRead::Gray);
+  EXPECT_EQ(f.pigment_reads[2].component, FunctionPigmentRead::Filter);
+  ASSERT_NE(f.pigment_reads[0].pigment, nullptr);
+  EXPECT_EQ(f.pigment_reads[0].pigment->pattern, description::Pattern::Gradient);
+  EXPECT_EQ(f.pigment_reads[0].pigment, f.pigment_reads[1].pigment);
+  // Unbound (no kernel yet), every read gives 0.
+  EXPECT_TRUE(f.sources.empty());
+  EXPECT_DOUBLE_EQ(f(0.5, 0, 0), 0.0);
+}
+
+TEST(PluginSyntax, APigmentFunctionsMemberMustBeAColourComponent) {
+  auto r = load(R"(#declare F = function { pigment { rgb 1 } }
+    isosurface { function { F(x, y, z).hue } })", shape_options());
+  EXPECT_NE(all_diagnostics(r).find("Invalid member access"), std::string::npos) << all_diagnostics(r);
+}
+
 TEST(PluginSyntax, AShapeModifierFillsTheListParameterNamedAfterIt) {
   const auto c = only_call(R"(isosurface { function { x } contained_by { box { -2, <1, 2, 3> } } })");
   const Parameter* p = find(c, "contained_by_box");

@@ -22,6 +22,28 @@
 
 namespace vermeer {
 
+namespace description {
+struct Pigment;
+}
+
+/// A value at a point that a function reads from outside its program and
+/// only the kernel can compute (FunctionOpCode::Read). The kernel makes
+/// one per read; a plugin calls it through Function as any other opcode.
+class FunctionSource {
+ public:
+  virtual ~FunctionSource() = default;
+  virtual double operator()(double x, double y, double z) const noexcept = 0;
+};
+
+/// `F(x, y, z).red` of a pigment function F (POV-Ray 3.7 "User-Defined
+/// Functions", `function { pigment { ... } }`): which pigment, as the
+/// scene describes it, and which component (fncode.cpp's member access).
+struct FunctionPigmentRead {
+  enum Component { Red, Green, Blue, Filter, Transmit, Gray };  ///< .x .y .z .t are Red .. Filter
+  std::shared_ptr<const description::Pigment> pigment;
+  Component component = Red;
+};
+
 enum class FunctionOpCode : std::uint8_t {
   Constant,  ///< push constants[index]
   Argument,  ///< push args[index]
@@ -37,6 +59,9 @@ enum class FunctionOpCode : std::uint8_t {
   Select,
   /// one of functions.inc's internal functions: index = its number; takes arity operands
   Internal,
+  /// pop z, y; replace x with sources[index](x, y, z): a value only the kernel
+  /// computes (a pigment's component, Function::pigment_reads[index])
+  Read,
 };
 
 struct FunctionOp {
@@ -57,6 +82,11 @@ class Function {
   std::vector<FunctionOp> code;
   std::vector<double> constants;
   SourceLocation where;                 ///< the `function` keyword
+  /// What each Read opcode reads, by its index (the language fills it in).
+  std::vector<FunctionPigmentRead> pigment_reads;
+  /// The kernel's evaluators of pigment_reads, in the same order, bound
+  /// into a copy of the function before rendering; empty, every read gives 0.
+  std::vector<std::shared_ptr<const FunctionSource>> sources;
 
   int arity() const { return static_cast<int>(parameters.size()); }
 
@@ -132,6 +162,7 @@ inline int Function::stack_depth() const noexcept {
       case C::Choose: depth -= 2; break;
       case C::Select: depth -= op.index - 1; break;
       case C::Internal: depth -= internal_function_arity(op.index) - 1; break;
+      case C::Read: depth -= 2; break;
       default:
         if (op.code >= C::Add && op.code <= C::IntDiv) --depth;
         break;
@@ -204,6 +235,12 @@ inline double Function::operator()(const double* args) const noexcept {
         const int k = internal_function_arity(op.index);
         n -= k - 1;
         s[n - 1] = function_detail::internal(op.index, &s[n - 1]);
+        break;
+      }
+      case C::Read: {
+        n -= 2;
+        const auto i = static_cast<std::size_t>(op.index);
+        s[n - 1] = i < sources.size() && sources[i] ? (*sources[i])(s[n - 1], s[n], s[n + 1]) : 0.0;
         break;
       }
     }
