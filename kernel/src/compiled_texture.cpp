@@ -42,9 +42,18 @@ void compile_into(CompiledTexture& out, const description::Texture& t, const Mat
   TextureLayer layer;
   layer.pigment = compile_pigment(placed(t.pigment, texture_to_object), g);
   layer.finish = t.finish;
-  if (t.normal.present())
-    layer.normal.emplace(t.normal, object_to_world * texture_to_object * t.normal.pattern.transform, g.noise_generator,
-                         g.number_of_waves);
+  // A uv-mapped normal's pattern lies in uv space, placed by its own
+  // transforms only; uv-mapped with its texture, the normal still turns
+  // with the object (the texture's own later transforms are not kept apart
+  // from the pattern's, so only the object's placement counts).
+  if (t.normal.present()) {
+    const Mat4 placement = object_to_world * texture_to_object;
+    if (!t.normal.pattern.uv_mapping)
+      layer.normal.emplace(t.normal, placement * t.normal.pattern.transform, g.noise_generator, g.number_of_waves);
+    else
+      layer.normal.emplace(t.normal, t.normal.pattern.transform, g.noise_generator, g.number_of_waves,
+                           t.normal.uv_texture ? placement : Mat4(1.0));
+  }
   out.layers.push_back(std::move(layer));
   for (const auto& below : t.layers) {
     if (below.patterned()) break;  // see above

@@ -5,8 +5,12 @@
 #include <vermeer/kernel/error.hpp>
 #include <vermeer/kernel/image_io.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <fstream>
 #include <map>
+#include <unordered_map>
 #include <mutex>
 #include <string>
 #include <tuple>
@@ -110,12 +114,28 @@ Color5 weighted(const Color5 (&c)[4], const double (&f)[4]) {
 
 /// Bilinear (2) and normalised-distance (4) interpolation between the four
 /// pixels around the point (Interp, bilinear, norm_dist).
-Color5 interpolate4(const description::ImageMap& m, const ImageMapImage& img, double x, double y) {
+/// The palette index of the pixel pixel_at reads, or -1.
+int index_at(const description::ImageMap& m, const ImageMapImage& img, double x, double y) {
+  const int w = img.width(), h = img.height();
+  int ix, iy;
+  if (m.once) {
+    ix = x < 0.0 ? 0 : x >= w ? w - 1 : static_cast<int>(x);
+    iy = y < 0.0 ? 0 : y >= h ? h - 1 : static_cast<int>(y);
+  } else {
+    ix = std::min(w - 1, static_cast<int>(wrap(x, w)));
+    iy = std::min(h - 1, static_cast<int>(wrap(y, h)));
+  }
+  return img.index(ix, iy);
+}
+
+Color5 interpolate4(const description::ImageMap& m, const ImageMapImage& img, double x, double y, int& index) {
   x += 0.5;
   y += 0.5;
   const double ix = static_cast<int>(x), iy = static_cast<int>(y);
   const Color5 c[4] = {pixel_at(m, img, ix, iy), pixel_at(m, img, ix - 1, iy), pixel_at(m, img, ix, iy - 1),
                        pixel_at(m, img, ix - 1, iy - 1)};
+  const int k[4] = {index_at(m, img, ix, iy), index_at(m, img, ix - 1, iy), index_at(m, img, ix, iy - 1),
+                    index_at(m, img, ix - 1, iy - 1)};
   const double p = x - ix, q = y - iy;
   double f[4];
   if (m.interpolate == 4) {
@@ -129,6 +149,10 @@ Color5 interpolate4(const description::ImageMap& m, const ImageMapImage& img, do
     f[2] = p * (1 - q);
     f[3] = (1 - p) * (1 - q);
   }
+  // Interp: the corners' indices weighed as the colours, truncated.
+  double weighted_index = 0.0;
+  for (int i = 0; i < 4; ++i) weighted_index += k[i] * f[i];
+  index = static_cast<int>(weighted_index);
   return weighted(c, f);
 }
 
@@ -166,8 +190,38 @@ Color5 interpolate16(const description::ImageMap& m, const ImageMapImage& img, d
 
 }  // namespace
 
-ImageMapImage::ImageMapImage(int width, int height, std::vector<float> rgbft)
-    : width_(width), height_(height), rgbft_(std::move(rgbft)) {}
+ImageMapImage::ImageMapImage(int width, int height, std::vector<float> rgbft, std::vector<short> indices)
+    : width_(width), height_(height), rgbft_(std::move(rgbft)), indices_(std::move(indices)) {}
+
+std::vector<unsigned> png_palette(const std::string& file) {
+  // PNG (ISO/IEC 15948): the signature, then chunks of a 4-byte big-endian
+  // length, a 4-byte type, the data and a CRC. IHDR's colour type 3 is
+  // indexed colour, PLTE holds the palette as RGB triples.
+  std::ifstream in(file, std::ios::binary);
+  unsigned char signature[8];
+  static constexpr unsigned char kPng[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  if (!in.read(reinterpret_cast<char*>(signature), 8) || !std::equal(signature, signature + 8, kPng)) return {};
+  bool indexed = false;
+  for (;;) {
+    unsigned char head[8];
+    if (!in.read(reinterpret_cast<char*>(head), 8)) return {};
+    const std::uint32_t length = std::uint32_t{head[0]} << 24 | std::uint32_t{head[1]} << 16 | std::uint32_t{head[2]} << 8 | head[3];
+    const std::string type(reinterpret_cast<const char*>(head + 4), 4);
+    if (length > (1u << 26)) return {};
+    std::vector<unsigned char> data(length);
+    if (!in.read(reinterpret_cast<char*>(data.data()), static_cast<std::streamsize>(length))) return {};
+    in.ignore(4);  // CRC
+    if (type == "IHDR" && length >= 10) indexed = data[9] == 3;
+    if (type == "PLTE") {
+      if (!indexed) return {};
+      std::vector<unsigned> palette;
+      for (std::size_t i = 0; i + 2 < data.size(); i += 3)
+        palette.push_back(unsigned{data[i]} << 16 | unsigned{data[i + 1]} << 8 | data[i + 2]);
+      return palette;
+    }
+    if (type == "IDAT" || type == "IEND") return {};
+  }
+}
 
 Color5 ImageMapImage::pixel(int x, int y) const {
   const float* p = &rgbft_[(static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(x)) * 5];
@@ -176,10 +230,10 @@ Color5 ImageMapImage::pixel(int x, int y) const {
 
 std::shared_ptr<const ImageMapImage> ImageMapImage::load(const description::ImageMap& map,
                                                          const description::GlobalSettings& globals) {
-  using Key = std::tuple<std::string, double, bool, double>;
+  using Key = std::tuple<std::string, double, bool, double, bool, bool>;
   static std::mutex mutex;
   static std::map<Key, std::weak_ptr<const ImageMapImage>> cache;
-  const Key key{map.file, map.gamma, globals.decode_image_gamma, globals.assumed_gamma};
+  const Key key{map.file, map.gamma, globals.decode_image_gamma, globals.assumed_gamma, map.data, map.use_index};
   std::lock_guard<std::mutex> lock(mutex);
   if (auto found = cache[key].lock()) return found;
 
@@ -196,6 +250,10 @@ std::shared_ptr<const ImageMapImage> ImageMapImage::load(const description::Imag
   // working space; older scenes take the stored values.
   const double file_gamma = map.gamma > 0.0 ? map.gamma : file.file_gamma;
   auto to_working = [&](double v) {
+    if (map.data) {
+      // A bump map's heights: as stored, or decoded to linear by the `gamma` given.
+      return map.gamma <= 0.0 || map.gamma == 1.0 ? v : std::pow(std::max(v, 0.0), map.gamma);
+    }
     if (!globals.decode_image_gamma) return v;
     const double linear = file_gamma <= 0.0 ? srgb_decode(v) : file_gamma == 1.0 ? v : std::pow(std::max(v, 0.0), file_gamma);
     return globals.assumed_gamma == 1.0 ? linear : std::pow(std::max(linear, 0.0), 1.0 / globals.assumed_gamma);
@@ -203,6 +261,23 @@ std::shared_ptr<const ImageMapImage> ImageMapImage::load(const description::Imag
   const int n = file.channels;
   const std::size_t count = static_cast<std::size_t>(file.width) * static_cast<std::size_t>(file.height);
   std::vector<float> rgbft(count * 5);
+  // use_index: each pixel's palette entry, found again by its colour (the
+  // image reader expands palettes; the first entry of a colour wins).
+  std::vector<short> indices;
+  if (map.use_index) {
+    const std::vector<unsigned> palette = png_palette(map.file);
+    if (!palette.empty() && n >= 3) {
+      std::unordered_map<unsigned, short> entry;
+      for (std::size_t k = palette.size(); k-- > 0;) entry[palette[k]] = static_cast<short>(k);
+      indices.resize(count);
+      auto byte = [](float v) { return static_cast<unsigned>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f)); };
+      for (std::size_t i = 0; i < count; ++i) {
+        const float* s = &file.pixels[i * static_cast<std::size_t>(n)];
+        const auto found = entry.find(byte(s[0]) << 16 | byte(s[1]) << 8 | byte(s[2]));
+        indices[i] = found == entry.end() ? short{0} : found->second;
+      }
+    }
+  }
   for (std::size_t i = 0; i < count; ++i) {
     const float* s = &file.pixels[i * static_cast<std::size_t>(n)];
     // Grey (1), grey and alpha (2), colour (3), colour and alpha (4+).
@@ -215,26 +290,37 @@ std::shared_ptr<const ImageMapImage> ImageMapImage::load(const description::Imag
     d[3] = 0.0f;
     d[4] = static_cast<float>(1.0 - alpha);
   }
-  auto image = std::make_shared<const ImageMapImage>(file.width, file.height, std::move(rgbft));
+  auto image = std::make_shared<const ImageMapImage>(file.width, file.height, std::move(rgbft), std::move(indices));
   cache[key] = image;
   return image;
 }
 
-Color5 image_map_color(const description::ImageMap& m, const ImageMapImage& img, const Vec3& p) {
+bool image_map_position(const description::ImageMap& m, const ImageMapImage& img, const Vec3& p, double& x,
+                        double& y) {
   const double w = img.width(), h = img.height();
-  const Color5 clear{1.0, 1.0, 1.0, 0.0, 1.0};
-  double x, y;
-  if (!map_point(m, w, h, p, x, y)) return clear;
+  if (!map_point(m, w, h, p, x, y)) return false;
   x += kEpsilon;
   y += kEpsilon;
-  if (m.once && (x >= w || y >= h || x < 0.0 || y < 0.0)) return clear;
+  if (m.once && (x >= w || y >= h || x < 0.0 || y < 0.0)) return false;
   x = wrap(x, w);
   y = wrap(-y, h);  // image rows run from the top
+  return true;
+}
+
+Color5 image_map_sample(const description::ImageMap& m, const ImageMapImage& img, double x, double y, int& index) {
   switch (m.interpolate) {
-    case 2: case 4: return interpolate4(m, img, x, y);
-    case 3: return interpolate16(m, img, x, y);
-    default: return pixel_at(m, img, x, y);
+    case 2: case 4: return interpolate4(m, img, x, y, index);
+    case 3: index = -1; return interpolate16(m, img, x, y);
+    default: index = index_at(m, img, x, y); return pixel_at(m, img, x, y);
   }
+}
+
+Color5 image_map_color(const description::ImageMap& m, const ImageMapImage& img, const Vec3& p) {
+  const Color5 clear{1.0, 1.0, 1.0, 0.0, 1.0};
+  double x, y;
+  if (!image_map_position(m, img, p, x, y)) return clear;
+  int index;
+  return image_map_sample(m, img, x, y, index);
 }
 
 }  // namespace vermeer

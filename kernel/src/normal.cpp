@@ -5,6 +5,7 @@
 #include "normal.hpp"
 
 #include "function_binding.hpp"
+#include "image_map.hpp"
 #include "noise.hpp"
 
 #include <cmath>
@@ -53,7 +54,7 @@ bool normal_only(Pattern p) {
 }  // namespace
 
 CompiledNormal::CompiledNormal(const description::Normal& normal, const Mat4& pattern_to_outer,
-                               int scene_noise_generator, int number_of_waves)
+                               int scene_noise_generator, int number_of_waves, const Mat4& uv_frame)
     : normal_(normal) {
   if (normal_.pattern.noise_generator == 0) normal_.pattern.noise_generator = scene_noise_generator;
   normal_.pattern.number_of_waves = number_of_waves;
@@ -61,8 +62,9 @@ CompiledNormal::CompiledNormal(const description::Normal& normal, const Mat4& pa
   globals.noise_generator = scene_noise_generator;
   globals.number_of_waves = number_of_waves;
   normal_.pattern.function = bind_function(normal_.pattern.function, globals);
+  if (normal_.pattern.pattern == Pattern::ImageMap) image_ = ImageMapImage::load(normal_.pattern.image, globals);
   outer_to_pattern_ = glm::inverse(pattern_to_outer);
-  const glm::dmat3 linear(pattern_to_outer);
+  const glm::dmat3 linear(uv_frame * pattern_to_outer);
   normal_to_pattern_ = glm::transpose(linear);
   normal_from_pattern_ = glm::inverse(normal_to_pattern_);
   waves_ = &wave_sources(number_of_waves);
@@ -82,7 +84,11 @@ double CompiledNormal::slope_value(double v) const {
   return hermite(t, map[prev].height, map[prev].slope, map[cur].height, map[cur].slope);
 }
 
-Vec3 CompiledNormal::perturb(const Vec3& n, const Vec3& p) const {
+Vec3 CompiledNormal::perturb(const Vec3& n, const Vec3& point, const Vec2& uv) const {
+  // uv_mapping (Perturb_Normal's UV_MAP_PATTERN): the pattern lies in the
+  // surface's uv space, and the normal is tilted there as if that space
+  // were the outer one, as POV-Ray does.
+  const Vec3 p = normal_.pattern.uv_mapping ? Vec3(uv.x, uv.y, 0.0) : point;
   // Warp_Normal / UnWarp_Normal: into pattern space by the transpose of the
   // pattern's transform, back by its inverse, normalised on either side
   // unless no_bump_scale asks that the transform's scale tilt the bumps.
@@ -123,6 +129,7 @@ Vec3 CompiledNormal::tilt(Vec3 n, const Vec3& point) const {
     }
     return a;
   }
+  if (pg.pattern == Pattern::ImageMap) return bump_map(n, p);
   if (normal_only(pg.pattern)) {
     switch (pg.pattern) {
       case Pattern::Bumps: n += amount * pov_dnoise(p); break;
@@ -172,6 +179,47 @@ Vec3 CompiledNormal::tilt(Vec3 n, const Vec3& point) const {
     n += (v * scaled) * dir;
   }
   return n;
+}
+
+Vec3 CompiledNormal::bump_map(const Vec3& n, const Vec3& p) const {
+  // Three heights of the image: at the point, one pixel left and down, one
+  // right and down (wrapped); each the grey of its colour (`use_color`) or
+  // with `use_index` its palette index, times bump_size. Outside a `once`
+  // image the normal is left as it is.
+  if (!image_) return n;
+  const description::ImageMap& m = normal_.pattern.image;
+  const ImageMapImage& img = *image_;
+  double x, y;
+  if (!image_map_position(m, img, p, x, y)) return n;
+  const double w = img.width(), h = img.height();
+  auto rewrap = [](double v, double limit) { return v < 0.0 ? v + limit : v >= limit ? v - limit : v; };
+  auto height = [&](double hx, double hy, bool& indexed) {
+    int index = -1;
+    const Color5 c = image_map_sample(m, img, hx, hy, index);
+    indexed = indexed && index != -1;
+    return std::pair<double, int>(0.297 * c.red + 0.589 * c.green + 0.114 * c.blue, index);
+  };
+  bool indexed = m.use_index;
+  const auto h1 = height(x, y, indexed);
+  const double x2 = rewrap(x - 1.0, w), y2 = rewrap(y + 1.0, h);
+  const auto h2 = height(x2, y2, indexed);
+  const auto h3 = height(rewrap(x2 + 2.0, w), y2, indexed);
+  const double a = normal_.amount;
+  auto value = [&](const std::pair<double, int>& v) { return a * (indexed ? static_cast<double>(v.second) : v.first); };
+  const Vec3 p1(0.0, value(h1), 0.0), p2(-1.0, value(h2), 1.0), p3(1.0, value(h3), 1.0);
+  const Vec3 bump = glm::normalize(glm::cross(p3 - p2, p1 - p2));
+  // A frame about the normal: x' across it and the y axis, z' completing it.
+  Vec3 yp = n;
+  Vec3 xp = glm::cross(yp, Vec3(0.0, 1.0, 0.0));
+  double length = glm::length(xp);
+  if (length < 1e-10) {
+    yp = std::abs(n.y - 1.0) < 1e-10 ? Vec3(0.0, 1.0, 0.0) : Vec3(0.0, -1.0, 0.0);
+    xp = Vec3(1.0, 0.0, 0.0);
+    length = 1.0;
+  }
+  xp /= length;
+  const Vec3 zp = glm::normalize(glm::cross(xp, yp));
+  return xp * bump.x + yp * bump.y - zp * bump.z;
 }
 
 }  // namespace vermeer

@@ -19,15 +19,22 @@ namespace vermeer {
 /// the map's pattern space for a normal_map entry).
 class CompiledNormal {
  public:
-  /// `pattern_to_outer`: the pattern's space to the outer space.
+  /// `pattern_to_outer`: the pattern's space to the outer space; for a
+  /// normal uv-mapped with its texture, `uv_frame` places the uv layer in
+  /// the outer space (the normal turns with it; the point is (u, v, 0)).
   CompiledNormal(const description::Normal& normal, const Mat4& pattern_to_outer, int scene_noise_generator,
-                 int number_of_waves);
-  /// The tilted unit normal for a unit normal `n` at point `p`, both in the outer space.
-  Vec3 perturb(const Vec3& n, const Vec3& p) const;
+                 int number_of_waves, const Mat4& uv_frame = Mat4(1.0));
+  /// The tilted unit normal for a unit normal `n` at point `p`, both in the
+  /// outer space; a uv-mapped normal reads its pattern at (uv, 0) instead.
+  Vec3 perturb(const Vec3& n, const Vec3& p, const Vec2& uv = Vec2(0.0)) const;
 
  private:
   Vec3 tilt(Vec3 n, const Vec3& p) const;  ///< in pattern space, before normalising back
   double slope_value(double v) const;
+  /// bump_map: the normal of the triangle through three heights of the
+  /// image around the point, laid into a frame about `n` (imageutil.cpp's bump_map).
+  Vec3 bump_map(const Vec3& n, const Vec3& p) const;
+  std::shared_ptr<const ImageMapImage> image_;  ///< bump_map
 
   description::Normal normal_;
   Mat4 outer_to_pattern_{1.0};

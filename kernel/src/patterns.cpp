@@ -118,37 +118,26 @@ double turbulence(const description::Pigment& pg, const Vec3& p) {
   return pov_turbulence(p, pg.octaves, pg.omega, pg.lambda, pg.noise_generator);
 }
 
-/// "Mandel" and "Julia" (pattern.cpp's mandel_pattern, julia_pattern and
-/// the fractal exterior and interior colours): z -> z^2 + c from z = c
-/// (mandel, c the point) or z the point (julia), until |z| > 2.
-double fractal(const description::Pigment& pg, const Vec3& p, bool julia) {
-  const double x = julia ? pg.julia_c.x : p.x, y = julia ? pg.julia_c.y : p.y;
-  double a = p.x, b = p.y, a2 = a * a, b2 = b * b;
-  double mindist2 = a2 + b2;
+/// The value outside the set (fractal_exterior_color).
+double fractal_exterior(const description::Pigment& pg, int i, double a, double b) {
+  const double f = pg.exterior_factor;
   const int n = pg.iterations;
-  for (int i = 0; i < n; ++i) {
-    b = 2.0 * a * b + y;
-    a = a2 - b2 + x;
-    a2 = a * a;
-    b2 = b * b;
-    const double d2 = a2 + b2;
-    if (d2 < mindist2) mindist2 = d2;
-    if (d2 > 4.0) {
-      const double f = pg.exterior_factor;
-      switch (pg.exterior_type) {
-        case 0: return f;
-        case 1: return static_cast<double>(i) / n;
-        case 2: return a * f;
-        case 3: return b * f;
-        case 4: return a * a * f;
-        case 5: return b * b * f;
-        case 6: return std::sqrt(a * a + b * b) * f;
-        case 7: return static_cast<double>(static_cast<unsigned>(i) % static_cast<unsigned>(f)) / f;
-        case 8: return static_cast<double>(static_cast<unsigned>(i) % static_cast<unsigned>(1 + f)) / f;
-        default: return 0.0;
-      }
-    }
+  switch (pg.exterior_type) {
+    case 0: return f;
+    case 1: return static_cast<double>(i) / n;
+    case 2: return a * f;
+    case 3: return b * f;
+    case 4: return a * a * f;
+    case 5: return b * b * f;
+    case 6: return std::sqrt(a * a + b * b) * f;
+    case 7: return static_cast<double>(static_cast<unsigned>(i) % static_cast<unsigned>(f)) / f;
+    case 8: return static_cast<double>(static_cast<unsigned>(i) % static_cast<unsigned>(1 + f)) / f;
+    default: return 0.0;
   }
+}
+
+/// The value inside the set (fractal_interior_color).
+double fractal_interior(const description::Pigment& pg, double a, double b, double mindist2) {
   const double f = pg.interior_factor;
   switch (pg.interior_type) {
     case 0: return f;
@@ -160,6 +149,96 @@ double fractal(const description::Pigment& pg, const Vec3& p, bool julia) {
     case 6: return a * a + b * b * f;  // sic: POV-Ray scales only b^2
     default: return 0.0;
   }
+}
+
+/// (a + bi)^n by the binomial theorem, the signs of i^k folded into the
+/// coefficients (juliax_pattern, InitializeBinomialCoefficients).
+void complex_power(double a, double b, int n, double& re, double& im) {
+  double coeff = 1.0;  // C(n, k), built up as k grows
+  re = std::pow(a, n);
+  im = 0.0;
+  for (int k = 1; k <= n; ++k) {
+    coeff = coeff * (n - k + 1) / k;
+    const double sign = (k & 2) ? -1.0 : 1.0;
+    const double term = sign * coeff * std::pow(a, n - k) * std::pow(b, k);
+    if (k % 2 == 0) re += term;
+    else im += term;
+  }
+}
+
+/// "Mandel", "Julia" with `exponent` 2 to 33 (mandel_pattern, mandel3,
+/// mandel4, mandelx and the julia forms): z -> z^n + c from z = the point,
+/// c the point (mandel) or julia's constant; escaping past |z| = 2.
+double fractal(const description::Pigment& pg, const Vec3& p, bool julia) {
+  const double x = julia ? pg.julia_c.x : p.x, y = julia ? pg.julia_c.y : p.y;
+  double a = p.x, b = p.y, a2 = a * a, b2 = b * b;
+  double mindist2 = a2 + b2;
+  const int n = pg.iterations;
+  const int e = pg.fractal_exponent;
+  for (int i = 0; i < n; ++i) {
+    if (e == 2) {
+      b = 2.0 * a * b + y;
+      a = a2 - b2 + x;
+    } else if (e == 3) {
+      b = 3.0 * a2 * b - b2 * b + y;
+      a = a2 * a - 3.0 * a * b2 + x;
+    } else if (e == 4) {
+      b = 4.0 * (a2 * a * b - a * b2 * b) + y;
+      a = a2 * a2 - 6.0 * a2 * b2 + b2 * b2 + x;
+    } else {
+      double re, im;
+      complex_power(a, b, e, re, im);
+      a = re + x;
+      b = im + y;
+    }
+    a2 = a * a;
+    b2 = b * b;
+    const double d2 = a2 + b2;
+    if (d2 < mindist2) mindist2 = d2;
+    if (d2 > 4.0) return fractal_exterior(pg, i, a, b);
+  }
+  return fractal_interior(pg, a, b, mindist2);
+}
+
+/// "Magnet" 1 and 2, mandel and julia forms (magnet1m_pattern ... magnet2j):
+/// Newton-like iterations of the magnetic-model maps, z -> ((z^2 + c - 1) /
+/// (2z + c - 2))^2 for type 1 and its cubic counterpart for type 2; the
+/// mandel forms start at 0 with c the point, the julia forms at the point.
+double magnet(const description::Pigment& pg, const Vec3& p, bool julia) {
+  const double cr = julia ? pg.julia_c.x : p.x, ci = julia ? pg.julia_c.y : p.y;
+  double a = julia ? p.x : 0.0, b = julia ? p.y : 0.0;
+  double a2 = a * a, b2 = b * b;
+  double mindist2 = julia ? a2 + b2 : 10000.0;
+  const double c1r = cr - 1.0, c2r = cr - 2.0;
+  const double c1c2r = c1r * c2r - ci * ci, c1c2i = (c1r + c2r) * ci;
+  const int n = pg.iterations;
+  for (int i = 0; i < n; ++i) {
+    double t1r, t1i, t2r, t2i;
+    if (pg.magnet == 1) {
+      t1r = a2 - b2 + cr - 1.0;
+      t1i = 2.0 * a * b + ci;
+      t2r = 2.0 * a + cr - 2.0;
+      t2i = 2.0 * b + ci;
+    } else {
+      t1r = a2 * a - 3.0 * a * b2 + 3.0 * (a * c1r - b * ci) + c1c2r;
+      t1i = 3.0 * a2 * b - b2 * b + 3.0 * (a * ci + b * c1r) + c1c2i;
+      t2r = 3.0 * (a2 - b2) + 3.0 * (a * c2r - b * ci) + c1c2r + 1.0;
+      t2i = 6.0 * a * b + 3.0 * (a * ci + b * c2r) + c1c2i;
+    }
+    const double t = t2r * t2r + t2i * t2i;
+    a = (t1r * t2r + t1i * t2i) / t;
+    b = (t1i * t2r - t1r * t2i) / t;
+    b2 = b * b;
+    b = 2.0 * a * b;
+    a = a * a - b2;
+    a2 = a * a;
+    b2 = b * b;
+    const double d2 = a2 + b2;
+    if (d2 < mindist2) mindist2 = d2;
+    const double am1 = a - 1.0;
+    if (d2 > 10000.0 || am1 * am1 + b2 < 1.0 / 10000.0) return fractal_exterior(pg, i, a, b);
+  }
+  return fractal_interior(pg, a, b, mindist2);
 }
 
 /// POV-Ray's Triangle_Wave(): 0 -> 1 -> 0 over each unit.
@@ -310,8 +389,8 @@ double warped_pattern_value(const description::Pigment& pg, const Vec3& p) {
       const double v = pg.function ? (*pg.function)(p.x, p.y, p.z) : 0.0;
       return v > 1.0 ? std::fmod(v, 1.0) : v;
     }
-    case Pattern::Mandel: return fractal(pg, p, false);
-    case Pattern::Julia: return fractal(pg, p, true);
+    case Pattern::Mandel: return pg.magnet ? magnet(pg, p, false) : fractal(pg, p, false);
+    case Pattern::Julia: return pg.magnet ? magnet(pg, p, true) : fractal(pg, p, true);
     case Pattern::Average: return 0.0;  // its map's entries are averaged, not picked  // a colour, not a value (PatternedPigment::at)
   }
   return 0.0;

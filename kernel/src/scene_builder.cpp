@@ -297,6 +297,12 @@ BuiltScene build_kernel_scene(const description::Scene& scene, const PluginRegis
     l.transform = Transform(light.transform);
     l.casts_shadows = l.light->casts_shadows();
     if (const AreaLightGrid* grid = l.light->area_grid()) l.area = *grid;
+    if (!light.projected_through.empty()) {
+      // The objects move with the light; they are queried, never rendered.
+      std::vector<description::Object> through = light.projected_through;
+      for (auto& o : through) o.transform = light.transform * o.transform;
+      l.projected_through = std::make_shared<const ObjectQuery>(through, plugins);
+    }
     l.where = light.emitter.where;
     built.lights.push_back(std::move(l));
   }

@@ -7,6 +7,7 @@
 #include "transform.hpp"
 
 #include <vermeer/description/scene.hpp>
+#include <vermeer/kernel/object_query.hpp>
 #include <vermeer/kernel/plugin_registry.hpp>
 
 #include <memory>
@@ -74,6 +75,8 @@ struct SceneLight {
   Transform transform;
   bool casts_shadows = true;
   std::optional<AreaLightGrid> area;  ///< an area light's shadow grid (light space)
+  /// projected_through: the objects, placed in the world; null without.
+  std::shared_ptr<const ObjectQuery> projected_through;
   SourceLocation where;
 };
 

@@ -236,7 +236,7 @@ class Whitted final : public Integrator {
     for (size_t li = 0; li < texture.layers.size() && li < kMaxLayers && trans > bailout_; ++li) {
       const TextureLayer& layer = texture.layers[li];
       const description::Finish& f = layer.finish;
-      const Vec3 N = layer.normal ? layer.normal->perturb(sp.geometric_normal, sp.pattern_point) : sp.geometric_normal;
+      const Vec3 N = layer.normal ? layer.normal->perturb(sp.geometric_normal, sp.pattern_point, sp.uv) : sp.geometric_normal;
       if (li == 0) top_normal = N;
       const Color5 colour = layer.pigment.at(sp.object_point, sp.uv);
       const Rgb pigment = rgb_of(colour);
@@ -501,6 +501,16 @@ class Whitted final : public Integrator {
     if (cos_incidence < kPovEpsilon) {
       if (f.diffuse_back == 0.0) return Rgb{0};  // no shadow ray either
       backside = true;
+    }
+
+    if (light.projected_through) {
+      // projected_through: lit only where the way to the light crosses the
+      // object first; shadows are sought before it, not in it.
+      const auto hit = light.projected_through->trace(sp.point, L);
+      if (!hit) return Rgb{0};
+      const double through = glm::length(hit->point - sp.point);
+      if (!(through < distance)) return Rgb{0};
+      distance = through;
     }
 
     if constexpr (kShadows) {

@@ -170,7 +170,11 @@ struct color_modifiers : seq<not_at<component_keyword>, plus<color_modifier>> {}
 struct color_plain : seq<color_value, star<color_modifier>> {};
 struct color_body : sor<color_prefixed, color_modifiers, color_plain> {};
 struct color_keyworded : seq<pad<color_word>, must<color_body>> {};
-struct color_expression : sor<color_keyworded, color_prefixed, color_modifiers> {};
+/// A declared colour with modifiers and no `color` before it
+/// (`pigment { Gold filter 0.92 }`): POV-Ray reads any colour expression
+/// this way.
+struct color_identified : seq<identifier_use, not_at<component_keyword>, plus<color_modifier>> {};
+struct color_expression : sor<color_keyworded, color_prefixed, color_modifiers, color_identified> {};
 
 struct primary : sor<number_token, string_token, parenthesised, vector_literal, color_expression,
                      function_call, constant, identifier_use> {};

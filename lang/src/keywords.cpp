@@ -115,6 +115,13 @@ constexpr Group kGroups[] = {
      "pigment texture"},
     {"Textures", WordKind::Statement, KeywordStatus::Works, "POV-Ray's normal patterns and slopes",
      "normal bump_size slope_map normal_map accuracy no_bump_scale texture_map material"},
+    {"Textures", WordKind::Statement, KeywordStatus::Works,
+     "bump_map (an image's grey, or with use_index its palette index, as heights); uv_mapping of normals; "
+     "pigment_pattern; magnet 1 and 2 and fractal exponents 2 to 33",
+     "bump_map use_index use_color use_colour pigment_pattern magnet exponent"},
+    {"Scene", WordKind::Statement, KeywordStatus::Works,
+     "light_source's looks_like (casts no shadow, moves with the light) and projected_through",
+     "looks_like projected_through"},
     {"Patterns", WordKind::Statement, KeywordStatus::Works, "",
      "checker gradient hexagon brick radial onion spherical cylindrical planar boxed leopard quilted bozo spotted "
      "granite marble wood agate bumps dents ripples waves wrinkles crackle cells spiral1 spiral2 mandel julia average"},

@@ -917,7 +917,7 @@ void SceneBuilder::add(const EItem& item) {
     camera_given_ = true;
     return;
   }
-  if (k == "light_source") { scene_.lights.push_back(light(item)); return; }
+  if (k == "light_source") { add_light(light(item)); return; }
   if (k == "background") {
     for (const auto& c : item.children) {
       if (c.kind != EItem::Kind::Value) reporter_.fail(c.where, "expected a colour in 'background'");
@@ -942,7 +942,7 @@ void SceneBuilder::add(const EItem& item) {
   if (!v) return;
   if (auto* o = std::get_if<ObjectValue>(&*v)) {
     for (auto& part : o->parts) scene_.objects.push_back(std::move(part.object));
-    for (auto& light : o->lights) scene_.lights.push_back(std::move(light));
+    for (auto& light : o->lights) add_light(std::move(light));
     return;
   }
   if (ignored_statement(k)) {

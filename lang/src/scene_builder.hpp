@@ -54,9 +54,13 @@ class SceneBuilder {
   /// An object inside a CSG, clipped_by or bounded_by block.
   ObjectValue child_object(const EItem& item, const std::string& owner);
   description::Pigment pigment(const EItem& block, description::Pigment base);
+  /// A light reaching the scene, its looks_like objects with it.
+  void add_light(description::Light light);
   std::vector<description::ColorMapEntry> color_map(const EItem& block);
   /// `image_map { [type] "file" modifiers }` ("Image Map").
-  description::ImageMap image_map(const EItem& block);
+  /// `bump_map { ... }` when `bump_size` is given: also bump_size (into
+  /// it) and use_index; its values are data, not gamma-decoded.
+  description::ImageMap image_map(const EItem& block, double* bump_size = nullptr);
   /// `warp { turbulence | repeat | black_hole | cylindrical | ... }` ("Warp").
   description::Warp warp(const EItem& block);
   description::Finish finish_block(const EItem& block, description::Finish base);

@@ -2,6 +2,7 @@
 #include "scene_builder.hpp"
 
 #include "scene_builder_internal.hpp"
+#include "transforms.hpp"
 
 #include <algorithm>
 
@@ -115,6 +116,7 @@ description::Light SceneBuilder::light(const EItem& block) {
   light.emitter.where = block.where;
   const PluginDeclaration* decl = plugins_ ? plugins_->find(VM_PLUGIN_LIGHT, "point") : nullptr;
   std::vector<std::pair<Value, SourceLocation>> values;
+  EItem looks_like, projected;
   for (const auto& item : block.children) {
     if (item.kind == EItem::Kind::Value) {
       if (const auto* l = std::get_if<LightValue>(&item.args[0]); l && values.empty()) {
@@ -132,6 +134,22 @@ description::Light SceneBuilder::light(const EItem& block) {
       continue;
     }
     if (auto m = transform_item(item)) { light.transform = *m * light.transform; continue; }
+    if (item.kind == EItem::Kind::Block && k == "looks_like") {
+      // Parse_Light_Source: one object, moved to the light's location,
+      // casting no shadow; it then moves with the light.
+      if (!looks_like.children.empty()) reporter_.fail(item.where, "Only one looks_like allowed per light_source.");
+      looks_like = item;
+      looks_like.keyword = "object";
+      if (looks_like.children.empty()) reporter_.fail(item.where, "expected an object in 'looks_like'");
+      continue;
+    }
+    if (item.kind == EItem::Kind::Block && k == "projected_through") {
+      if (!projected.children.empty()) reporter_.fail(item.where, "Only one projected through allowed per light_source.");
+      projected = item;
+      projected.keyword = "object";
+      if (projected.children.empty()) reporter_.fail(item.where, "expected an object in 'projected_through'");
+      continue;
+    }
     if (decl && item.kind == EItem::Kind::Keyword && k == "area_light" && decl->find("area_axis1")) {
       // `area_light <axis1>, <axis2>, size1, size2` ("Area Lights"): four
       // named parameters of the light plugin.
@@ -180,7 +198,35 @@ description::Light SceneBuilder::light(const EItem& block) {
                                              untyped(values[i].first), values[i].second, true});
     }
   }
+  if (!looks_like.children.empty()) {
+    Vec3 location(0.0);
+    for (const auto& p : light.emitter.parameters)
+      if (p.name == "location")
+        if (const auto* v = std::get_if<Vec3>(&p.value)) location = *v;
+    ObjectValue shape = object(looks_like);
+    light.looks_like.clear();
+    for (auto& part : shape.parts) {
+      part.object.transform = translate_matrix(location) * part.object.transform;
+      part.object.no_shadow = true;
+      light.looks_like.push_back(std::move(part.object));
+    }
+  }
+  if (!projected.children.empty()) {
+    ObjectValue shape = object(projected);
+    light.projected_through.clear();
+    for (auto& part : shape.parts) light.projected_through.push_back(std::move(part.object));
+  }
   return light;
+}
+
+void SceneBuilder::add_light(description::Light light) {
+  // The looks_like objects go where the light's transforms put it.
+  for (auto& o : light.looks_like) {
+    o.transform = light.transform * o.transform;
+    scene_.objects.push_back(std::move(o));
+  }
+  light.looks_like.clear();
+  scene_.lights.push_back(std::move(light));
 }
 
 }  // namespace vermeer::lang

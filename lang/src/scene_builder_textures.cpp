@@ -48,7 +48,7 @@ std::size_t list_size(Pattern p) {
 }
 
 bool pattern_not_rendered(const std::string& k) {
-  return          k == "facets" || k == "pigment_pattern" || k == "image_pattern" || k == "object" || k == "square" || k == "triangular" || k == "cubic" ||
+  return          k == "facets" || k == "image_pattern" || k == "object" || k == "square" || k == "triangular" || k == "cubic" ||
          k == "tiling" || k == "pavement" || k == "slope" || k == "aoi" || k == "density_file";
 }
 
@@ -145,7 +145,7 @@ std::vector<description::ColorMapEntry> SceneBuilder::color_map(const EItem& blo
   return map;
 }
 
-description::ImageMap SceneBuilder::image_map(const EItem& block) {
+description::ImageMap SceneBuilder::image_map(const EItem& block, double* bump_size) {
   // image_map { [gif|tga|iff|ppm|pgm|png|jpeg|tiff|sys|exr|hdr|bmp] "file"
   //   [map_type N] [interpolate N] [once] [filter all F] [transmit all T]
   //   [gamma G] [use_color] } (Parse_Image_Map). The file type is known
@@ -156,7 +156,7 @@ description::ImageMap SceneBuilder::image_map(const EItem& block) {
   bool named = false;
   auto take_name = [&](const Value& v, const SourceLocation& where) {
     const auto* name = std::get_if<std::string>(&v);
-    if (!name) reporter_.fail(where, "expected a file name in 'image_map', found " + type_name(v));
+    if (!name) reporter_.fail(where, "expected a file name in '" + block.keyword + "', found " + type_name(v));
     std::optional<std::filesystem::path> found;
     if (find_file_) found = find_file_(*name);
     else if (std::error_code ec; std::filesystem::is_regular_file(*name, ec)) found = std::filesystem::path(*name);
@@ -169,11 +169,11 @@ description::ImageMap SceneBuilder::image_map(const EItem& block) {
     const EItem& item = items[i];
     const std::string& k = item.keyword;
     if (item.kind == EItem::Kind::Value) {
-      if (named) reporter_.fail(item.where, "unexpected " + type_name(item.args[0]) + " in 'image_map'");
+      if (named) reporter_.fail(item.where, "unexpected " + type_name(item.args[0]) + " in '" + block.keyword + "'");
       take_name(item.args[0], item.where);
       continue;
     }
-    if (item.kind != EItem::Kind::Keyword) reporter_.fail(item.where, "'" + k + "' is not allowed in 'image_map'");
+    if (item.kind != EItem::Kind::Keyword) reporter_.fail(item.where, "'" + k + "' is not allowed in '" + block.keyword + "'");
     if (std::find(std::begin(kTypes), std::end(kTypes), k) != std::end(kTypes)) {
       if (!item.args.empty()) take_name(item.args[0], item.arg_where[0]);
       continue;
@@ -189,7 +189,12 @@ description::ImageMap SceneBuilder::image_map(const EItem& block) {
     } else if (k == "once") {
       m.once = true;
     } else if (k == "use_color" || k == "use_colour") {
+      m.use_index = false;
       continue;
+    } else if (bump_size && k == "use_index") {
+      m.use_index = true;
+    } else if (bump_size && k == "bump_size") {
+      *bump_size = one_float(item);
     } else if (k == "gamma") {
       m.gamma = one_float(item);
       if (m.gamma <= 0) reporter_.fail(item.arg_where[0], "the image gamma must be positive");
@@ -212,12 +217,13 @@ description::ImageMap SceneBuilder::image_map(const EItem& block) {
       }
     } else if (k == "use_index" || k == "use_alpha" || k == "premultiplied" || k == "repeat" || k == "offset" ||
                k == "alpha") {
-      reporter_.unsupported("image_map '" + k + "'", item.where);
+      reporter_.unsupported(block.keyword + " '" + k + "'", item.where);
     } else {
-      reporter_.fail(item.where, "'" + k + "' is not allowed in 'image_map'");
+      reporter_.fail(item.where, "'" + k + "' is not allowed in '" + block.keyword + "'");
     }
   }
-  if (!named) reporter_.fail(block.where, "'image_map' needs a file name");
+  if (!named) reporter_.fail(block.where, "'" + block.keyword + "' needs a file name");
+  m.data = bump_size != nullptr;
   return m;
 }
 
@@ -329,6 +335,7 @@ description::Pigment SceneBuilder::pigment(const EItem& block, description::Pigm
   base.where = block.where;
   bool map_given = !base.color_map.empty() && base.patterned();
   bool listed_pigments = false;
+  int pending_magnet = 0;  ///< `magnet N` before its mandel or julia
   for (const auto& item : block.children) {
     const std::string& k = item.keyword;
     if (item.kind == EItem::Kind::Value) {
@@ -365,6 +372,21 @@ description::Pigment SceneBuilder::pigment(const EItem& block, description::Pigm
       }
       base.pattern = Pattern::Function;
       base.function = f->program;
+      continue;
+    }
+    if (item.kind == EItem::Kind::Block && k == "pigment_pattern") {
+      // `pigment_pattern { pigment }` ("Pigment Pattern"): the grey of the
+      // pigment's colour (pattern.cpp's pigment_pattern), read as a
+      // pigment function's .gray is.
+      auto f = std::make_shared<Function>();
+      f->parameters = {"x", "y", "z"};
+      f->where = item.where;
+      f->code = {{FunctionOpCode::Argument, 0}, {FunctionOpCode::Argument, 1}, {FunctionOpCode::Argument, 2},
+                 {FunctionOpCode::Read, 0}};
+      f->pigment_reads = {{std::make_shared<const description::Pigment>(pigment(item, description::Pigment{})),
+                           FunctionPigmentRead::Gray}};
+      base.pattern = Pattern::Function;
+      base.function = std::move(f);
       continue;
     }
     if (item.kind == EItem::Kind::Block && k == "pigment_map") {
@@ -423,10 +445,13 @@ description::Pigment SceneBuilder::pigment(const EItem& block, description::Pigm
           base.crackle_solid = false;
         }
         if (*pattern == Pattern::Mandel || *pattern == Pattern::Julia) {
-          // `mandel N`, `julia <re, im>, N` (Parse_Pattern's defaults).
+          // `mandel N`, `julia <re, im>, N`, `magnet 1 mandel N` (Parse_Pattern's defaults).
           base.exterior_type = 1;
           base.interior_type = 0;
           base.exterior_factor = base.interior_factor = 1.0;
+          base.fractal_exponent = 2;
+          base.magnet = pending_magnet;
+          pending_magnet = 0;
           const std::size_t count_at = *pattern == Pattern::Julia ? 1 : 0;
           if (*pattern == Pattern::Julia) {
             Vec3 v(0.0);
@@ -547,10 +572,23 @@ description::Pigment SceneBuilder::pigment(const EItem& block, description::Pigm
         (k == "exterior" ? base.exterior_factor : base.interior_factor) = factor;
         continue;
       }
+      if (k == "magnet") {
+        // `magnet 1 mandel N` / `magnet 2 julia <re, im>, N`: the type comes first.
+        const double t = one_float(item);
+        if (t != 1 && t != 2) reporter_.fail(item.arg_where[0], "Invalid magnet pattern type found. Valid types are 1 and 2.");
+        pending_magnet = static_cast<int>(t);
+        continue;
+      }
       if (k == "exponent") {
-        if (base.pattern != Pattern::Mandel && base.pattern != Pattern::Julia)
+        if ((base.pattern != Pattern::Mandel && base.pattern != Pattern::Julia) || base.magnet != 0)
           reporter_.fail(item.where, "'exponent' is only allowed with mandel or julia");
-        if (one_float(item) != 2.0) reporter_.unsupported("fractal 'exponent' other than 2 (rendered with 2)", item.where);
+        const int e = static_cast<int>(one_float(item));
+        if (e >= 2 && e <= 33) {
+          base.fractal_exponent = e;
+        } else {
+          reporter_.warn(item.where, "Invalid fractal pattern exponent found. Supported exponents are 2 to 33. Using default exponent 2.");
+          base.fractal_exponent = 2;
+        }
         continue;
       }
       if (k == "quick_color" || k == "quick_colour") continue;
@@ -806,17 +844,17 @@ description::Texture SceneBuilder::texture(const EItem& block, description::Text
     EItem rest = block;
     rest.children.erase(rest.children.begin() + static_cast<std::ptrdiff_t>(i));
     description::Texture t = texture(rest, base);
-    // Its pigments only: uv-mapped normals are not rendered yet.
     auto mark = [](auto& self, description::Texture& x) -> void {
       if (x.patterned()) {
         x.map_pattern.uv_mapping = true;
       } else {
         x.pigment.uv_mapping = true;
+        x.normal.pattern.uv_mapping = true;
+        x.normal.uv_texture = true;
       }
       for (auto& layer : x.layers) self(self, layer);
     };
     mark(mark, t);
-    if (t.normal.present()) reporter_.unsupported("uv_mapping of a normal (mapped as without)", item.where);
     return t;
   }
   bool patterned = false;
@@ -915,6 +953,7 @@ description::Normal SceneBuilder::normal(const EItem& block, description::Normal
   base.where = block.where;
   EItem pattern_items = block;
   pattern_items.children.clear();
+  int listed_normals = 0;
   for (std::size_t i = 0; i < block.children.size(); ++i) {
     const EItem& item = block.children[i];
     const std::string& k = item.keyword;
@@ -955,14 +994,40 @@ description::Normal SceneBuilder::normal(const EItem& block, description::Normal
         pattern_items.children.push_back(std::move(stripped));
         continue;
       }
-      if (k == "uv_mapping") { reporter_.unsupported("normal 'uv_mapping' (mapped as without)", item.where); continue; }
+      if (k == "uv_mapping") {
+        // As in a pigment: the pattern is read at the surface's (u, v, 0);
+        // transforms before it do not move it.
+        if (!item.args.empty()) reporter_.fail(item.arg_where[0], "'uv_mapping' takes no values");
+        pattern_items.children.push_back(item);
+        continue;
+      }
       if (k == "bump_size") { base.amount = one_float(item); continue; }
       if (k == "accuracy") { base.accuracy = one_float(item); continue; }
       if (k == "no_bump_scale") { base.no_bump_scale = item.args.empty() || one_float(item) != 0.0; continue; }
     }
+    if (item.kind == EItem::Kind::Block && k == "normal") {
+      // The list form, `checker normal { A } normal { B }`: entries at 0,
+      // 1, 2 (Parse_Blend_List), as a normal_map.
+      if (listed_normals == 0) base.normal_map.clear();
+      description::NormalMapEntry e;
+      e.value = static_cast<double>(listed_normals++);
+      e.normal = normal(item, description::Normal{});
+      base.normal_map.push_back(std::move(e));
+      continue;
+    }
     if (item.kind == EItem::Kind::Block && k == "slope_map") { base.slope_map = slope_map(item); continue; }
     if (item.kind == EItem::Kind::Block && k == "normal_map") { base.normal_map = normal_map(item); continue; }
-    if (item.kind == EItem::Kind::Block && (k == "bump_map" || k == "pigment_map" || k == "color_map" || k == "colour_map")) {
+    if (item.kind == EItem::Kind::Block && k == "bump_map") {
+      // Parse_Bump_Map: an image whose grey (or palette index) is the
+      // height, its values as stored; bump_size inside sets the amount.
+      base.pattern.pattern = Pattern::ImageMap;
+      base.pattern.image = image_map(item, &base.amount);
+      base.pattern.frequency = 0.0;
+      base.slope_map.clear();
+      base.normal_map.clear();
+      continue;
+    }
+    if (item.kind == EItem::Kind::Block && (k == "pigment_map" || k == "color_map" || k == "colour_map")) {
       reporter_.unsupported("normal '" + k + "'", item.where);
       continue;
     }

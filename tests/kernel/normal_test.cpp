@@ -2,12 +2,19 @@
 // POV-Ray 3.7's definitions ("Normal", "Slope Maps", "Normal Maps",
 // "Layered Textures", "Texture Maps").
 #include "compiled_texture.hpp"
+#include "image_map.hpp"
 #include "noise.hpp"
 #include "normal.hpp"
+
+#include <vermeer/kernel/image_io.hpp>
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <string>
+
+#include <unistd.h>
 
 namespace vermeer {
 namespace {
@@ -132,6 +139,81 @@ TEST(CompiledTexture, SearchFindsTheEntriesEitherSide) {
   search_texture_map(map, 0.9, prev, cur, w);
   EXPECT_EQ(cur, 1u);
   EXPECT_EQ(prev, cur);
+}
+
+/// An 8 x 8 grey PNG whose value is `value(column)`, written for the test.
+std::string grey_png(const std::string& name, double (*value)(int)) {
+  FloatImage img;
+  img.width = img.height = 8;
+  img.channels = 3;
+  for (int y = 0; y < 8; ++y)
+    for (int x = 0; x < 8; ++x)
+      for (int c = 0; c < 3; ++c) img.pixels.push_back(static_cast<float>(value(x)));
+  const auto path = std::filesystem::temp_directory_path() / (name + "-" + std::to_string(::getpid()) + ".png");
+  write_image_file(path, img);
+  return path.string();
+}
+
+description::Normal bump_map(const std::string& file, double amount) {
+  description::Normal n = with(Pattern::ImageMap, amount);
+  n.pattern.image.file = file;
+  n.pattern.image.data = true;
+  n.pattern.frequency = 0.0;
+  return n;
+}
+
+TEST(Normal, BumpMapTiltsAwayFromRisingHeights) {
+  // The image lies in the x-y plane (planar map); seen from -z, heights
+  // rising with x tilt the normal toward -x, more with a larger bump_size;
+  // a flat image leaves it as it is.
+  const std::string flat = grey_png("vermeer-bump-flat", [](int) { return 0.5; });
+  const std::string ramp = grey_png("vermeer-bump-ramp", [](int x) { return x / 8.0; });
+  const Vec3 n(0, 0, -1);
+  const Vec3 p(0.45, 0.5, 0);
+  const CompiledNormal level(bump_map(flat, 5.0), Mat4(1.0), 2, 10);
+  const Vec3 a = level.perturb(n, p);
+  EXPECT_NEAR(a.x, 0.0, 1e-12);
+  EXPECT_NEAR(a.y, 0.0, 1e-12);
+  EXPECT_NEAR(a.z, -1.0, 1e-12);
+  const CompiledNormal gentle(bump_map(ramp, 1.0), Mat4(1.0), 2, 10);
+  const CompiledNormal steep(bump_map(ramp, 8.0), Mat4(1.0), 2, 10);
+  const Vec3 g = gentle.perturb(n, p), s = steep.perturb(n, p);
+  EXPECT_LT(g.x, 0.0);
+  EXPECT_LT(s.x, g.x);
+  EXPECT_NEAR(g.y, 0.0, 1e-6);  // nothing changes along y (but the stored floats)
+  EXPECT_NEAR(glm::length(s), 1.0, 1e-12);
+  // `once`: outside the unit square the normal is left alone.
+  description::Normal once = bump_map(ramp, 8.0);
+  once.pattern.image.once = true;
+  const Vec3 outside = CompiledNormal(once, Mat4(1.0), 2, 10).perturb(n, {1.5, 0.5, 0});
+  EXPECT_NEAR(outside.z, -1.0, 1e-12);
+  std::filesystem::remove(flat);
+  std::filesystem::remove(ramp);
+}
+
+TEST(Normal, UvMappedNormalsReadThePatternAtTheSurfacesUv) {
+  // The same bumps read at (u, v, 0) whatever the point; two points with
+  // one uv tilt alike.
+  description::Normal uv = with(Pattern::Bumps, 0.8);
+  uv.pattern.uv_mapping = true;
+  const CompiledNormal n(uv, Mat4(1.0), 2, 10);
+  const Vec3 up(0, 1, 0);
+  const Vec3 a = n.perturb(up, {5, 0, 7}, {0.3, 0.6});
+  const Vec3 b = n.perturb(up, {-2, 1, 3}, {0.3, 0.6});
+  EXPECT_EQ(a, b);
+  const CompiledNormal plain(with(Pattern::Bumps, 0.8), Mat4(1.0), 2, 10);
+  EXPECT_EQ(a, plain.perturb(up, {0.3, 0.6, 0}));
+}
+
+TEST(Normal, PngPaletteReadsAnIndexedFilesColours) {
+  // test.png is a 4-bit indexed PNG: up to 16 entries; an RGB file has none.
+  const auto palette = png_palette("/usr/share/povray-3.7/include/test.png");
+  EXPECT_GE(palette.size(), 2u);
+  EXPECT_LE(palette.size(), 16u);
+  const std::string ramp = grey_png("vermeer-palette-rgb", [](int x) { return x / 8.0; });
+  EXPECT_TRUE(png_palette(ramp).empty());
+  EXPECT_TRUE(png_palette("/no/such/file.png").empty());
+  std::filesystem::remove(ramp);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <complex>
 
 namespace vermeer {
 namespace {
@@ -197,6 +198,64 @@ TEST(Pattern, MandelAndJuliaCountIterationsOutsideAndGiveTheFactorInside) {
   j.iterations = 10;
   j.julia_c = Vec2(1, 0);
   EXPECT_NEAR(pattern_value(j, {0, 0, 0}), 0.2, 1e-12);  // z runs 0, 1, 2, 5: one step behind mandel at c = 1
+}
+
+/// The iteration count at escape (exterior type 1 gives it over the
+/// iterations), by complex arithmetic: z -> z^e + c, |z| > 2.
+double escape_by_complex(std::complex<double> z, std::complex<double> c, int e, int iterations) {
+  for (int i = 0; i < iterations; ++i) {
+    z = std::pow(z, e) + c;
+    if (std::norm(z) > 4.0) return static_cast<double>(i) / iterations;
+  }
+  return 1.0;  // interior type 0, factor 1
+}
+
+TEST(Pattern, FractalExponentsIterateHigherPowers) {
+  // exponent 3 and 4 have their own formulas, others the binomial form;
+  // all must agree with complex arithmetic (z from the point).
+  for (int e : {2, 3, 4, 5, 7}) {
+    Pigment m = with(Pattern::Mandel);
+    m.iterations = 30;
+    m.fractal_exponent = e;
+    Pigment j = with(Pattern::Julia);
+    j.iterations = 30;
+    j.fractal_exponent = e;
+    j.julia_c = Vec2(-0.4, 0.55);
+    for (const Vec3 p : {Vec3(0.3, 0.2, 0), Vec3(-0.7, 0.45, 0), Vec3(0.05, -0.9, 0), Vec3(0.6, 0.6, 0)}) {
+      const std::complex<double> z(p.x, p.y);
+      EXPECT_NEAR(pattern_value(m, p), escape_by_complex(z, z, e, 30), 1e-9) << "mandel exponent " << e;
+      EXPECT_NEAR(pattern_value(j, p), escape_by_complex(z, {-0.4, 0.55}, e, 30), 1e-9) << "julia exponent " << e;
+    }
+  }
+}
+
+TEST(Pattern, MagnetMapsConvergeToOneOrEscape) {
+  // magnet 1: z -> ((z^2 + c - 1) / (2z + c - 2))^2; mandel from 0 with c
+  // the point; it stops when |z| > 100 or z is within 0.01 of 1.
+  auto reference = [](std::complex<double> z, std::complex<double> c, int type, int iterations) {
+    for (int i = 0; i < iterations; ++i) {
+      const std::complex<double> num = type == 1 ? z * z + c - 1.0 : z * z * z + 3.0 * (c - 1.0) * z + (c - 1.0) * (c - 2.0);
+      const std::complex<double> den = type == 1 ? 2.0 * z + c - 2.0 : 3.0 * z * z + 3.0 * (c - 2.0) * z + (c - 1.0) * (c - 2.0) + 1.0;
+      z = num / den;
+      z *= z;
+      if (std::norm(z) > 10000.0 || std::norm(z - 1.0) < 1.0 / 10000.0) return static_cast<double>(i) / iterations;
+    }
+    return 1.0;
+  };
+  for (int type : {1, 2}) {
+    Pigment m = with(Pattern::Mandel);
+    m.iterations = 40;
+    m.magnet = type;
+    Pigment j = with(Pattern::Julia);
+    j.iterations = 40;
+    j.magnet = type;
+    j.julia_c = Vec2(0.3, 0.4);
+    for (const Vec3 p : {Vec3(0.0, 0.0, 0), Vec3(1.5, 0.2, 0), Vec3(-0.7, 1.1, 0), Vec3(3.0, -0.5, 0)}) {
+      const std::complex<double> z(p.x, p.y);
+      EXPECT_NEAR(pattern_value(m, p), reference(0.0, z, type, 40), 1e-9) << "magnet " << type << " mandel";
+      EXPECT_NEAR(pattern_value(j, p), reference(z, {0.3, 0.4}, type, 40), 1e-9) << "magnet " << type << " julia";
+    }
+  }
 }
 
 TEST(Pattern, SpiralsWindAboutZ) {

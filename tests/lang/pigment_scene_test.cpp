@@ -161,6 +161,86 @@ TEST(PigmentScene, PatternsNotRenderedWarnAndStandIn) {
   EXPECT_NE(all_diagnostics(r).find("pavement"), std::string::npos);
 }
 
+TEST(PigmentScene, PigmentPatternIsTheGreyOfItsPigment) {
+  // pigment_pattern { P }: a function pattern reading P's .gray.
+  auto s = scene("sphere { 0, 1 pigment { pigment_pattern { checker rgb 1, rgb <1, 0, 0> scale 0.5 } "
+                 "color_map { [0 rgb 0] [1 rgb <0, 0, 1>] } } }\n"
+                 "sphere { 0, 1 normal { pigment_pattern { bozo } 0.7 } }");
+  const auto& a = pigment_of(s, 0);
+  EXPECT_EQ(a.pattern, Pattern::Function);
+  ASSERT_NE(a.function, nullptr);
+  ASSERT_EQ(a.function->pigment_reads.size(), 1u);
+  EXPECT_EQ(a.function->pigment_reads[0].component, FunctionPigmentRead::Gray);
+  EXPECT_EQ(a.function->pigment_reads[0].pigment->pattern, Pattern::Checker);
+  EXPECT_DOUBLE_EQ(a.function->pigment_reads[0].pigment->transform[0][0], 0.5);
+  EXPECT_EQ(a.color_map.back().color, (Color5{0, 0, 1, 0, 0}));
+  const auto& n = s.objects.at(1).texture.normal;
+  EXPECT_EQ(n.pattern.pattern, Pattern::Function);
+  EXPECT_DOUBLE_EQ(n.amount, 0.7);
+}
+
+TEST(PigmentScene, LooksLikeObjectsStandAtTheLightAndCastNoShadow) {
+  auto s = scene("light_source { <1, 2, 3> rgb 1 looks_like { sphere { 0, 0.5 pigment { rgb 1 } } } }\n"
+                 "#declare L = light_source { <0, 1, 0> rgb 1 looks_like { box { -1, 1 } } }\n"
+                 "union { sphere { 0, 1 } light_source { L } translate <5, 0, 0> }");
+  ASSERT_EQ(s.lights.size(), 2u);
+  EXPECT_TRUE(s.lights[0].looks_like.empty());  // handed to the scene's objects
+  ASSERT_EQ(s.objects.size(), 3u);
+  const auto& ball = s.objects.at(0);
+  EXPECT_TRUE(ball.no_shadow);
+  expect_near(apply(ball.transform, Vec3(0)), Vec3(1, 2, 3));
+  // The declared light's box moved with the union it was placed in.
+  const auto& box = s.objects.at(2);
+  EXPECT_TRUE(box.no_shadow);
+  expect_near(apply(box.transform, Vec3(0)), Vec3(5, 1, 0));
+  auto through = scene("light_source { <0, 5, 0> rgb 1 projected_through { sphere { 0, 1 } } translate x }");
+  ASSERT_EQ(through.lights.size(), 1u);
+  ASSERT_EQ(through.lights[0].projected_through.size(), 1u);  // in light space: the kernel places it
+  expect_near(apply(through.lights[0].projected_through[0].transform, Vec3(0)), Vec3(0));
+  EXPECT_TRUE(through.objects.empty());
+  auto twice = load("light_source { 0 rgb 1 looks_like { sphere { 0, 1 } } looks_like { sphere { 0, 1 } } }");
+  EXPECT_FALSE(twice.ok());
+  EXPECT_NE(all_diagnostics(twice).find("Only one looks_like"), std::string::npos) << all_diagnostics(twice);
+}
+
+TEST(PigmentScene, ADeclaredColourTakesModifiersWithoutTheColorKeyword) {
+  // POV-Ray reads `Gold filter 0.92` as a colour expression, as it reads
+  // `color Gold filter 0.92`.
+  auto s = scene("#declare G = rgb <1, 0.5, 0>;\n"
+                 "#declare C = G transmit 0.3;\n"
+                 "sphere { 0, 1 pigment { G filter 0.9 } }\n"
+                 "sphere { 0, 1 pigment { C } }\n"
+                 "sphere { 0, 1 pigment { gradient x color_map { [0 G filter 0.5] [1 G red 0.2] } } }");
+  EXPECT_EQ(pigment_of(s, 0).color, (Color5{1, 0.5, 0, 0.9, 0}));
+  EXPECT_EQ(pigment_of(s, 1).color, (Color5{1, 0.5, 0, 0, 0.3}));
+  const auto& map = pigment_of(s, 2).color_map;
+  ASSERT_EQ(map.size(), 2u);
+  EXPECT_EQ(map[0].color, (Color5{1, 0.5, 0, 0.5, 0}));
+  EXPECT_EQ(map[1].color, (Color5{0.2, 0.5, 0, 0, 0}));
+}
+
+TEST(PigmentScene, MagnetAndFractalExponents) {
+  auto s = scene("sphere { 0, 1 pigment { magnet 2 mandel 30 } }\n"
+                 "sphere { 0, 1 pigment { magnet 1 julia <0.2, 0.3>, 40 } }\n"
+                 "sphere { 0, 1 pigment { mandel 20 exponent 5 } }\n"
+                 "sphere { 0, 1 normal { magnet 1 mandel 50 .2 } }");
+  EXPECT_EQ(pigment_of(s, 0).pattern, Pattern::Mandel);
+  EXPECT_EQ(pigment_of(s, 0).magnet, 2);
+  EXPECT_EQ(pigment_of(s, 0).iterations, 30);
+  EXPECT_EQ(pigment_of(s, 1).magnet, 1);
+  EXPECT_EQ(pigment_of(s, 1).julia_c, Vec2(0.2, 0.3));
+  EXPECT_EQ(pigment_of(s, 2).magnet, 0);
+  EXPECT_EQ(pigment_of(s, 2).fractal_exponent, 5);
+  const auto& n = s.objects.at(3).texture.normal;
+  EXPECT_EQ(n.pattern.magnet, 1);
+  EXPECT_DOUBLE_EQ(n.amount, 0.2);
+  auto bad = load("sphere { 0, 1 pigment { magnet 3 mandel 30 } }");
+  EXPECT_FALSE(bad.ok());
+  auto warned = load("sphere { 0, 1 pigment { mandel 20 exponent 40 } }");
+  EXPECT_TRUE(warned.ok());
+  EXPECT_NE(all_diagnostics(warned).find("Supported exponents are 2 to 33"), std::string::npos) << all_diagnostics(warned);
+}
+
 TEST(PigmentScene, CrackleAndCells) {
   auto s = scene("sphere { 0, 1 pigment { crackle } }\n"
                  "sphere { 0, 1 pigment { crackle form <1, 0, 0> metric <3, 0, 0> offset 0.2 solid } }\n"

@@ -49,6 +49,47 @@ TEST(TextureScene, SlopeAndNormalMaps) {
   EXPECT_DOUBLE_EQ(nm[1].normal.amount, 2.0);
 }
 
+TEST(TextureScene, BumpMapsReadTheirImageAsDataWithBumpSizeAndUseIndex) {
+  auto s = scene("sphere { 0, 1 normal { bump_map { png \"/usr/share/povray-3.7/include/test.png\" bump_size 3 use_index once } scale 2 } }\n"
+                 "sphere { 0, 1 normal { bump_map { png \"/usr/share/povray-3.7/include/test.png\" interpolate 2 } bump_size 0.4 } }\n"
+                 "sphere { 0, 1 normal { bump_map { png \"/usr/share/povray-3.7/include/test.png\" use_index use_color } } }");
+  const auto& a = s.objects[0].texture.normal;
+  EXPECT_EQ(a.pattern.pattern, Pattern::ImageMap);
+  EXPECT_TRUE(a.pattern.image.data);
+  EXPECT_TRUE(a.pattern.image.use_index);
+  EXPECT_TRUE(a.pattern.image.once);
+  EXPECT_DOUBLE_EQ(a.amount, 3.0);
+  EXPECT_DOUBLE_EQ(a.pattern.transform[1][1], 2.0);
+  const auto& b = s.objects[1].texture.normal;
+  EXPECT_EQ(b.pattern.image.interpolate, 2);
+  EXPECT_FALSE(b.pattern.image.use_index);
+  EXPECT_DOUBLE_EQ(b.amount, 0.4);
+  EXPECT_FALSE(s.objects[2].texture.normal.pattern.image.use_index);  // the last word wins
+  // An image_map takes neither.
+  auto r = load("sphere { 0, 1 pigment { image_map { png \"/usr/share/povray-3.7/include/test.png\" bump_size 1 } } }");
+  EXPECT_FALSE(r.ok());
+  EXPECT_NE(all_diagnostics(r).find("'bump_size' is not allowed in 'image_map'"), std::string::npos) << all_diagnostics(r);
+}
+
+TEST(TextureScene, UvMappedNormalsAndTheNormalListForm) {
+  auto s = scene("sphere { 0, 1 normal { scale 5 uv_mapping bumps 0.3 scale 0.1 } }\n"
+                 "sphere { 0, 1 texture { uv_mapping pigment { checker } normal { dents } } scale 2 }\n"
+                 "sphere { 0, 1 normal { checker normal { bumps 0.2 } normal { dents 0.6 } } }");
+  const auto& a = s.objects[0].texture.normal;
+  EXPECT_TRUE(a.pattern.uv_mapping);
+  EXPECT_DOUBLE_EQ(a.pattern.transform[0][0], 0.1);  // transforms before uv_mapping do not count
+  const auto& b = s.objects[1].texture;
+  EXPECT_TRUE(b.pigment.uv_mapping);
+  EXPECT_TRUE(b.normal.pattern.uv_mapping);
+  EXPECT_DOUBLE_EQ(b.normal.pattern.transform[0][0], 1.0);  // the object's scale does not move it
+  const auto& c = s.objects[2].texture.normal;
+  EXPECT_EQ(c.pattern.pattern, Pattern::Checker);
+  ASSERT_EQ(c.normal_map.size(), 2u);
+  EXPECT_DOUBLE_EQ(c.normal_map[1].value, 1.0);
+  EXPECT_EQ(c.normal_map[1].normal.pattern.pattern, Pattern::Dents);
+  EXPECT_DOUBLE_EQ(c.normal_map[1].normal.amount, 0.6);
+}
+
 TEST(TextureScene, SecondTextureLiesOnTopAndPigmentChangesTheTop) {
   auto s = scene("sphere { 0, 1 texture { pigment { rgb 1 } } texture { pigment { rgbt <1, 0, 0, 0.5> } }\n"
                  "  texture { pigment { rgbt <0, 0, 1, 0.9> } } pigment { rgbt <0, 1, 0, 0.8> } }");

@@ -6,6 +6,7 @@
 #include <vermeer/parameters.hpp>
 #include <vermeer/source_location.hpp>
 #include <vermeer/description/plugin_call.hpp>
+#include <vermeer/description/object.hpp>
 #include <vermeer/description/texture.hpp>
 
 #include <string>
@@ -31,6 +32,14 @@ struct Camera {
 struct Light {
   PluginCall emitter;    ///< keyword "point" for a plain light_source
   Mat4 transform{1.0};   ///< light space to world space
+  /// `looks_like { object }` ("Looks_like"): objects in light space, already
+  /// moved to the light's location and marked no_shadow; the language adds
+  /// them to the scene's objects when the light reaches the scene.
+  std::vector<Object> looks_like;
+  /// `projected_through { object }`: objects in light space; the light
+  /// reaches only points whose way to it passes through them, and they cast
+  /// no shadow of it (trace.cpp's TracePointLightShadowRay).
+  std::vector<Object> projected_through;
 };
 
 }  // namespace vermeer::description

@@ -26,7 +26,8 @@ enum class Pattern {
   Spiral1, Spiral2,
   // A user function of x, y, z ("Function as pattern").
   Function,
-  // Fractals in the x-y plane ("Mandel", "Julia"): z -> z^2 + c.
+  // Fractals in the x-y plane ("Mandel", "Julia"): z -> z^n + c, or the
+  // magnet maps ("Magnet") when `magnet` is set.
   Mandel, Julia,
   // "Average": the entries of the pigment, texture or normal map averaged,
   // each weighed by its value.
@@ -45,6 +46,12 @@ struct ImageMap {
   double filter_all = 0.0;      ///< added to every pixel's filter
   double transmit_all = 0.0;    ///< added to every pixel's transmit (with the alpha channel's)
   double gamma = 0.0;           ///< the file's gamma when written (`gamma G`); 0: the file's own
+  /// bump_map: the file's values as stored, not gamma-decoded (POV-Ray's
+  /// Parse_Image without gamma correction), unless `gamma` is given.
+  bool data = false;
+  /// bump_map `use_index`: a palette image's index (0-255) is the height,
+  /// not its colour's grey (`use_color`, the default).
+  bool use_index = false;
   SourceLocation where;
 };
 
@@ -144,6 +151,8 @@ struct Pigment {
   Vec2 julia_c{0.0};
   int exterior_type = 1, interior_type = 0;
   double exterior_factor = 1.0, interior_factor = 1.0;
+  int fractal_exponent = 2;          ///< mandel, julia: z -> z^exponent + c, 2 to 33
+  int magnet = 0;                    ///< `magnet 1 mandel`, `magnet 2 julia`: the magnet maps; 0 none
   FunctionRef function;              ///< Function: compiled where it was declared
   ImageMap image;                    ///< ImageMap
   /// `uv_mapping`: the pattern is read at (u, v, 0), the surface's uv
@@ -252,6 +261,10 @@ struct Normal {
   double amount = 0.5;       ///< bump_size, or the float after the pattern
   double accuracy = 0.02;    ///< the slope's sampling distance (POV-Ray's Delta)
   bool no_bump_scale = false;
+  /// uv_mapping of the whole texture (`texture { uv_mapping ... normal { } }`):
+  /// the pattern lies in uv space, but the normal turns with the texture's
+  /// placement (trace.cpp warps it by the uv layer), not only the pattern's.
+  bool uv_texture = false;
   std::vector<SlopeMapEntry> slope_map;
   /// normal_map: the pattern's value blends these normals instead.
   std::vector<NormalMapEntry> normal_map;
