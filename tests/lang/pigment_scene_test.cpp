@@ -210,13 +210,17 @@ TEST(PigmentScene, ADeclaredColourTakesModifiersWithoutTheColorKeyword) {
                  "#declare C = G transmit 0.3;\n"
                  "sphere { 0, 1 pigment { G filter 0.9 } }\n"
                  "sphere { 0, 1 pigment { C } }\n"
-                 "sphere { 0, 1 pigment { gradient x color_map { [0 G filter 0.5] [1 G red 0.2] } } }");
+                 "sphere { 0, 1 pigment { gradient x color_map { [0 G filter 0.5] [1 color G red 0.2] } } }\n"
+                 "#declare V = 0.25;\n"
+                 "sphere { 0, 1 pigment { color red V green V blue V filter V } }");
   EXPECT_EQ(pigment_of(s, 0).color, (Color5{1, 0.5, 0, 0.9, 0}));
   EXPECT_EQ(pigment_of(s, 1).color, (Color5{1, 0.5, 0, 0, 0.3}));
   const auto& map = pigment_of(s, 2).color_map;
   ASSERT_EQ(map.size(), 2u);
   EXPECT_EQ(map[0].color, (Color5{1, 0.5, 0, 0.5, 0}));
   EXPECT_EQ(map[1].color, (Color5{0.2, 0.5, 0, 0, 0}));
+  // A declared float before another component stays that component's value.
+  EXPECT_EQ(pigment_of(s, 3).color, (Color5{0.25, 0.25, 0.25, 0.25, 0}));
 }
 
 TEST(PigmentScene, MagnetAndFractalExponents) {
