@@ -170,13 +170,7 @@ struct color_modifiers : seq<not_at<component_keyword>, plus<color_modifier>> {}
 struct color_plain : seq<color_value, star<color_modifier>> {};
 struct color_body : sor<color_prefixed, color_modifiers, color_plain> {};
 struct color_keyworded : seq<pad<color_word>, must<color_body>> {};
-/// A declared colour with filter or transmit after it and no `color`
-/// before it (`pigment { Gold filter 0.92 }`), as POV-Ray reads it. Only
-/// those two: `color red G green G` keeps its components' values apart.
-struct filter_or_transmit : seq<sor<TAO_PEGTL_KEYWORD("filter"), TAO_PEGTL_KEYWORD("transmit")>> {};
-struct color_identified
-    : seq<identifier_use, not_at<component_keyword>, at<sp, filter_or_transmit>, plus<color_modifier>> {};
-struct color_expression : sor<color_keyworded, color_prefixed, color_modifiers, color_identified> {};
+struct color_expression : sor<color_keyworded, color_prefixed, color_modifiers> {};
 
 struct primary : sor<number_token, string_token, parenthesised, vector_literal, color_expression,
                      function_call, constant, identifier_use> {};

@@ -203,26 +203,6 @@ TEST(PigmentScene, LooksLikeObjectsStandAtTheLightAndCastNoShadow) {
   EXPECT_NE(all_diagnostics(twice).find("Only one looks_like"), std::string::npos) << all_diagnostics(twice);
 }
 
-TEST(PigmentScene, ADeclaredColourTakesModifiersWithoutTheColorKeyword) {
-  // POV-Ray reads `Gold filter 0.92` as a colour expression, as it reads
-  // `color Gold filter 0.92`.
-  auto s = scene("#declare G = rgb <1, 0.5, 0>;\n"
-                 "#declare C = G transmit 0.3;\n"
-                 "sphere { 0, 1 pigment { G filter 0.9 } }\n"
-                 "sphere { 0, 1 pigment { C } }\n"
-                 "sphere { 0, 1 pigment { gradient x color_map { [0 G filter 0.5] [1 color G red 0.2] } } }\n"
-                 "#declare V = 0.25;\n"
-                 "sphere { 0, 1 pigment { color red V green V blue V filter V } }");
-  EXPECT_EQ(pigment_of(s, 0).color, (Color5{1, 0.5, 0, 0.9, 0}));
-  EXPECT_EQ(pigment_of(s, 1).color, (Color5{1, 0.5, 0, 0, 0.3}));
-  const auto& map = pigment_of(s, 2).color_map;
-  ASSERT_EQ(map.size(), 2u);
-  EXPECT_EQ(map[0].color, (Color5{1, 0.5, 0, 0.5, 0}));
-  EXPECT_EQ(map[1].color, (Color5{0.2, 0.5, 0, 0, 0}));
-  // A declared float before another component stays that component's value.
-  EXPECT_EQ(pigment_of(s, 3).color, (Color5{0.25, 0.25, 0.25, 0.25, 0}));
-}
-
 TEST(PigmentScene, MagnetAndFractalExponents) {
   auto s = scene("sphere { 0, 1 pigment { magnet 2 mandel 30 } }\n"
                  "sphere { 0, 1 pigment { magnet 1 julia <0.2, 0.3>, 40 } }\n"

@@ -3,8 +3,7 @@
 // no shadow, moved with the light; projected_through ("Projected_through"):
 // a light that reaches only what its rays through a ring reach; pigment_pattern
 // ("Pigment Pattern") as a
-// pigment and as a normal; a declared colour with filter after it and no
-// `color` (`Gold filter 0.9`), refracting.
+// pigment and as a normal; a filtering box refracting.
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
 camera { location <0, 6, -12> look_at <0, 1, 0> angle 50 }
@@ -22,4 +21,4 @@ sphere { 0, 1 pigment { pigment_pattern { P } color_map { [0 rgb <0.6, 0, 0>] [1
   translate <-2.5, 1, 0> }
 sphere { 0, 1 pigment { rgb 0.8 } normal { pigment_pattern { bozo color_map { [0 rgb 0] [1 rgb 1] } scale 0.3 } 0.8 }
   finish { phong 0.8 } translate <0, 1, 1.5> }
-box { -1, 1 pigment { Gold filter 0.9 } interior { ior 1.3 } rotate 30 * y translate <2.5, 1.01, 0> }
+box { -1, 1 pigment { color Gold filter 0.9 } interior { ior 1.3 } rotate 30 * y translate <2.5, 1.01, 0> }
