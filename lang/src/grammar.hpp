@@ -267,7 +267,14 @@ struct bracket_close : sym<']'> {};
 struct bracket_body : seq<items, must<bracket_close>> {};
 /// `[0.5 color White]` in maps.
 struct bracket_group : seq<bracket_open, bracket_body> {};
-struct value_item : seq<expr_any> {};
+/// `pigment { White filter .95 }`, `[0.5 White transmit 1]`: an item that
+/// is an identifier (or a macro call) followed by colour components is that
+/// colour modified, as POV-Ray's Parse_Colour reads it; otherwise the
+/// components would make a second, black colour (POV-Ray's
+/// interior/crystal.pov). Only as a whole item: inside an expression
+/// (`color red V blue V`) a component word ends the value before it.
+struct color_named_item : seq<identifier_use, not_at<component_keyword>, plus<color_modifier>> {};
+struct value_item : sor<color_named_item, expr_any> {};
 
 // ---------------------------------------------------------------- directives
 // "Language Directives", 3.3.

@@ -25,7 +25,7 @@ struct selector
               g::function_word, g::color_word, g::color_prefix, g::color_component, g::any_word,
               g::unary_operator, g::mul_operator, g::add_operator, g::compare_operator<false>,
               g::compare_operator<true>, g::and_operator, g::or_operator, g::vector_literal,
-              g::call_args, g::function_call, g::identifier_use, g::color_expression,
+              g::call_args, g::function_call, g::identifier_use, g::color_expression, g::color_named_item,
               g::color_keyworded, g::color_prefixed, g::color_modifier, g::block, g::keyword_item,
               g::bracket_group, g::value_item, g::d_declare, g::d_local, g::d_undef, g::d_include,
               g::d_version, g::d_if, g::d_ifdef, g::d_ifndef, g::d_switch, g::d_break, g::d_while,
@@ -309,7 +309,7 @@ class Converter {
     } else if (n.is_type<g::vector_literal>()) {
       e.kind = K::Vector;
       for (const auto& c : ch) e.operands.push_back(expr(*c));
-    } else if (n.is_type<g::color_expression>()) {
+    } else if (n.is_type<g::color_expression>() || n.is_type<g::color_named_item>()) {
       e.kind = K::Color;
       for (const auto& c : ch) color_part(*c, e);
     } else if (n.is_type<g::unary>()) {

@@ -143,6 +143,14 @@ TEST(Evaluator, ColourExpressions) {
   EXPECT_EQ(eval_color("colour rgb <0, 0, 1> filter 0.5"), (Color5{0, 0, 1, 0.5, 0}));
   EXPECT_EQ(eval_color("C * 0.5", "#declare C = rgb <1, 1, 0>;"), (Color5{0.5, 0.5, 0, 0, 0}));
   EXPECT_EQ(eval_color("color C transmit 0.3", "#declare C = rgb <1, 1, 0>;"), (Color5{1, 1, 0, 0, 0.3}));
+  // `color` left out: the components modify the named colour (a second,
+  // black colour before; POV-Ray's interior/crystal.pov).
+  EXPECT_EQ(eval_color("C filter 0.95", "#declare C = rgb <1, 1, 0>;"), (Color5{1, 1, 0, 0.95, 0}));
+  EXPECT_EQ(eval_color("C red 0.5 transmit 0.1", "#declare C = rgb <1, 1, 0>;"), (Color5{0.5, 1, 0, 0, 0.1}));
+  EXPECT_EQ(eval_color("C", "#declare C = rgb <1, 1, 0>;"), (Color5{1, 1, 0, 0, 0}));
+  // Inside an expression a component ends the value before it.
+  EXPECT_EQ(eval_color("color red V blue V filter V", "#declare V = 0.25;"), (Color5{0.25, 0, 0.25, 0.25, 0}));
+  EXPECT_EQ(eval_color("color red V green V * 2", "#declare V = 0.25;"), (Color5{0.25, 0.5, 0, 0, 0}));
   // A vector after `color` is promoted to rgb; a bare one in a pigment is an
   // error, as in POV-Ray 3.7 (tests/bad/float_for_pigment).
   EXPECT_EQ(eval_color("color <0.2, 0.4, 0.6>"), (Color5{0.2, 0.4, 0.6, 0, 0}));
