@@ -7,5 +7,7 @@ corpus=$build/corpus; mkdir -p "$corpus" "$build/crashes" /tmp/vermeer-fuzz-out
 if [ -z "$(ls -A "$corpus")" ]; then
   find /usr/share/doc/povray/examples -name '*.pov' -size -64k -exec cp {} "$corpus/" \; 2>/dev/null || true
 fi
+# The malformed scenes of tests/bad are seeds too (they reach the error paths).
+cp tests/bad/*.pov "$corpus/" 2>/dev/null || true
 exec "$build/fuzz_lang" "$corpus" -max_total_time="$seconds" -max_len=65536 -timeout=20 -rss_limit_mb=4096 \
   -artifact_prefix="$build/crashes/" -dict=fuzz/pov.dict
