@@ -19,7 +19,7 @@ esac
 packages=(
   g++ cmake ninja-build pkg-config
   tao-pegtl-dev libglm-dev libopenimageio-dev openimageio-tools libembree-dev libtbb-dev
-  libcli11-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev libopenmesh-dev libfreetype-dev
+  libcli11-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev libopenmesh-dev libfreetype-dev libpng-dev
   povray povray-includes povray-examples
   libcgal-dev
   libopenmpi-dev openmpi-bin
