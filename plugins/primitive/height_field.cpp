@@ -30,6 +30,7 @@
 ///
 /// Inside (POV-Ray's HField::Inside): within the image's x and z, below
 /// the top of the box, and below the cell's triangle or the water level.
+#include "support/first_hit.hpp"
 #include "support/hit_list.hpp"
 #include "support/triangle_math.hpp"
 
@@ -116,18 +117,9 @@ class HeightField final : public Primitive {
   }
 
   bool intersect(const Ray& ray, double t_min, double t_max, SurfaceHit& hit) const noexcept override {
-    struct First final : HitSink {
-      SurfaceHit* out;
-      bool found = false;
-      bool add(const SurfaceHit& h, bool) noexcept override {
-        *out = h;
-        found = true;
-        return false;
-      }
-    } first;
-    first.out = &hit;
+    plugin_support::FirstHit first(hit);
     walk(ray, t_min, t_max, first);
-    return first.found;
+    return first.found();
   }
 
   void all_hits(const Ray& ray, double t_min, double t_max, HitSink& sink) const noexcept override {

@@ -35,6 +35,7 @@
 ///
 /// Inside: the orbit of the point stays within the exit value for
 /// max_iteration steps.
+#include "support/first_hit.hpp"
 #include "support/julia_algebra.hpp"
 
 #include <vermeer/float_error.hpp>
@@ -110,18 +111,9 @@ class JuliaFractal final : public Primitive {
   }
 
   bool intersect(const Ray& ray, double t_min, double t_max, SurfaceHit& hit) const noexcept override {
-    struct First final : HitSink {
-      SurfaceHit* out;
-      bool found = false;
-      bool add(const SurfaceHit& h, bool) noexcept override {
-        *out = h;
-        found = true;
-        return false;
-      }
-    } first;
-    first.out = &hit;
+    plugin_support::FirstHit first(hit);
     march(ray, t_min, t_max, first);
-    return first.found;
+    return first.found();
   }
 
   void all_hits(const Ray& ray, double t_min, double t_max, HitSink& sink) const noexcept override {

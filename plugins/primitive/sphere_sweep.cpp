@@ -32,6 +32,7 @@
 ///
 /// Inside: some ball contains the point (the minimum over u of
 /// |p - c(u)|^2 - r(u)^2 is at most 0).
+#include "support/first_hit.hpp"
 #include "support/polynomial.hpp"
 
 #include <vermeer/float_error.hpp>
@@ -182,18 +183,9 @@ class SphereSweep final : public Primitive {
   Bounds3 bounds() const override { return bounds_; }
 
   bool intersect(const Ray& ray, double t_min, double t_max, SurfaceHit& hit) const noexcept override {
-    struct First final : HitSink {
-      SurfaceHit* out;
-      bool found = false;
-      bool add(const SurfaceHit& h, bool) noexcept override {
-        *out = h;
-        found = true;
-        return false;
-      }
-    } first;
-    first.out = &hit;
+    plugin_support::FirstHit first(hit);
     crossings(ray, t_min, t_max, first);
-    return first.found;
+    return first.found();
   }
 
   void all_hits(const Ray& ray, double t_min, double t_max, HitSink& sink) const noexcept override {
