@@ -44,3 +44,14 @@ add_executable(bench_cluster_balance cluster_balance.cpp)
 target_link_libraries(bench_cluster_balance PRIVATE vermeer::lang vermeer::kernel)
 add_dependencies(bench_cluster_balance vermeer_plugins)
 vermeer_warnings(bench_cluster_balance)
+
+# The per-message costs of the cluster queue, through the real MPI module
+# (docs/distributed.md); only when the module is built.
+if(VERMEER_WITH_MPI)
+  add_executable(bench_cluster_message cluster_message.cpp)
+  target_include_directories(bench_cluster_message PRIVATE "${PROJECT_SOURCE_DIR}/cli")
+  target_compile_definitions(bench_cluster_message PRIVATE VERMEER_MPI_MODULE_PATH="$<TARGET_FILE:vermeer_mpi>")
+  target_link_libraries(bench_cluster_message PRIVATE ${CMAKE_DL_LIBS})
+  add_dependencies(bench_cluster_message vermeer_mpi)
+  vermeer_warnings(bench_cluster_message)
+endif()

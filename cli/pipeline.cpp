@@ -286,16 +286,17 @@ int render_frame(const Session& session, const AnimationFrame& frame) {
   std::unique_ptr<UnitCollector> collector;
   if (session.share_units) {
     Cluster& cluster = session.cluster;
+    const int prefetch = 2 * (request.threads > 0 ? request.threads : static_cast<int>(std::thread::hardware_concurrency()));
     if (cluster.leader()) {
       collector = std::make_unique<UnitCollector>(checkpoint);
-      cluster.units_begin(checkpoint.finished,
+      cluster.units_begin(checkpoint.finished, prefetch,
                           [&collector](int rank, const std::string& bytes) { collector->take_remote(rank, bytes); });
       options.unit_finished = [&collector, &checkpoint](int unit) { collector->take_own(checkpoint, unit); };
       if (request.write_output)
         collector->save_every(std::chrono::milliseconds(static_cast<long long>(request.state_seconds * 1000)), state,
                               fingerprint);
     } else {
-      cluster.units_begin({}, nullptr);
+      cluster.units_begin({}, prefetch, nullptr);
       options.unit_finished = [&cluster, &checkpoint](int unit) { cluster.send_unit(unit_bytes(checkpoint, unit)); };
     }
     options.next_unit = [&cluster] { return cluster.next_unit(); };

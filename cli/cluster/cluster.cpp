@@ -62,11 +62,11 @@ Cluster::~Cluster() {
   // The module stays loaded: Open MPI's own threads may still run in it.
 }
 
-void Cluster::units_begin(const std::vector<unsigned char>& finished, UnitTaker take) {
+void Cluster::units_begin(const std::vector<unsigned char>& finished, int prefetch, UnitTaker take) {
   if (!module_) return;
   take_ = std::move(take);
   module_->api->units_begin(
-      finished.empty() ? nullptr : finished.data(), static_cast<long long>(finished.size()),
+      finished.empty() ? nullptr : finished.data(), static_cast<long long>(finished.size()), prefetch,
       [](void* context, int rank, const char* data, long long size) {
         auto& taker = *static_cast<UnitTaker*>(context);
         if (taker) taker(rank, std::string(data, static_cast<size_t>(size)));

@@ -38,8 +38,10 @@ class Cluster {
   /// Collective, around one frame's render: rank 0 hands out the units
   /// not marked in `finished` (rank 0's; may be empty), and next_unit()
   /// draws from them until units_end(). On rank 0 `take` receives the
-  /// other ranks' finished units as they arrive.
-  void units_begin(const std::vector<unsigned char>& finished, UnitTaker take);
+  /// other ranks' finished units as they arrive. Other ranks keep
+  /// `prefetch` requests in flight (about two per render thread hides a
+  /// round trip as long as a unit takes longer than half of one).
+  void units_begin(const std::vector<unsigned char>& finished, int prefetch, UnitTaker take);
   void units_end();
   /// Rank 0: stops serving units at once (the job is ending); then only
   /// abort() is left to call.

@@ -11,6 +11,8 @@
 #include <atomic>
 #include <chrono>
 #include <climits>
+#include <deque>
+#include <list>
 #include <mutex>
 #include <thread>
 #include <vector>
@@ -136,7 +138,45 @@ void serve(int others) {
   }
 }
 
-void units_begin(const unsigned char* skip, long long count, vm_mpi_take_fn take, void* context) {
+// Another rank's side of the queue. A round trip to rank 0's server costs
+// from tens of microseconds on a quiet machine to several milliseconds on
+// a loaded one (bench/cluster_message.cpp): the server sleeps between
+// polls and must be scheduled beside rank 0's render threads. Waiting for
+// each answer made np 2 barely faster than np 1, so requests are kept in
+// flight ahead of the render threads (`prefetch` of them), and finished
+// units are sent without waiting for rank 0 to take them.
+struct InFlightRequest {
+  long long unit = 0;
+  MPI_Request reply = MPI_REQUEST_NULL;
+};
+std::deque<InFlightRequest> in_flight;  // a deque keeps each answer's address
+int prefetch = 1;
+
+struct PendingSend {
+  std::vector<char> bytes;
+  MPI_Request request = MPI_REQUEST_NULL;
+};
+std::list<PendingSend> pending_sends;
+constexpr size_t kMaxPendingSends = 64;  // then the oldest is waited for
+
+void ask_for_unit() {
+  InFlightRequest& slot = in_flight.emplace_back();
+  MPI_Irecv(&slot.unit, 1, MPI_LONG_LONG, 0, kTagReply, units_comm, &slot.reply);
+  const long long request = 0;
+  MPI_Send(&request, 1, MPI_LONG_LONG, 0, kTagRequest, units_comm);
+}
+
+/// Frees the sends rank 0 has taken; with `all`, waits for every one.
+void reap_sends(bool all) {
+  for (auto it = pending_sends.begin(); it != pending_sends.end();) {
+    int flag = 0;
+    if (all) wait_gently(it->request, MPI_STATUS_IGNORE), flag = 1;
+    else MPI_Test(&it->request, &flag, MPI_STATUS_IGNORE);
+    it = flag ? pending_sends.erase(it) : std::next(it);
+  }
+}
+
+void units_begin(const unsigned char* skip, long long count, int depth, vm_mpi_take_fn take, void* context) {
   MPI_Barrier(MPI_COMM_WORLD);
   if (world_rank() == 0) {
     int ranks = 1;
@@ -146,27 +186,45 @@ void units_begin(const unsigned char* skip, long long count, vm_mpi_take_fn take
     take_context = context;
     stopping = false;
     server = std::thread(serve, ranks - 1);
+  } else {
+    prefetch = depth > 0 ? depth : 1;
   }
 }
 
+// The server answers one rank's requests in the order they came and its
+// counter only grows, so answers arrive in order, and once one is past
+// the last unit every later one is too: no unit is left in flight unseen.
 long long units_next() {
   if (world_rank() == 0) return queue.hand_out(0);
-  long long request = 0, value = 0;
-  MPI_Request reply;
-  MPI_Irecv(&value, 1, MPI_LONG_LONG, 0, kTagReply, units_comm, &reply);
-  MPI_Send(&request, 1, MPI_LONG_LONG, 0, kTagRequest, units_comm);
-  wait_gently(reply, MPI_STATUS_IGNORE);
-  return value;
+  while (static_cast<int>(in_flight.size()) < prefetch) ask_for_unit();
+  wait_gently(in_flight.front().reply, MPI_STATUS_IGNORE);
+  const long long unit = in_flight.front().unit;
+  in_flight.pop_front();
+  ask_for_unit();
+  reap_sends(false);
+  return unit;
 }
 
 void units_send(const char* data, long long size) {
-  MPI_Send(data, static_cast<int>(size), MPI_CHAR, 0, kTagResult, units_comm);
+  PendingSend& send = pending_sends.emplace_back();
+  send.bytes.assign(data, data + size);
+  MPI_Isend(send.bytes.data(), static_cast<int>(size), MPI_CHAR, 0, kTagResult, units_comm, &send.request);
+  reap_sends(false);
+  if (pending_sends.size() > kMaxPendingSends) {
+    wait_gently(pending_sends.front().request, MPI_STATUS_IGNORE);
+    pending_sends.pop_front();
+  }
 }
 
 void units_end() {
   if (world_rank() == 0) {
     if (server.joinable()) server.join();
   } else {
+    // Every answer still in flight is taken (the server serves until it
+    // hears done), and every finished unit has reached rank 0.
+    for (InFlightRequest& slot : in_flight) wait_gently(slot.reply, MPI_STATUS_IGNORE);
+    in_flight.clear();
+    reap_sends(true);
     const long long done = 0;
     MPI_Send(&done, 1, MPI_LONG_LONG, 0, kTagDone, units_comm);
   }

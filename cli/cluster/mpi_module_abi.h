@@ -9,7 +9,7 @@
 extern "C" {
 #endif
 
-#define VERMEER_MPI_ABI_VERSION 2
+#define VERMEER_MPI_ABI_VERSION 3
 #define VERMEER_MPI_ENTRY "vermeer_mpi_api"
 
 typedef void (*vm_mpi_take_fn)(void* context, int rank, const char* data, long long size);
@@ -26,13 +26,17 @@ typedef struct vm_mpi_api {
    * returns the next unit to render for whichever process asks, skipping
    * the ones rank 0 was given as finished (`skip`: `count` flags, 1 =
    * finished; may be null), and an index past the last when none is left.
+   * Every other rank keeps `prefetch` requests in flight ahead of its
+   * render threads, so an answer is usually there when one is asked for.
    * Rank 0 draws directly; every other rank asks rank 0, whose server
    * thread answers until each of them has said it is done. Every other
-   * rank sends each unit it finishes with send; rank 0's server thread
+   * rank sends each unit it finishes with send (the bytes are copied and
+   * sent without waiting for rank 0; units_end waits for them all); rank 0's server thread
    * hands it to take(context, rank, bytes, size) as it arrives. No MPI
    * call is made on rank 0's other threads meanwhile
    * (MPI_THREAD_SERIALIZED). */
-  void (*units_begin)(const unsigned char* skip, long long count, vm_mpi_take_fn take, void* context);
+  void (*units_begin)(const unsigned char* skip, long long count, int prefetch, vm_mpi_take_fn take,
+                      void* context);
   long long (*units_next)(void);
   void (*units_send)(const char* data, long long size);
   void (*units_end)(void);
