@@ -14,6 +14,7 @@
 //
 // docs/accuracy.md has the figures.
 
+#include "bench_scene_support.hpp"
 #include "effect_planner.hpp"
 #include "scene_builder.hpp"
 
@@ -28,50 +29,8 @@ namespace {
 
 using namespace vermeer;
 
-const PluginRegistry& registry() {
-  static const auto plugins = [] {
-    auto r = std::make_unique<PluginRegistry>();
-    r->load_directory(VERMEER_PLUGIN_BUILD_DIR);
-    return r;
-  }();
-  return *plugins;
-}
-
-Parameter given(const std::string& name, ParameterValue value) {
-  Parameter p;
-  p.name = name;
-  p.value = std::move(value);
-  p.given = true;
-  return p;
-}
-
-description::Object sphere(Vec3 centre, double radius) {
-  description::Object o;
-  o.shape.keyword = "sphere";
-  o.shape.parameters = {given("center", centre), given("radius", radius)};
-  o.texture.pigment.color = Color5{0.8, 0.3, 0.2, 0, 0};
-  o.texture.finish.phong = 0.5;
-  return o;
-}
-
-/// n x n diffuse spheres on a plane, one point light.
-description::Scene sphere_grid(int n) {
-  description::Scene scene;
-  scene.camera.projection.keyword = "perspective";
-  scene.camera.projection.parameters = {given("location", Vec3{0, n * 0.8, -n * 1.5}), given("look_at", Vec3{0, 0, 0})};
-  description::Light light;
-  light.emitter.keyword = "point";
-  light.emitter.parameters = {given("location", Vec3{n, 3.0 * n, -n}), given("color", Color5{1, 1, 1, 0, 0})};
-  scene.lights.push_back(light);
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j) scene.objects.push_back(sphere({i - n / 2.0, 0.4, j - n / 2.0}, 0.4));
-  description::Object floor;
-  floor.shape.keyword = "plane";
-  floor.shape.parameters = {given("normal", Vec3{0, 1, 0}), given("distance", 0.0)};
-  floor.texture.pigment.color = Color5{0.7, 0.7, 0.7, 0, 0};
-  scene.objects.push_back(floor);
-  return scene;
-}
+using bench::registry;
+using bench::sphere_grid;
 
 RenderOptions options() {
   RenderOptions o;
@@ -129,7 +88,7 @@ BENCHMARK(BM_RenderPlanned)->Unit(benchmark::kMillisecond)->UseRealTime();
 void BM_RenderEveryPathCompiledIn(benchmark::State& state) {
   description::Scene scene = sphere_grid(10);
   // Behind the camera and above the light: no camera or shadow ray meets it.
-  description::Object hidden = sphere({0, 200, -400}, 0.5);
+  description::Object hidden = bench::phong_sphere({0, 200, -400}, 0.5);
   hidden.texture.finish.reflection_min = hidden.texture.finish.reflection_max = Rgb{0.5};
   hidden.texture.pigment.color.transmit = 0.5;
   hidden.interior.ior = 1.5;

@@ -9,6 +9,7 @@
 //
 //   build/bench/bench_geometry [triangles=1000000] [image=640]
 
+#include "bench_scene_support.hpp"
 #include "embree_scene.hpp"
 #include "scene_builder.hpp"
 
@@ -27,13 +28,7 @@ namespace {
 using namespace vermeer;
 using Clock = std::chrono::steady_clock;
 
-Parameter given(const std::string& name, ParameterValue value) {
-  Parameter p;
-  p.name = name;
-  p.value = std::move(value);
-  p.given = true;
-  return p;
-}
+using bench::given;
 
 /// A bumpy sphere of about `triangles` triangles: a latitude/longitude grid.
 void sphere_mesh(int triangles, VectorList& vertices, VectorList& faces) {
