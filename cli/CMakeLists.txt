@@ -10,6 +10,7 @@ add_library(vermeer_cli_lib STATIC
   process.cpp
   geometry_queries.cpp
   cluster/cluster.cpp
+  cluster/frame_sharing.cpp
   cluster/unit_collector.cpp
   compare/image_metrics.cpp
   compare/flip.cpp

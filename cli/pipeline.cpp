@@ -2,7 +2,7 @@
 
 #include "animation.hpp"
 #include "cluster/cluster.hpp"
-#include "cluster/unit_collector.hpp"
+#include "cluster/frame_sharing.hpp"
 #include "geometry_queries.hpp"
 #include "povray_options.hpp"
 #include "render_state.hpp"
@@ -20,7 +20,6 @@
 #include <vermeer/lang/load.hpp>
 
 #include <atomic>
-#include <map>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -115,35 +114,6 @@ struct Session {
   bool share_units = false;
 };
 
-/// Collective: whether every rank got this far (one rank's error stops all,
-/// rather than leaving the others waiting in the render's collectives).
-bool all_ranks_ready(Cluster& cluster, bool ready) {
-  const std::vector<std::string> votes = cluster.gather(ready ? "1" : "0");
-  bool all = true;
-  for (const std::string& v : votes) all = all && v == "1";
-  return cluster.broadcast(all ? 1 : 0) == 1;
-}
-
-/// What a stopped cluster job leaves unfinished, and which rank had each
-/// unit in hand: with a rank lost, its units are the ones named.
-void report_lost_units(const RenderCheckpoint& checkpoint, const Cluster& cluster, const PixelRect& region) {
-  std::map<int, std::vector<int>> in_hand;
-  int not_handed_out = 0;
-  for (int u = 0; u < checkpoint.unit_count(); ++u) {
-    if (checkpoint.finished[static_cast<size_t>(u)] || checkpoint.unit_rect(u).intersect(region).empty()) continue;
-    const int owner = cluster.unit_owner(u);
-    if (owner < 0) ++not_handed_out;
-    else in_hand[owner].push_back(u);
-  }
-  std::fputs("vermeer: the job stopped;", stderr);
-  for (const auto& [rank, units] : in_hand) {
-    std::fprintf(stderr, " rank %d had tile%s", rank, units.size() > 1 ? "s" : "");
-    for (int u : units) std::fprintf(stderr, " %d", u);
-    std::fputs(";", stderr);
-  }
-  std::fprintf(stderr, " %d tile%s not handed out yet\n", not_handed_out, not_handed_out == 1 ? " was" : "s were");
-}
-
 RenderOptions render_options(const RenderRequest& request, const std::optional<PixelRect>& region) {
   RenderOptions options;
   options.width = request.width;
@@ -183,6 +153,112 @@ bool write_or_report(const Film& film, const std::filesystem::path& path, const 
   }
 }
 
+/// The language's options for one frame of the animation (or the still).
+lang::LoadOptions frame_load_options(const Session& session, const AnimationFrame& frame,
+                                     const KernelGeometryQueries& geometry) {
+  const Animation& animation = session.animation;
+  lang::LoadOptions load = load_options(session.request, session.registry.catalog());
+  load.geometry = &geometry;
+  load.clock = frame.clock;
+  if (animation.on) {
+    load.clock_on = true;
+    load.frame_number = frame.number;
+    load.initial_frame = animation.initial_frame;
+    load.final_frame = animation.final_frame;
+    load.initial_clock = animation.initial_clock;
+    load.final_clock = animation.final_clock;
+  }
+  return load;
+}
+
+/// Continue_Trace: reads the state a stopped render left into
+/// `checkpoint`, if there is one; false (with the reason printed) when it
+/// is another render's or damaged.
+bool read_resume_state(const RenderRequest& request, const std::filesystem::path& image,
+                       const std::filesystem::path& state, std::uint64_t fingerprint, RenderCheckpoint& checkpoint) {
+  if (!std::filesystem::exists(state)) {
+    if (!request.quiet)
+      std::fprintf(stderr, "vermeer: no render state %s; rendering from the start\n", state.string().c_str());
+    return true;
+  }
+  try {
+    checkpoint = read_checkpoint(state, fingerprint);
+  } catch (const KernelError& e) {
+    std::fprintf(stderr, "vermeer: error: %s\n(remove it, or render without +C / --resume, to start again)\n",
+                 e.what());
+    return false;
+  }
+  if (!request.quiet)
+    std::fprintf(stderr, "vermeer: resuming %s: %d of %d tiles were finished\n", image.string().c_str(),
+                 checkpoint.finished_count(), checkpoint.unit_count());
+  return true;
+}
+
+/// An interrupted render keeps what is finished: the image with the rest
+/// chequered, and the state to continue from (the state first: an image
+/// without its state would look finished to a resumed animation).
+int keep_interrupted(const RenderRequest& request, const RenderCheckpoint& checkpoint, std::uint64_t fingerprint,
+                     const std::filesystem::path& image, const std::filesystem::path& state, const PixelRect& region,
+                     const OutputOptions& output) {
+  if (!request.write_output || !checkpoint.resumable) {
+    std::fputs(checkpoint.resumable ? "vermeer: interrupted; no image written\n"
+                                    : "vermeer: interrupted; progressive rendering cannot be continued, no image written\n",
+               stderr);
+    return kExitInterrupted;
+  }
+  try {
+    write_checkpoint(checkpoint, fingerprint, state);
+  } catch (const KernelError& e) {
+    std::fprintf(stderr, "vermeer: error: %s\n", e.what());
+    return kExitInterrupted;
+  }
+  write_or_report(partial_image(checkpoint, region), image, output);
+  std::fprintf(stderr,
+               "vermeer: interrupted after %d of %d tiles; the partial image is %s (missing tiles chequered), the "
+               "render state %s; the same command with +C (or vermeer render --resume) finishes it\n",
+               checkpoint.finished_count(), checkpoint.unit_count(), image.string().c_str(), state.string().c_str());
+  return kExitInterrupted;
+}
+
+/// A finished frame's files: the image (and its state removed), the
+/// variance image and the statistics, as asked for.
+int write_frame_outputs(const Session& session, const AnimationFrame& frame, const Film& film,
+                        const std::filesystem::path& image, const std::filesystem::path& state,
+                        const OutputOptions& output, RunStatistics& stats) {
+  const RenderRequest& request = session.request;
+  const Animation& animation = session.animation;
+  if (request.write_output) {
+    stats.output = image;
+    const auto write_start = Clock::now();
+    if (!write_or_report(film, image, output)) return kExitSceneError;
+    stats.write_seconds = seconds_since(write_start);
+    std::error_code ignored;
+    std::filesystem::remove(state, ignored);  // finished: nothing to continue
+  }
+  if (request.variance_image) {
+    // Each pixel's variance of the mean per channel, written as it is.
+    Film variance(film.width(), film.height());
+    for (int y = 0; y < film.height(); ++y)
+      for (int x = 0; x < film.width(); ++x) variance.add_sample(x, y, film.variance_of_mean(x, y));
+    OutputOptions linear;
+    linear.gamma_correction = false;
+    const std::filesystem::path path =
+        animation.on ? frame_path(*request.variance_image, frame.number, animation.digits) : *request.variance_image;
+    if (!write_or_report(variance, path, linear)) return kExitSceneError;
+  }
+
+  if (!request.quiet) std::fputs(to_text(stats).c_str(), stderr);
+  if (request.stats_json) {
+    const std::filesystem::path path =
+        animation.on ? frame_path(*request.stats_json, frame.number, animation.digits) : *request.stats_json;
+    if (!write_stats_json(path, stats)) {
+      std::fprintf(stderr, "vermeer: error: cannot write statistics to '%s'\n", path.string().c_str());
+      return kExitSceneError;
+    }
+  }
+  return kExitOk;
+}
+
 /// One frame (the only one of a still image): text to image.
 int render_frame(const Session& session, const AnimationFrame& frame) {
   const RenderRequest& request = session.request;
@@ -204,17 +280,7 @@ int render_frame(const Session& session, const AnimationFrame& frame) {
 
   const auto parse_start = Clock::now();
   const KernelGeometryQueries geometry(session.registry);
-  lang::LoadOptions load = load_options(request, session.registry.catalog());
-  load.geometry = &geometry;
-  load.clock = frame.clock;
-  if (animation.on) {
-    load.clock_on = true;
-    load.frame_number = frame.number;
-    load.initial_frame = animation.initial_frame;
-    load.final_frame = animation.final_frame;
-    load.initial_clock = animation.initial_clock;
-    load.final_clock = animation.final_clock;
-  }
+  const lang::LoadOptions load = frame_load_options(session, frame, geometry);
   // Sharing a frame, every rank reads and builds the scene; the leader
   // alone speaks.
   const bool speaks = !session.share_units || session.cluster.leader();
@@ -257,49 +323,19 @@ int render_frame(const Session& session, const AnimationFrame& frame) {
   // Sharing a frame, only the leader continues the state (it hands out
   // only the units not finished); the others learn whether it could.
   RenderCheckpoint checkpoint;
-  bool state_ok = true;
-  if (request.resume && request.write_output && speaks) {
-    if (std::filesystem::exists(state)) {
-      try {
-        checkpoint = read_checkpoint(state, fingerprint);
-      } catch (const KernelError& e) {
-        std::fprintf(stderr, "vermeer: error: %s\n(remove it, or render without +C / --resume, to start again)\n",
-                     e.what());
-        state_ok = false;
-      }
-      if (state_ok && !request.quiet)
-        std::fprintf(stderr, "vermeer: resuming %s: %d of %d tiles were finished\n", image.string().c_str(),
-                     checkpoint.finished_count(), checkpoint.unit_count());
-    } else if (!request.quiet) {
-      std::fprintf(stderr, "vermeer: no render state %s; rendering from the start\n", state.string().c_str());
-    }
-  }
+  const bool state_ok =
+      !(request.resume && request.write_output && speaks) || read_resume_state(request, image, state, fingerprint, checkpoint);
   if (session.share_units ? !all_ranks_ready(session.cluster, state_ok) : !state_ok) return kExitUsage;
 
   ProgressReporter progress(ProgressReporter::style_for_stderr(request.quiet || !speaks));
   options.progress = [&progress](double fraction) { progress.update(fraction); };
   InterruptGuard interrupt_guard;
   options.cancel = &g_interrupted;
-  // Sharing a frame: every finished unit goes to the leader as soon as it
-  // is done, and the leader keeps the render state on disk now and then,
-  // so a job that loses a rank can be continued with +C.
-  std::unique_ptr<UnitCollector> collector;
+  std::optional<FrameSharing> sharing;
   if (session.share_units) {
-    Cluster& cluster = session.cluster;
-    const int prefetch = 2 * (request.threads > 0 ? request.threads : static_cast<int>(std::thread::hardware_concurrency()));
-    if (cluster.leader()) {
-      collector = std::make_unique<UnitCollector>(checkpoint);
-      cluster.units_begin(checkpoint.finished, prefetch,
-                          [&collector](int rank, const std::string& bytes) { collector->take_remote(rank, bytes); });
-      options.unit_finished = [&collector, &checkpoint](int unit) { collector->take_own(checkpoint, unit); };
-      if (request.write_output)
-        collector->save_every(std::chrono::milliseconds(static_cast<long long>(request.state_seconds * 1000)), state,
-                              fingerprint);
-    } else {
-      cluster.units_begin({}, prefetch, nullptr);
-      options.unit_finished = [&cluster, &checkpoint](int unit) { cluster.send_unit(unit_bytes(checkpoint, unit)); };
-    }
-    options.next_unit = [&cluster] { return cluster.next_unit(); };
+    std::optional<SharedState> shared_state;
+    if (request.write_output) shared_state = SharedState{state, fingerprint, request.state_seconds};
+    sharing.emplace(session.cluster, checkpoint, stats.threads, shared_state, options);
   }
 
   const auto render_start = Clock::now();
@@ -312,90 +348,16 @@ int render_frame(const Session& session, const AnimationFrame& frame) {
     return kExitSceneError;
   }
   const bool interrupted = stats.render.cancelled || g_interrupted.load();
-  if (session.share_units) {
-    Cluster& cluster = session.cluster;
-    if (!cluster.leader()) {
-      if (!interrupted) {
-        cluster.units_end();
-        return kExitOk;
-      }
-      // Stopped (mpirun stops every rank when one dies): the leader keeps
-      // what it has; leaving without MPI_Finalize waits for no one.
-      std::fflush(stderr);
-      std::_Exit(kExitInterrupted);
-    }
-    // The leader: every other rank's units are in the collector.
-    if (interrupted) cluster.units_stop();
-    else cluster.units_end();
-    try {
-      RenderCheckpoint collected = collector->finish();
-      if (collected.film.width() != 0) checkpoint = std::move(collected);  // else nothing was finished anywhere
-    } catch (const KernelError& e) {
-      std::fprintf(stderr, "vermeer: error: %s\n", e.what());
-      cluster.abort(kExitSceneError);
-    }
-    if (interrupted) report_lost_units(checkpoint, cluster, session.region.value_or(PixelRect{0, 0, request.width, request.height}));
-  }
+  const PixelRect whole{0, 0, request.width, request.height};
+  if (sharing && sharing->finish(interrupted, session.region.value_or(whole))) return kExitOk;
   const Film& film = checkpoint.film;
   stats.render_seconds = seconds_since(render_start);
   stats.error = estimate_error(film);
   progress.finish();
   const OutputOptions output = output_options(request, *loaded.scene);
-  const PixelRect whole{0, 0, request.width, request.height};
-  if (interrupted) {
-    if (!request.write_output || !checkpoint.resumable) {
-      std::fputs(checkpoint.resumable ? "vermeer: interrupted; no image written\n"
-                                      : "vermeer: interrupted; progressive rendering cannot be continued, no image written\n",
-                 stderr);
-      return kExitInterrupted;
-    }
-    // Keep what is finished: the image with the rest chequered, and the
-    // state to continue from (the state first: an image without its state
-    // would look finished to a resumed animation).
-    try {
-      write_checkpoint(checkpoint, fingerprint, state);
-    } catch (const KernelError& e) {
-      std::fprintf(stderr, "vermeer: error: %s\n", e.what());
-      return kExitInterrupted;
-    }
-    write_or_report(partial_image(checkpoint, session.region.value_or(whole)), image, output);
-    std::fprintf(stderr,
-                 "vermeer: interrupted after %d of %d tiles; the partial image is %s (missing tiles chequered), the "
-                 "render state %s; the same command with +C (or vermeer render --resume) finishes it\n",
-                 checkpoint.finished_count(), checkpoint.unit_count(), image.string().c_str(), state.string().c_str());
-    return kExitInterrupted;
-  }
-
-  if (request.write_output) {
-    stats.output = image;
-    const auto write_start = Clock::now();
-    if (!write_or_report(film, image, output)) return kExitSceneError;
-    stats.write_seconds = seconds_since(write_start);
-    std::error_code ignored;
-    std::filesystem::remove(state, ignored);  // finished: nothing to continue
-  }
-  if (request.variance_image) {
-    // Each pixel's variance of the mean per channel, written as it is.
-    Film variance(film.width(), film.height());
-    for (int y = 0; y < film.height(); ++y)
-      for (int x = 0; x < film.width(); ++x) variance.add_sample(x, y, film.variance_of_mean(x, y));
-    OutputOptions linear;
-    linear.gamma_correction = false;
-    const std::filesystem::path path =
-        animation.on ? frame_path(*request.variance_image, frame.number, animation.digits) : *request.variance_image;
-    if (!write_or_report(variance, path, linear)) return kExitSceneError;
-  }
-
-  if (!request.quiet) std::fputs(to_text(stats).c_str(), stderr);
-  if (request.stats_json) {
-    const std::filesystem::path path =
-        animation.on ? frame_path(*request.stats_json, frame.number, animation.digits) : *request.stats_json;
-    if (!write_stats_json(path, stats)) {
-      std::fprintf(stderr, "vermeer: error: cannot write statistics to '%s'\n", path.string().c_str());
-      return kExitSceneError;
-    }
-  }
-  return kExitOk;
+  if (interrupted)
+    return keep_interrupted(request, checkpoint, fingerprint, image, state, session.region.value_or(whole), output);
+  return write_frame_outputs(session, frame, film, image, state, output, stats);
 }
 
 }  // namespace
