@@ -20,6 +20,7 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(GNUInstallDirs)
 include(VermeerDependencies)
 include(VermeerWarnings)
+include(VermeerSanitizers)
 
 # Plugins land in one folder of the build tree, beside the executable's
 # default search path, so a build runs without installing.

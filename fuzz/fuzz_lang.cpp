@@ -53,6 +53,12 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   o.limits.macro_depth = 100;
   o.limits.nesting_depth = 200;
   o.limits.include_depth = 8;
+  // Memory and time too: a string doubled in a loop reaches the default
+  // 100 million characters correctly but slowly under the sanitizers, and
+  // libFuzzer would call that a hang; the limits' own messages are what
+  // the fuzzer should meet.
+  o.limits.elements = 1'000'000;
+  o.limits.parse_seconds = 10;
   // No #write outside a scratch folder (the scene text has no folder).
   o.output_folder = "/tmp/vermeer-fuzz-out";
   vermeer::lang::load_scene_text(std::string_view(reinterpret_cast<const char*>(data), size), "fuzz.pov", o);
