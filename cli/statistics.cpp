@@ -76,7 +76,8 @@ nlohmann::json to_json(const RunStatistics& s) {
         {"depth_limited", r.depth_limited},
         {"lens", r.lens},
         {"timed", r.timed},
-        {"glossy", r.glossy}}},
+        {"glossy", r.glossy},
+        {"spectral", r.spectral}}},
       {"samples", r.samples},
       {"estimated_error",
        {{"rmse", s.error.rmse}, {"pixels_estimated", s.error.pixels_estimated}, {"pixels", s.error.pixels}}},
@@ -107,6 +108,8 @@ std::string to_text(const RunStatistics& s) {
   if (r.lens > 0) line("  Lens rays    %llu (focal blur)\n", static_cast<unsigned long long>(r.lens));
   if (r.timed > 0) line("  Timed rays   %llu (motion blur)\n", static_cast<unsigned long long>(r.timed));
   if (r.glossy > 0) line("  Glossy rays  %llu (of the reflected and refracted)\n", static_cast<unsigned long long>(r.glossy));
+  if (r.spectral > 0)
+    line("  Spectral     %llu (of the refracted: one band of a dispersed ray)\n", static_cast<unsigned long long>(r.spectral));
   line("  Not traced   %llu below adc_bailout, %llu at max_trace_level\n",
        static_cast<unsigned long long>(r.bailed_out), static_cast<unsigned long long>(r.depth_limited));
   if (s.error.pixels_estimated > 0)

@@ -30,6 +30,7 @@ const std::vector<Definition>& definitions() {
       {{"bailout", "adc_bailout X (0 < X < 1)"}, Kind::Fraction},
       {{"blur", "focal blur: exactly N lens samples per camera sample (blur_samples N, N)"}, Kind::Count},
       {{"glossy", "every glossy reflection's and refraction's samples N"}, Kind::Count},
+      {{"dispersion", "every dispersive interior's spectral bands (dispersion_samples N); 1: RGB, the dispersion ignored"}, Kind::Count},
       {{"fresnel", "reflection { ... fresnel }: schlick (Schlick's approximation) or exact (the Fresnel equations)"},
        Kind::Choice},
   };
@@ -211,6 +212,17 @@ void apply(const Setting& setting, description::Scene& scene, RenderOptions& opt
     for_each_object(scene.objects, [&](description::Object& o) { look(o.texture); });
     if (!any) throw SweepError("--vary fresnel: no reflection in the scene follows Fresnel's law (reflection { ... fresnel })");
     scene.globals.schlick_fresnel = v == 0;
+  } else if (name == "dispersion") {
+    bool any = false;
+    for_each_object(scene.objects, [&](description::Object& o) {
+      if (o.interior.dispersion == 1.0) return;
+      // One band is no split (POV-Ray's minimum is 2): the RGB render a
+      // renderer without dispersion would make.
+      if (v == 1) o.interior.dispersion = 1.0;
+      else o.interior.dispersion_samples = static_cast<int>(v);
+      any = true;
+    });
+    if (!any) throw SweepError("--vary dispersion: no interior in the scene has a dispersion other than 1");
   } else if (name == "glossy") {
     bool any = false;
     // Every layer and map entry of every texture.

@@ -25,3 +25,4 @@ sweep arealit1 "$EXAMPLES/lights/arealit1.pov" --vary spp=1,4,16,64 --vary area=
 sweep crystal "$EXAMPLES/interior/crystal.pov" --vary spp=1,4,16,64 --vary depth=1,2,3,4,5 \
   --vary bailout=0.1,0.03,0.01,0.003 --povray
 sweep focalblur "$EXAMPLES/camera/focalblur.pov" --vary spp=1,4,16 --vary blur=4,8,16,32,64 --povray
+sweep dispersion "$SCENES/dispersion.pov" --vary dispersion=1,2,3,5,7,10,14 --vary spp=1,4,16

@@ -20,6 +20,10 @@
 //  - Glossy (a Vermeer extension): some reflecting finish has a reflection
 //    blur, or some transmitting object's interior a blur: those surfaces
 //    spread their rays over a lobe (glossy.hpp).
+//  - Dispersion: refraction is on and some transmitting object's interior
+//    has a dispersion other than 1: rays refracted there are split into
+//    spectral bands ("Dispersion"; spectral.hpp). Otherwise every ray
+//    carries RGB and no band is ever looked at.
 #include "effect_planner.hpp"
 
 namespace vermeer {
@@ -34,6 +38,7 @@ const char* to_string(Effect effect) {
     case Effect::AreaShadows: return "area shadows";
     case Effect::MotionBlur: return "motion blur";
     case Effect::Glossy: return "glossy";
+    case Effect::Dispersion: return "dispersion";
   }
   return "?";
 }
@@ -149,6 +154,23 @@ EffectDecision glossy(const description::Scene& scene) {
   return d;
 }
 
+EffectDecision dispersion(const description::Scene& scene, bool refraction) {
+  EffectDecision d{Effect::Dispersion};
+  for (const auto& top : scene.objects)
+    description::for_each_object(top, [&](const description::Object& object) {
+      if (object.interior.dispersion != 1.0 && object.texture.transmits()) d.cause.push_back(object.interior.where);
+    });
+  if (d.cause.empty()) {
+    d.reason = "no transmitting object's interior has a dispersion other than 1";
+  } else if (!refraction) {
+    d.reason = "interiors disperse, but no ray refracts";
+  } else {
+    d.enabled = true;
+    d.reason = std::to_string(d.cause.size()) + " interior(s) disperse: refracted rays split into spectral bands";
+  }
+  return d;
+}
+
 }  // namespace
 
 EffectPlan plan_effects(const description::Scene& scene, const BuiltScene& built, const RenderOptions& options) {
@@ -184,6 +206,7 @@ EffectPlan plan_effects(const description::Scene& scene, const BuiltScene& built
   plan.decisions.push_back(depth_of_field(scene, built));
   plan.decisions.push_back(motion_blur(built));
   plan.decisions.push_back(glossy(scene));
+  plan.decisions.push_back(dispersion(scene, plan.enabled(Effect::Refraction)));
   return plan;
 }
 

@@ -15,7 +15,9 @@
 //             lights; metallic tints both by C)
 //   transmit  (C f + t) * fade * traced colour of the refracted ray
 //             (Snell's law with the interiors' ior ratio; straight on,
-//             at the same trace level, where the ratio is 1)
+//             at the same trace level, where the ratio is 1; split
+//             into spectral bands where the interior disperses,
+//             "Dispersion", spectral.hpp)
 //   reflect   reflectivity(angle) * traced colour of the mirrored ray
 // The normal is turned to face the incoming ray. A secondary ray whose
 // weight (product of the reflection/transmission factors along the path)
@@ -29,6 +31,7 @@
 #include "noise.hpp"
 #include "reflectance.hpp"
 #include "spawn.hpp"
+#include "spectral.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -81,7 +84,7 @@ struct ShadingPoint {
   const SceneObject* object;
 };
 
-template <bool kShadows, bool kReflection, bool kRefraction, bool kArea>
+template <bool kShadows, bool kReflection, bool kRefraction, bool kArea, bool kDispersion>
 class Whitted final : public Integrator {
  public:
   Whitted(const BuiltScene& scene, const EmbreeScene& accel) : scene_(scene), accel_(accel) {
@@ -102,7 +105,20 @@ class Whitted final : public Integrator {
   }
 
  private:
-  double ior_of(int interior) const { return scene_.objects[static_cast<size_t>(interior)].material.interior.ior; }
+  const description::Interior& interior_of(int interior) const {
+    return scene_.objects[static_cast<size_t>(interior)].material.interior;
+  }
+  double ior_of(int interior) const { return interior_of(interior).ior; }
+  double dispersion_of(int interior) const { return interior_of(interior).dispersion; }
+
+  /// The spectral band the ray being traced carries, or null for a ray of
+  /// every wavelength (RGB). Set while the bands of a dispersed ray are
+  /// traced, and so inherited by every ray they spawn, as POV-Ray's rays
+  /// copy their parent's band (ray.cpp, SetSpectralBand).
+  static const SpectralBand*& current_band() {
+    thread_local const SpectralBand* band = nullptr;
+    return band;
+  }
 
   /// What a ray that hits nothing sees (POV-Ray 3.7's ComputeSky): the sky
   /// sphere's pigments from the top one down, each showing what lies
@@ -413,27 +429,56 @@ class Whitted final : public Integrator {
                   TraceResult& out, RayCounters& counters) const noexcept {
     const int id = sp.index;
     InteriorList next_inside = inside;
-    double ior;
+    // The ratios of indices and of dispersions across the surface, and how
+    // many bands a split takes (the object's, or the larger of the two
+    // where the ray leaves one object into another).
+    double ior, dispersion = 1.0;
+    int bands = interior_of(id).dispersion_samples;
     // Nested objects count as outside the one containing them; the overlap
     // of two belongs to the one entered last (trace.cpp's rules).
     if (next_inside.empty()) {
       next_inside.append(id);
       ior = 1.0 / ior_of(id);
+      if constexpr (kDispersion) dispersion = 1.0 / dispersion_of(id);
     } else if (next_inside.back() == id) {
       next_inside.remove(id);
-      ior = ior_of(id) / (next_inside.empty() ? 1.0 : ior_of(next_inside.back()));
+      if (next_inside.empty()) {
+        ior = ior_of(id);
+        if constexpr (kDispersion) dispersion = dispersion_of(id);
+      } else {
+        ior = ior_of(id) / ior_of(next_inside.back());
+        if constexpr (kDispersion) {
+          dispersion = dispersion_of(id) / dispersion_of(next_inside.back());
+          bands = std::max(bands, interior_of(next_inside.back()).dispersion_samples);
+        }
+      }
     } else if (next_inside.remove(id)) {
       ior = 1.0;
     } else {
       ior = ior_of(next_inside.back()) / ior_of(id);
+      if constexpr (kDispersion) dispersion = dispersion_of(next_inside.back()) / dispersion_of(id);
       next_inside.append(id);
     }
     const Vec3& raw = sp.geometric_normal;
-    if (std::abs(ior - 1.0) < kPovEpsilon) {
+    const bool disperses = kDispersion && std::abs(dispersion - 1.0) >= kPovEpsilon;
+    if (std::abs(ior - 1.0) < kPovEpsilon && !disperses) {
       // Same index on both sides: straight on, at the same trace level.
       Ray next{offset_ray_origin(sp.point, sp.error, raw, ray.direction), ray.direction, ray.time};
       out = secondary(next, weight, level, false, next_inside, counters.refraction, counters);
       return false;
+    }
+    if constexpr (kDispersion) {
+      if (disperses) {
+        // A ray of one band already refracts with that band's index; a ray
+        // of every wavelength is split here (trace.cpp, ComputeRefraction).
+        if (const SpectralBand* band = current_band()) {
+          ior = band->ior(ior, dispersion);
+        } else {
+          out = dispersed(ray, dir, sp, N, top_finish, weight, level, inside, next_inside, ior, dispersion, bands,
+                          counters);
+          return false;
+        }
+      }
     }
     Vec3 refracted;
     if (!refract(dir, N, ior, refracted)) {
@@ -441,15 +486,57 @@ class Whitted final : public Integrator {
       out.transmit = 0;
       return true;
     }
-    const description::Interior& interior = scene_.objects[static_cast<size_t>(id)].material.interior;
-    if (interior.blur > 0.0) {
-      out = glossy(sp, refracted, interior.blur, interior.blur_samples, -1.0, 0x676c6f7373790100ull + level, weight,
-                   level, next_inside, counters.refraction, counters);
-      return false;
-    }
-    Ray next{offset_ray_origin(sp.point, sp.error, raw, refracted), refracted, ray.time};
-    out = secondary(next, weight, level, true, next_inside, counters.refraction, counters);
+    out = refracted_ray(sp, refracted, weight, level, next_inside, counters);
     return false;
+  }
+
+  /// The refracted ray along `refracted`, glossy where the interior blurs.
+  TraceResult refracted_ray(const ShadingPoint& sp, const Vec3& refracted, double weight, int level,
+                            const InteriorList& next_inside, RayCounters& counters) const noexcept {
+    const description::Interior& interior = interior_of(sp.index);
+    if (interior.blur > 0.0)
+      return glossy(sp, refracted, interior.blur, interior.blur_samples, -1.0, 0x676c6f7373790100ull + level, weight,
+                    level, next_inside, counters.refraction, counters);
+    Ray next{offset_ray_origin(sp.point, sp.error, sp.geometric_normal, refracted), refracted, sp.time};
+    return secondary(next, weight, level, true, next_inside, counters.refraction, counters);
+  }
+
+  /// A ray of every wavelength split into `bands` spectral bands where it
+  /// refracts (spectral.hpp): each band refracted with its own index and
+  /// traced as a ray of that band, its colour tinted by the band's hue, and
+  /// the bands averaged. A band that is totally reflected sees the mirrored
+  /// ray of the unsplit ray (POV-Ray reflects the incoming ray there); that
+  /// ray is the same for every such band, so it is traced once. As in
+  /// POV-Ray, the split as a whole counts as no total internal reflection.
+  TraceResult dispersed(const Ray& ray, const Vec3& dir, const ShadingPoint& sp, const Vec3& N,
+                        const description::Finish& top_finish, double weight, int level, const InteriorList& inside,
+                        const InteriorList& next_inside, double ior, double dispersion, int bands,
+                        RayCounters& counters) const noexcept {
+    TraceResult sum;
+    Rgb mirrored{0};
+    bool mirrored_known = false;
+    for (int i = 0; i < bands; ++i) {
+      const SpectralBand band = SpectralBand::of(i, bands);
+      Vec3 refracted;
+      TraceResult r;
+      if (!refract(dir, N, band.ior(ior, dispersion), refracted)) {
+        if (!mirrored_known) {
+          mirrored = reflection(ray, dir, sp, N, top_finish, weight, level, inside, counters);
+          mirrored_known = true;
+        }
+        r.color = mirrored;
+      } else {
+        if (level < max_level_ && weight >= bailout_) ++counters.spectral;
+        current_band() = &band;
+        r = refracted_ray(sp, refracted, weight, level, next_inside, counters);
+        current_band() = nullptr;
+      }
+      sum.color += r.color * band.hue();
+      sum.transmit += r.transmit;
+    }
+    sum.color /= static_cast<double>(bands);
+    sum.transmit /= bands;
+    return sum;
   }
 
   /// A reflected or transmitted ray, unless bailout or depth stops it.
@@ -777,9 +864,9 @@ class Whitted final : public Integrator {
   double bailout_ = 1.0 / 255.0;
 };
 
-template <bool S, bool R, bool T, bool A>
+template <bool S, bool R, bool T, bool A, bool D>
 std::unique_ptr<Integrator> make(const BuiltScene& scene, const EmbreeScene& accel) {
-  return std::make_unique<Whitted<S, R, T, A>>(scene, accel);
+  return std::make_unique<Whitted<S, R, T, A, D>>(scene, accel);
 }
 
 }  // namespace
@@ -787,16 +874,30 @@ std::unique_ptr<Integrator> make(const BuiltScene& scene, const EmbreeScene& acc
 std::unique_ptr<Integrator> make_whitted_integrator(const BuiltScene& scene, const EmbreeScene& accel,
                                                     const EffectPlan& plan) {
   using Factory = std::unique_ptr<Integrator> (*)(const BuiltScene&, const EmbreeScene&);
-  // Area shadows only with shadows: eight plain paths, four with area lights.
-  static constexpr Factory table[12] = {
-      make<false, false, false, false>, make<false, false, true, false>, make<false, true, false, false>,
-      make<false, true, true, false>,   make<true, false, false, false>, make<true, false, true, false>,
-      make<true, true, false, false>,   make<true, true, true, false>,   make<true, false, false, true>,
-      make<true, false, true, true>,    make<true, true, false, true>,   make<true, true, true, true>,
+  // Area shadows only with shadows: eight plain paths, four with area
+  // lights; dispersion only with refraction: six more.
+  static constexpr Factory table[18] = {
+      make<false, false, false, false, false>, make<false, false, true, false, false>,
+      make<false, true, false, false, false>,  make<false, true, true, false, false>,
+      make<true, false, false, false, false>,  make<true, false, true, false, false>,
+      make<true, true, false, false, false>,   make<true, true, true, false, false>,
+      make<true, false, false, true, false>,   make<true, false, true, true, false>,
+      make<true, true, false, true, false>,    make<true, true, true, true, false>,
+      make<false, false, true, false, true>,   make<false, true, true, false, true>,
+      make<true, false, true, false, true>,    make<true, true, true, false, true>,
+      make<true, false, true, true, true>,     make<true, true, true, true, true>,
   };
   const bool shadows = plan.enabled(Effect::Shadows);
-  const int rest = (plan.enabled(Effect::Reflection) ? 2 : 0) + (plan.enabled(Effect::Refraction) ? 1 : 0);
-  const int index = shadows && plan.enabled(Effect::AreaShadows) ? 8 + rest : (shadows ? 4 : 0) + rest;
+  const bool area = shadows && plan.enabled(Effect::AreaShadows);
+  const bool reflection = plan.enabled(Effect::Reflection);
+  const bool refraction = plan.enabled(Effect::Refraction);
+  int index;
+  if (refraction && plan.enabled(Effect::Dispersion)) {
+    index = 12 + (area ? 4 : shadows ? 2 : 0) + (reflection ? 1 : 0);
+  } else {
+    const int rest = (reflection ? 2 : 0) + (refraction ? 1 : 0);
+    index = area ? 8 + rest : (shadows ? 4 : 0) + rest;
+  }
   return table[index](scene, accel);
 }
 

@@ -133,6 +133,10 @@ constexpr Group kGroups[] = {
      "form metric solid exterior image_map map_type interpolate once uv_mapping warp black_hole toroidal dist_exp "
      "major_radius pigment_map"},
     {"Scene", WordKind::Statement, KeywordStatus::Works, "pigments layered over the background", "sky_sphere"},
+    {"Textures", WordKind::Statement, KeywordStatus::Works,
+     "interior dispersion by spectral sampling: each refracted ray split into dispersion_samples bands of the "
+     "visible spectrum, each with its own ior (POV-Ray 3.7's bands and hues)",
+     "dispersion dispersion_samples"},
     {"Textures", WordKind::Statement, KeywordStatus::Works, "",
      "finish ambient diffuse brilliance phong phong_size specular roughness reflection emission"},
     {"Textures", WordKind::Statement, KeywordStatus::ParsedOnly, "",

@@ -803,7 +803,6 @@ description::Interior SceneBuilder::interior(const EItem& block, description::In
     if (k == "ior") base.ior = one_float(item);
     else if (k == "dispersion") {
       base.dispersion = one_float(item);
-      if (base.dispersion != 1.0) reporter_.unsupported("interior 'dispersion' (rendered without)", item.where);
     } else if (k == "dispersion_samples") {
       const double n = one_float(item);
       if (n < 2) reporter_.fail(item.arg_where[0], "dispersion samples minimum is 2");

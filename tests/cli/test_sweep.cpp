@@ -67,6 +67,7 @@ TEST(SweepVary, BadInputIsAnErrorThatSaysWhy) {
   EXPECT_NE(error_of("spp=4,4").find("given twice"), std::string::npos);
   EXPECT_NE(error_of("spp=4").find("two values or more"), std::string::npos);
   EXPECT_NE(error_of("depth=1,inf").find("not a number"), std::string::npos);
+  EXPECT_NE(error_of("dispersion=0,4").find("whole numbers"), std::string::npos);
 }
 
 TEST(SweepVary, TheReferenceIsAStepBeyondTheMostAccurateValue) {
@@ -75,6 +76,7 @@ TEST(SweepVary, TheReferenceIsAStepBeyondTheMostAccurateValue) {
   EXPECT_EQ(reference_setting(parse_vary("grid=1,9")), (Setting{"spp", 36}));
   EXPECT_EQ(reference_setting(parse_vary("depth=1,2,5,10")), (Setting{"depth", 20}));
   EXPECT_EQ(reference_setting(parse_vary("area=2,4,8,16")), (Setting{"area", 32}));
+  EXPECT_EQ(reference_setting(parse_vary("dispersion=2,7,14")), (Setting{"dispersion", 28}));
   EXPECT_EQ(reference_setting(parse_vary("bailout=0.1,0.01")), (Setting{"bailout", 0.001}));
 }
 
@@ -128,6 +130,15 @@ TEST(SweepApply, EachSettingChangesWhatItNames) {
   EXPECT_EQ(std::get<double>(find(scene.camera.projection, "blur_samples_2")->value), 32.0) << "exactly N, not adaptive";
 
   EXPECT_THROW(apply({"glossy", 8}, scene, options), SweepError) << "no object, so nothing glossy";
+  EXPECT_THROW(apply({"dispersion", 8}, scene, options), SweepError) << "no object, so nothing disperses";
+  scene.objects.resize(2);
+  scene.objects[1].interior.dispersion = 1.1;
+  apply({"dispersion", 12}, scene, options);
+  EXPECT_EQ(scene.objects[0].interior.dispersion_samples, 7) << "no dispersion: left as it was";
+  EXPECT_EQ(scene.objects[1].interior.dispersion_samples, 12);
+  description::Scene rgb = scene;
+  apply({"dispersion", 1}, rgb, options);
+  EXPECT_EQ(rgb.objects[1].interior.dispersion, 1.0) << "one band: the RGB render, dispersion ignored";
   description::Scene no_area;
   EXPECT_THROW(apply({"area", 8}, no_area, options), SweepError);
 }

@@ -48,6 +48,8 @@ set(VERMEER_KERNEL_TESTS_WITH_PLUGINS primitive_test shapes_test csg_test mesh_t
 # The accuracy work's (issue #9): exact ray counts by kind.
 list(APPEND VERMEER_KERNEL_TESTS ray_count_test)
 list(APPEND VERMEER_KERNEL_TESTS_WITH_PLUGINS ray_count_test)
+# Dispersion's spectral bands and hues (issue #6).
+list(APPEND VERMEER_KERNEL_TESTS spectral_test)
 
 foreach(test IN LISTS VERMEER_KERNEL_TESTS)
   vermeer_add_test(${test} SOURCES ${test}.cpp LIBS vermeer::kernel)

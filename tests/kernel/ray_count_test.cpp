@@ -126,5 +126,59 @@ TEST(RayCounts, NoTransparentObjectMeansNoRefractionRaysWhateverTheInterior) {
   EXPECT_GT(glass.rays.refraction, 0u);
 }
 
+TEST(RayCounts, OnlyADispersiveInteriorSplitsRaysIntoSpectralBands) {
+  // A glass half-space filling the view: every camera ray refracts into it
+  // once and leaves the scene.
+  description::Scene s;
+  s.camera = camera({0, 0, -5}, {0, 0, 0});
+  s.objects.push_back(plane({0, 0, -1}, 0, Color5{1, 1, 1, 1, 0}));
+  s.objects[0].interior.ior = 1.5;
+  EffectPlan plan;
+  const RenderStatistics rgb_glass = render(s, &plan);
+  EXPECT_TRUE(plan.enabled(Effect::Refraction));
+  EXPECT_FALSE(plan.enabled(Effect::Dispersion)) << "dispersion 1 is the default: no spectral sampling";
+  EXPECT_EQ(rgb_glass.rays.refraction, kPixels);
+  EXPECT_EQ(rgb_glass.rays.spectral, 0u);
+  // Dispersion splits each refracted ray into dispersion_samples bands.
+  for (int bands : {2, 7, 12}) {
+    s.objects[0].interior.dispersion = 1.1;
+    s.objects[0].interior.dispersion_samples = bands;
+    const RenderStatistics split = render(s, &plan);
+    EXPECT_TRUE(plan.enabled(Effect::Dispersion));
+    EXPECT_EQ(split.rays.spectral, static_cast<uint64_t>(bands) * kPixels) << bands;
+    EXPECT_EQ(split.rays.refraction, static_cast<uint64_t>(bands) * kPixels) << bands;
+    EXPECT_EQ(split.rays.camera, kPixels);
+  }
+  // A dispersive interior behind an opaque pigment refracts nothing.
+  s.objects[0].texture.pigment.color.filter = 0;
+  const RenderStatistics opaque = render(s, &plan);
+  EXPECT_FALSE(plan.enabled(Effect::Dispersion));
+  EXPECT_EQ(opaque.rays.spectral, 0u);
+  EXPECT_EQ(opaque.rays.refraction, 0u);
+}
+
+TEST(RayCounts, ARayOfOneBandIsNotSplitAgain) {
+  // Two dispersive slabs one behind the other: a camera ray is split at
+  // the first surface; each band refracts at the other three with its own
+  // index, as one ray (POV-Ray's monochromatic rays).
+  description::Scene s;
+  s.camera = camera({0, 0, -5}, {0, 0, 0});
+  for (double z : {0.0, 2.0}) {
+    description::Object o;
+    o.shape = call("box", {param("corner1", Vec3{-100, -100, z}), param("corner2", Vec3{100, 100, z + 1})});
+    o.texture.pigment.color = Color5{1, 1, 1, 1, 0};
+    o.interior.ior = 1.5;
+    o.interior.dispersion = 1.2;
+    o.interior.dispersion_samples = 5;
+    s.objects.push_back(o);
+  }
+  s.globals.max_trace_level = 10;
+  EffectPlan plan;
+  const RenderStatistics stats = render(s, &plan);
+  EXPECT_TRUE(plan.enabled(Effect::Dispersion));
+  EXPECT_EQ(stats.rays.spectral, 5 * kPixels);
+  EXPECT_EQ(stats.rays.refraction, 4 * 5 * kPixels) << "four surfaces, five bands";
+}
+
 }  // namespace
 }  // namespace vermeer

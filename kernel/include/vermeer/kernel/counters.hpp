@@ -19,6 +19,7 @@ struct RayCounters {
   uint64_t lens = 0;           ///< camera rays through a lens sample (focal blur)
   uint64_t timed = 0;          ///< camera rays at a sampled shutter time (motion blur)
   uint64_t glossy = 0;         ///< reflected and refracted rays sampled from a glossy lobe (also in `reflection`, `refraction`)
+  uint64_t spectral = 0;       ///< refracted rays of one spectral band, where dispersion splits a ray (also in `refraction`)
 
   RayCounters& operator+=(const RayCounters& o) {
     camera += o.camera; shadow += o.shadow; area_shadow += o.area_shadow; reflection += o.reflection; refraction += o.refraction;
@@ -27,6 +28,7 @@ struct RayCounters {
     lens += o.lens;
     timed += o.timed;
     glossy += o.glossy;
+    spectral += o.spectral;
     return *this;
   }
 };

@@ -10,7 +10,7 @@
 
 namespace vermeer {
 
-enum class Effect { Shadows, Reflection, Refraction, Antialiasing, DepthOfField, AreaShadows, MotionBlur, Glossy };
+enum class Effect { Shadows, Reflection, Refraction, Antialiasing, DepthOfField, AreaShadows, MotionBlur, Glossy, Dispersion };
 
 struct EffectDecision {
   Effect effect;
