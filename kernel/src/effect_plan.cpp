@@ -69,6 +69,8 @@ EffectDecision reflection(const description::Scene& scene) {
   for (const auto& top : scene.objects)
     description::for_each_object(top, [&](const description::Object& object) {
       if (object.texture.reflects()) d.cause.push_back(object.texture.finish.where);
+      if (object.interior_textured && object.interior_texture.reflects())
+        d.cause.push_back(object.interior_texture.finish.where);
     });
   d.enabled = !d.cause.empty();
   d.reason = d.enabled ? std::to_string(d.cause.size()) + " finish(es) reflect"
@@ -83,6 +85,8 @@ EffectDecision refraction(const description::Scene& scene) {
       // A pattern lets light through if any colour of its map does; a
       // layered texture if every layer does (Texture::transmits).
       if (object.texture.transmits()) d.cause.push_back(object.texture.pigment.where);
+      if (object.interior_textured && object.interior_texture.transmits())
+        d.cause.push_back(object.interior_texture.pigment.where);
     });
   d.enabled = !d.cause.empty();
   d.reason = d.enabled ? std::to_string(d.cause.size()) +
@@ -142,6 +146,11 @@ EffectDecision glossy(const description::Scene& scene) {
         d.cause.push_back(f->where);
         ++reflecting;
       }
+      if (object.interior_textured)
+        if (const description::Finish* f = blurred_reflection(object.interior_texture)) {
+          d.cause.push_back(f->where);
+          ++reflecting;
+        }
       if (t.transmits() && object.interior.blur > 0.0 && object.interior.ior != 1.0) {
         d.cause.push_back(object.interior.where);
         ++refracting;
@@ -158,7 +167,9 @@ EffectDecision dispersion(const description::Scene& scene, bool refraction) {
   EffectDecision d{Effect::Dispersion};
   for (const auto& top : scene.objects)
     description::for_each_object(top, [&](const description::Object& object) {
-      if (object.interior.dispersion != 1.0 && object.texture.transmits()) d.cause.push_back(object.interior.where);
+      const bool transmits =
+          object.texture.transmits() || (object.interior_textured && object.interior_texture.transmits());
+      if (object.interior.dispersion != 1.0 && transmits) d.cause.push_back(object.interior.where);
     });
   if (d.cause.empty()) {
     d.reason = "no transmitting object's interior has a dispersion other than 1";

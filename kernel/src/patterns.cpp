@@ -5,6 +5,7 @@
 // edges land where they land there.
 #include "cell_patterns.hpp"
 #include "noise.hpp"
+#include "surface_context.hpp"
 #include "pigment.hpp"
 #include "warps.hpp"
 
@@ -348,6 +349,38 @@ Vec3 warp_pattern_point(const description::Pigment& pg, const Vec3& pattern_poin
   return point;
 }
 
+/// POV-Ray's slope_pattern: the shading normal's angle to the direction
+/// (asin of their dot product, mapped from -90..90 degrees to 0..1), or to
+/// the way towards a point, rescaled to its low..high range; mixed by
+/// weight with the altitude, the point's height along the altitude
+/// direction rescaled to its range; wrapped into [0, 1), an exact 1 kept
+/// just below 1 (so it does not wrap to the map's start). The normal is
+/// the world-space one, which the pattern's transforms do not turn; the
+/// altitude is measured in pattern space.
+static double slope(const description::SlopePattern& s, const Vec3& p) {
+  const SurfaceContext& surface = surface_context();
+  if (!surface.present) return 0.0;
+  double along;
+  if (s.point_at) {
+    const Vec3 towards = s.direction - surface.point;
+    const double len = glm::length(towards);
+    along = len > 0.0 ? glm::dot(surface.normal, towards / len) : 0.0;
+  } else {
+    along = glm::dot(surface.normal, s.direction);
+  }
+  double value = (std::asin(std::clamp(along, -1.0, 1.0)) / kPi * 2.0 + 1.0) * 0.5;
+  if (s.width != 0.0) value = (value - s.low) / s.width;
+  if (s.altitude_weight == 0.0) {
+    if (value == 1.0) return 1.0 - kEpsilon;
+    return value < 0.0 ? 1.0 + std::fmod(value, 1.0) : std::fmod(value, 1.0);
+  }
+  double height = glm::dot(p, s.altitude);
+  if (s.altitude_width != 0.0) height = (height - s.altitude_low) / s.altitude_width;
+  const double v = s.slope_weight * value + s.altitude_weight * height;
+  if (v - 1.0 < kEpsilon && v >= 1.0) return v - kEpsilon;
+  return v < 0.0 ? 1.0 + std::fmod(v, 1.0) : std::fmod(v, 1.0);
+}
+
 double pattern_value(const description::Pigment& pg, const Vec3& point) {
   return warped_pattern_value(pg, warp_pattern_point(pg, point));
 }
@@ -392,6 +425,7 @@ double warped_pattern_value(const description::Pigment& pg, const Vec3& p) {
     case Pattern::Mandel: return pg.magnet ? magnet(pg, p, false) : fractal(pg, p, false);
     case Pattern::Julia: return pg.magnet ? magnet(pg, p, true) : fractal(pg, p, true);
     case Pattern::Average: return 0.0;  // its map's entries are averaged, not picked  // a colour, not a value (PatternedPigment::at)
+    case Pattern::Slope: return slope(pg.slope, p);
   }
   return 0.0;
 }

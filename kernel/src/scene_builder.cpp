@@ -68,6 +68,13 @@ class TreeBuilder {
     const Mat4 texture_world = object.textured || !inherited ? world : inherited_texture_world;
     // Children without an interior of their own take their CSG parent's (POV-Ray 3.7, "Interior").
     const description::Interior* interior = object.interior.where.known() ? &object.interior : inherited_interior;
+    // An interior_texture passes to the children without one, as the texture does (Post_Process).
+    const description::Texture* const outer_inside = inside_texture_;
+    const Mat4 outer_inside_world = inside_texture_world_;
+    if (object.interior_textured) {
+      inside_texture_ = &object.interior_texture;
+      inside_texture_world_ = world;
+    }
     no_shadow = no_shadow || object.no_shadow;
     flipped = flipped != object.inverse;
     // Motion is taken at the solid: the accelerator moves a solid as a
@@ -104,6 +111,14 @@ class TreeBuilder {
       const Mat4 texture_to_object = texture_world != world ? glm::inverse(world) * texture_world : Mat4(1.0);
       o.material = make_material(texture ? *texture : object.texture, interior ? *interior : object.interior,
                                  texture_to_object, world, globals_);
+      if (inside_texture_) {
+        const Mat4 inside_to_object =
+            inside_texture_world_ != world ? glm::inverse(world) * inside_texture_world_ : Mat4(1.0);
+        o.material.interior_texture = std::make_shared<const CompiledTexture>(
+            compile_texture(*inside_texture_, inside_to_object, world, globals_));
+        // A shadow ray passes only where both sides let light through (POV-Ray's Test_Opacity of both).
+        o.material.opaque = o.material.opaque && o.material.interior_texture->opaque();
+      }
       o.no_shadow = no_shadow;
       o.hollow = hollow_ || object.hollow;
       o.inverse = flipped;
@@ -147,6 +162,8 @@ class TreeBuilder {
     }
     motion_ = outer_motion;
     may_move_ = outer_may_move;
+    inside_texture_ = outer_inside;
+    inside_texture_world_ = outer_inside_world;
     built_.nodes.push_back(std::move(node));
     return static_cast<int>(built_.nodes.size()) - 1;
   }
@@ -256,6 +273,8 @@ class TreeBuilder {
   const PluginRegistry& plugins_;
   BuiltScene& built_;
   bool hollow_ = false;  ///< some CSG ancestor is hollow
+  const description::Texture* inside_texture_ = nullptr;  ///< the nearest interior_texture, or null
+  Mat4 inside_texture_world_{1.0};                         ///< where that one's object sits
   std::shared_ptr<const MotionPath> motion_;  ///< the motion of the solid being built (null: static)
   bool may_move_ = true;  ///< the node being built would be a solid (top level, or a part of a split union)
   const description::GlobalSettings& globals_;

@@ -19,6 +19,9 @@ namespace vermeer {
 /// A texture and interior reduced to what shading reads.
 struct Material {
   CompiledTexture texture;
+  /// The inner side's texture (`interior_texture`), or null: the one
+  /// texture on both sides.
+  std::shared_ptr<const CompiledTexture> interior_texture;
   description::Interior interior;
   /// Neither filter nor transmit: a shadow ray that hits it is blocked.
   bool opaque = true;

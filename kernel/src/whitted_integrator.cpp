@@ -32,6 +32,7 @@
 #include "reflectance.hpp"
 #include "spawn.hpp"
 #include "spectral.hpp"
+#include "surface_context.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -81,6 +82,7 @@ struct ShadingPoint {
   double depth;           ///< distance from the ray's origin
   double time;            ///< the ray's shutter time, which the rays it spawns keep
   int index;              ///< the object, which also names its interior
+  bool inner_side;        ///< the ray meets the surface from inside (where an interior_texture shows)
   const SceneObject* object;
 };
 
@@ -91,10 +93,26 @@ class Whitted final : public Integrator {
     max_level_ = std::max(scene.globals.max_trace_level, 1);
     bailout_ = scene.globals.adc_bailout;
     // Camera rays start inside every object that contains the camera
-    // (POV-Ray's InitRayContainerState).
+    // (POV-Ray's InitRayContainerState), clip and bounding objects aside:
+    // they have no interior of their own (an inverse clip box round a
+    // ball would otherwise put the camera "inside" a solid, where fog is
+    // not drawn).
+    std::vector<char> clip_only(scene.objects.size(), 0);
+    auto mark = [&](auto& self, int node) -> void {
+      const CsgNode& n = scene.nodes[static_cast<size_t>(node)];
+      if (n.object >= 0) clip_only[static_cast<size_t>(n.object)] = 1;
+      for (int c : n.children) self(self, c);
+      for (int c : n.clips) self(self, c);
+      for (int c : n.bounded_by) self(self, c);
+    };
+    for (const CsgNode& n : scene.nodes) {
+      for (int c : n.clips) mark(mark, c);
+      for (int c : n.bounded_by) mark(mark, c);
+    }
     const Vec3& eye = scene.camera.position;
     for (size_t i = 0; i < scene.objects.size(); ++i) {
       const SceneObject& o = scene.objects[i];
+      if (clip_only[i]) continue;
       if (o.primitive->inside(o.transform.point_to_object(eye)) != o.inverse) camera_inside_.append(static_cast<int>(i));
     }
   }
@@ -126,6 +144,7 @@ class Whitted final : public Integrator {
   /// them all as one more opaque layer.
   TraceResult background(const Ray& ray) const {
     const Color5& b = scene_.background;
+    const ScopedSurface no_surface;  // the sky's patterns see no surface
     TraceResult r;
     Rgb filter{1.0};
     const BuiltSky& sky = scene_.sky;
@@ -174,7 +193,8 @@ class Whitted final : public Integrator {
     n = len > 0 ? n / len : -glm::normalize(ray.direction);
     const bool seen_from_front = glm::dot(n, ray.direction) < 0;  // the side the primitive's normal points to
     if (object.inverse) n = -n;
-    if (glm::dot(n, ray.direction) > 0) n = -n;  // face the viewer (POV-Ray flips the normal)
+    sp.inner_side = glm::dot(n, ray.direction) > 0;
+    if (sp.inner_side) n = -n;  // face the viewer (POV-Ray flips the normal)
     sp.geometric_normal = n;
     set_shadow_origin(placed, seen_from_front ? record.hit.lift_front : record.hit.lift_back, sp);
     TraceResult result = shade(ray, sp, weight, level + 1, inside, counters);
@@ -207,7 +227,13 @@ class Whitted final : public Integrator {
 
   TraceResult shade(const Ray& ray, const ShadingPoint& sp, double weight, int level, const InteriorList& inside,
                     RayCounters& counters) const noexcept {
-    return shade_texture(sp.object->material.texture, ray, sp, weight, level, inside, counters);
+    // The surface the textures read (the slope pattern): the normal facing
+    // the ray, as POV-Ray's PNormal starts out.
+    const ScopedSurface surface(sp.geometric_normal, sp.point);
+    // The inner side wears the interior_texture where there is one (trace.cpp, "Interior Texture patch").
+    const Material& m = sp.object->material;
+    const CompiledTexture& texture = sp.inner_side && m.interior_texture ? *m.interior_texture : m.texture;
+    return shade_texture(texture, ray, sp, weight, level, inside, counters);
   }
 
   /// POV-Ray's ComputeOneTextureColour: a texture map blends the lit
@@ -271,6 +297,9 @@ class Whitted final : public Integrator {
       const TextureLayer& layer = texture.layers[li];
       const description::Finish& f = layer.finish;
       const Vec3 N = layer.normal ? layer.normal->perturb(sp.geometric_normal, sp.pattern_point, sp.uv) : sp.geometric_normal;
+      // A layer's normal becomes the one later patterns read (normal.cpp's
+      // Perturb_Normal sets PNormal), this layer's pigment first.
+      if (layer.normal) surface_context().normal = N;
       if (li == 0) top_normal = N;
       const Color5 colour = layer.pigment.at(sp.object_point, sp.uv);
       const Rgb pigment = rgb_of(colour);
@@ -694,11 +723,21 @@ class Whitted final : public Integrator {
         const SceneObject& object = scene_.objects[static_cast<size_t>(record.object)];
         if (object.material.opaque) return Rgb{0};
         const description::Interior& in = object.material.interior;
-        Rgb through = object.material.texture.shadow_filter(record.hit.point, record.hit.uv);
         const Transform placed = placement(object, sp.time);
         const Vec3 p = placed.point_to_world(record.hit.point);
         const Vec3 e = placed.error_to_world(record.hit.point, record.hit.point_error);
         const Vec3 n = placed.normal_to_world(record.hit.normal);
+        Rgb through;
+        {
+          const double nl = glm::length(n);
+          Vec3 facing = nl > 0 ? n / nl : -L;
+          if (glm::dot(facing, L) > 0) facing = -facing;
+          const ScopedSurface surface(facing, p);
+          // The side the shadow ray meets: its inner one wears the interior_texture.
+          const Material& m = object.material;
+          const bool inner = m.interior_texture && glm::dot(object.inverse ? -n : n, L) > 0;
+          through = (inner ? *m.interior_texture : m.texture).shadow_filter(record.hit.point, record.hit.uv);
+        }
         if (in.caustics != 0.0) {
           const double nl = glm::length(n);
           const double cosine = nl > 0 ? std::abs(glm::dot(n, L)) / nl : 0.0;

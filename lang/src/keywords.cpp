@@ -106,8 +106,11 @@ constexpr Group kGroups[] = {
      "julia_fractal lathe mesh mesh2 ovus parametric plane poly polygon polynomial prism quadric quartic "
      "smooth_triangle sor sphere sphere_sweep superellipsoid text torus triangle"},
     {"Object modifiers", WordKind::Statement, KeywordStatus::Works, "", "no_shadow hollow"},
+    {"Object modifiers", WordKind::Statement, KeywordStatus::Works,
+     "the texture of the surface's inner side (where the ray meets it from inside), inherited by CSG children",
+     "interior_texture"},
     {"Object modifiers", WordKind::Statement, KeywordStatus::ParsedOnly, "",
-     "bounded_by clipped_by no_image no_reflection no_radiosity double_illuminate interior_texture "
+     "bounded_by clipped_by no_image no_reflection no_radiosity double_illuminate "
      "cutaway_textures split_union sturm open"},
     {"Textures", WordKind::Statement, KeywordStatus::Partial,
      "colours and the patterns listed under Patterns; layered textures, texture_map and checker/hexagon/brick "
@@ -133,6 +136,10 @@ constexpr Group kGroups[] = {
      "form metric solid exterior image_map map_type interpolate once uv_mapping warp black_hole toroidal dist_exp "
      "major_radius pigment_map"},
     {"Scene", WordKind::Statement, KeywordStatus::Works, "pigments layered over the background", "sky_sphere"},
+    {"Patterns", WordKind::Statement, KeywordStatus::Works,
+     "slope <direction> and slope { [point_at] <direction>, low, high altitude <direction>, low, high }: the "
+     "shading normal's angle (after the layer's normal), mixed with the height",
+     "slope altitude"},
     {"Textures", WordKind::Statement, KeywordStatus::Works,
      "interior dispersion by spectral sampling: each refracted ray split into dispersion_samples bands of the "
      "visible spectrum, each with its own ior (POV-Ray 3.7's bands and hues)",

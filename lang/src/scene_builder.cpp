@@ -58,7 +58,7 @@ bool povray_form_not_rendered_yet(const std::string& object, const std::string& 
 bool ignored_statement(const std::string& k) {
   return k == "media" || k == "rainbow" || k == "photons" ||
          k == "density_map" || k == "light_group" ||
-         k == "radiosity" || k == "interior_texture" ||
+         k == "radiosity" ||
          k == "pigment_map" ||
          k == "material_map" || k == "density";
 }
@@ -520,6 +520,17 @@ bool SceneBuilder::object_modifier(ObjectValue& object, const EItem& item, bool 
   }
   if (item.kind == EItem::Kind::Block && k == "material") {
     material(object, item);
+    return true;
+  }
+  if (item.kind == EItem::Kind::Block && k == "interior_texture") {
+    // "Interior Texture": the texture of the surface's inner side, written
+    // in the object's present space as `texture` is.
+    for (auto& part : object.parts) {
+      description::Texture t = texture(item, default_texture_);
+      move_patterns(t, glm::inverse(part.object.transform));
+      part.object.interior_texture = std::move(t);
+      part.object.interior_textured = true;
+    }
     return true;
   }
   if (item.kind == EItem::Kind::Block && k == "interior") {

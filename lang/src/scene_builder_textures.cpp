@@ -49,7 +49,73 @@ std::size_t list_size(Pattern p) {
 
 bool pattern_not_rendered(const std::string& k) {
   return          k == "facets" || k == "image_pattern" || k == "object" || k == "square" || k == "triangular" || k == "cubic" ||
-         k == "tiling" || k == "pavement" || k == "slope" || k == "aoi" || k == "density_file";
+         k == "tiling" || k == "pavement" || k == "aoi" || k == "density_file";
+}
+
+/// `slope <direction>` or `slope { [point_at] <direction> [, low [, high]]
+/// [altitude <direction> [, low [, high]]] }` (Parse_Pattern's SLOPE_TOKEN):
+/// the values in the order written, the keywords splitting them into the
+/// slope part and the altitude part. Errors as POV-Ray's parser gives them.
+template <class Fail, class Warn>
+description::SlopePattern slope_pattern(const EItem& item, Fail fail, Warn warn) {
+  description::SlopePattern s;
+  struct Part { std::vector<const Value*> values; std::vector<SourceLocation> where; };
+  Part slope_part, altitude_part;
+  bool altitude_given = false;
+  Part* part = &slope_part;
+  auto take = [&](const EItem& it) {
+    for (std::size_t i = 0; i < it.args.size(); ++i) {
+      part->values.push_back(&it.args[i]);
+      part->where.push_back(i < it.arg_where.size() ? it.arg_where[i] : it.where);
+    }
+  };
+  if (item.kind == EItem::Kind::Keyword) {
+    take(item);
+  } else {
+    for (const EItem& child : item.children) {
+      if (child.kind == EItem::Kind::Value) {
+        take(child);
+      } else if (child.kind == EItem::Kind::Keyword && child.keyword == "point_at") {
+        if (!slope_part.values.empty() || altitude_given) fail(child.where, "'point_at' must come first in 'slope'");
+        s.point_at = true;
+        take(child);
+      } else if (child.kind == EItem::Kind::Keyword && child.keyword == "altitude") {
+        if (s.point_at) fail(child.where, "Keyword 'altitude' cannot be used with 'point_at' in slope pattern.");
+        if (altitude_given) fail(child.where, "'altitude' is given twice in 'slope'");
+        altitude_given = true;
+        part = &altitude_part;
+        take(child);
+      } else {
+        fail(child.where, "expected a vector, 'point_at' or 'altitude' in 'slope', found '" + child.keyword + "'");
+      }
+    }
+  }
+  // Each part: a vector, then at most a low and a high end (0 when left out).
+  auto read = [&](Part& p, const char* what, Vec3& vector, double& low, double& width, const SourceLocation& at) {
+    if (p.values.empty() || !to_vec3(*p.values[0], vector))
+      fail(p.values.empty() ? at : p.where[0], std::string("expected a vector for the ") + what + " in 'slope'");
+    if (p.values.size() > 3) fail(p.where[3], std::string("too many values for the ") + what + " in 'slope'");
+    double lo = 0.0, hi = 0.0;
+    if (p.values.size() > 1 && !to_float(*p.values[1], lo)) fail(p.where[1], "expected a float in 'slope'");
+    if (p.values.size() > 2 && !to_float(*p.values[2], hi)) fail(p.where[2], "expected a float in 'slope'");
+    if (hi != 0.0 && hi == lo) {
+      warn(p.where[1], std::string("Zero ") + (&p == &slope_part ? "slope" : "gradient") + " range, ignoring.");
+      low = width = 0.0;
+    } else {
+      low = lo;
+      width = hi - lo;
+    }
+  };
+  read(slope_part, "slope direction", s.direction, s.low, s.width, item.where);
+  if (altitude_given) read(altitude_part, "altitude", s.altitude, s.altitude_low, s.altitude_width, item.where);
+  if (s.point_at) return s;  // the point as written; weights 1 and 0
+  const double slope_len = glm::length(s.direction), altitude_len = glm::length(s.altitude);
+  if (slope_len + altitude_len == 0.0) fail(item.where, "Zero length for both slope and gradient.");
+  if (slope_len != 0.0) s.direction /= slope_len;
+  if (altitude_len != 0.0) s.altitude /= altitude_len;
+  s.slope_weight = slope_len / (slope_len + altitude_len);
+  s.altitude_weight = 1.0 - s.slope_weight;
+  return s;
 }
 
 /// The shape texture_map and normal_map share ("Texture Maps", "Normal
@@ -391,6 +457,14 @@ description::Pigment SceneBuilder::pigment(const EItem& block, description::Pigm
     }
     if (item.kind == EItem::Kind::Block && k == "pigment_map") {
       base.pigment_map = pigment_map(item);
+      continue;
+    }
+    if (k == "slope" && (item.kind == EItem::Kind::Block || item.kind == EItem::Kind::Keyword)) {
+      // "Slope": the shading normal's angle (and the altitude), 0 to 1.
+      base.pattern = Pattern::Slope;
+      base.slope = slope_pattern(
+          item, [&](const SourceLocation& at, const std::string& m) { reporter_.fail(at, m); },
+          [&](const SourceLocation& at, const std::string& m) { reporter_.warn(at, m); });
       continue;
     }
     if (item.kind == EItem::Kind::Block && k == "pigment" && base.patterned()) {
@@ -859,7 +933,7 @@ description::Texture SceneBuilder::texture(const EItem& block, description::Text
   bool patterned = false;
   for (const auto& item : block.children)
     if ((item.kind == EItem::Kind::Keyword && pattern_word(item.keyword)) ||
-        (item.kind == EItem::Kind::Block && item.keyword == "texture_map"))
+        (item.kind == EItem::Kind::Block && item.keyword == "texture_map") || item.keyword == "slope")
       patterned = true;
   if (patterned) return patterned_texture(block, base);
   for (const auto& item : block.children) {
@@ -1099,7 +1173,8 @@ void SceneBuilder::material(ObjectValue& object, const EItem& block) {
       if (declared && declared->keyword == "material") { material(object, *declared->block); continue; }
       reporter_.fail(item.where, "expected a material item in 'material', found " + type_name(item.args[0]));
     }
-    if (item.kind == EItem::Kind::Block && (item.keyword == "texture" || item.keyword == "interior")) {
+    if (item.kind == EItem::Kind::Block &&
+        (item.keyword == "texture" || item.keyword == "interior" || item.keyword == "interior_texture")) {
       object_modifier(object, item);
       continue;
     }
@@ -1109,10 +1184,15 @@ void SceneBuilder::material(ObjectValue& object, const EItem& block) {
         move_patterns(part.object.texture, to_world);
         move_patterns(part.object.texture, *m);
         move_patterns(part.object.texture, glm::inverse(to_world));
+        if (part.object.interior_textured) {
+          move_patterns(part.object.interior_texture, to_world);
+          move_patterns(part.object.interior_texture, *m);
+          move_patterns(part.object.interior_texture, glm::inverse(to_world));
+        }
       }
       continue;
     }
-    reporter_.fail(item.where, "'" + item.keyword + "' is not allowed in 'material'; it takes texture, interior and transforms");
+    reporter_.fail(item.where, "'" + item.keyword + "' is not allowed in 'material'; it takes texture, interior_texture, interior and transforms");
   }
 }
 

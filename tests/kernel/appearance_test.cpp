@@ -269,6 +269,75 @@ TEST(Shadows, LightFadesInsideTheObjectItCrosses) {
   expect_rgb(centre(s), Rgb(1.0 / 9.0), 1e-6);
 }
 
+TEST(InteriorTexture, TheInnerSideWearsItAndTheOuterSideTheTexture) {
+  // Ambient only, so each side shows its pigment's colour as it is.
+  auto lit_by_ambient = [](description::Texture& t, Color5 c) {
+    t.pigment.color = c;
+    t.finish.ambient = Rgb(1);
+    t.finish.diffuse = 0;
+  };
+  description::Scene s;
+  s.background = Color5{kBackground.x, kBackground.y, kBackground.z, 0, 0};
+  description::Object ball = sphere({0, 0, 0}, 1, Color5{});
+  lit_by_ambient(ball.texture, Color5{0, 1, 0, 0, 0});
+  ball.interior_textured = true;
+  lit_by_ambient(ball.interior_texture, Color5{1, 0, 0, 0, 0});
+  s.objects.push_back(ball);
+  s.camera = camera({0, 0, -5}, {0, 0, 0});
+  expect_rgb(centre(s), Rgb(0, 1, 0));  // outside: the texture
+  s.camera = camera({0, 0, 0}, {0, 0, 1});
+  expect_rgb(centre(s), Rgb(1, 0, 0));  // inside: the interior texture
+  // Seen through a clear outer side, the far side is met from inside.
+  s.camera = camera({0, 0, -5}, {0, 0, 0});
+  s.objects[0].texture.pigment.color = Color5{1, 1, 1, 0, 1};
+  s.objects[0].texture.finish.ambient = Rgb(0);
+  expect_rgb(centre(s), Rgb(1, 0, 0));
+  // Without one, both sides wear the texture.
+  s.objects[0].interior_textured = false;
+  s.objects[0].texture.pigment.color = Color5{0, 1, 0, 0, 0};
+  s.objects[0].texture.finish.ambient = Rgb(1);
+  s.camera = camera({0, 0, 0}, {0, 0, 1});
+  expect_rgb(centre(s), Rgb(0, 1, 0));
+}
+
+TEST(InteriorTexture, ACameraOutsideAnInverseClipObjectIsOutsideEverySolid) {
+  // textures/interior_texture.pov: a ball clipped by an inverse box that
+  // holds the camera. The box has no interior of its own, so camera rays
+  // start in the atmosphere and the fog is drawn (it was not: the camera
+  // counted as inside the inverse box, a solid).
+  description::Scene s;
+  s.camera = camera({0, 0, -5}, {0, 0, 0});
+  description::Fog fog;
+  fog.distance = 1.0;
+  fog.color = Color5{1, 1, 1, 0, 0};
+  s.fogs.push_back(fog);
+  description::Object ball = sphere({10, 0, 0}, 1, Color5{0, 0, 0, 0, 0});
+  description::Object clip;
+  clip.shape = test::call("box", {test::param("corner1", Vec3{9.5, -2, -2}), test::param("corner2", Vec3{10.5, 2, 2})});
+  clip.inverse = true;
+  ball.clipped_by.push_back(clip);
+  s.objects.push_back(ball);
+  expect_rgb(centre(s), Rgb(1, 1, 1), 1e-6);  // the sky through a thick white fog
+}
+
+TEST(InteriorTexture, CsgChildrenWithoutOneInheritTheirParents) {
+  description::Scene s;
+  s.camera = camera({0, 0, 0}, {0, 0, 1});
+  s.background = Color5{kBackground.x, kBackground.y, kBackground.z, 0, 0};
+  description::Object group;
+  group.kind = description::ObjectKind::Union;
+  group.children.push_back(sphere({0, 0, 0}, 1, Color5{}));
+  group.textured = true;
+  group.texture.pigment.color = Color5{0, 0, 1, 0, 0};
+  group.texture.finish.ambient = Rgb(1);
+  group.texture.finish.diffuse = 0;
+  group.interior_textured = true;
+  group.interior_texture = group.texture;
+  group.interior_texture.pigment.color = Color5{1, 1, 0, 0, 0};
+  s.objects.push_back(group);
+  expect_rgb(centre(s), Rgb(1, 1, 0));
+}
+
 }  // namespace
 }  // namespace vermeer
 

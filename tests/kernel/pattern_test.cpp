@@ -2,6 +2,7 @@
 // out by hand from POV-Ray 3.7's definitions ("Patterns", "Color Maps").
 #include "function_binding.hpp"
 #include "pigment.hpp"
+#include "surface_context.hpp"
 
 #include <gtest/gtest.h>
 
@@ -297,6 +298,67 @@ TEST(Pattern, BoundPigmentReadsEvaluateTheirPigmentsComponents) {
   // A function that reads no pigment is returned as it is.
   auto plain = std::make_shared<const Function>();
   EXPECT_EQ(bind_function(plain, description::GlobalSettings{}), plain);
+}
+
+TEST(Pattern, SlopeIsTheNormalsAngleToTheDirection) {
+  // POV-Ray's slope_pattern: asin(N.d) mapped from -90..90 degrees to 0..1.
+  Pigment pg = with(Pattern::Slope);
+  EXPECT_EQ(pattern_value(pg, {0, 0, 0}), 0.0) << "no surface (a sky sphere's pigment): 0";
+  {
+    const ScopedSurface up({0, 1, 0}, {0, 0, 0});
+    EXPECT_NEAR(pattern_value(pg, {5, 5, 5}), 1.0, 1e-9) << "facing the direction: just below 1, not wrapped to 0";
+    EXPECT_LT(pattern_value(pg, {5, 5, 5}), 1.0);
+  }
+  {
+    const ScopedSurface side({1, 0, 0}, {0, 0, 0});
+    EXPECT_DOUBLE_EQ(pattern_value(pg, {0, 0, 0}), 0.5);
+    {
+      // A nested surface (a shadow ray's hit) is stated and then undone.
+      const ScopedSurface down({0, -1, 0}, {0, 0, 0});
+      EXPECT_DOUBLE_EQ(pattern_value(pg, {0, 0, 0}), 0.0);
+    }
+    EXPECT_DOUBLE_EQ(pattern_value(pg, {0, 0, 0}), 0.5);
+  }
+  const Vec3 n = glm::normalize(Vec3(1, 1, 0));  // 45 degrees up
+  const ScopedSurface tilted(n, {0, 0, 0});
+  EXPECT_NEAR(pattern_value(pg, {0, 0, 0}), 0.75, 1e-12);
+  // Low and high ends rescale: 0.75 within 0.5..1 is 0.5.
+  pg.slope.low = 0.5;
+  pg.slope.width = 0.5;
+  EXPECT_NEAR(pattern_value(pg, {0, 0, 0}), 0.5, 1e-12);
+  // Below the low end the value wraps (POV-Ray's fmod), as gradients do.
+  pg.slope.low = 0.8;
+  pg.slope.width = 0.1;
+  EXPECT_NEAR(pattern_value(pg, {0, 0, 0}), 0.5, 1e-9);  // (0.75 - 0.8) / 0.1 = -0.5 -> 0.5
+}
+
+TEST(Pattern, SlopeTowardsAPointAndMixedWithAltitude) {
+  Pigment pg = with(Pattern::Slope);
+  pg.slope.point_at = true;
+  pg.slope.direction = {0, 10, 0};  // the point
+  {
+    const ScopedSurface s({0, 1, 0}, {0, 0, 0});
+    EXPECT_NEAR(pattern_value(pg, {0, 0, 0}), 1.0, 1e-9);
+  }
+  {
+    // At (10, 0, 0) facing +x the point lies 45 degrees off the normal.
+    const ScopedSurface s({1, 0, 0}, {10, 0, 0});
+    EXPECT_NEAR(pattern_value(pg, {0, 0, 0}), 0.5 * (1.0 - 0.5), 1e-12);
+  }
+  // `slope { y altitude y*3, 0, 6 }`: weights 1/4 and 3/4 (the lengths),
+  // the height rescaled by 0..6, read in pattern space.
+  pg = with(Pattern::Slope);
+  pg.slope.altitude = {0, 1, 0};
+  pg.slope.altitude_width = 6.0;
+  pg.slope.slope_weight = 0.25;
+  pg.slope.altitude_weight = 0.75;
+  const ScopedSurface side({1, 0, 0}, {0, 0, 0});
+  EXPECT_NEAR(pattern_value(pg, {0, 3, 0}), 0.25 * 0.5 + 0.75 * 0.5, 1e-12);
+  EXPECT_NEAR(pattern_value(pg, {0, 0, 0}), 0.125, 1e-12);
+  // A transform moves the altitude (the point), not the slope (the normal).
+  pg.transform = Mat4(1.0);
+  pg.transform[3] = Vec4(0, -3, 0, 1);  // pattern space lies 3 below the object's
+  EXPECT_NEAR(compile_pigment(pg, {}).pattern->at({0, 0, 0}).red, color_map_at(pg.color_map, 0.5).red, 1e-9);
 }
 
 }  // namespace

@@ -143,5 +143,61 @@ TEST(TextureScene, SkySphereLayersAndTransforms) {
             std::string::npos);
 }
 
+TEST(TextureScene, SlopeInItsShortAndLongForms) {
+  auto s = scene("sphere { 0, 1 pigment { slope -z } }\n"
+                 "sphere { 0, 1 pigment { slope { y*3, 0.2, 0.6 altitude y, 1, 3 } } }\n"
+                 "sphere { 0, 1 pigment { slope { point_at <1, 2, 3>, 0.5 } } }\n"
+                 "sphere { 0, 1 texture { slope { -y*3, 0, 0.5 altitude y, 0.005, 0.400 }\n"
+                 "  texture_map { [0.4 pigment { rgb 1 }] [0.6 pigment { rgb 0 }] } } }");
+  const auto& a = s.objects[0].texture.pigment;
+  EXPECT_EQ(a.pattern, Pattern::Slope);
+  EXPECT_EQ(a.slope.direction, Vec3(0, 0, -1));
+  EXPECT_DOUBLE_EQ(a.slope.slope_weight, 1.0);
+  EXPECT_DOUBLE_EQ(a.slope.width, 0.0) << "no range given: no rescaling";
+  const auto& b = s.objects[1].texture.pigment.slope;
+  EXPECT_EQ(b.direction, Vec3(0, 1, 0)) << "normalised";
+  EXPECT_DOUBLE_EQ(b.low, 0.2);
+  EXPECT_NEAR(b.width, 0.4, 1e-15);
+  EXPECT_EQ(b.altitude, Vec3(0, 1, 0));
+  EXPECT_DOUBLE_EQ(b.altitude_low, 1.0);
+  EXPECT_DOUBLE_EQ(b.altitude_width, 2.0);
+  EXPECT_DOUBLE_EQ(b.slope_weight, 0.75) << "the lengths as weights: 3 and 1";
+  EXPECT_DOUBLE_EQ(b.altitude_weight, 0.25);
+  const auto& c = s.objects[2].texture.pigment.slope;
+  EXPECT_TRUE(c.point_at);
+  EXPECT_EQ(c.direction, Vec3(1, 2, 3)) << "a point, not normalised";
+  EXPECT_DOUBLE_EQ(c.low, 0.5);
+  EXPECT_DOUBLE_EQ(c.width, -0.5) << "high left out: 0";
+  const auto& d = s.objects[3].texture;
+  ASSERT_TRUE(d.patterned());
+  EXPECT_EQ(d.map_pattern.pattern, Pattern::Slope);
+  EXPECT_DOUBLE_EQ(d.map_pattern.slope.altitude_width, 0.395);
+  EXPECT_EQ(all_diagnostics(load("sphere { 0, 1 pigment { slope y } }")).find("not rendered"), std::string::npos);
+  EXPECT_NE(error_of(load("sphere { 0, 1 pigment { slope { point_at <0, 1, 0> altitude y } } }")).message.find(
+                "cannot be used with 'point_at'"),
+            std::string::npos);
+  EXPECT_NE(error_of(load("sphere { 0, 1 pigment { slope { 0 } } }")).message.find("Zero length"), std::string::npos);
+  EXPECT_NE(all_diagnostics(load("sphere { 0, 1 pigment { slope { y, 0.5, 0.5 } } }")).find("Zero slope range"),
+            std::string::npos);
+}
+
+TEST(TextureScene, InteriorTextureOnObjectsAndInMaterials) {
+  auto s = scene("#declare M = material { texture { pigment { rgb 1 } } interior_texture { pigment { rgb <1, 0, 0> } } }\n"
+                 "sphere { 0, 1 texture { pigment { rgb 0.5 } } interior_texture { pigment { rgb <0, 0, 1> } } }\n"
+                 "sphere { 0, 1 material { M } }\n"
+                 "sphere { 0, 1 pigment { rgb 1 } }");
+  ASSERT_EQ(s.objects.size(), 3u);
+  EXPECT_TRUE(s.objects[0].interior_textured);
+  EXPECT_EQ(s.objects[0].interior_texture.pigment.color, (Color5{0, 0, 1, 0, 0}));
+  EXPECT_EQ(s.objects[0].texture.pigment.color, (Color5{0.5, 0.5, 0.5, 0, 0}));
+  EXPECT_TRUE(s.objects[1].interior_textured);
+  EXPECT_EQ(s.objects[1].interior_texture.pigment.color, (Color5{1, 0, 0, 0, 0}));
+  EXPECT_FALSE(s.objects[2].interior_textured);
+  EXPECT_EQ(all_diagnostics(load("sphere { 0, 1 pigment { rgb 1 } interior_texture { pigment { rgb 0 } } }"))
+                .find("not rendered"),
+            std::string::npos)
+      << "rendered: no 'not rendered yet' warning";
+}
+
 }  // namespace
 }  // namespace vermeer::lang

@@ -40,6 +40,12 @@ struct Object {
   /// their own share their parent's, as in POV-Ray.
   Interior interior;
   bool textured = false;         ///< the scene gave this object a texture
+  /// `interior_texture { ... }` (POV-Ray 3.7, "Interior Texture"): the
+  /// texture of the surface's inner side, where the ray meets the surface
+  /// from inside (its normal points away from the viewer). Meaningful when
+  /// `interior_textured`; children without one inherit their CSG parent's.
+  Texture interior_texture;
+  bool interior_textured = false;
   bool no_shadow = false;        ///< applies to the whole subtree
   bool inverse = false;          ///< inside and outside swapped
   bool hollow = false;           ///< for media: the inside is not solid (stored, passed on)

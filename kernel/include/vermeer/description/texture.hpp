@@ -35,6 +35,24 @@ enum class Pattern {
   // A bitmap's colours ("Image Map"): the pigment's colour comes from the
   // image, not from a colour map.
   ImageMap,
+  // The surface's slope ("Slope"): the angle of the shading normal to a
+  // direction (or towards a point), optionally mixed with the altitude.
+  Slope,
+};
+
+/// POV-Ray 3.7 "slope { [point_at] <direction> [, low, high] [altitude
+/// <direction> [, low, high]] }" (also `slope <direction>`), as the
+/// parser leaves it (Parse_Pattern's SLOPE_TOKEN): unit directions, each
+/// part's low and high ends as an offset and a width (width 0: no
+/// rescaling), and the two parts' weights, their lengths as written over
+/// their sum.
+struct SlopePattern {
+  Vec3 direction{0.0, 1.0, 0.0};  ///< unit; with point_at the point, in world space
+  bool point_at = false;
+  double low = 0.0, width = 0.0;
+  Vec3 altitude{0.0};             ///< unit, or 0: no altitude part
+  double altitude_low = 0.0, altitude_width = 0.0;
+  double slope_weight = 1.0, altitude_weight = 0.0;
 };
 
 /// POV-Ray 3.7 "image_map": the file and how it is laid onto pattern space.
@@ -149,6 +167,7 @@ struct Pigment {
   /// type 0-8 and factor) and inside (interior type 0-6 and factor) the set.
   int iterations = 0;
   Vec2 julia_c{0.0};
+  SlopePattern slope;                ///< Slope
   int exterior_type = 1, interior_type = 0;
   double exterior_factor = 1.0, interior_factor = 1.0;
   int fractal_exponent = 2;          ///< mandel, julia: z -> z^exponent + c, 2 to 33
