@@ -8,7 +8,9 @@
 # Default scenes: tests/scenes/*.pov and examples/scenes/*.pov. Prints a
 # Markdown table of median wall-clock seconds (the time a user waits,
 # start-up included) and CPU seconds, and the ratio POV-Ray / vermeer
-# (above 1: vermeer is faster).
+# (above 1: vermeer is faster), and the machine's load average before and
+# after the run (a shared machine's other work slows both renderers alike,
+# but it should be stated with the figures).
 set -euo pipefail
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -49,6 +51,7 @@ time_one() {
 
 median() { sort -g | awk '{ v[NR] = $1 } END { if (NR % 2) print v[(NR + 1) / 2]; else print (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
 
+load_before="$(cut -d' ' -f1-3 /proc/loadavg)"
 echo "| scene | POV-Ray wall s | vermeer wall s | wall ratio | POV-Ray CPU s | vermeer CPU s | CPU ratio |"
 echo "|---|---:|---:|---:|---:|---:|---:|"
 for scene in "${scenes[@]}"; do
@@ -67,4 +70,5 @@ for scene in "${scenes[@]}"; do
     'BEGIN { printf "| %s | %.3f | %.3f | %.2f | %.3f | %.3f | %.2f |\n", n, pw, vw, (vw > 0 ? pw / vw : 0), pc, vc, (vc > 0 ? pc / vc : 0) }'
 done
 echo
-echo "Size ${width}x${height}${aa:+, $aa}; median of $repeats interleaved runs; $(nproc) cores; $(date -u +%Y-%m-%d)."
+echo "Size ${width}x${height}${aa:+, $aa}; median of $repeats interleaved runs; $(nproc) cores; $(date -u +%Y-%m-%d\ %H:%M) UTC;"
+echo "load average (1, 5, 15 min) $load_before before, $(cut -d' ' -f1-3 /proc/loadavg) after."
