@@ -20,6 +20,10 @@
 //  - Glossy (a Vermeer extension): some reflecting finish has a reflection
 //    blur, or some transmitting object's interior a blur: those surfaces
 //    spread their rays over a lobe (glossy.hpp).
+//  - Dispersion: refraction is on and some transmitting object's interior
+//    has a dispersion other than 1: rays refracted there are split into
+//    spectral bands ("Dispersion"; spectral.hpp). Otherwise every ray
+//    carries RGB and no band is ever looked at.
 #include "effect_planner.hpp"
 
 namespace vermeer {
@@ -34,6 +38,7 @@ const char* to_string(Effect effect) {
     case Effect::AreaShadows: return "area shadows";
     case Effect::MotionBlur: return "motion blur";
     case Effect::Glossy: return "glossy";
+    case Effect::Dispersion: return "dispersion";
   }
   return "?";
 }
@@ -64,6 +69,8 @@ EffectDecision reflection(const description::Scene& scene) {
   for (const auto& top : scene.objects)
     description::for_each_object(top, [&](const description::Object& object) {
       if (object.texture.reflects()) d.cause.push_back(object.texture.finish.where);
+      if (object.interior_textured && object.interior_texture.reflects())
+        d.cause.push_back(object.interior_texture.finish.where);
     });
   d.enabled = !d.cause.empty();
   d.reason = d.enabled ? std::to_string(d.cause.size()) + " finish(es) reflect"
@@ -78,6 +85,8 @@ EffectDecision refraction(const description::Scene& scene) {
       // A pattern lets light through if any colour of its map does; a
       // layered texture if every layer does (Texture::transmits).
       if (object.texture.transmits()) d.cause.push_back(object.texture.pigment.where);
+      if (object.interior_textured && object.interior_texture.transmits())
+        d.cause.push_back(object.interior_texture.pigment.where);
     });
   d.enabled = !d.cause.empty();
   d.reason = d.enabled ? std::to_string(d.cause.size()) +
@@ -137,6 +146,11 @@ EffectDecision glossy(const description::Scene& scene) {
         d.cause.push_back(f->where);
         ++reflecting;
       }
+      if (object.interior_textured)
+        if (const description::Finish* f = blurred_reflection(object.interior_texture)) {
+          d.cause.push_back(f->where);
+          ++reflecting;
+        }
       if (t.transmits() && object.interior.blur > 0.0 && object.interior.ior != 1.0) {
         d.cause.push_back(object.interior.where);
         ++refracting;
@@ -146,6 +160,25 @@ EffectDecision glossy(const description::Scene& scene) {
   d.reason = d.enabled ? std::to_string(reflecting) + " finish(es) with blurred reflection, " +
                              std::to_string(refracting) + " interior(s) with blurred refraction"
                        : "no reflection or interior has a blur above 0";
+  return d;
+}
+
+EffectDecision dispersion(const description::Scene& scene, bool refraction) {
+  EffectDecision d{Effect::Dispersion};
+  for (const auto& top : scene.objects)
+    description::for_each_object(top, [&](const description::Object& object) {
+      const bool transmits =
+          object.texture.transmits() || (object.interior_textured && object.interior_texture.transmits());
+      if (object.interior.dispersion != 1.0 && transmits) d.cause.push_back(object.interior.where);
+    });
+  if (d.cause.empty()) {
+    d.reason = "no transmitting object's interior has a dispersion other than 1";
+  } else if (!refraction) {
+    d.reason = "interiors disperse, but no ray refracts";
+  } else {
+    d.enabled = true;
+    d.reason = std::to_string(d.cause.size()) + " interior(s) disperse: refracted rays split into spectral bands";
+  }
   return d;
 }
 
@@ -184,6 +217,7 @@ EffectPlan plan_effects(const description::Scene& scene, const BuiltScene& built
   plan.decisions.push_back(depth_of_field(scene, built));
   plan.decisions.push_back(motion_blur(built));
   plan.decisions.push_back(glossy(scene));
+  plan.decisions.push_back(dispersion(scene, plan.enabled(Effect::Refraction)));
   return plan;
 }
 

@@ -15,7 +15,9 @@
 //             lights; metallic tints both by C)
 //   transmit  (C f + t) * fade * traced colour of the refracted ray
 //             (Snell's law with the interiors' ior ratio; straight on,
-//             at the same trace level, where the ratio is 1)
+//             at the same trace level, where the ratio is 1; split
+//             into spectral bands where the interior disperses,
+//             "Dispersion", spectral.hpp)
 //   reflect   reflectivity(angle) * traced colour of the mirrored ray
 // The normal is turned to face the incoming ray. A secondary ray whose
 // weight (product of the reflection/transmission factors along the path)
@@ -29,6 +31,8 @@
 #include "noise.hpp"
 #include "reflectance.hpp"
 #include "spawn.hpp"
+#include "spectral.hpp"
+#include "surface_context.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -78,20 +82,37 @@ struct ShadingPoint {
   double depth;           ///< distance from the ray's origin
   double time;            ///< the ray's shutter time, which the rays it spawns keep
   int index;              ///< the object, which also names its interior
+  bool inner_side;        ///< the ray meets the surface from inside (where an interior_texture shows)
   const SceneObject* object;
 };
 
-template <bool kShadows, bool kReflection, bool kRefraction, bool kArea>
+template <bool kShadows, bool kReflection, bool kRefraction, bool kArea, bool kDispersion>
 class Whitted final : public Integrator {
  public:
   Whitted(const BuiltScene& scene, const EmbreeScene& accel) : scene_(scene), accel_(accel) {
     max_level_ = std::max(scene.globals.max_trace_level, 1);
     bailout_ = scene.globals.adc_bailout;
     // Camera rays start inside every object that contains the camera
-    // (POV-Ray's InitRayContainerState).
+    // (POV-Ray's InitRayContainerState), clip and bounding objects aside:
+    // they have no interior of their own (an inverse clip box round a
+    // ball would otherwise put the camera "inside" a solid, where fog is
+    // not drawn).
+    std::vector<char> clip_only(scene.objects.size(), 0);
+    auto mark = [&](auto& self, int node) -> void {
+      const CsgNode& n = scene.nodes[static_cast<size_t>(node)];
+      if (n.object >= 0) clip_only[static_cast<size_t>(n.object)] = 1;
+      for (int c : n.children) self(self, c);
+      for (int c : n.clips) self(self, c);
+      for (int c : n.bounded_by) self(self, c);
+    };
+    for (const CsgNode& n : scene.nodes) {
+      for (int c : n.clips) mark(mark, c);
+      for (int c : n.bounded_by) mark(mark, c);
+    }
     const Vec3& eye = scene.camera.position;
     for (size_t i = 0; i < scene.objects.size(); ++i) {
       const SceneObject& o = scene.objects[i];
+      if (clip_only[i]) continue;
       if (o.primitive->inside(o.transform.point_to_object(eye)) != o.inverse) camera_inside_.append(static_cast<int>(i));
     }
   }
@@ -102,7 +123,20 @@ class Whitted final : public Integrator {
   }
 
  private:
-  double ior_of(int interior) const { return scene_.objects[static_cast<size_t>(interior)].material.interior.ior; }
+  const description::Interior& interior_of(int interior) const {
+    return scene_.objects[static_cast<size_t>(interior)].material.interior;
+  }
+  double ior_of(int interior) const { return interior_of(interior).ior; }
+  double dispersion_of(int interior) const { return interior_of(interior).dispersion; }
+
+  /// The spectral band the ray being traced carries, or null for a ray of
+  /// every wavelength (RGB). Set while the bands of a dispersed ray are
+  /// traced, and so inherited by every ray they spawn, as POV-Ray's rays
+  /// copy their parent's band (ray.cpp, SetSpectralBand).
+  static const SpectralBand*& current_band() {
+    thread_local const SpectralBand* band = nullptr;
+    return band;
+  }
 
   /// What a ray that hits nothing sees (POV-Ray 3.7's ComputeSky): the sky
   /// sphere's pigments from the top one down, each showing what lies
@@ -110,6 +144,7 @@ class Whitted final : public Integrator {
   /// them all as one more opaque layer.
   TraceResult background(const Ray& ray) const {
     const Color5& b = scene_.background;
+    const ScopedSurface no_surface;  // the sky's patterns see no surface
     TraceResult r;
     Rgb filter{1.0};
     const BuiltSky& sky = scene_.sky;
@@ -158,7 +193,8 @@ class Whitted final : public Integrator {
     n = len > 0 ? n / len : -glm::normalize(ray.direction);
     const bool seen_from_front = glm::dot(n, ray.direction) < 0;  // the side the primitive's normal points to
     if (object.inverse) n = -n;
-    if (glm::dot(n, ray.direction) > 0) n = -n;  // face the viewer (POV-Ray flips the normal)
+    sp.inner_side = glm::dot(n, ray.direction) > 0;
+    if (sp.inner_side) n = -n;  // face the viewer (POV-Ray flips the normal)
     sp.geometric_normal = n;
     set_shadow_origin(placed, seen_from_front ? record.hit.lift_front : record.hit.lift_back, sp);
     TraceResult result = shade(ray, sp, weight, level + 1, inside, counters);
@@ -191,7 +227,13 @@ class Whitted final : public Integrator {
 
   TraceResult shade(const Ray& ray, const ShadingPoint& sp, double weight, int level, const InteriorList& inside,
                     RayCounters& counters) const noexcept {
-    return shade_texture(sp.object->material.texture, ray, sp, weight, level, inside, counters);
+    // The surface the textures read (the slope pattern): the normal facing
+    // the ray, as POV-Ray's PNormal starts out.
+    const ScopedSurface surface(sp.geometric_normal, sp.point);
+    // The inner side wears the interior_texture where there is one (trace.cpp, "Interior Texture patch").
+    const Material& m = sp.object->material;
+    const CompiledTexture& texture = sp.inner_side && m.interior_texture ? *m.interior_texture : m.texture;
+    return shade_texture(texture, ray, sp, weight, level, inside, counters);
   }
 
   /// POV-Ray's ComputeOneTextureColour: a texture map blends the lit
@@ -255,6 +297,9 @@ class Whitted final : public Integrator {
       const TextureLayer& layer = texture.layers[li];
       const description::Finish& f = layer.finish;
       const Vec3 N = layer.normal ? layer.normal->perturb(sp.geometric_normal, sp.pattern_point, sp.uv) : sp.geometric_normal;
+      // A layer's normal becomes the one later patterns read (normal.cpp's
+      // Perturb_Normal sets PNormal), this layer's pigment first.
+      if (layer.normal) surface_context().normal = N;
       if (li == 0) top_normal = N;
       const Color5 colour = layer.pigment.at(sp.object_point, sp.uv);
       const Rgb pigment = rgb_of(colour);
@@ -413,27 +458,56 @@ class Whitted final : public Integrator {
                   TraceResult& out, RayCounters& counters) const noexcept {
     const int id = sp.index;
     InteriorList next_inside = inside;
-    double ior;
+    // The ratios of indices and of dispersions across the surface, and how
+    // many bands a split takes (the object's, or the larger of the two
+    // where the ray leaves one object into another).
+    double ior, dispersion = 1.0;
+    int bands = interior_of(id).dispersion_samples;
     // Nested objects count as outside the one containing them; the overlap
     // of two belongs to the one entered last (trace.cpp's rules).
     if (next_inside.empty()) {
       next_inside.append(id);
       ior = 1.0 / ior_of(id);
+      if constexpr (kDispersion) dispersion = 1.0 / dispersion_of(id);
     } else if (next_inside.back() == id) {
       next_inside.remove(id);
-      ior = ior_of(id) / (next_inside.empty() ? 1.0 : ior_of(next_inside.back()));
+      if (next_inside.empty()) {
+        ior = ior_of(id);
+        if constexpr (kDispersion) dispersion = dispersion_of(id);
+      } else {
+        ior = ior_of(id) / ior_of(next_inside.back());
+        if constexpr (kDispersion) {
+          dispersion = dispersion_of(id) / dispersion_of(next_inside.back());
+          bands = std::max(bands, interior_of(next_inside.back()).dispersion_samples);
+        }
+      }
     } else if (next_inside.remove(id)) {
       ior = 1.0;
     } else {
       ior = ior_of(next_inside.back()) / ior_of(id);
+      if constexpr (kDispersion) dispersion = dispersion_of(next_inside.back()) / dispersion_of(id);
       next_inside.append(id);
     }
     const Vec3& raw = sp.geometric_normal;
-    if (std::abs(ior - 1.0) < kPovEpsilon) {
+    const bool disperses = kDispersion && std::abs(dispersion - 1.0) >= kPovEpsilon;
+    if (std::abs(ior - 1.0) < kPovEpsilon && !disperses) {
       // Same index on both sides: straight on, at the same trace level.
       Ray next{offset_ray_origin(sp.point, sp.error, raw, ray.direction), ray.direction, ray.time};
       out = secondary(next, weight, level, false, next_inside, counters.refraction, counters);
       return false;
+    }
+    if constexpr (kDispersion) {
+      if (disperses) {
+        // A ray of one band already refracts with that band's index; a ray
+        // of every wavelength is split here (trace.cpp, ComputeRefraction).
+        if (const SpectralBand* band = current_band()) {
+          ior = band->ior(ior, dispersion);
+        } else {
+          out = dispersed(ray, dir, sp, N, top_finish, weight, level, inside, next_inside, ior, dispersion, bands,
+                          counters);
+          return false;
+        }
+      }
     }
     Vec3 refracted;
     if (!refract(dir, N, ior, refracted)) {
@@ -441,15 +515,57 @@ class Whitted final : public Integrator {
       out.transmit = 0;
       return true;
     }
-    const description::Interior& interior = scene_.objects[static_cast<size_t>(id)].material.interior;
-    if (interior.blur > 0.0) {
-      out = glossy(sp, refracted, interior.blur, interior.blur_samples, -1.0, 0x676c6f7373790100ull + level, weight,
-                   level, next_inside, counters.refraction, counters);
-      return false;
-    }
-    Ray next{offset_ray_origin(sp.point, sp.error, raw, refracted), refracted, ray.time};
-    out = secondary(next, weight, level, true, next_inside, counters.refraction, counters);
+    out = refracted_ray(sp, refracted, weight, level, next_inside, counters);
     return false;
+  }
+
+  /// The refracted ray along `refracted`, glossy where the interior blurs.
+  TraceResult refracted_ray(const ShadingPoint& sp, const Vec3& refracted, double weight, int level,
+                            const InteriorList& next_inside, RayCounters& counters) const noexcept {
+    const description::Interior& interior = interior_of(sp.index);
+    if (interior.blur > 0.0)
+      return glossy(sp, refracted, interior.blur, interior.blur_samples, -1.0, 0x676c6f7373790100ull + level, weight,
+                    level, next_inside, counters.refraction, counters);
+    Ray next{offset_ray_origin(sp.point, sp.error, sp.geometric_normal, refracted), refracted, sp.time};
+    return secondary(next, weight, level, true, next_inside, counters.refraction, counters);
+  }
+
+  /// A ray of every wavelength split into `bands` spectral bands where it
+  /// refracts (spectral.hpp): each band refracted with its own index and
+  /// traced as a ray of that band, its colour tinted by the band's hue, and
+  /// the bands averaged. A band that is totally reflected sees the mirrored
+  /// ray of the unsplit ray (POV-Ray reflects the incoming ray there); that
+  /// ray is the same for every such band, so it is traced once. As in
+  /// POV-Ray, the split as a whole counts as no total internal reflection.
+  TraceResult dispersed(const Ray& ray, const Vec3& dir, const ShadingPoint& sp, const Vec3& N,
+                        const description::Finish& top_finish, double weight, int level, const InteriorList& inside,
+                        const InteriorList& next_inside, double ior, double dispersion, int bands,
+                        RayCounters& counters) const noexcept {
+    TraceResult sum;
+    Rgb mirrored{0};
+    bool mirrored_known = false;
+    for (int i = 0; i < bands; ++i) {
+      const SpectralBand band = SpectralBand::of(i, bands);
+      Vec3 refracted;
+      TraceResult r;
+      if (!refract(dir, N, band.ior(ior, dispersion), refracted)) {
+        if (!mirrored_known) {
+          mirrored = reflection(ray, dir, sp, N, top_finish, weight, level, inside, counters);
+          mirrored_known = true;
+        }
+        r.color = mirrored;
+      } else {
+        if (level < max_level_ && weight >= bailout_) ++counters.spectral;
+        current_band() = &band;
+        r = refracted_ray(sp, refracted, weight, level, next_inside, counters);
+        current_band() = nullptr;
+      }
+      sum.color += r.color * band.hue();
+      sum.transmit += r.transmit;
+    }
+    sum.color /= static_cast<double>(bands);
+    sum.transmit /= bands;
+    return sum;
   }
 
   /// A reflected or transmitted ray, unless bailout or depth stops it.
@@ -607,11 +723,21 @@ class Whitted final : public Integrator {
         const SceneObject& object = scene_.objects[static_cast<size_t>(record.object)];
         if (object.material.opaque) return Rgb{0};
         const description::Interior& in = object.material.interior;
-        Rgb through = object.material.texture.shadow_filter(record.hit.point, record.hit.uv);
         const Transform placed = placement(object, sp.time);
         const Vec3 p = placed.point_to_world(record.hit.point);
         const Vec3 e = placed.error_to_world(record.hit.point, record.hit.point_error);
         const Vec3 n = placed.normal_to_world(record.hit.normal);
+        Rgb through;
+        {
+          const double nl = glm::length(n);
+          Vec3 facing = nl > 0 ? n / nl : -L;
+          if (glm::dot(facing, L) > 0) facing = -facing;
+          const ScopedSurface surface(facing, p);
+          // The side the shadow ray meets: its inner one wears the interior_texture.
+          const Material& m = object.material;
+          const bool inner = m.interior_texture && glm::dot(object.inverse ? -n : n, L) > 0;
+          through = (inner ? *m.interior_texture : m.texture).shadow_filter(record.hit.point, record.hit.uv);
+        }
         if (in.caustics != 0.0) {
           const double nl = glm::length(n);
           const double cosine = nl > 0 ? std::abs(glm::dot(n, L)) / nl : 0.0;
@@ -777,9 +903,9 @@ class Whitted final : public Integrator {
   double bailout_ = 1.0 / 255.0;
 };
 
-template <bool S, bool R, bool T, bool A>
+template <bool S, bool R, bool T, bool A, bool D>
 std::unique_ptr<Integrator> make(const BuiltScene& scene, const EmbreeScene& accel) {
-  return std::make_unique<Whitted<S, R, T, A>>(scene, accel);
+  return std::make_unique<Whitted<S, R, T, A, D>>(scene, accel);
 }
 
 }  // namespace
@@ -787,16 +913,30 @@ std::unique_ptr<Integrator> make(const BuiltScene& scene, const EmbreeScene& acc
 std::unique_ptr<Integrator> make_whitted_integrator(const BuiltScene& scene, const EmbreeScene& accel,
                                                     const EffectPlan& plan) {
   using Factory = std::unique_ptr<Integrator> (*)(const BuiltScene&, const EmbreeScene&);
-  // Area shadows only with shadows: eight plain paths, four with area lights.
-  static constexpr Factory table[12] = {
-      make<false, false, false, false>, make<false, false, true, false>, make<false, true, false, false>,
-      make<false, true, true, false>,   make<true, false, false, false>, make<true, false, true, false>,
-      make<true, true, false, false>,   make<true, true, true, false>,   make<true, false, false, true>,
-      make<true, false, true, true>,    make<true, true, false, true>,   make<true, true, true, true>,
+  // Area shadows only with shadows: eight plain paths, four with area
+  // lights; dispersion only with refraction: six more.
+  static constexpr Factory table[18] = {
+      make<false, false, false, false, false>, make<false, false, true, false, false>,
+      make<false, true, false, false, false>,  make<false, true, true, false, false>,
+      make<true, false, false, false, false>,  make<true, false, true, false, false>,
+      make<true, true, false, false, false>,   make<true, true, true, false, false>,
+      make<true, false, false, true, false>,   make<true, false, true, true, false>,
+      make<true, true, false, true, false>,    make<true, true, true, true, false>,
+      make<false, false, true, false, true>,   make<false, true, true, false, true>,
+      make<true, false, true, false, true>,    make<true, true, true, false, true>,
+      make<true, false, true, true, true>,     make<true, true, true, true, true>,
   };
   const bool shadows = plan.enabled(Effect::Shadows);
-  const int rest = (plan.enabled(Effect::Reflection) ? 2 : 0) + (plan.enabled(Effect::Refraction) ? 1 : 0);
-  const int index = shadows && plan.enabled(Effect::AreaShadows) ? 8 + rest : (shadows ? 4 : 0) + rest;
+  const bool area = shadows && plan.enabled(Effect::AreaShadows);
+  const bool reflection = plan.enabled(Effect::Reflection);
+  const bool refraction = plan.enabled(Effect::Refraction);
+  int index;
+  if (refraction && plan.enabled(Effect::Dispersion)) {
+    index = 12 + (area ? 4 : shadows ? 2 : 0) + (reflection ? 1 : 0);
+  } else {
+    const int rest = (reflection ? 2 : 0) + (refraction ? 1 : 0);
+    index = area ? 8 + rest : (shadows ? 4 : 0) + rest;
+  }
   return table[index](scene, accel);
 }
 
