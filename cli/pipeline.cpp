@@ -338,6 +338,12 @@ int render_frame(const Session& session, const AnimationFrame& frame) {
     sharing.emplace(session.cluster, checkpoint, stats.threads, shared_state, options);
   }
 
+  // OpenImageIO's start-up costs about 0.4 s of CPU: pay it on another
+  // thread while the image renders. Not earlier: its dlopen holds the
+  // dynamic loader's lock for all of that time, and parsing and building
+  // load libraries too (TBB's allocator, Embree's), so started before them
+  // it held a tiny scene's parse or build up by 1-3 s on a busy machine.
+  if (request.write_output) preload_image_io();
   const auto render_start = Clock::now();
   try {
     scene->render(options, stats.render, checkpoint);
@@ -413,11 +419,6 @@ int run_pipeline(const RenderRequest& request, PipelineMode mode, const Pipeline
     std::fputs(format_error(e.what(), e.where()).c_str(), stderr);
     return kExitSceneError;
   }
-
-  // OpenImageIO's start-up costs about 0.4 s of CPU: when an image will be
-  // written, pay it on another thread while the scene is read and rendered
-  // (after the plugins are loaded: both need the dynamic loader's lock).
-  if (mode == PipelineMode::Render && request.write_output) preload_image_io();
 
   const Animation animation = animation_of(request);
   if (animation.frames.empty()) {

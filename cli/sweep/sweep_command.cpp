@@ -7,7 +7,6 @@
 #include "sweep_report.hpp"
 
 #include <vermeer/kernel/error.hpp>
-#include <vermeer/kernel/image_io.hpp>
 #include <vermeer/kernel/image_output.hpp>
 #include <vermeer/lang/load.hpp>
 
@@ -80,7 +79,6 @@ int run_sweep(const SweepRequest& request, const PipelineContext& context) {
     std::fputs(format_error(e.what(), e.where()).c_str(), stderr);
     return kExitSceneError;
   }
-  preload_image_io();
   const lang::LoadResult loaded = lang::load_scene(r.input, request_load_options(r, registry.catalog()));
   for (const auto& d : loaded.diagnostics) std::fputs(lang::format(d).c_str(), stderr);
   if (!loaded.ok()) return kExitSceneError;
