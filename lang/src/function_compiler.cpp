@@ -78,6 +78,15 @@ class Compiler {
       case K::Constant: {
         for (std::size_t i = 0; i < params_.size(); ++i)
           if (params_[i] == e.text) { out.op(C::Argument, static_cast<std::int32_t>(i)); return out; }
+        // POV-Ray's fncode.cpp (compile_variable): u and v are the x and y
+        // registers, loaded from the parameter named x or u (y or v).
+        if (e.text == "u" || e.text == "v" || e.text == "x" || e.text == "y")
+          for (std::size_t i = 0; i < params_.size(); ++i)
+            if (params_[i] == ((e.text == "u" || e.text == "x") ? (e.text == "u" ? "x" : "u")
+                                                                : (e.text == "v" ? "y" : "v"))) {
+              out.op(C::Argument, static_cast<std::int32_t>(i));
+              return out;
+            }
         const std::optional<Value> v = lookup_(e);
         if (!v) throw CompileError{"undeclared identifier '" + e.text + "' in a function", e.where};
         if (const double* f = std::get_if<double>(&*v)) { out.constant(*f); return out; }

@@ -720,7 +720,20 @@ ObjectValue SceneBuilder::primitive(const PluginDeclaration& decl, const EItem& 
       add_parameter(out.parts[0].object.shape, parameter(*p, decl.keyword, item));
       continue;
     }
-    if (const ParameterDeclaration* p = decl.find(item.keyword);
+    const ParameterDeclaration* unnamed_function = nullptr;
+    if (item.kind == EItem::Kind::Block && item.keyword == "function" && !decl.find(item.keyword)) {
+      // parametric's three `function { ... }` (POV-Ray 3.7 "Parametric
+      // Object"): each fills the next function parameter not yet given,
+      // in declaration order.
+      const auto& given = out.parts[0].object.shape.parameters;
+      for (const auto& q : decl.parameters)
+        if (q.type == VM_PARAM_FUNCTION &&
+            std::none_of(given.begin(), given.end(), [&](const Parameter& g) { return g.name == q.name; })) {
+          unnamed_function = &q;
+          break;
+        }
+    }
+    if (const ParameterDeclaration* p = unnamed_function ? unnamed_function : decl.find(item.keyword);
         p && p->type == VM_PARAM_FUNCTION && item.kind == EItem::Kind::Block) {
       // `function { ... }` inside the object: evaluated as a FunctionValue.
       if (item.args.empty()) reporter_.fail(item.where, "expected a function for '" + p->name + "'");

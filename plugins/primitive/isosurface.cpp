@@ -27,6 +27,7 @@
 /// container's surface, the container's normal.
 ///
 /// Inside (POV-Ray's Inside): in the container and F - threshold <= 0.
+#include "support/function_container.hpp"
 #include "support/hit_list.hpp"
 
 #include <vermeer/float_error.hpp>
@@ -55,29 +56,13 @@ class Isosurface final : public Primitive {
     const int max_trace = p.get_int("max_trace");
     if (max_trace < 1) throw ParameterError("isosurface max_trace must be at least 1", p.where("max_trace"));
     max_roots_ = p.get_bool("all_intersections") ? kMaxRoots : std::min(max_trace, kMaxRoots);
-    const VectorList& box = p.get_vector_list("contained_by_box");
-    const VectorList& sphere = p.get_vector_list("contained_by_sphere");
-    if (!box.empty() && !sphere.empty())
-      throw ParameterError("an isosurface is contained by one shape", p.where("contained_by_sphere"));
-    if (!sphere.empty()) {
-      if (sphere.size() != 2) throw ParameterError("contained_by { sphere { center, radius } }", p.where("contained_by_sphere"));
-      sphere_ = true;
-      center_ = sphere[0];
-      radius_ = sphere[1].x;
-      if (!(radius_ > 0)) throw ParameterError("the containing sphere's radius must be positive", p.where("contained_by_sphere"));
-      lower_ = center_ - Vec3{radius_};
-      upper_ = center_ + Vec3{radius_};
-    } else if (!box.empty()) {
-      if (box.size() != 2) throw ParameterError("contained_by { box { corner1, corner2 } }", p.where("contained_by_box"));
-      lower_ = glm::min(box[0], box[1]);
-      upper_ = glm::max(box[0], box[1]);
-    }
-    extent_ = std::max(glm::length(glm::abs(lower_)), glm::length(glm::abs(upper_)));
+    container_ = plugin_support::FunctionContainer::from(p, "isosurface");
+    extent_ = container_.extent();
   }
 
   Bounds3 bounds() const override {
     const Vec3 pad{gamma_bound(4) * extent_};
-    return {lower_ - pad, upper_ + pad};
+    return {container_.lower - pad, container_.upper + pad};
   }
 
   bool intersect(const Ray& ray, double t_min, double t_max, SurfaceHit& hit) const noexcept override {
@@ -92,7 +77,7 @@ class Isosurface final : public Primitive {
   }
 
   bool inside(const Vec3& p) const noexcept override {
-    if (!in_container(p)) return false;
+    if (!container_.contains(p)) return false;
     return g(p) <= 0;
   }
 
@@ -100,51 +85,6 @@ class Isosurface final : public Primitive {
   static constexpr int kMaxRoots = 32;
 
   double g(const Vec3& p) const noexcept { return (*function_)(p.x, p.y, p.z) - threshold_; }
-
-  bool in_container(const Vec3& p) const noexcept {
-    if (sphere_) return glm::dot(p - center_, p - center_) <= radius_ * radius_;
-    return p.x >= lower_.x && p.x <= upper_.x && p.y >= lower_.y && p.y <= upper_.y && p.z >= lower_.z &&
-           p.z <= upper_.z;
-  }
-
-  /// The ray's interval in the container and the container's normals there.
-  bool clip(const Ray& ray, double& t0, double& t1, Vec3& n0, Vec3& n1) const noexcept {
-    const Vec3& o = ray.origin;
-    const Vec3& d = ray.direction;
-    if (sphere_) {
-      const Vec3 oc = o - center_;
-      const double a = glm::dot(d, d), b = glm::dot(oc, d), c = glm::dot(oc, oc) - radius_ * radius_;
-      const double disc = b * b - a * c;
-      if (!(disc >= 0) || a == 0) return false;
-      const double q = -(b + std::copysign(std::sqrt(disc), b));
-      double r0 = q / a, r1 = q != 0 ? c / q : r0;
-      if (r0 > r1) std::swap(r0, r1);
-      t0 = r0;
-      t1 = r1;
-      n0 = (o + t0 * d - center_) / radius_;
-      n1 = (o + t1 * d - center_) / radius_;
-      return true;
-    }
-    t0 = -kInfinity;
-    t1 = kInfinity;
-    for (int a = 0; a < 3; ++a) {
-      if (d[a] == 0) {
-        if (o[a] < lower_[a] || o[a] > upper_[a]) return false;
-        continue;
-      }
-      double near = (lower_[a] - o[a]) / d[a], far = (upper_[a] - o[a]) / d[a];
-      Vec3 nn{0}, nf{0};
-      nn[a] = -1;
-      nf[a] = 1;
-      if (near > far) {
-        std::swap(near, far);
-        std::swap(nn, nf);
-      }
-      if (near > t0) { t0 = near; n0 = nn; }
-      if (far < t1) { t1 = far; n1 = nf; }
-    }
-    return t0 <= t1;
-  }
 
   /// POV-Ray's interval test, nearer half first: the first sub-interval
   /// narrower than accuracy whose far end has s * g < 0 (a sign change
@@ -170,7 +110,7 @@ class Isosurface final : public Primitive {
     if (!(dlen > 0)) return;
     double t0, t1;
     Vec3 n0{0}, n1{0};
-    if (!clip(ray, t0, t1, n0, n1)) return;
+    if (!container_.clip(ray, t0, t1, n0, n1)) return;
     const double scale = extent_ + glm::length(ray.origin);
     const double t_error = gamma_bound(16) * scale / dlen;
     // The container's surface where it cuts the solid.
@@ -228,15 +168,15 @@ class Isosurface final : public Primitive {
     SurfaceHit h;
     h.t = t;
     h.normal = n;
-    if (sphere_) {
-      const Vec3 v = p - center_;
+    if (container_.sphere) {
+      const Vec3 v = p - container_.center;
       const double len = glm::length(v);
-      h.point = len > 0 ? center_ + v * (radius_ / len) : p;
-      h.point_error = gamma_bound(8) * (glm::abs(center_) + Vec3{radius_});
+      h.point = len > 0 ? container_.center + v * (container_.radius / len) : p;
+      h.point_error = gamma_bound(8) * (glm::abs(container_.center) + Vec3{container_.radius});
     } else {
       h.point = p;
       for (int a = 0; a < 3; ++a)
-        if (n[a] != 0) h.point[a] = n[a] < 0 ? lower_[a] : upper_[a];
+        if (n[a] != 0) h.point[a] = n[a] < 0 ? container_.lower[a] : container_.upper[a];
       h.point_error = gamma_bound(4) * glm::abs(h.point);
       for (int a = 0; a < 3; ++a)
         if (n[a] != 0) h.point_error[a] = 0;
@@ -257,10 +197,7 @@ class Isosurface final : public Primitive {
   double threshold_, accuracy_, max_gradient_;
   bool open_;
   int max_roots_ = 1;
-  bool sphere_ = false;
-  Vec3 center_{0};
-  double radius_ = 1;
-  Vec3 lower_{-1}, upper_{1};
+  plugin_support::FunctionContainer container_;
   double extent_ = 0;
 };
 

@@ -56,6 +56,14 @@ const PluginCatalog& shapes() {
     hf.parameters = {param("file", VM_PARAM_IMAGE, true, true), param("png", VM_PARAM_BOOL, false),
                      param("smooth", VM_PARAM_BOOL, false)};
     c.plugins.push_back(hf);
+    PluginDeclaration par;
+    par.kind = VM_PLUGIN_PRIMITIVE;
+    par.keyword = "parametric";
+    par.parameters = {param("uv_min", VM_PARAM_VECTOR, true, true), param("uv_max", VM_PARAM_VECTOR, true, true),
+                      param("function_x", VM_PARAM_FUNCTION, false, true), param("function_y", VM_PARAM_FUNCTION, false, true),
+                      param("function_z", VM_PARAM_FUNCTION, false, true), param("max_gradient", VM_PARAM_FLOAT, false),
+                      param("precompute", VM_PARAM_VECTOR_LIST, false)};
+    c.plugins.push_back(par);
     return c;
   }();
   return c;
@@ -162,6 +170,41 @@ TEST(PluginSyntax, AnObjectWhoseFunctionCannotRenderIsLeftOutWithAWarning) {
   ASSERT_TRUE(r.ok()) << all_diagnostics(r);
   EXPECT_EQ(r.scene->objects.size(), 1u);
   EXPECT_NE(all_diagnostics(r).find("cannot be evaluated while rendering"), std::string::npos) << all_diagnostics(r);
+}
+
+TEST(PluginSyntax, ParametricsThreeFunctionsFillItsFunctionParametersInOrder) {
+  // POV-Ray 3.7 "Parametric Object": u and v are the functions' x and y
+  // (fncode.cpp's compile_variable), in a function of default parameters
+  // and in one that names (u, v).
+  const auto c = only_call(R"(#declare R = function(u, v) { u + 10 * v }
+    parametric { function { u * 2 }, function { R(u, v) } function { v - x } <0, 1>, <2, 3>
+                 max_gradient 3 precompute 10 x, z })");
+  const char* names[] = {"function_x", "function_y", "function_z"};
+  double at_1_2[3];
+  for (int a = 0; a < 3; ++a) {
+    const Parameter* p = find(c, names[a]);
+    ASSERT_NE(p, nullptr) << names[a];
+    const FunctionRef& f = std::get<FunctionRef>(p->value);
+    ASSERT_TRUE(f) << names[a];
+    at_1_2[a] = (*f)(1, 2, 0);
+  }
+  EXPECT_DOUBLE_EQ(at_1_2[0], 2.0);
+  EXPECT_DOUBLE_EQ(at_1_2[1], 21.0);
+  EXPECT_DOUBLE_EQ(at_1_2[2], 1.0);  // v - x with x = u
+  EXPECT_EQ(std::get<Vec3>(find(c, "uv_min")->value), Vec3(0, 1, 0));
+  EXPECT_EQ(std::get<Vec3>(find(c, "uv_max")->value), Vec3(2, 3, 0));
+  EXPECT_EQ(std::get<double>(find(c, "max_gradient")->value), 3.0);
+  const VectorList& pre = std::get<VectorList>(find(c, "precompute")->value);
+  ASSERT_EQ(pre.size(), 3u);
+  EXPECT_EQ(pre[0], Vec3(10));
+  EXPECT_EQ(pre[1], Vec3(1, 0, 0));
+  EXPECT_EQ(pre[2], Vec3(0, 0, 1));
+}
+
+TEST(PluginSyntax, AFourthFunctionInAParametricIsAnError) {
+  auto r = load(R"(parametric { function { u } function { v } function { 0 } function { 1 } <0, 0>, <1, 1> })",
+                shape_options());
+  EXPECT_FALSE(r.ok());
 }
 
 TEST(PluginSyntax, SturmOnAnObjectIsAcceptedWithoutAWord) {
