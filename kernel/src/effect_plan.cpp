@@ -64,6 +64,8 @@ EffectDecision reflection(const description::Scene& scene) {
   for (const auto& top : scene.objects)
     description::for_each_object(top, [&](const description::Object& object) {
       if (object.texture.reflects()) d.cause.push_back(object.texture.finish.where);
+      for (const auto& t : object.texture_list)  // per-face textures
+        if (t.reflects()) d.cause.push_back(t.finish.where);
     });
   d.enabled = !d.cause.empty();
   d.reason = d.enabled ? std::to_string(d.cause.size()) + " finish(es) reflect"
@@ -78,6 +80,8 @@ EffectDecision refraction(const description::Scene& scene) {
       // A pattern lets light through if any colour of its map does; a
       // layered texture if every layer does (Texture::transmits).
       if (object.texture.transmits()) d.cause.push_back(object.texture.pigment.where);
+      for (const auto& t : object.texture_list)  // per-face textures
+        if (t.transmits()) d.cause.push_back(t.pigment.where);
     });
   d.enabled = !d.cause.empty();
   d.reason = d.enabled ? std::to_string(d.cause.size()) +

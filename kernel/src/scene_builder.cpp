@@ -104,6 +104,11 @@ class TreeBuilder {
       const Mat4 texture_to_object = texture_world != world ? glm::inverse(world) * texture_world : Mat4(1.0);
       o.material = make_material(texture ? *texture : object.texture, interior ? *interior : object.interior,
                                  texture_to_object, world, globals_);
+      // Per-face textures sit in the object's own space, as its own texture does.
+      for (const description::Texture& t : object.texture_list) {
+        o.material.texture_list.push_back(compile_texture(t, Mat4(1.0), world, globals_));
+        o.material.opaque = o.material.opaque && o.material.texture_list.back().opaque();
+      }
       o.no_shadow = no_shadow;
       o.hollow = hollow_ || object.hollow;
       o.inverse = flipped;

@@ -19,6 +19,9 @@ namespace vermeer {
 /// A texture and interior reduced to what shading reads.
 struct Material {
   CompiledTexture texture;
+  /// The object's texture list (description::Object::texture_list), which
+  /// a hit's SurfaceHit::texture indices name; empty for most objects.
+  std::vector<CompiledTexture> texture_list;
   description::Interior interior;
   /// Neither filter nor transmit: a shadow ray that hits it is blocked.
   bool opaque = true;

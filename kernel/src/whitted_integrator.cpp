@@ -79,6 +79,8 @@ struct ShadingPoint {
   double time;            ///< the ray's shutter time, which the rays it spawns keep
   int index;              ///< the object, which also names its interior
   const SceneObject* object;
+  int texture[3];         ///< the hit's per-face textures (SurfaceHit::texture), -1: the object's
+  double texture_weight[3];
 };
 
 template <bool kShadows, bool kReflection, bool kRefraction, bool kArea>
@@ -150,6 +152,10 @@ class Whitted final : public Integrator {
     sp.pattern_point = object.motion ? object.transform.point_to_world(record.hit.point) : sp.point;
     sp.object_point = record.hit.point;
     sp.uv = record.hit.uv;
+    for (int k = 0; k < 3; ++k) {
+      sp.texture[k] = record.hit.texture[k];
+      sp.texture_weight[k] = record.hit.texture_weight[k];
+    }
     sp.error = placed.error_to_world(record.hit.point, record.hit.point_error);
     sp.depth = record.t * glm::length(ray.direction);
     sp.time = ray.time;
@@ -191,7 +197,26 @@ class Whitted final : public Integrator {
 
   TraceResult shade(const Ray& ray, const ShadingPoint& sp, double weight, int level, const InteriorList& inside,
                     RayCounters& counters) const noexcept {
-    return shade_texture(sp.object->material.texture, ray, sp, weight, level, inside, counters);
+    const Material& m = sp.object->material;
+    if (sp.texture[0] < 0 || m.texture_list.empty()) return shade_texture(m.texture, ray, sp, weight, level, inside, counters);
+    // A face's own texture, or its corners' textures with the hit's
+    // barycentric weights, each lit and then blended (POV-Ray's
+    // Mesh::Determine_Textures feeds ComputeTextureColour a weighted list).
+    TraceResult sum;
+    double total = 0.0;
+    for (int k = 0; k < 3; ++k) {
+      const int i = sp.texture[k];
+      const double w = sp.texture_weight[k];
+      if (i < 0 || static_cast<size_t>(i) >= m.texture_list.size() || !(w > 0)) continue;
+      const TraceResult r = shade_texture(m.texture_list[static_cast<size_t>(i)], ray, sp, weight, level, inside, counters);
+      sum.color += w * r.color;
+      sum.transmit += w * r.transmit;
+      total += w;
+    }
+    if (!(total > 0)) return shade_texture(m.texture, ray, sp, weight, level, inside, counters);
+    sum.color /= total;
+    sum.transmit /= total;
+    return sum;
   }
 
   /// POV-Ray's ComputeOneTextureColour: a texture map blends the lit

@@ -6,6 +6,7 @@
 #include "transforms.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace vermeer::lang {
@@ -289,7 +290,9 @@ Parameter SceneBuilder::positional(const ParameterDeclaration& decl, const std::
   return p;
 }
 
-void SceneBuilder::component_entry(VectorList& list, const std::string& owner, const EItem& block) {
+void SceneBuilder::component_entry(VectorList& list, const std::string& owner, const EItem& block,
+                                   const EItem** texture) {
+  if (texture) *texture = nullptr;
   // A plugin that declares `component_<shape>` takes `<shape> { ... }`
   // blocks as components (POV-Ray 3.7 "Blob": `sphere { <C>, Radius,
   // [strength] S }`). Each becomes one entry of the list: <n, n, n> for its
@@ -324,6 +327,10 @@ void SceneBuilder::component_entry(VectorList& list, const std::string& owner, c
       continue;
     }
     if (auto t = transform_item(item)) { m = *t * m; continue; }
+    if (texture && item.keyword == "texture" && item.kind == EItem::Kind::Block) {
+      *texture = &item;  // a mesh triangle's own texture (POV-Ray 3.7 "Mesh")
+      continue;
+    }
     if (item.keyword == "texture" || item.keyword == "pigment" || item.keyword == "finish" || item.keyword == "normal") {
       reporter_.unsupported("textures of a component (" + where_text + ")", item.where);
       continue;
@@ -342,7 +349,7 @@ void SceneBuilder::component_entry(VectorList& list, const std::string& owner, c
 }
 
 Parameter SceneBuilder::list_parameter(const ParameterDeclaration& decl, const std::string& owner, const EItem& block,
-                                       std::vector<double>* face_textures) {
+                                       std::vector<std::pair<std::size_t, double>>* face_textures) {
   // POV-Ray's list blocks (mesh2's vertex_vectors etc.): the count first,
   // then exactly that many vectors. Literal runs come whole (the bulk of a
   // large mesh) and are read without a value per entry.
@@ -363,10 +370,9 @@ Parameter SceneBuilder::list_parameter(const ParameterDeclaration& decl, const s
       return;
     }
     // face_indices may give each face one or three texture_list indices
-    // after its vector (POV-Ray 3.7, "mesh2"): per-face textures are not
-    // rendered yet, so the indices are reported once and skipped.
+    // after its vector (POV-Ray 3.7, "mesh2"), kept with the face's position.
     if (decl.name == "face_indices" && !list.empty()) {
-      if (face_textures) face_textures->push_back(f);
+      if (face_textures) face_textures->push_back({list.size() - 1, f});
       else reporter_.unsupported("per-face texture indices in 'face_indices'", where);
       return;
     }
@@ -627,7 +633,9 @@ ObjectValue SceneBuilder::primitive(const PluginDeclaration& decl, const EItem& 
   std::size_t next = 0;
   // mesh2's texture_list and the faces' indices into it.
   std::vector<description::Texture> texture_list;
-  std::vector<double> face_textures;
+  std::vector<std::pair<std::size_t, double>> face_textures;
+  std::size_t face_count = 0;
+  bool triangle_textures = false;  // a mesh triangle has its own texture
   SourceLocation texture_list_where, face_textures_where;
   // One positional value, in order. A positional vector list is the last
   // positional and takes every value left (prism's and lathe's points
@@ -772,9 +780,12 @@ ObjectValue SceneBuilder::primitive(const PluginDeclaration& decl, const EItem& 
     if (const ParameterDeclaration* p = decl.find(item.keyword);
         p && p->type == VM_PARAM_VECTOR_LIST && item.kind == EItem::Kind::Block) {
       const bool faces = item.keyword == "face_indices";
-      add_parameter(out.parts[0].object.shape,
-                    list_parameter(*p, decl.keyword, item, faces ? &face_textures : nullptr));
-      if (faces) face_textures_where = item.where;
+      Parameter list = list_parameter(*p, decl.keyword, item, faces ? &face_textures : nullptr);
+      if (faces) {
+        face_textures_where = item.where;
+        face_count = std::get<VectorList>(list.value).size();
+      }
+      add_parameter(out.parts[0].object.shape, std::move(list));
       continue;
     }
     if (item.keyword == "texture_list" && item.kind == EItem::Kind::Block &&
@@ -810,7 +821,29 @@ ObjectValue SceneBuilder::primitive(const PluginDeclaration& decl, const EItem& 
         params.push_back(Parameter{p->name, VectorList{}, item.where, true});
         it = params.end() - 1;
       }
-      component_entry(std::get<VectorList>(it->value), decl.keyword, item);
+      const ParameterDeclaration* textures = decl.find(item.keyword + "_textures");
+      if (!textures || textures->type != VM_PARAM_VECTOR_LIST) {
+        component_entry(std::get<VectorList>(it->value), decl.keyword, item);
+        continue;
+      }
+      // A mesh's triangle may wear its own texture: it joins the object's
+      // texture list and the block's index goes to `<keyword>_textures`.
+      const EItem* own = nullptr;
+      component_entry(std::get<VectorList>(it->value), decl.keyword, item, &own);
+      double index = -1;
+      if (own) {
+        description::Texture texture = this->texture(*own, default_texture_);
+        move_patterns(texture, glm::inverse(out.parts[0].object.transform));
+        index = static_cast<double>(texture_list.size());
+        texture_list.push_back(std::move(texture));
+        triangle_textures = true;
+      }
+      auto t = std::find_if(params.begin(), params.end(), [&](const Parameter& q) { return q.name == textures->name; });
+      if (t == params.end()) {
+        params.push_back(Parameter{textures->name, VectorList{}, item.where, true});
+        t = params.end() - 1;
+      }
+      std::get<VectorList>(t->value).push_back(Vec3{index});
       continue;
     }
     if (object_modifier(out, item)) continue;
@@ -825,20 +858,44 @@ ObjectValue SceneBuilder::primitive(const PluginDeclaration& decl, const EItem& 
     reporter_.fail(item.where, "'" + decl.keyword + "' does not accept '" + item.keyword + "'; it accepts " +
                                    accepted(decl, true));
   }
+  if (triangle_textures) out.parts[0].object.texture_list = std::move(texture_list);
   if (!face_textures.empty()) {
-    // Faces that all name one texture of the list wear it, as if it were
-    // the object's (a triangle's own texture wins over the object's in
-    // POV-Ray); faces with different textures are not rendered so yet.
-    const double first = face_textures.front();
-    const bool uniform = std::all_of(face_textures.begin(), face_textures.end(), [&](double f) { return f == first; });
-    if (uniform && first >= 0 && first < static_cast<double>(texture_list.size()) && first == std::floor(first)) {
-      ObjectPart& part = out.parts[0];
-      part.object.texture = texture_list[static_cast<std::size_t>(first)];  // already relative to the object
+    // Each face's one or three texture_list indices (POV-Ray 3.7 "Mesh2";
+    // Parse_Mesh2 rejects an index out of the list). Faces that all name
+    // one texture wear it as if it were the object's (a face's texture wins
+    // over the object's in POV-Ray); otherwise the faces' indices go to the
+    // plugin's `face_textures` (-1: the object's texture) and the list to
+    // the object.
+    std::vector<std::array<double, 3>> per_face(face_count, {-1.0, -1.0, -1.0});
+    std::vector<int> given(face_count, 0);
+    for (const auto& [face, index] : face_textures) {
+      if (index < 0 || index != std::floor(index) || index >= static_cast<double>(texture_list.size()))
+        reporter_.fail(face_textures_where, "texture index " + std::to_string(static_cast<long long>(std::floor(index))) + " of face " +
+                                                std::to_string(face) + " is not in the texture_list of " +
+                                                std::to_string(texture_list.size()));
+      if (face >= face_count || given[face] >= 3)
+        reporter_.fail(face_textures_where, "a face of 'face_indices' takes one or three texture indices");
+      per_face[face][static_cast<std::size_t>(given[face]++)] = index;
+    }
+    bool uniform = true;
+    for (std::size_t f = 0; f < face_count; ++f) {
+      if (given[f] == 2) reporter_.fail(face_textures_where, "face " + std::to_string(f) + " of 'face_indices' has two texture indices; it takes one or three");
+      if (given[f] == 1) per_face[f][1] = per_face[f][2] = per_face[f][0];
+      uniform = uniform && given[f] == 1 && per_face[f] == per_face[0];
+    }
+    ObjectPart& part = out.parts[0];
+    if (uniform) {
+      part.object.texture = texture_list[static_cast<std::size_t>(per_face[0][0])];  // already relative to the object
       part.textured = true;
       part.object.textured = true;
-    } else {
+    } else if (!decl.find("face_textures")) {
       reporter_.unsupported("faces with different textures of 'texture_list'",
                             face_textures_where.known() ? face_textures_where : texture_list_where);
+    } else {
+      VectorList indices;
+      for (const auto& t : per_face) indices.push_back(Vec3{t[0], t[1], t[2]});
+      part.object.shape.parameters.push_back(Parameter{"face_textures", std::move(indices), face_textures_where, true});
+      part.object.texture_list = std::move(texture_list);
     }
   }
   return out;

@@ -94,13 +94,16 @@ class SceneBuilder {
   Parameter positional(const ParameterDeclaration& decl, const std::string& owner, const Value& value,
                        const SourceLocation& where);
   /// `face_textures`, when given, receives face_indices' texture_list
-  /// indices (one or three per face, in order) instead of their being
-  /// reported as not rendered.
+  /// indices (one or three per face), each with its face's position in the
+  /// list, instead of their being reported as not rendered.
   Parameter list_parameter(const ParameterDeclaration& decl, const std::string& owner, const EItem& block,
-                           std::vector<double>* face_textures = nullptr);
+                           std::vector<std::pair<std::size_t, double>>* face_textures = nullptr);
   /// One component block (`sphere { <c>, r, strength s scale 2 }` in a
-  /// blob) appended to the list parameter `component_<keyword>`.
-  void component_entry(VectorList& list, const std::string& owner, const EItem& block);
+  /// blob) appended to the list parameter `component_<keyword>`. With
+  /// `texture`, the block's own `texture { ... }` (a mesh's triangle) is
+  /// left there (null when it has none) instead of being reported.
+  void component_entry(VectorList& list, const std::string& owner, const EItem& block,
+                       const EItem** texture = nullptr);
   void add_parameter(description::PluginCall& call, Parameter p);
   std::string accepted(const PluginDeclaration& decl, bool modifiers) const;
 

@@ -6,9 +6,11 @@
 /// are what OpenMesh reads: OBJ, PLY, OFF, STL, OM; polygons are
 /// triangulated by OpenMesh. A relative path is looked up next to the scene
 /// file that names it, then in the working folder. Zero-area triangles are
-/// dropped (with a warning that counts them when written inline). Textures
-/// on single triangles are not rendered yet (the language warns; the
-/// mesh's texture is used).
+/// dropped (with a warning that counts them when written inline). A
+/// triangle's own texture (`triangle { a, b, c texture { T } }`) wins over
+/// the mesh's, as in POV-Ray: the language puts the textures in the
+/// object's texture list and their indices, one per block, in
+/// `triangle_textures` / `smooth_triangle_textures` (-1: none).
 ///
 /// | parameter                 | type        | placement | default  | meaning                                  |
 /// |---------------------------|-------------|-----------|----------|------------------------------------------|
@@ -17,6 +19,8 @@
 /// | file                      | string      | named     | none     | the mesh file (instead of triangles)     |
 /// | smooth                    | bool        | named     | off      | interpolate a file's normals, or computed ones |
 /// | inside_vector             | vector      | named     | <0,0,0>  | direction of the inside test; zero: no inside |
+/// | triangle_textures         | vector list | named     | none     | per triangle block, its texture's index  |
+/// | smooth_triangle_textures  | vector list | named     | none     | per smooth_triangle block, likewise      |
 ///
 /// A missing or unreadable file, or a mesh with no triangle, is an error.
 #include "support/triangle_mesh.hpp"
@@ -108,12 +112,18 @@ class Mesh final : public TriangleMesh {
     struct Face {
       Vec3 v[3], n[3];
       bool smooth;
+      int texture;
     };
     std::vector<Face> faces;
+    bool any_texture = false;
     for (const char* name : {"component_triangle", "component_smooth_triangle"}) {
       if (!p.given(name)) continue;
       const VectorList& list = p.get_vector_list(name);
       const bool smooth_entry = name[10] == 's';
+      // The triangles' own textures, one entry per block in order (the language's).
+      const char* textures_name = smooth_entry ? "smooth_triangle_textures" : "triangle_textures";
+      const VectorList& textures = p.get_vector_list(textures_name);
+      std::size_t block = 0;
       const std::size_t values = smooth_entry ? 6 : 3;
       for (std::size_t i = 0; i < list.size();) {
         const std::size_t n = static_cast<std::size_t>(list[i].x);
@@ -125,6 +135,15 @@ class Mesh final : public TriangleMesh {
         const Vec3* v = &list[i + 1];
         Face f{};
         f.smooth = smooth_entry;
+        f.texture = -1;
+        if (!textures.empty()) {
+          if (block >= textures.size())
+            throw ParameterError(std::string(textures_name) + " has fewer entries than there are triangles",
+                                 p.where(textures_name));
+          f.texture = static_cast<int>(textures[block].x);
+          any_texture = any_texture || f.texture >= 0;
+        }
+        ++block;
         for (int k = 0; k < 3; ++k) {
           f.v[k] = smooth_entry ? v[2 * k] : v[k];
           f.n[k] = smooth_entry ? v[2 * k + 1] : Vec3{0};
@@ -145,6 +164,7 @@ class Mesh final : public TriangleMesh {
       const auto base = static_cast<std::uint32_t>(positions_.size() / 3);
       for (int k = 0; k < 3; ++k) positions_.insert(positions_.end(), {f.v[k].x, f.v[k].y, f.v[k].z});
       indices_.insert(indices_.end(), {base, base + 1, base + 2});
+      if (any_texture) corner_textures_.push_back({f.texture, f.texture, f.texture});
       if (any_smooth)
         for (int k = 0; k < 3; ++k)
           // A flat triangle among smooth ones keeps its face normal; so does
@@ -167,6 +187,11 @@ const vm_param_decl kParams[] = {
     vm_param_decl{"file", VM_PARAM_STRING, 0, 0, {0, 0, 0, 0, 0}, "", "(extension) the mesh file: OBJ, PLY, OFF, STL or OM"},
     flag("smooth", "interpolate vertex normals (the file's, or computed from the faces)"),
     with_default("inside_vector", Vec3{0}, "direction of the ray the inside test casts; zero: nothing is inside"),
+    vm_param_decl{"triangle_textures", VM_PARAM_VECTOR_LIST, 0, 0, {0, 0, 0, 0, 0}, nullptr,
+                  "per triangle block, the index of its own texture in the object's texture list, -1 for none "
+                  "(the language fills it)"},
+    vm_param_decl{"smooth_triangle_textures", VM_PARAM_VECTOR_LIST, 0, 0, {0, 0, 0, 0, 0}, nullptr,
+                  "per smooth_triangle block, likewise"},
 };
 
 }  // namespace

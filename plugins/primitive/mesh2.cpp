@@ -13,13 +13,16 @@
 /// | uv_indices     | vector list | named     | empty    | uv indices per triangle (default: face_indices)   |
 /// | inside_vector  | vector      | named     | <0,0,0>  | direction of the inside test; zero: no inside     |
 /// | smooth         | bool        | named     | off      | (extension) vertex normals computed by OpenMesh   |
+/// | face_textures  | vector list | named     | empty    | per face <a, b, c>: texture_list indices of its corners (-1: none) |
 ///
 /// Faces that repeat a vertex or have zero area, and faces that repeat
 /// another face's vertices, are dropped (POV-Ray drops degenerate
 /// triangles with a warning; so do we, through ParameterMap::warn). OpenMesh refuses a face that would make an
 /// edge non-manifold; such a face keeps its own copies of its vertices, so
-/// every valid triangle is kept. Per-face texture indices and texture_list
-/// are not supported yet.
+/// every valid triangle is kept. `face_textures` (filled by the language from
+/// the texture indices after each face of `face_indices`, which index the
+/// mesh2's `texture_list`) gives each face its texture, or its corners'
+/// textures to interpolate; the kernel shades with the object's list.
 ///
 /// Inside (POV-Ray "inside_vector"): a point is inside when a ray from it
 /// along inside_vector crosses the surface an odd number of times; without
@@ -56,6 +59,10 @@ class Mesh2 final : public TriangleMesh {
     const VectorList& normal_indices = p.get_vector_list("normal_indices");
     const VectorList& uvs = p.get_vector_list("uv_vectors");
     const VectorList& uv_indices = p.get_vector_list("uv_indices");
+    const VectorList& face_textures = p.get_vector_list("face_textures");
+    if (!face_textures.empty() && face_textures.size() != faces.size())
+      throw ParameterError("face_textures must have one entry per face (" + std::to_string(faces.size()) + ")",
+                           p.where("face_textures"));
     inside_vector_ = p.get_vector("inside_vector");
     const bool smooth = p.get_bool("smooth");
     if (!normal_indices.empty() && normal_indices.size() != faces.size())
@@ -78,7 +85,7 @@ class Mesh2 final : public TriangleMesh {
     std::set<std::array<int, 3>> seen;
     std::size_t degenerate = 0;
     // Corner attributes per kept face, in OpenMesh face order.
-    std::vector<std::array<int, 3>> face_normals, face_uvs;
+    std::vector<std::array<int, 3>> face_normals, face_uvs, face_texture_indices;
     for (std::size_t f = 0; f < faces.size(); ++f) {
       const Vec3& face = faces[f];
       for (int k = 0; k < 3; ++k) check_index(face[k], vertices.size(), "face_indices", "vertex");
@@ -118,6 +125,7 @@ class Mesh2 final : public TriangleMesh {
       }
       face_normals.push_back(n);
       face_uvs.push_back(uv);
+      if (!face_textures.empty()) face_texture_indices.push_back(indices_of(face_textures[f]));
     }
     if (mesh.n_faces() == 0) throw ParameterError("mesh2 has no triangle that is not degenerate", p.where("face_indices"));
     if (degenerate > 0)
@@ -155,6 +163,7 @@ class Mesh2 final : public TriangleMesh {
         }
         ++k;
       }
+      if (!face_texture_indices.empty()) corner_textures_.push_back(face_texture_indices[f]);
       ++f;
     }
     compute_bounds();
@@ -170,6 +179,9 @@ const vm_param_decl kParams[] = {
     vm_param_decl{"uv_indices", VM_PARAM_VECTOR_LIST, 0, 0, {0, 0, 0, 0, 0}, nullptr, "uv indices per triangle; default face_indices"},
     with_default("inside_vector", Vec3{0}, "direction of the ray the inside test casts; zero: nothing is inside"),
     flag("smooth", "(extension) interpolate vertex normals computed from the faces"),
+    vm_param_decl{"face_textures", VM_PARAM_VECTOR_LIST, 0, 0, {0, 0, 0, 0, 0}, nullptr,
+                  "per face <a, b, c>, texture_list indices of its corners, equal for one texture, -1 for none "
+                  "(the language fills it from face_indices)"},
 };
 
 }  // namespace

@@ -39,6 +39,45 @@ TEST(Mesh2, HandsItsTrianglesToTheKernel) {
   EXPECT_FALSE(m->intersect(Ray{{1.5, 0.2, -1}, {0, 0, 1}}, 0, kInfinity, h));
 }
 
+TEST(Mesh2, FaceTexturesNameTheFacesTextureOrItsCornersTextures) {
+  // Face 0 (corners 0, 1, 2) wears texture 2; face 1 (corners 0, 2, 3)
+  // blends textures 0, 1, 2 of its corners by the barycentric weights.
+  std::vector<Parameter> ps = square();
+  ps.push_back(param("face_textures", VectorList{{2, 2, 2}, {0, 1, 2}}));
+  auto m = mesh2(ps);
+  SurfaceHit h;
+  ASSERT_TRUE(m->intersect(Ray{{0.7, 0.2, -1}, {0, 0, 1}}, 0, kInfinity, h));
+  EXPECT_EQ(h.texture[0], 2);
+  EXPECT_EQ(h.texture[1], -1);
+  EXPECT_EQ(h.texture_weight[0], 1.0);
+  // (0.2, 0.7) = 0.3 (0, 0) + 0.2 (1, 1) + 0.5 (0, 1).
+  const Ray ray{{0.2, 0.7, -1}, {0, 0, 1}};
+  ASSERT_TRUE(m->intersect(ray, 0, kInfinity, h));
+  TriangleArrays t;
+  ASSERT_TRUE(m->triangles(t));
+  for (int k = 0; k < 3; ++k) {
+    // The corner order is the face's: find the texture of each corner.
+    const std::uint32_t v = t.indices[3 + k];
+    const int expected = v == 0 ? 0 : v == 2 ? 1 : 2;
+    EXPECT_EQ(h.texture[k], expected) << k;
+    const double weight = v == 0 ? 0.3 : v == 2 ? 0.2 : 0.5;
+    EXPECT_NEAR(h.texture_weight[k], weight, 1e-12) << k;
+  }
+  // The kernel's native path fills them too.
+  SurfaceHit n;
+  ASSERT_TRUE(m->intersect_triangle(ray, 1, 0, kInfinity, n));
+  EXPECT_EQ(n.texture[2], h.texture[2]);
+  EXPECT_NEAR(n.texture_weight[1], h.texture_weight[1], 1e-15);
+  // Without face_textures: the object's texture.
+  auto plain = mesh2(square());
+  ASSERT_TRUE(plain->intersect(ray, 0, kInfinity, h));
+  EXPECT_EQ(h.texture[0], -1);
+  // One entry per face, or an error.
+  std::vector<Parameter> short_list = square();
+  short_list.push_back(param("face_textures", VectorList{{1, 1, 1}}));
+  EXPECT_THROW(mesh2(short_list), KernelError);
+}
+
 TEST(Mesh2, DropsDegenerateAndDuplicateFaces) {
   auto m = mesh2(square({{0, 0, 1}, {0, 1, 2}, {2, 0, 1}, {0, 1, 1}}));
   TriangleArrays t;
@@ -163,6 +202,25 @@ TEST(MeshTriangles, InlineTrianglesHitMissAndDropDegenerates) {
   // Grazing: in the triangles' plane, nothing.
   EXPECT_FALSE(m->intersect(Ray{{-1, 0.5, 0}, {1, 0, 0}}, 0, kInfinity, h));
   EXPECT_FALSE(m->inside(Vec3{0.5, 0.5, 0}));  // no inside_vector: nothing is inside
+}
+
+TEST(MeshTriangles, EachTriangleWearsItsOwnTexture) {
+  VectorList flat;
+  entry(flat, {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}});
+  entry(flat, {{0, 0, 0}, {1, 1, 0}, {0, 1, 0}});
+  auto m = test::plugins().create_primitive(
+      call("mesh", {param("component_triangle", flat), param("triangle_textures", VectorList{Vec3{-1}, Vec3{4}})}));
+  SurfaceHit h;
+  ASSERT_TRUE(m->intersect(Ray{{0.7, 0.2, -1}, {0, 0, 1}}, 0, kInfinity, h));
+  EXPECT_EQ(h.texture[0], -1);  // the mesh's texture
+  ASSERT_TRUE(m->intersect(Ray{{0.2, 0.7, -1}, {0, 0, 1}}, 0, kInfinity, h));
+  EXPECT_EQ(h.texture[0], 4);
+  EXPECT_EQ(h.texture[1], -1);
+  EXPECT_EQ(h.texture_weight[0], 1.0);
+  // Fewer entries than triangles: an error.
+  EXPECT_THROW(test::plugins().create_primitive(
+                   call("mesh", {param("component_triangle", flat), param("triangle_textures", VectorList{Vec3{1}})})),
+               KernelError);
 }
 
 TEST(MeshTriangles, NeedsTrianglesOrAFileNotBoth) {

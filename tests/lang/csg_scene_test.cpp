@@ -213,10 +213,11 @@ mesh2 {
   auto c = load("mesh2 { vertex_vectors { 5, <0,0,0>, <1,0,0>, <0,1,0>, <0,0,1> }\n face_indices { 1, <0,1,2> } }",
                 mesh_options());
   EXPECT_NE(error_of(c).message.find("says 5 items but has 4"), std::string::npos);
+  // Texture indices after the faces index a texture_list; without one
+  // they are out of range, an error as in POV-Ray's Parse_Mesh2.
   auto t = load("mesh2 { vertex_vectors { 4, <0,0,0>, <1,0,0>, <0,1,0>, <0,0,1> }\n face_indices { 2, <0,1,2>, 7, <0,1,3>, 8 } }",
                 mesh_options());
-  ASSERT_TRUE(t.ok()) << all_diagnostics(t);
-  EXPECT_EQ(std::get<VectorList>(find(t.scene->objects[0].shape, "face_indices")->value).size(), 2u);
+  EXPECT_NE(error_of(t).message.find("not in the texture_list"), std::string::npos) << all_diagnostics(t);
   // A declared mesh's lists are shared by its copies, not copied.
   auto d = scene("#declare M = mesh2 { vertex_vectors { 4, <0,0,0>, <1,0,0>, <0,1,0>, <0,0,1> }\n"
                  " face_indices { 1, <0,1,2> } }\nobject { M }\nobject { M translate x }",

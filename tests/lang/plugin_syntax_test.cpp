@@ -320,6 +320,75 @@ TEST(PluginSyntax, Mesh2FacesThatAllNameOneTextureOfTheListWearIt) {
   EXPECT_FALSE(bad.ok());
 }
 
+LoadOptions face_texture_options() {
+  static const PluginCatalog c = [] {
+    PluginCatalog c = shapes();
+    for (auto& d : c.plugins)
+      if (d.keyword == "mesh2") d.parameters.push_back(param("face_textures", VM_PARAM_VECTOR_LIST, false));
+    PluginDeclaration mesh;
+    mesh.kind = VM_PLUGIN_PRIMITIVE;
+    mesh.keyword = "mesh";
+    mesh.parameters = {param("component_triangle", VM_PARAM_VECTOR_LIST, false),
+                       param("triangle_textures", VM_PARAM_VECTOR_LIST, false)};
+    c.plugins.push_back(mesh);
+    return c;
+  }();
+  LoadOptions o = options();
+  o.plugins = &c;
+  return o;
+}
+
+TEST(PluginSyntax, Mesh2FacesWithDifferentTexturesNameThemInFaceTextures) {
+  // POV-Ray 3.7 "Mesh2": one index per face, three (the corners', blended),
+  // or none (the object's texture).
+  auto s = scene(R"(mesh2 { vertex_vectors { 4, <0, 0, 0>, x, y, z }
+    texture_list { 3, texture { pigment { rgb <1, 0, 0> } } texture { pigment { rgb <0, 0, 1> } }
+                      texture { pigment { rgb <0, 1, 0> } } }
+    face_indices { 4, <0, 1, 2>, 2, <0, 2, 3>, 0, 1, 2, <1, 2, 3>, <0, 1, 3>, 1 }
+    pigment { rgb 0.5 } })",
+                 face_texture_options());
+  ASSERT_EQ(s.objects.size(), 1u);
+  const description::Object& o = s.objects[0];
+  ASSERT_EQ(o.texture_list.size(), 3u);
+  EXPECT_NEAR(o.texture_list[2].pigment.color.green, 1, 1e-12);
+  EXPECT_NEAR(o.texture.pigment.color.red, 0.5, 1e-12);  // the object's own, for the face without
+  const Parameter* f = find(o.shape, "face_textures");
+  ASSERT_NE(f, nullptr);
+  const auto& t = std::get<VectorList>(f->value);
+  ASSERT_EQ(t.size(), 4u);
+  EXPECT_EQ(t[0], Vec3(2, 2, 2));
+  EXPECT_EQ(t[1], Vec3(0, 1, 2));
+  EXPECT_EQ(t[2], Vec3(-1, -1, -1));
+  EXPECT_EQ(t[3], Vec3(1, 1, 1));
+  // Out of the list, and two indices, are errors at the faces.
+  const auto out = load(R"(mesh2 { vertex_vectors { 3, <0, 0, 0>, x, y }
+    texture_list { 1, texture { pigment { rgb 1 } } } face_indices { 1, <0, 1, 2>, 1 } })",
+                        face_texture_options());
+  EXPECT_NE(error_of(out).message.find("not in the texture_list of 1"), std::string::npos) << all_diagnostics(out);
+  EXPECT_EQ(error_of(out).where.line, 2);
+  const auto two = load(R"(mesh2 { vertex_vectors { 3, <0, 0, 0>, x, y }
+    texture_list { 2, texture { pigment { rgb 1 } } texture { pigment { rgb 0 } } } face_indices { 1, <0, 1, 2>, 1, 0 } })",
+                        face_texture_options());
+  EXPECT_NE(error_of(two).message.find("one or three"), std::string::npos) << all_diagnostics(two);
+}
+
+TEST(PluginSyntax, AMeshTrianglesOwnTextureJoinsTheTextureList) {
+  auto s = scene(R"(#declare T = texture { pigment { rgb <0, 1, 0> } }
+    mesh { triangle { <0, 0, 0>, x, y texture { T } } triangle { x, y, z }
+           triangle { <0, 0, 0>, y, z texture { pigment { rgb <0, 0, 1> } } } pigment { rgb 1 } })",
+                 face_texture_options());
+  ASSERT_EQ(s.objects.size(), 1u);
+  const description::Object& o = s.objects[0];
+  ASSERT_EQ(o.texture_list.size(), 2u);
+  EXPECT_NEAR(o.texture_list[0].pigment.color.green, 1, 1e-12);
+  EXPECT_NEAR(o.texture_list[1].pigment.color.blue, 1, 1e-12);
+  const auto& t = std::get<VectorList>(find(o.shape, "triangle_textures")->value);
+  ASSERT_EQ(t.size(), 3u);
+  EXPECT_EQ(t[0], Vec3(0));
+  EXPECT_EQ(t[1], Vec3(-1));
+  EXPECT_EQ(t[2], Vec3(1));
+}
+
 TEST(PluginSyntax, AFileTypeFlagBeforeTheImageNameGoesOnToIt) {
   // `height_field { png "plasma3.png" smooth }`: the flag is on and the name
   // is the positional image (found on the library path).

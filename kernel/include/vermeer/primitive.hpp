@@ -25,6 +25,14 @@ struct SurfaceHit {
   /// Zero for surfaces whose normal is their true normal.
   Vec3 lift_front{0};
   Vec3 lift_back{0};
+  /// Meshes whose faces wear their own textures (mesh2's texture_list and
+  /// face indices, a mesh's triangle textures; POV-Ray 3.7 "Mesh2"): up to
+  /// three indices into the object's texture list with their weights, -1
+  /// for none. One index (weight 1) is the face's texture; three are the
+  /// corners' textures, weighted by the hit's barycentric coordinates, whose
+  /// lit colours POV-Ray blends. texture[0] = -1: the object's own texture.
+  int texture[3] = {-1, -1, -1};
+  double texture_weight[3] = {1, 0, 0};
 };
 
 /// Receives the crossings of a ray with a primitive's surface, one at a

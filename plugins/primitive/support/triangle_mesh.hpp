@@ -12,6 +12,7 @@
 
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -101,6 +102,20 @@ class TriangleMesh : public Primitive {
     hit.uv = corner_uvs_.empty()
                  ? Vec2{h.b1, h.b2}
                  : h.b0 * corner_uvs_[3 * i] + h.b1 * corner_uvs_[3 * i + 1] + h.b2 * corner_uvs_[3 * i + 2];
+    hit.texture[0] = hit.texture[1] = hit.texture[2] = -1;
+    hit.texture_weight[0] = 1;
+    hit.texture_weight[1] = hit.texture_weight[2] = 0;
+    if (!corner_textures_.empty()) {
+      const std::array<int, 3>& t = corner_textures_[i];
+      if (t[0] == t[1] && t[1] == t[2]) {  // the face's own texture, or none (-1)
+        hit.texture[0] = t[0];
+      } else {  // the corners' textures, interpolated (POV-Ray's three texture indices)
+        for (int k = 0; k < 3; ++k) hit.texture[k] = t[k];
+        hit.texture_weight[0] = h.b0;
+        hit.texture_weight[1] = h.b1;
+        hit.texture_weight[2] = h.b2;
+      }
+    }
   }
 
   void compute_bounds() {
@@ -112,6 +127,9 @@ class TriangleMesh : public Primitive {
   std::vector<std::uint32_t> indices_;
   std::vector<Vec3> corner_normals_;
   std::vector<Vec2> corner_uvs_;
+  /// Per triangle, the texture-list index of each corner (all three equal
+  /// for a face's own texture, -1 for the object's); empty: no list.
+  std::vector<std::array<int, 3>> corner_textures_;
   Vec3 inside_vector_{0};
   Bounds3 bounds_;
 };

@@ -36,6 +36,9 @@ struct Object {
   /// its nearest textured CSG ancestor, or this one (the #default texture)
   /// if none is (POV-Ray 3.7, "CSG": children without a texture inherit).
   Texture texture;
+  /// Textures its surface's hits may name (SurfaceHit::texture): mesh2's
+  /// texture_list, a mesh's triangle textures; in this object's space.
+  std::vector<Texture> texture_list;
   /// The object's interior (ior, fade); a CSG's children without one of
   /// their own share their parent's, as in POV-Ray.
   Interior interior;
