@@ -4,7 +4,7 @@
 // crossing, negative components, grazing and distant rays, every root
 // against a reference found by sign changes of the field in long double,
 // and bad values.
-#include "kernel_test_support.hpp"
+#include "primitive_test_support.hpp"
 
 #include <vermeer/kernel/error.hpp>
 
@@ -19,6 +19,7 @@ namespace {
 
 using test::call;
 using test::param;
+using Collect = test::CollectHits;
 using test::plugins;
 
 /// One `sphere { c, r, s }` entry as the language writes it: its value count, values, transform.
@@ -47,16 +48,6 @@ PluginObject<Primitive> blob(double threshold, const VectorList& spheres, const 
 
 /// Where one component's field S (1 - d^2/R^2)^2 equals the threshold.
 double surface_distance(double r, double s, double threshold) { return r * std::sqrt(1 - std::sqrt(threshold / s)); }
-
-struct Collect final : HitSink {
-  std::vector<SurfaceHit> hits;
-  std::vector<bool> entering;
-  bool add(const SurfaceHit& h, bool e) noexcept override {
-    hits.push_back(h);
-    entering.push_back(e);
-    return true;
-  }
-};
 
 TEST(Blob, OneSphereIsASphereOfTheClosedFormRadius) {
   VectorList s;

@@ -3,7 +3,7 @@
 // of grey, colour and palette images as POV-Ray takes them, hits on
 // vertices and across cells, the grid walk against every triangle, the
 // inside rule, smooth normals, the water level, and unreadable files.
-#include "kernel_test_support.hpp"
+#include "primitive_test_support.hpp"
 
 #include <vermeer/kernel/error.hpp>
 #include <vermeer/kernel/image_io.hpp>
@@ -23,6 +23,7 @@ namespace {
 namespace fs = std::filesystem;
 using test::call;
 using test::param;
+using Collect = test::CollectHits;
 using test::plugins;
 
 fs::path temp_file(const std::string& name) {
@@ -125,16 +126,6 @@ TEST(HeightField, ColourAndPaletteImagesAsPovRayReadsThem) {
   EXPECT_NEAR(height_at(*indexed, 1, 0), 250 * 256 / 65536.0, 1e-12);
   EXPECT_NEAR(height_at(*indexed, 0, 1), 10 * 256 / 65536.0, 1e-12);
 }
-
-struct Collect final : HitSink {
-  std::vector<SurfaceHit> hits;
-  std::vector<bool> entering;
-  bool add(const SurfaceHit& h, bool e) noexcept override {
-    hits.push_back(h);
-    entering.push_back(e);
-    return true;
-  }
-};
 
 fs::path bumpy_image() {
   return write_image("bumpy.png", 24, 17, 1, [](int x, int y, int) {

@@ -2,7 +2,7 @@
 // user functions (vermeer::Function): hits on the function's surface and
 // on the container, misses, inside, normals, grazing rays, the sense of
 // every crossing, open containers, max_trace, and spawned rays.
-#include "kernel_test_support.hpp"
+#include "primitive_test_support.hpp"
 
 #include <vermeer/function.hpp>
 #include <vermeer/kernel/error.hpp>
@@ -18,6 +18,7 @@ namespace {
 
 using test::call;
 using test::param;
+using Collect = test::CollectHits;
 using test::plugins;
 
 using C = FunctionOpCode;
@@ -46,16 +47,6 @@ PluginObject<Primitive> iso(FunctionRef f, std::vector<Parameter> more = {}) {
   for (auto& p : more) ps.push_back(std::move(p));
   return plugins().create_primitive(call("isosurface", std::move(ps)));
 }
-
-struct Collect final : HitSink {
-  std::vector<SurfaceHit> hits;
-  std::vector<bool> entering;
-  bool add(const SurfaceHit& h, bool e) noexcept override {
-    hits.push_back(h);
-    entering.push_back(e);
-    return true;
-  }
-};
 
 TEST(Function, StackProgramEvaluatesAndReportsItsDepth) {
   const FunctionRef f = sphere_function(2);

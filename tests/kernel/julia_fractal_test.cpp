@@ -3,7 +3,7 @@
 // inside tests; on real sets every crossing lies where the inside test
 // changes, entering and leaving alternate, the last-written function
 // wins, and bad slices and functions are errors.
-#include "kernel_test_support.hpp"
+#include "primitive_test_support.hpp"
 
 #include <vermeer/kernel/error.hpp>
 
@@ -18,29 +18,15 @@ namespace {
 
 using test::call;
 using test::param;
+using test::at;
+using Collect = test::CollectHits;
 using test::plugins;
-
-Parameter at(const std::string& name, ParameterValue value, int column) {
-  Parameter p = param(name, std::move(value));
-  p.where = SourceLocation{"test.pov", 1, column};
-  return p;
-}
 
 PluginObject<Primitive> julia(Color5 c, std::vector<Parameter> more = {}) {
   std::vector<Parameter> ps{param("parameter", c)};
   for (auto& p : more) ps.push_back(std::move(p));
   return plugins().create_primitive(call("julia_fractal", std::move(ps)));
 }
-
-struct Collect final : HitSink {
-  std::vector<SurfaceHit> hits;
-  std::vector<bool> entering;
-  bool add(const SurfaceHit& h, bool e) noexcept override {
-    hits.push_back(h);
-    entering.push_back(e);
-    return true;
-  }
-};
 
 TEST(JuliaFractal, ZeroParameterIsTheUnitBall) {
   auto ball = julia(Color5{0, 0, 0, 0, 0});

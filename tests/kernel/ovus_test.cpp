@@ -2,7 +2,7 @@
 // lemon joining them, a closed surface without steps (hits along a
 // meridian move continuously), every crossing against the inside rule,
 // distant rays, and POV-Ray's sphere substitute.
-#include "kernel_test_support.hpp"
+#include "primitive_test_support.hpp"
 
 #include <vermeer/kernel/error.hpp>
 
@@ -17,21 +17,12 @@ namespace {
 
 using test::call;
 using test::param;
+using Collect = test::CollectHits;
 using test::plugins;
 
 PluginObject<Primitive> ovus(double bottom, double top, std::vector<std::string>* warnings = nullptr) {
   return plugins().create_primitive(call("ovus", {param("bottom_radius", bottom), param("top_radius", top)}), warnings);
 }
-
-struct Collect final : HitSink {
-  std::vector<SurfaceHit> hits;
-  std::vector<bool> entering;
-  bool add(const SurfaceHit& h, bool e) noexcept override {
-    hits.push_back(h);
-    entering.push_back(e);
-    return true;
-  }
-};
 
 TEST(Ovus, PolesAreTheSpheres) {
   for (auto [bottom, top] : {std::pair{1.0, 0.6}, std::pair{0.6, 1.1}}) {

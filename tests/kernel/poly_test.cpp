@@ -4,7 +4,7 @@
 // root against a reference found in long double by sign changes and
 // bisection of the polynomial summed term by term (no Horner, no solver in
 // common with the plugin).
-#include "kernel_test_support.hpp"
+#include "primitive_test_support.hpp"
 
 #include <vermeer/kernel/error.hpp>
 
@@ -19,6 +19,7 @@ namespace {
 
 using test::call;
 using test::param;
+using Collect = test::CollectHits;
 using test::plugins;
 
 /// Coefficients in POV-Ray's order, each term's exponents alongside.
@@ -114,16 +115,6 @@ std::vector<long double> reference_roots(const Terms& t, const Ray& ray, long do
   }
   return roots;
 }
-
-struct Collect final : HitSink {
-  std::vector<SurfaceHit> hits;
-  std::vector<bool> entering;
-  bool add(const SurfaceHit& h, bool e) noexcept override {
-    hits.push_back(h);
-    entering.push_back(e);
-    return true;
-  }
-};
 
 TEST(Poly, SphereAtEveryOrderHitsWithOutwardNormals) {
   for (int order : {2, 3, 4, 5, 7}) {

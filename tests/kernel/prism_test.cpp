@@ -1,7 +1,7 @@
 // The prism plugin (POV-Ray 3.7 "Prism"): linear sub-curves with a hole,
 // spline segments, caps and sides with outward normals, misses, the inside
 // rule against every crossing, open prisms, grazing rays and bad counts.
-#include "kernel_test_support.hpp"
+#include "primitive_test_support.hpp"
 
 #include <vermeer/kernel/error.hpp>
 
@@ -15,6 +15,7 @@ namespace {
 
 using test::call;
 using test::param;
+using Collect = test::CollectHits;
 using test::plugins;
 
 PluginObject<Primitive> prism(double h1, double h2, const VectorList& points, std::vector<Parameter> more = {}) {
@@ -29,16 +30,6 @@ VectorList square_with_hole() {
   return {Vec3{-1, -1, 0}, Vec3{1, -1, 0},     Vec3{1, 1, 0},      Vec3{-1, 1, 0},     Vec3{-1, -1, 0},
           Vec3{-0.5, -0.5, 0}, Vec3{0.5, -0.5, 0}, Vec3{0.5, 0.5, 0}, Vec3{-0.5, 0.5, 0}, Vec3{-0.5, -0.5, 0}};
 }
-
-struct Collect final : HitSink {
-  std::vector<SurfaceHit> hits;
-  std::vector<bool> entering;
-  bool add(const SurfaceHit& h, bool e) noexcept override {
-    hits.push_back(h);
-    entering.push_back(e);
-    return true;
-  }
-};
 
 TEST(Prism, CapsAndSidesWithOutwardNormals) {
   auto p = prism(0, 1, square_with_hole());

@@ -2,7 +2,7 @@
 // Revolution"): hits and outward normals on a tube, a washer and each
 // spline kind, level and distant rays, every crossing against the inside
 // rule, sor's interpolation of its points and its end discs, bad points.
-#include "kernel_test_support.hpp"
+#include "primitive_test_support.hpp"
 
 #include <vermeer/kernel/error.hpp>
 
@@ -17,6 +17,7 @@ namespace {
 
 using test::call;
 using test::param;
+using Collect = test::CollectHits;
 using test::plugins;
 
 PluginObject<Primitive> revolution(const char* keyword, const VectorList& points, std::vector<Parameter> more = {}) {
@@ -24,16 +25,6 @@ PluginObject<Primitive> revolution(const char* keyword, const VectorList& points
   for (auto& p : more) ps.push_back(std::move(p));
   return plugins().create_primitive(call(keyword, std::move(ps)));
 }
-
-struct Collect final : HitSink {
-  std::vector<SurfaceHit> hits;
-  std::vector<bool> entering;
-  bool add(const SurfaceHit& h, bool e) noexcept override {
-    hits.push_back(h);
-    entering.push_back(e);
-    return true;
-  }
-};
 
 /// Random rays through the object's box: crossings in pairs, each span's
 /// midpoint inside exactly when the ray entered there.

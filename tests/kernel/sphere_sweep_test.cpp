@@ -2,7 +2,7 @@
 // one radius is a capsule (exact hits, normals, inside); every spline's
 // first hit agrees with a dense union of its balls; crossings agree with
 // the inside rule; distant rays keep their precision; bad input fails.
-#include "kernel_test_support.hpp"
+#include "primitive_test_support.hpp"
 
 #include <vermeer/kernel/error.hpp>
 
@@ -17,6 +17,7 @@ namespace {
 
 using test::call;
 using test::param;
+using Collect = test::CollectHits;
 using test::plugins;
 
 struct Ball {
@@ -34,16 +35,6 @@ PluginObject<Primitive> sweep(const char* spline, const std::vector<Ball>& balls
   for (auto& p : more) ps.push_back(std::move(p));
   return plugins().create_primitive(call("sphere_sweep", std::move(ps)));
 }
-
-struct Collect final : HitSink {
-  std::vector<SurfaceHit> hits;
-  std::vector<bool> entering;
-  bool add(const SurfaceHit& h, bool e) noexcept override {
-    hits.push_back(h);
-    entering.push_back(e);
-    return true;
-  }
-};
 
 TEST(SphereSweep, OneRadiusIsACapsule) {
   auto capsule = sweep("linear_spline", {{Vec3{-1, 0, 0}, 0.5}, {Vec3{1, 0, 0}, 0.5}});

@@ -2,7 +2,7 @@
 // the caps and sides with outward normals, misses, holes, the inside rule
 // against every crossing of many rays, grazing rays in the cap plane,
 // spawned rays, the layout (offset, first glyph at x = 0) and bad fonts.
-#include "kernel_test_support.hpp"
+#include "primitive_test_support.hpp"
 
 #include <vermeer/kernel/error.hpp>
 
@@ -17,6 +17,7 @@ namespace {
 
 using test::call;
 using test::param;
+using Collect = test::CollectHits;
 using test::plugins;
 
 const std::string kFonts = "/usr/share/povray-3.7/include/";
@@ -26,16 +27,6 @@ PluginObject<Primitive> text(const std::string& s, double thickness = 0.5, Vec3 
   return plugins().create_primitive(call("text", {param("ttf", kFonts + font), param("string", s),
                                                   param("thickness", thickness), param("offset", offset)}));
 }
-
-struct Collect final : HitSink {
-  std::vector<SurfaceHit> hits;
-  std::vector<bool> entering;
-  bool add(const SurfaceHit& h, bool e) noexcept override {
-    hits.push_back(h);
-    entering.push_back(e);
-    return true;
-  }
-};
 
 /// A point of the glyph's cap: scanned along the middle row of the bounds.
 Vec3 point_inside(const Primitive& p, double z) {
