@@ -41,12 +41,13 @@ set(VERMEER_KERNEL_TESTS
   height_field_test
   sphere_sweep_test
   ovus_test
-  parametric_test)
+  parametric_test
+  grazing_test)
 set(VERMEER_KERNEL_TESTS_WITH_PLUGINS primitive_test shapes_test csg_test mesh_test mesh_file_test camera_test
     camera_projection_test effect_plan_test render_test determinism_test render_checkpoint_test appearance_test pattern_test noise_test
     focal_blur_test pixel_sampling_test text_test isosurface_test prism_test poly_test blob_test revolution_test polygon_test
     bicubic_patch_test motion_blur_test glossy_test realistic_camera_test julia_fractal_test height_field_test sphere_sweep_test ovus_test
-    parametric_test)
+    parametric_test grazing_test)
 # The accuracy work's (issue #9): exact ray counts by kind.
 list(APPEND VERMEER_KERNEL_TESTS ray_count_test)
 list(APPEND VERMEER_KERNEL_TESTS_WITH_PLUGINS ray_count_test)
