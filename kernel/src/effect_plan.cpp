@@ -71,6 +71,8 @@ EffectDecision reflection(const description::Scene& scene) {
       if (object.texture.reflects()) d.cause.push_back(object.texture.finish.where);
       if (object.interior_textured && object.interior_texture.reflects())
         d.cause.push_back(object.interior_texture.finish.where);
+      for (const auto& t : object.texture_list)  // per-face textures
+        if (t.reflects()) d.cause.push_back(t.finish.where);
     });
   d.enabled = !d.cause.empty();
   d.reason = d.enabled ? std::to_string(d.cause.size()) + " finish(es) reflect"
@@ -87,6 +89,8 @@ EffectDecision refraction(const description::Scene& scene) {
       if (object.texture.transmits()) d.cause.push_back(object.texture.pigment.where);
       if (object.interior_textured && object.interior_texture.transmits())
         d.cause.push_back(object.interior_texture.pigment.where);
+      for (const auto& t : object.texture_list)  // per-face textures
+        if (t.transmits()) d.cause.push_back(t.pigment.where);
     });
   d.enabled = !d.cause.empty();
   d.reason = d.enabled ? std::to_string(d.cause.size()) +

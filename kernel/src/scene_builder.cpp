@@ -119,6 +119,11 @@ class TreeBuilder {
         // A shadow ray passes only where both sides let light through (POV-Ray's Test_Opacity of both).
         o.material.opaque = o.material.opaque && o.material.interior_texture->opaque();
       }
+      // Per-face textures sit in the object's own space, as its own texture does.
+      for (const description::Texture& t : object.texture_list) {
+        o.material.texture_list.push_back(compile_texture(t, Mat4(1.0), world, globals_));
+        o.material.opaque = o.material.opaque && o.material.texture_list.back().opaque();
+      }
       o.no_shadow = no_shadow;
       o.hollow = hollow_ || object.hollow;
       o.inverse = flipped;

@@ -22,6 +22,9 @@ struct Material {
   /// The inner side's texture (`interior_texture`), or null: the one
   /// texture on both sides.
   std::shared_ptr<const CompiledTexture> interior_texture;
+  /// The object's texture list (description::Object::texture_list), which
+  /// a hit's SurfaceHit::texture indices name; empty for most objects.
+  std::vector<CompiledTexture> texture_list;
   description::Interior interior;
   /// Neither filter nor transmit: a shadow ray that hits it is blocked.
   bool opaque = true;

@@ -56,6 +56,14 @@ const PluginCatalog& shapes() {
     hf.parameters = {param("file", VM_PARAM_IMAGE, true, true), param("png", VM_PARAM_BOOL, false),
                      param("smooth", VM_PARAM_BOOL, false)};
     c.plugins.push_back(hf);
+    PluginDeclaration par;
+    par.kind = VM_PLUGIN_PRIMITIVE;
+    par.keyword = "parametric";
+    par.parameters = {param("uv_min", VM_PARAM_VECTOR, true, true), param("uv_max", VM_PARAM_VECTOR, true, true),
+                      param("function_x", VM_PARAM_FUNCTION, false, true), param("function_y", VM_PARAM_FUNCTION, false, true),
+                      param("function_z", VM_PARAM_FUNCTION, false, true), param("max_gradient", VM_PARAM_FLOAT, false),
+                      param("precompute", VM_PARAM_VECTOR_LIST, false)};
+    c.plugins.push_back(par);
     return c;
   }();
   return c;
@@ -162,6 +170,41 @@ TEST(PluginSyntax, AnObjectWhoseFunctionCannotRenderIsLeftOutWithAWarning) {
   ASSERT_TRUE(r.ok()) << all_diagnostics(r);
   EXPECT_EQ(r.scene->objects.size(), 1u);
   EXPECT_NE(all_diagnostics(r).find("cannot be evaluated while rendering"), std::string::npos) << all_diagnostics(r);
+}
+
+TEST(PluginSyntax, ParametricsThreeFunctionsFillItsFunctionParametersInOrder) {
+  // POV-Ray 3.7 "Parametric Object": u and v are the functions' x and y
+  // (fncode.cpp's compile_variable), in a function of default parameters
+  // and in one that names (u, v).
+  const auto c = only_call(R"(#declare R = function(u, v) { u + 10 * v }
+    parametric { function { u * 2 }, function { R(u, v) } function { v - x } <0, 1>, <2, 3>
+                 max_gradient 3 precompute 10 x, z })");
+  const char* names[] = {"function_x", "function_y", "function_z"};
+  double at_1_2[3];
+  for (int a = 0; a < 3; ++a) {
+    const Parameter* p = find(c, names[a]);
+    ASSERT_NE(p, nullptr) << names[a];
+    const FunctionRef& f = std::get<FunctionRef>(p->value);
+    ASSERT_TRUE(f) << names[a];
+    at_1_2[a] = (*f)(1, 2, 0);
+  }
+  EXPECT_DOUBLE_EQ(at_1_2[0], 2.0);
+  EXPECT_DOUBLE_EQ(at_1_2[1], 21.0);
+  EXPECT_DOUBLE_EQ(at_1_2[2], 1.0);  // v - x with x = u
+  EXPECT_EQ(std::get<Vec3>(find(c, "uv_min")->value), Vec3(0, 1, 0));
+  EXPECT_EQ(std::get<Vec3>(find(c, "uv_max")->value), Vec3(2, 3, 0));
+  EXPECT_EQ(std::get<double>(find(c, "max_gradient")->value), 3.0);
+  const VectorList& pre = std::get<VectorList>(find(c, "precompute")->value);
+  ASSERT_EQ(pre.size(), 3u);
+  EXPECT_EQ(pre[0], Vec3(10));
+  EXPECT_EQ(pre[1], Vec3(1, 0, 0));
+  EXPECT_EQ(pre[2], Vec3(0, 0, 1));
+}
+
+TEST(PluginSyntax, AFourthFunctionInAParametricIsAnError) {
+  auto r = load(R"(parametric { function { u } function { v } function { 0 } function { 1 } <0, 0>, <1, 1> })",
+                shape_options());
+  EXPECT_FALSE(r.ok());
 }
 
 TEST(PluginSyntax, SturmOnAnObjectIsAcceptedWithoutAWord) {
@@ -275,6 +318,75 @@ TEST(PluginSyntax, Mesh2FacesThatAllNameOneTextureOfTheListWearIt) {
   const auto bad = load(R"(mesh2 { vertex_vectors { 3, <0, 0, 0>, x, y } texture_list { 3, texture { pigment { rgb 1 } } } })",
                         shape_options());
   EXPECT_FALSE(bad.ok());
+}
+
+LoadOptions face_texture_options() {
+  static const PluginCatalog c = [] {
+    PluginCatalog c = shapes();
+    for (auto& d : c.plugins)
+      if (d.keyword == "mesh2") d.parameters.push_back(param("face_textures", VM_PARAM_VECTOR_LIST, false));
+    PluginDeclaration mesh;
+    mesh.kind = VM_PLUGIN_PRIMITIVE;
+    mesh.keyword = "mesh";
+    mesh.parameters = {param("component_triangle", VM_PARAM_VECTOR_LIST, false),
+                       param("triangle_textures", VM_PARAM_VECTOR_LIST, false)};
+    c.plugins.push_back(mesh);
+    return c;
+  }();
+  LoadOptions o = options();
+  o.plugins = &c;
+  return o;
+}
+
+TEST(PluginSyntax, Mesh2FacesWithDifferentTexturesNameThemInFaceTextures) {
+  // POV-Ray 3.7 "Mesh2": one index per face, three (the corners', blended),
+  // or none (the object's texture).
+  auto s = scene(R"(mesh2 { vertex_vectors { 4, <0, 0, 0>, x, y, z }
+    texture_list { 3, texture { pigment { rgb <1, 0, 0> } } texture { pigment { rgb <0, 0, 1> } }
+                      texture { pigment { rgb <0, 1, 0> } } }
+    face_indices { 4, <0, 1, 2>, 2, <0, 2, 3>, 0, 1, 2, <1, 2, 3>, <0, 1, 3>, 1 }
+    pigment { rgb 0.5 } })",
+                 face_texture_options());
+  ASSERT_EQ(s.objects.size(), 1u);
+  const description::Object& o = s.objects[0];
+  ASSERT_EQ(o.texture_list.size(), 3u);
+  EXPECT_NEAR(o.texture_list[2].pigment.color.green, 1, 1e-12);
+  EXPECT_NEAR(o.texture.pigment.color.red, 0.5, 1e-12);  // the object's own, for the face without
+  const Parameter* f = find(o.shape, "face_textures");
+  ASSERT_NE(f, nullptr);
+  const auto& t = std::get<VectorList>(f->value);
+  ASSERT_EQ(t.size(), 4u);
+  EXPECT_EQ(t[0], Vec3(2, 2, 2));
+  EXPECT_EQ(t[1], Vec3(0, 1, 2));
+  EXPECT_EQ(t[2], Vec3(-1, -1, -1));
+  EXPECT_EQ(t[3], Vec3(1, 1, 1));
+  // Out of the list, and two indices, are errors at the faces.
+  const auto out = load(R"(mesh2 { vertex_vectors { 3, <0, 0, 0>, x, y }
+    texture_list { 1, texture { pigment { rgb 1 } } } face_indices { 1, <0, 1, 2>, 1 } })",
+                        face_texture_options());
+  EXPECT_NE(error_of(out).message.find("not in the texture_list of 1"), std::string::npos) << all_diagnostics(out);
+  EXPECT_EQ(error_of(out).where.line, 2);
+  const auto two = load(R"(mesh2 { vertex_vectors { 3, <0, 0, 0>, x, y }
+    texture_list { 2, texture { pigment { rgb 1 } } texture { pigment { rgb 0 } } } face_indices { 1, <0, 1, 2>, 1, 0 } })",
+                        face_texture_options());
+  EXPECT_NE(error_of(two).message.find("one or three"), std::string::npos) << all_diagnostics(two);
+}
+
+TEST(PluginSyntax, AMeshTrianglesOwnTextureJoinsTheTextureList) {
+  auto s = scene(R"(#declare T = texture { pigment { rgb <0, 1, 0> } }
+    mesh { triangle { <0, 0, 0>, x, y texture { T } } triangle { x, y, z }
+           triangle { <0, 0, 0>, y, z texture { pigment { rgb <0, 0, 1> } } } pigment { rgb 1 } })",
+                 face_texture_options());
+  ASSERT_EQ(s.objects.size(), 1u);
+  const description::Object& o = s.objects[0];
+  ASSERT_EQ(o.texture_list.size(), 2u);
+  EXPECT_NEAR(o.texture_list[0].pigment.color.green, 1, 1e-12);
+  EXPECT_NEAR(o.texture_list[1].pigment.color.blue, 1, 1e-12);
+  const auto& t = std::get<VectorList>(find(o.shape, "triangle_textures")->value);
+  ASSERT_EQ(t.size(), 3u);
+  EXPECT_EQ(t[0], Vec3(0));
+  EXPECT_EQ(t[1], Vec3(-1));
+  EXPECT_EQ(t[2], Vec3(1));
 }
 
 TEST(PluginSyntax, AFileTypeFlagBeforeTheImageNameGoesOnToIt) {
