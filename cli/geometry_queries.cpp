@@ -1,6 +1,7 @@
 #include "geometry_queries.hpp"
 
 #include <vermeer/kernel/error.hpp>
+#include <vermeer/kernel/function_binding.hpp>
 #include <vermeer/kernel/object_query.hpp>
 #include <vermeer/primitive.hpp>
 
@@ -61,6 +62,11 @@ std::pair<Vec3, Vec3> KernelGeometryQueries::bounds(const std::vector<descriptio
   // POV-Ray gives an empty object's extents as zero vectors.
   if (world.empty()) return {Vec3(0.0), Vec3(0.0)};
   return {world.lower, world.upper};
+}
+
+std::shared_ptr<const Function> KernelGeometryQueries::bind_function(const std::shared_ptr<const Function>& f,
+                                                                     const description::GlobalSettings& globals) const {
+  return vermeer::bind_function(f, globals);
 }
 
 }  // namespace vermeer::cli

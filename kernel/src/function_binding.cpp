@@ -38,8 +38,14 @@ class PigmentComponent final : public FunctionSource {
 }  // namespace
 
 FunctionRef bind_function(const FunctionRef& f, const description::GlobalSettings& globals) {
-  if (!f || f->pigment_reads.empty()) return f;
+  if (!f) return f;
+  // f_noise3d draws the scene's noise (fnintern.cpp reads the scene's
+  // noise generator).
+  const bool generator_differs = f->noise_generator != globals.noise_generator;
+  if (f->pigment_reads.empty() && !generator_differs) return f;
   auto bound = std::make_shared<Function>(*f);
+  bound->noise_generator = globals.noise_generator;
+  if (f->pigment_reads.empty()) return bound;
   bound->sources.clear();
   // Reads of one pigment (.red, .green, .blue of the same function) share
   // its compiled form.

@@ -3,6 +3,9 @@
 
 #include "evaluator.hpp"
 
+#include <vermeer/noise.hpp>
+
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
@@ -102,8 +105,17 @@ Value Evaluator::call_builtin(const ast::Expr& e) {
     reporter_.fail(e.where, "internal function " + std::to_string(static_cast<int>(num(0))) +
                                 " (functions.inc) is evaluated only while rendering; it cannot be called here");
   }
-  if (f == "vturbulence")
-    reporter_.fail(e.where, "'vturbulence' is not evaluated while parsing yet");
+  if (f == "vturbulence") {
+    // vturbulence(Lambda, Omega, Octaves, A): the turbulence warp's
+    // displacement at A ("Vector Functions"); POV-Ray keeps the octaves in
+    // 1..10 (express.cpp, "avoid domain errors"), and lambda and omega
+    // in single precision (its TURB holds them as SNGL).
+    need(4);
+    const double lambda = static_cast<float>(num(0)), omega = static_cast<float>(num(1));
+    const double count = num(2);
+    const int octaves = !(count >= 1) ? 1 : count > 10 ? 10 : static_cast<int>(count);
+    return vector3(pov_dturbulence(vec(3), octaves, omega, lambda));
+  }
   if (f == "trace" || f == "inside" || f == "min_extent" || f == "max_extent") return geometry_query(e);
   if (f == "datetime") {
     if (args.empty() || args.size() > 2) reporter_.fail(e.where, "'datetime' takes 1 or 2 arguments");

@@ -144,13 +144,24 @@ Value Evaluator::call_function(const FunctionValue& f, const ast::Expr& call) {
   const ast::ItemList& body = f.body->items;
   const bool spline_body = body.size() == 1 && body[0].kind == ast::Item::Kind::Block && body[0].keyword == "spline";
   const bool transform_body = body.size() == 1 && body[0].kind == ast::Item::Kind::Block && body[0].keyword == "transform";
+  // Internal and pattern functions run their compiled program, as they do
+  // while rendering (functions.inc's f_noise3d; math.inc's vGradient of a
+  // pattern function); the program knows their parameters.
+  const bool internal_body = body.size() == 1 && body[0].kind == ast::Item::Kind::Value && body[0].args.size() == 1 &&
+                             body[0].args[0].kind == ast::Expr::Kind::Call && body[0].args[0].text == "internal";
+  const bool runs_program = f.program && (internal_body || !f.program->pigment_reads.empty());
   // A spline function takes the spline's parameter ("User-Defined
   // Functions": function { spline { ... } }).
-  const auto& params = !f.params.empty() ? f.params : spline_body ? t : xyz;
+  const auto& params = runs_program ? f.program->parameters : !f.params.empty() ? f.params : spline_body ? t : xyz;
   if (call.operands.size() != params.size())
     reporter_.fail(call.where, "function '" + call.text + "' takes " + std::to_string(params.size()) +
                                    " parameter(s), " + std::to_string(call.operands.size()) + " given");
   std::unordered_map<std::string, double> frame;
+  if (runs_program) {
+    std::vector<double> values;
+    for (const auto& a : call.operands) values.push_back(eval_float(a, "a function argument"));
+    return call_program(f, values, call);
+  }
   for (std::size_t i = 0; i < params.size(); ++i) frame[params[i]] = eval_float(call.operands[i], "a function argument");
   if (spline_body || transform_body) {
     const Value v = block_value(body[0]);
@@ -182,6 +193,28 @@ Value Evaluator::call_function(const FunctionValue& f, const ast::Expr& call) {
   function_frames_.pop_back();
   reporter_.stack.pop_back();
   return r;
+}
+
+double Evaluator::call_program(const FunctionValue& f, const std::vector<double>& args, const ast::Expr& call) {
+  const description::GlobalSettings& globals = builder_.globals();
+  auto& [compiled, bound] = bound_programs_[f.program.get()];
+  if (!bound || bound->noise_generator != globals.noise_generator) {
+    compiled = f.program;
+    if (!f.program->pigment_reads.empty()) {
+      bound = options_.geometry ? options_.geometry->bind_function(f.program, globals) : nullptr;
+      if (!bound)
+        reporter_.fail(call.where, "function '" + call.text + "' reads a pattern or pigment: calling it while parsing "
+                                   "needs the renderer's pigments, which this load was not given");
+    } else {
+      auto copy = std::make_shared<Function>(*f.program);
+      copy->noise_generator = globals.noise_generator;
+      bound = std::move(copy);
+    }
+  }
+  if (static_cast<int>(args.size()) != bound->arity())
+    reporter_.fail(call.where, "function '" + call.text + "' takes " + std::to_string(bound->arity()) + " argument(s), " +
+                                   std::to_string(args.size()) + " given");
+  return (*bound)(args.data());
 }
 
 Value Evaluator::call_spline(const SplineValue& s, const ast::Expr& call) {

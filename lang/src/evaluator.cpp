@@ -161,6 +161,30 @@ Evaluator::Flow Evaluator::run_items(const ast::ItemList& items, Sink& sink) {
   return Flow::Normal;
 }
 
+void Evaluator::pattern_function(const ast::Item& pattern, FunctionValue& f) {
+  // `function { pattern { ... } }` ("User-Defined Functions"): the
+  // pattern's value at the point, with its modifiers (turbulence, warps,
+  // transforms). Described as a read of a pigment of that pattern whose
+  // colour map is the identity ramp, [0 rgb 0] to [1 rgb 1], so the kernel
+  // evaluates it with its own patterns, while rendering and while parsing.
+  EItem body = evaluate_block(pattern);
+  body.keyword = "pigment";
+  const std::optional<Value> v = builder_.value_of(body);
+  const auto* p = v ? std::get_if<PigmentValue>(&*v) : nullptr;
+  if (!p) return;
+  auto ramp = std::make_shared<description::Pigment>(p->pigment);
+  ramp->color_map = {{0.0, Color5{}}, {1.0, Color5{1.0, 1.0, 1.0, 0.0, 0.0}}};
+  ramp->pigment_map.clear();
+  auto program = std::make_shared<Function>();
+  program->parameters = {"x", "y", "z"};
+  program->where = pattern.where;
+  program->code = {{FunctionOpCode::Argument, 0}, {FunctionOpCode::Argument, 1}, {FunctionOpCode::Argument, 2},
+                   {FunctionOpCode::Read, 0}};
+  program->pigment_reads = {{std::move(ramp), FunctionPigmentRead::Red}};
+  f.program = std::move(program);
+  f.compile_error.clear();
+}
+
 EItem Evaluator::evaluate_block(const ast::Item& item) {
   if (item.kind == ast::Item::Kind::Block && item.keyword == "function") {
     // A function's body runs when it is called, with its parameters bound.
@@ -192,6 +216,8 @@ EItem Evaluator::evaluate_block(const ast::Item& item) {
     }
     f.compile_error = std::move(compiled.error);
     f.compile_error_where = compiled.error_where;
+    if (item.items.size() == 1 && item.items[0].kind == ast::Item::Kind::Block && item.items[0].keyword == "pattern")
+      pattern_function(item.items[0], f);
     out.args.push_back(std::move(f));
     out.arg_where.push_back(item.where);
     return out;

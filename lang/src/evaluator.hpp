@@ -109,6 +109,12 @@ class Evaluator {
   std::size_t flat_index(const ArrayValue& a, const std::vector<double>& indices, const SourceLocation& where);
   void assign_element(const ast::Directive& d, Value value);
   Value call_function(const FunctionValue& f, const ast::Expr& call);
+  /// Makes `function { pattern { ... } }`'s program: a read of the pattern.
+  void pattern_function(const ast::Item& pattern, FunctionValue& f);
+  /// A function whose compiled program is what runs while parsing too
+  /// (internal functions, pattern functions): the program, bound to the
+  /// renderer's pigments and the scene's noise generator, at `args`.
+  double call_program(const FunctionValue& f, const std::vector<double>& args, const ast::Expr& call);
   Value call_spline(const SplineValue& s, const ast::Expr& call);
   Value call_value(const Value& v, const ast::Expr& call);
   Value block_value(const ast::Item& block);
@@ -140,6 +146,8 @@ class Evaluator {
   std::unordered_map<std::string, int> local_names_;
   /// Parameters of the user functions being evaluated, innermost last.
   std::vector<std::unordered_map<std::string, double>> function_frames_;
+  /// call_program's bound programs, by the compiled one (kept alive here).
+  std::map<const Function*, std::pair<FunctionRef, FunctionRef>> bound_programs_;
   std::map<std::tuple<int, std::size_t, std::size_t>, std::shared_ptr<const ast::ItemList>> parsed_;
   /// Deferred texts parsed with a branch chosen.
   std::map<std::pair<const ast::DeferredText*, std::size_t>, std::shared_ptr<const ast::ItemList>> resolved_;

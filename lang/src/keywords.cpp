@@ -78,15 +78,14 @@ constexpr Group kGroups[] = {
      "abs acos acosh asc asin asinh atan atan2 atanh bitwise_and bitwise_or bitwise_xor ceil chr concat cos "
      "cosh datetime defined degrees dimension_size dimensions div exp file_exists floor int ln log max min mod "
      "pow prod radians rand seed select sin sinh sqr sqrt str strcmp strlen strlwr strupr substr sum tan tanh "
-     "val vaxis_rotate vcross vdot vlength vnormalize vrotate vstr"},
+     "val vaxis_rotate vcross vdot vlength vnormalize vrotate vstr vturbulence"},
     {"Functions", WordKind::Function, KeywordStatus::Partial,
      "needs the renderer's geometry: an error without it (vermeer check and render provide it)",
      "trace inside min_extent max_extent"},
     {"Functions", WordKind::Function, KeywordStatus::Partial,
-     "evaluated with POV-Ray's noise only while rendering; while parsing an error",
-     "vturbulence"},
-    {"Functions", WordKind::Function, KeywordStatus::Partial,
-     "functions.inc's internal functions are declared; calling one while parsing is an error",
+     "functions.inc's internal functions 17, 29, 47, 57, 59, 60, 61, 68, 69, 70, 76 and 78 (f_ellipsoid, f_hetero_mf, "
+     "f_ph, f_r, f_ridged_mf, f_rounded_box, f_sphere, f_superellipsoid, f_th, f_torus, f_noise3d, f_noise_generator) "
+     "evaluate while parsing and while rendering; the others are declared, and a function using one is not rendered",
      "internal"},
     {"Colours", WordKind::ColorWord, KeywordStatus::Works, "", "color colour"},
     {"Colours", WordKind::ColorPrefix, KeywordStatus::Works, "", "rgb rgbf rgbt rgbft srgb srgbf srgbt srgbft"},
@@ -94,6 +93,10 @@ constexpr Group kGroups[] = {
     {"Values", WordKind::Array, KeywordStatus::Works, "multi-dimensional, with initialisers", "array"},
     {"Values", WordKind::Statement, KeywordStatus::Works, "user functions evaluate while parsing; patterns and isosurfaces receive them as values",
      "function"},
+    {"Values", WordKind::Statement, KeywordStatus::Works,
+     "`function { pattern { ... } }`: the pattern's value, drawn by the renderer's patterns while rendering and "
+     "while parsing (there it needs the renderer's pigments, which vermeer check and render provide)",
+     "pattern"},
     {"Values", WordKind::Statement, KeywordStatus::Works, "", "spline linear_spline quadratic_spline cubic_spline natural_spline"},
     {"Values", WordKind::Statement, KeywordStatus::ParsedOnly, "", "b_spline bezier_spline"},
     {"Transformations", WordKind::Statement, KeywordStatus::Works, "",

@@ -30,6 +30,9 @@ class SceneBuilder {
   std::optional<Value> value_of(const EItem& block);
   /// `#default { ... }`.
   void set_default(const EItem& block);
+  /// The global settings read so far (a function called while parsing
+  /// draws the scene's noise).
+  const description::GlobalSettings& globals() const { return scene_.globals; }
 
   /// The scene, with POV-Ray 3.7's assumed_gamma rule applied.
   description::Scene finish(double version, bool version_given, const SourceLocation& version_where);

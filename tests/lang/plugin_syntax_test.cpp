@@ -155,13 +155,36 @@ TEST(PluginSyntax, ComponentBlocksAndListKeywordsAppendEntries) {
 }
 
 TEST(PluginSyntax, AnObjectWhoseFunctionCannotRenderIsLeftOutWithAWarning) {
-  auto r = load(R"(#declare P = function { pattern { bozo } }
-    isosurface { function { P(x, y, z) } }
+  // functions.inc's f_bicorn (internal 4) is not provided yet.
+  auto r = load(R"(#declare P = function { internal(4) }
+    isosurface { function { P(x, y, z, 1, 1) } }
     sphere { 0, 1 })",
                 shape_options());
   ASSERT_TRUE(r.ok()) << all_diagnostics(r);
   EXPECT_EQ(r.scene->objects.size(), 1u);
   EXPECT_NE(all_diagnostics(r).find("cannot be evaluated while rendering"), std::string::npos) << all_diagnostics(r);
+}
+
+TEST(PluginSyntax, APatternFunctionRendersAsAReadOfItsPattern) {
+  // `function { pattern { bozo scale 2 } }`: a read of a bozo pigment whose
+  // map is the identity ramp, so the kernel gives the pattern's value.
+  auto r = load(R"(#declare P = function { pattern { bozo scale 2 } }
+    isosurface { function { P(x, y, z) - 0.5 } })",
+                shape_options());
+  ASSERT_TRUE(r.ok()) << all_diagnostics(r);
+  ASSERT_EQ(r.scene->objects.size(), 1u);
+  const FunctionRef* f = nullptr;
+  for (const auto& p : r.scene->objects[0].shape.parameters)
+    if (const auto* g = std::get_if<FunctionRef>(&p.value)) f = g;
+  ASSERT_TRUE(f && *f);
+  ASSERT_EQ((*f)->pigment_reads.size(), 1u);
+  const description::Pigment& pigment = *(*f)->pigment_reads[0].pigment;
+  EXPECT_EQ(pigment.pattern, description::Pattern::Bozo);
+  EXPECT_EQ((*f)->pigment_reads[0].component, FunctionPigmentRead::Red);
+  ASSERT_EQ(pigment.color_map.size(), 2u);
+  EXPECT_EQ(pigment.color_map[0].value, 0.0);
+  EXPECT_EQ(pigment.color_map[1].color.red, 1.0);
+  EXPECT_EQ(pigment.transform[0][0], 2.0);
 }
 
 TEST(PluginSyntax, SturmOnAnObjectIsAcceptedWithoutAWord) {

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -50,6 +51,17 @@ class GeometryQueries {
   virtual bool inside(const std::vector<description::Object>& object, const Vec3& point) const = 0;
   /// The object's bounding box (min, max).
   virtual std::pair<Vec3, Vec3> bounds(const std::vector<description::Object>& object) const = 0;
+  /// A pattern or pigment function called while parsing (`function {
+  /// pattern { ... } }`, which math.inc's gradient macros and isocacti.pov
+  /// call): `f` with its pigment reads bound to the renderer's pigments,
+  /// as the renderer binds them before rendering, so both evaluate them
+  /// alike; null when this renderer cannot.
+  virtual std::shared_ptr<const Function> bind_function(const std::shared_ptr<const Function>& f,
+                                                        const description::GlobalSettings& globals) const {
+    (void)f;
+    (void)globals;
+    return nullptr;
+  }
 };
 
 struct LoadOptions {
