@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <set>
 
 namespace vermeer::lang {
 
@@ -258,7 +259,13 @@ Evaluator::Flow Evaluator::run_item(const ast::Item& item, Sink& sink) {
           after.push_back(std::move(v));
           continue;
         }
-        if (!out.args.empty() && a.kind == ast::Expr::Kind::MacroCall) {
+        // The object flags whose boolean is optional (POV-Ray's Allow_Float
+        // after hollow, no_image, ...; no_shadow takes none in 3.7): a macro
+        // right after one expands to items unless it gives a value
+        // (meshcam_persp_demo.pov: `hollow no_shadow meshcam_placement(...)`).
+        static const std::set<std::string> optional_flags = {"no_shadow", "hollow", "no_image", "no_reflection",
+                                                             "no_radiosity", "double_illuminate", "sturm"};
+        if ((!out.args.empty() || optional_flags.count(item.keyword)) && a.kind == ast::Expr::Kind::MacroCall) {
           // `translate y*R Point_At_Trans(B - A)` (shapes.inc): POV-Ray's
           // keyword takes its values, and the macro after them expands to
           // items of the enclosing block. A macro that gives one value is
@@ -593,18 +600,78 @@ void Evaluator::check_parse_time(const SourceLocation& where) {
   }
 }
 
+std::vector<Evaluator::MacroArgument> Evaluator::macro_arguments(const ast::Expr& call, std::size_t wanted,
+                                                                  std::deque<ast::Expr>& made) {
+  std::vector<MacroArgument> out;
+  for (const ast::Expr& a : call.operands) out.push_back({&a, std::nullopt});
+  if (out.size() >= wanted) return out;
+  // POV-Ray reads each macro argument as a value of its own kind, and the
+  // comma after it is optional (Parse_Comma): after an object a new
+  // argument begins, so shapes.pov's `Align_Object(Center_Object(O, x) -y,
+  // <0, 0, 0>)` has three. The grammar reads `Center_Object(O, x) -y` as
+  // one sum; with too few arguments, a sum whose first term is a macro call
+  // giving something other than a number is split after that term.
+  std::vector<MacroArgument> split;
+  for (const MacroArgument& arg : out) {
+    const ast::Expr& a = *arg.expr;
+    const bool candidate = split.size() + (out.size() - (&arg - out.data())) < wanted &&
+                           a.kind == ast::Expr::Kind::Binary && !a.operators.empty() &&
+                           a.operands.front().kind == ast::Expr::Kind::MacroCall &&
+                           (a.operators.front() == "+" || a.operators.front() == "-");
+    if (!candidate) {
+      split.push_back(arg);
+      continue;
+    }
+    Value first = eval(a.operands.front());
+    if (std::holds_alternative<double>(first) || std::holds_alternative<Vector>(first) ||
+        std::holds_alternative<Color5>(first) || std::holds_alternative<std::string>(first)) {
+      // A number after all: the sum is one argument (evaluated again with it).
+      split.push_back(arg);
+      continue;
+    }
+    split.push_back({&a.operands.front(), std::move(first)});
+    // The rest of the sum, its first operator now a sign.
+    ast::Expr lead = a.operands[1];
+    if (a.operators.front() == "-") {
+      ast::Expr negated;
+      negated.kind = ast::Expr::Kind::Unary;
+      negated.text = "-";
+      negated.where = lead.where;
+      negated.operands.push_back(std::move(lead));
+      lead = std::move(negated);
+    }
+    if (a.operands.size() == 2) {
+      made.push_back(std::move(lead));
+    } else {
+      ast::Expr rest;
+      rest.kind = ast::Expr::Kind::Binary;
+      rest.where = lead.where;
+      rest.operands.push_back(std::move(lead));
+      rest.operands.insert(rest.operands.end(), a.operands.begin() + 2, a.operands.end());
+      rest.operators.assign(a.operators.begin() + 1, a.operators.end());
+      made.push_back(std::move(rest));
+    }
+    split.push_back({&made.back(), std::nullopt});
+  }
+  return split;
+}
+
 void Evaluator::invoke(const Macro& m, const ast::Expr& call, Sink& sink) {
   check_parse_time(call.where);
-  if (call.operands.size() != m.params.size())
+  std::deque<ast::Expr> made;
+  std::vector<MacroArgument> args = macro_arguments(call, m.params.size(), made);
+  if (args.size() != m.params.size())
     reporter_.fail(call.where, "macro '" + m.name + "' takes " + std::to_string(m.params.size()) +
-                                   " parameter(s), " + std::to_string(call.operands.size()) + " given");
+                                   " parameter(s), " + std::to_string(args.size()) + " given");
   if (macro_depth_ >= options_.limits.macro_depth)
     reporter_.fail(call.where, "macros nested deeper than " + std::to_string(options_.limits.macro_depth) +
                                    " calls (runaway recursion in '" + m.name + "'?)");
   std::unordered_map<std::string, Symbol> params;
   for (std::size_t i = 0; i < m.params.size(); ++i) {
-    const ast::Expr& a = call.operands[i];
-    if (a.kind == ast::Expr::Kind::Block) {
+    const ast::Expr& a = *args[i].expr;
+    if (args[i].value) {
+      params[m.params[i]] = std::move(*args[i].value);
+    } else if (a.kind == ast::Expr::Kind::Block) {
       params[m.params[i]] = block_value(*a.block);
     } else if (a.kind == ast::Expr::Kind::Identifier && function_frames_.empty()) {
       // An identifier argument is passed by reference.

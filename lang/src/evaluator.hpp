@@ -109,6 +109,14 @@ class Evaluator {
   std::size_t flat_index(const ArrayValue& a, const std::vector<double>& indices, const SourceLocation& where);
   void assign_element(const ast::Directive& d, Value value);
   Value call_function(const FunctionValue& f, const ast::Expr& call);
+  /// A macro call's arguments, each an expression or (split from a sum
+  /// after an object, as POV-Ray's optional comma allows) a value already
+  /// evaluated; `made` holds the expressions the split makes.
+  struct MacroArgument {
+    const ast::Expr* expr;
+    std::optional<Value> value;
+  };
+  std::vector<MacroArgument> macro_arguments(const ast::Expr& call, std::size_t wanted, std::deque<ast::Expr>& made);
   /// Makes `function { pattern { ... } }`'s program: a read of the pattern.
   void pattern_function(const ast::Item& pattern, FunctionValue& f);
   /// A function whose compiled program is what runs while parsing too

@@ -33,7 +33,7 @@ const fs::path kExamples = "/usr/share/doc/povray/examples";
 
 /// Scenes of povray-examples that load without a language error. Raise it
 /// when failures are fixed; it must never fall.
-constexpr std::size_t kFloor = 391;
+constexpr std::size_t kFloor = 393;
 
 PluginRegistry& registry() {
   static PluginRegistry r;

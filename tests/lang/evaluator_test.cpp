@@ -221,5 +221,45 @@ sphere { 0, 1 translate x Up() }
   EXPECT_NE(error_of(r).message.find("too many values after 'scale'"), std::string::npos);
 }
 
+TEST(Evaluator, AMacroAfterAnObjectFlagGivesItemsOfTheBlock) {
+  // meshcam_persp_demo.pov: `hollow no_shadow meshcam_placement(...)`.
+  // POV-Ray's no_shadow takes no boolean, hollow an optional one: the
+  // macro's items belong to the object; a macro giving a number is the flag.
+  auto s = scene(R"(
+#macro Up(D) translate D*y #end
+#macro Off() 0 #end
+sphere { 0, 1 hollow no_shadow Up(2) }
+sphere { 0, 1 no_shadow Off() }
+)");
+  ASSERT_EQ(s.objects.size(), 2u);
+  EXPECT_TRUE(s.objects[0].no_shadow);
+  EXPECT_TRUE(s.objects[0].hollow);
+  EXPECT_EQ(s.objects[0].transform[3][1], 2.0);
+  EXPECT_FALSE(s.objects[1].no_shadow);
+}
+
+TEST(Evaluator, AMacroArgumentAfterAnObjectNeedsNoComma) {
+  // shapes.pov: `Align_Object(Center_Object(O, x) -y, <0, 0, 0>)`: POV-Ray
+  // reads an object argument whole and its comma is optional, so `-y` is
+  // the next argument, not a difference.
+  auto s = scene(R"(
+#macro Place(Obj, Axis, Pt) object { Obj translate Axis + Pt } #end
+#macro Same(Obj) object { Obj } #end
+#declare Ball = sphere { 0, 1 }
+object { Place(Same(Ball) -y, <0, 0, 3>) }
+object { Place(Same(Ball) +x*2 - z, <0, 0, 3>) }
+)");
+  ASSERT_EQ(s.objects.size(), 2u);
+  EXPECT_EQ(s.objects[0].transform[3][0], 0.0);
+  EXPECT_EQ(s.objects[0].transform[3][1], -1.0);
+  EXPECT_EQ(s.objects[0].transform[3][2], 3.0);
+  EXPECT_EQ(s.objects[1].transform[3][0], 2.0);
+  EXPECT_EQ(s.objects[1].transform[3][2], 2.0);
+  // Numbers still add up: too few arguments stay an error.
+  auto r = load("#macro Two(A, B) sphere { 0, A + B } #end\n#macro One() 1 #end\nTwo(One() - 2)");
+  EXPECT_NE(error_of(r).message.find("macro 'Two' takes 2 parameter(s), 1 given"), std::string::npos)
+      << error_of(r).message;
+}
+
 }  // namespace
 }  // namespace vermeer::lang::test
