@@ -49,8 +49,8 @@ description::Object sphere(Vec3 centre, double radius) {
   description::Object o;
   o.shape.keyword = "sphere";
   o.shape.parameters = {given("center", centre), given("radius", radius)};
-  o.texture.pigment.color = Color5{0.8, 0.3, 0.2, 0, 0};
-  o.texture.finish.phong = 0.5;
+  o.texture.edit().pigment.color = Color5{0.8, 0.3, 0.2, 0, 0};
+  o.texture.edit().finish.phong = 0.5;
   return o;
 }
 
@@ -68,7 +68,7 @@ description::Scene sphere_grid(int n) {
   description::Object floor;
   floor.shape.keyword = "plane";
   floor.shape.parameters = {given("normal", Vec3{0, 1, 0}), given("distance", 0.0)};
-  floor.texture.pigment.color = Color5{0.7, 0.7, 0.7, 0, 0};
+  floor.texture.edit().pigment.color = Color5{0.7, 0.7, 0.7, 0, 0};
   scene.objects.push_back(floor);
   return scene;
 }
@@ -130,8 +130,8 @@ void BM_RenderEveryPathCompiledIn(benchmark::State& state) {
   description::Scene scene = sphere_grid(10);
   // Behind the camera and above the light: no camera or shadow ray meets it.
   description::Object hidden = sphere({0, 200, -400}, 0.5);
-  hidden.texture.finish.reflection_min = hidden.texture.finish.reflection_max = Rgb{0.5};
-  hidden.texture.pigment.color.transmit = 0.5;
+  hidden.texture.edit().finish.reflection_min = hidden.texture.edit().finish.reflection_max = Rgb{0.5};
+  hidden.texture.edit().pigment.color.transmit = 0.5;
   hidden.interior.ior = 1.5;
   scene.objects.push_back(hidden);
   render(state, scene, nullptr, &g_planned_rays);

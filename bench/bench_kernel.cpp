@@ -47,15 +47,15 @@ description::Scene sphere_grid(int n, double reflection) {
       description::Object sphere;
       sphere.shape.keyword = "sphere";
       sphere.shape.parameters = {given("center", Vec3{i - n / 2.0, 0.4, j - n / 2.0}), given("radius", 0.4)};
-      sphere.texture.pigment.color = Color5{0.8, 0.3, 0.2, 0, 0};
-      sphere.texture.finish.phong = 0.5;
-      sphere.texture.finish.reflection_min = sphere.texture.finish.reflection_max = Rgb(reflection);
+      sphere.texture.edit().pigment.color = Color5{0.8, 0.3, 0.2, 0, 0};
+      sphere.texture.edit().finish.phong = 0.5;
+      sphere.texture.edit().finish.reflection_min = sphere.texture.edit().finish.reflection_max = Rgb(reflection);
       scene.objects.push_back(sphere);
     }
   description::Object floor;
   floor.shape.keyword = "plane";
   floor.shape.parameters = {given("normal", Vec3{0, 1, 0}), given("distance", 0.0)};
-  floor.texture.pigment.color = Color5{0.7, 0.7, 0.7, 0, 0};
+  floor.texture.edit().pigment.color = Color5{0.7, 0.7, 0.7, 0, 0};
   scene.objects.push_back(floor);
   return scene;
 }

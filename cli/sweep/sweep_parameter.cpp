@@ -208,7 +208,7 @@ void apply(const Setting& setting, description::Scene& scene, RenderOptions& opt
       for (const description::Texture& layer : t.layers) look(layer);
       for (const auto& entry : t.texture_map) look(entry.texture);
     };
-    for_each_object(scene.objects, [&](description::Object& o) { look(o.texture); });
+    for_each_object(scene.objects, [&](description::Object& o) { look(*o.texture); });
     if (!any) throw SweepError("--vary fresnel: no reflection in the scene follows Fresnel's law (reflection { ... fresnel })");
     scene.globals.schlick_fresnel = v == 0;
   } else if (name == "glossy") {
@@ -223,7 +223,7 @@ void apply(const Setting& setting, description::Scene& scene, RenderOptions& opt
       for (auto& entry : t.texture_map) set_texture(entry.texture);
     };
     for_each_object(scene.objects, [&](description::Object& o) {
-      set_texture(o.texture);
+      set_texture(o.texture.edit());
       if (o.interior.blur > 0) {
         o.interior.blur_samples = static_cast<int>(v);
         any = true;

@@ -63,7 +63,7 @@ EffectDecision reflection(const description::Scene& scene) {
   EffectDecision d{Effect::Reflection};
   for (const auto& top : scene.objects)
     description::for_each_object(top, [&](const description::Object& object) {
-      if (object.texture.reflects()) d.cause.push_back(object.texture.finish.where);
+      if (object.texture->reflects()) d.cause.push_back(object.texture->finish.where);
     });
   d.enabled = !d.cause.empty();
   d.reason = d.enabled ? std::to_string(d.cause.size()) + " finish(es) reflect"
@@ -77,7 +77,7 @@ EffectDecision refraction(const description::Scene& scene) {
     description::for_each_object(top, [&](const description::Object& object) {
       // A pattern lets light through if any colour of its map does; a
       // layered texture if every layer does (Texture::transmits).
-      if (object.texture.transmits()) d.cause.push_back(object.texture.pigment.where);
+      if (object.texture->transmits()) d.cause.push_back(object.texture->pigment.where);
     });
   d.enabled = !d.cause.empty();
   d.reason = d.enabled ? std::to_string(d.cause.size()) +
@@ -132,7 +132,7 @@ EffectDecision glossy(const description::Scene& scene) {
   size_t reflecting = 0, refracting = 0;
   for (const auto& top : scene.objects)
     description::for_each_object(top, [&](const description::Object& object) {
-      const description::Texture& t = object.texture;
+      const description::Texture& t = *object.texture;
       if (const description::Finish* f = blurred_reflection(t)) {
         d.cause.push_back(f->where);
         ++reflecting;

@@ -62,7 +62,7 @@ class TreeBuilder {
             const Mat4& inherited_texture_world, const description::Interior* inherited_interior, bool no_shadow,
             bool flipped) {
     const Mat4 world = parent * object.transform;
-    const description::Texture* texture = object.textured ? &object.texture : inherited;
+    const description::Texture* texture = object.textured ? &*object.texture : inherited;
     // A pigment's pattern is placed relative to the object that carries the
     // texture; a child that inherits it sees it through its own transform.
     const Mat4 texture_world = object.textured || !inherited ? world : inherited_texture_world;
@@ -102,7 +102,7 @@ class TreeBuilder {
       o.transform = Transform(world);
       // A pattern is placed relative to the object that carries the texture.
       const Mat4 texture_to_object = texture_world != world ? glm::inverse(world) * texture_world : Mat4(1.0);
-      o.material = make_material(texture ? *texture : object.texture, interior ? *interior : object.interior,
+      o.material = make_material(texture ? *texture : *object.texture, interior ? *interior : object.interior,
                                  texture_to_object, world, globals_);
       o.no_shadow = no_shadow;
       o.hollow = hollow_ || object.hollow;

@@ -476,7 +476,7 @@ bool SceneBuilder::object_modifier(ObjectValue& object, const EItem& item, bool 
   }
   if (item.kind == EItem::Kind::Block && (k == "pigment" || k == "finish" || k == "texture" || k == "normal")) {
     for (auto& part : object.parts) {
-      description::Texture& t = part.object.texture;
+      description::Texture& t = part.object.texture.edit();
       // The texture is written in the object's present space: its pattern
       // space is taken relative to the object so that the transforms that
       // follow move both (POV-Ray 3.7 "Transformations" on textures).

@@ -1107,9 +1107,9 @@ void SceneBuilder::material(ObjectValue& object, const EItem& block) {
     if (auto m = transform_item(item)) {
       for (auto& part : object.parts) {
         const Mat4& to_world = part.object.transform;
-        move_patterns(part.object.texture, to_world);
-        move_patterns(part.object.texture, *m);
-        move_patterns(part.object.texture, glm::inverse(to_world));
+        move_patterns(part.object.texture.edit(), to_world);
+        move_patterns(part.object.texture.edit(), *m);
+        move_patterns(part.object.texture.edit(), glm::inverse(to_world));
       }
       continue;
     }

@@ -46,8 +46,8 @@ TEST(SweepVary, ApproximationsAreNamedChoices) {
   RenderOptions options;
   EXPECT_THROW(apply({"fresnel", 0}, scene, options), SweepError) << "nothing reflects by Fresnel's law";
   scene.objects.emplace_back();
-  scene.objects.back().texture.layers.emplace_back();
-  scene.objects.back().texture.layers.back().finish.reflection_fresnel = true;  // found in a lower layer too
+  scene.objects.back().texture.edit().layers.emplace_back();
+  scene.objects.back().texture.edit().layers.back().finish.reflection_fresnel = true;  // found in a lower layer too
   apply({"fresnel", 0}, scene, options);
   EXPECT_TRUE(scene.globals.schlick_fresnel);
   apply({"fresnel", 1}, scene, options);

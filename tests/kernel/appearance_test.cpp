@@ -33,7 +33,7 @@ Rgb centre(const description::Scene& s) {
 description::Object plane(Vec3 normal, double distance, Color5 color) {
   description::Object o;
   o.shape = test::call("plane", {test::param("normal", normal), test::param("distance", distance)});
-  o.texture.pigment.color = color;
+  o.texture.edit().pigment.color = color;
   return o;
 }
 
@@ -48,7 +48,7 @@ description::Scene through_sphere(double ior, double fade_distance, double fade_
   s.camera = camera({0, 0, -5}, {0, 0, 0});
   s.background = Color5{kBackground.x, kBackground.y, kBackground.z, 0, 0};
   description::Object glass = sphere({0, 0, 0}, 1, Color5{1, 1, 1, 0, 1});
-  dark(glass.texture.finish);
+  dark(glass.texture.edit().finish);
   glass.interior.ior = ior;
   glass.interior.fade_distance = fade_distance;
   glass.interior.fade_power = fade_power;
@@ -92,7 +92,7 @@ description::Scene under_glass(double angle_degrees) {
   s.camera = camera({0, -1, 0}, {std::tan(a), 0, 0});
   s.background = Color5{kBackground.x, kBackground.y, kBackground.z, 0, 0};
   description::Object glass = plane({0, 1, 0}, 0, Color5{0.5, 0.5, 0.5, 1, 0});
-  dark(glass.texture.finish);
+  dark(glass.texture.edit().finish);
   glass.interior.ior = 1.5;
   s.objects.push_back(glass);
   return s;
@@ -117,7 +117,7 @@ description::Scene mirror_sphere(const description::Finish& finish, Color5 color
   s.camera = camera({0, 0, -5}, {0, 0, 0});
   s.background = Color5{kBackground.x, kBackground.y, kBackground.z, 0, 0};
   description::Object o = sphere({0, 0, 0}, 1, color);
-  o.texture.finish = finish;
+  o.texture.edit().finish = finish;
   o.interior.ior = 1.5;
   s.objects.push_back(o);
   return s;
@@ -167,11 +167,11 @@ TEST(Finish, ConserveEnergyTakesTheReflectedShareFromTheTransmitted) {
   s.camera = camera({0, 3, 0}, {0, 0, 0.001});
   s.background = Color5{kBackground.x, kBackground.y, kBackground.z, 0, 0};
   description::Object glass = plane({0, 1, 0}, 0, Color5{1, 1, 1, 0, 1});
-  dark(glass.texture.finish);
-  glass.texture.finish.reflection_min = glass.texture.finish.reflection_max = Rgb(0.5);
+  dark(glass.texture.edit().finish);
+  glass.texture.edit().finish.reflection_min = glass.texture.edit().finish.reflection_max = Rgb(0.5);
   s.objects.push_back(glass);
   expect_rgb(centre(s), kBackground * 1.5);
-  s.objects[0].texture.finish.conserve_energy = true;
+  s.objects[0].texture.edit().finish.conserve_energy = true;
   expect_rgb(centre(s), kBackground);
 }
 
@@ -187,14 +187,14 @@ TEST(Finish, DiffuseBackLightsASurfaceFromBehind) {
   description::Scene s = lit_plane({0, -5, 0});
   // Without diffuse_back: ambient only.
   expect_rgb(centre(s), 0.1 * Rgb(0.8, 0.4, 0.2), 1e-9);
-  s.objects[0].texture.finish.diffuse_back = 0.5;
+  s.objects[0].texture.edit().finish.diffuse_back = 0.5;
   // |N.L| = 1: ambient 0.1 plus backside diffuse 0.5.
   expect_rgb(centre(s), 0.6 * Rgb(0.8, 0.4, 0.2), 1e-6);
 }
 
 TEST(Finish, MetallicHighlightsTakeThePigmentColour) {
   description::Scene s = lit_plane({0, 5, 0});
-  description::Finish& f = s.objects[0].texture.finish;
+  description::Finish& f = s.objects[0].texture.edit().finish;
   f.ambient = Rgb(0);
   f.diffuse = 0;
   f.phong = 1;
@@ -206,7 +206,7 @@ TEST(Finish, MetallicHighlightsTakeThePigmentColour) {
 
 TEST(Finish, IridescenceModulatesEachChannelByFilmInterference) {
   description::Scene s = lit_plane({0, 5, 0});
-  description::Finish& f = s.objects[0].texture.finish;
+  description::Finish& f = s.objects[0].texture.edit().finish;
   f.ambient = Rgb(0);
   f.irid = 0.4;
   f.irid_thickness = 0.3;
@@ -220,8 +220,8 @@ TEST(Finish, IridescenceModulatesEachChannelByFilmInterference) {
 
 TEST(Finish, CrandDimsByHalfItsAmountOnAverage) {
   description::Scene s = lit_plane({0, 5, 0});
-  s.objects[0].texture.finish.ambient = Rgb(0);
-  s.objects[0].texture.finish.crand = 0.2;
+  s.objects[0].texture.edit().finish.ambient = Rgb(0);
+  s.objects[0].texture.edit().finish.crand = 0.2;
   RenderOptions o;
   o.width = 64;
   o.height = 64;
@@ -230,7 +230,7 @@ TEST(Finish, CrandDimsByHalfItsAmountOnAverage) {
   const Film film = scene->render(o, stats);
   RenderOptions plain = o;
   description::Scene s0 = lit_plane({0, 5, 0});
-  s0.objects[0].texture.finish.ambient = Rgb(0);
+  s0.objects[0].texture.edit().finish.ambient = Rgb(0);
   auto scene0 = build_scene(s0, plugins(), plain);
   const Film film0 = scene0->render(plain, stats);
   double lost = 0, spread = 0;
@@ -258,11 +258,11 @@ TEST(Shadows, LightFadesInsideTheObjectItCrosses) {
   s.camera = camera({0, 10, 0}, {0, 0, 0.001});
   s.lights.push_back(point_light({0, 20, 0}, rgb(1, 1, 1)));
   description::Object floor = plane({0, 1, 0}, -2, rgb(1, 1, 1));
-  floor.texture.finish.ambient = Rgb(0);
-  floor.texture.finish.diffuse = 1;
+  floor.texture.edit().finish.ambient = Rgb(0);
+  floor.texture.edit().finish.diffuse = 1;
   s.objects.push_back(floor);
   description::Object glass = sphere({0, 0, 0}, 1, Color5{1, 1, 1, 0, 1});
-  dark(glass.texture.finish);
+  dark(glass.texture.edit().finish);
   glass.interior.fade_distance = 1;
   glass.interior.fade_power = 1;
   s.objects.push_back(glass);

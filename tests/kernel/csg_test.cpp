@@ -92,11 +92,11 @@ TEST(CsgTree, TransformsComposeAndTexturesInherit) {
   inner.transform = glm::translate(Mat4(1.0), Vec3{1, 0, 0});
   Object textured = sphere({0, 0, 0}, 1);
   textured.textured = true;
-  textured.texture.pigment.color = test::rgb(0, 0, 1);
+  textured.texture.edit().pigment.color = test::rgb(0, 0, 1);
   Object u = csg(ObjectKind::Intersection, {inner, textured});
   u.transform = glm::translate(Mat4(1.0), Vec3{0, 5, 0});
   u.textured = true;
-  u.texture.pigment.color = test::rgb(1, 0, 0);
+  u.texture.edit().pigment.color = test::rgb(1, 0, 0);
   u.no_shadow = true;
   Built b({u});
   ASSERT_EQ(b.scene.objects.size(), 2u);

@@ -50,8 +50,8 @@ TEST(EffectPlan, NoReflectiveFinishMeansNoReflectionRays) {
 
 TEST(EffectPlan, ReflectiveFinishTurnsReflectionOnWithItsPosition) {
   description::Scene s = base();
-  s.objects[1].texture.finish.reflection_min = s.objects[1].texture.finish.reflection_max = Rgb{0.3};
-  s.objects[1].texture.finish.where = SourceLocation{"mirror.pov", 7, 3};
+  s.objects[1].texture.edit().finish.reflection_min = s.objects[1].texture.edit().finish.reflection_max = Rgb{0.3};
+  s.objects[1].texture.edit().finish.where = SourceLocation{"mirror.pov", 7, 3};
   EffectPlan plan;
   const RenderStatistics stats = render(s, &plan);
   ASSERT_TRUE(plan.enabled(Effect::Reflection));
@@ -83,7 +83,7 @@ TEST(EffectPlan, EveryObjectNoShadowTurnsShadowsOff) {
 
 TEST(EffectPlan, TransmitTurnsRefractionOn) {
   description::Scene s = base();
-  s.objects[0].texture.pigment.color.transmit = 0.5;
+  s.objects[0].texture.edit().pigment.color.transmit = 0.5;
   EffectPlan plan;
   const RenderStatistics stats = render(s, &plan);
   EXPECT_TRUE(plan.enabled(Effect::Refraction));

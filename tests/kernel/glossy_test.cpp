@@ -92,15 +92,15 @@ description::Scene mirror_scene(double blur, int samples = 8) {
   s.background = rgb(0.5, 0.6, 0.8);
   description::Object floor;
   floor.shape = call("plane", {param("normal", Vec3{0, 1, 0}), param("distance", 0.0)});
-  floor.texture.pigment.color = rgb(0.2, 0.2, 0.2);
-  floor.texture.finish.reflection_min = floor.texture.finish.reflection_max = Rgb(0.7);
-  floor.texture.finish.reflection_blur = blur;
-  floor.texture.finish.reflection_samples = samples;
+  floor.texture.edit().pigment.color = rgb(0.2, 0.2, 0.2);
+  floor.texture.edit().finish.reflection_min = floor.texture.edit().finish.reflection_max = Rgb(0.7);
+  floor.texture.edit().finish.reflection_blur = blur;
+  floor.texture.edit().finish.reflection_samples = samples;
   s.objects.push_back(floor);
   s.objects.push_back(sphere({0, 1, 1}, 1, rgb(1, 0.3, 0.2)));
   description::Object wall;
   wall.shape = call("box", {param("corner1", Vec3{-5, 0, 3}), param("corner2", Vec3{5, 3, 3.5})});
-  wall.texture.pigment.color = rgb(0.2, 0.8, 0.3);
+  wall.texture.edit().pigment.color = rgb(0.2, 0.8, 0.3);
   s.objects.push_back(wall);
   return s;
 }
@@ -129,11 +129,11 @@ description::Scene uniform_scene(double blur) {
   s.background = rgb(0.5, 0.6, 0.8);
   description::Object floor;
   floor.shape = call("plane", {param("normal", Vec3{0, 1, 0}), param("distance", 0.0)});
-  floor.texture.pigment.color = rgb(0.2, 0.2, 0.2);
-  floor.texture.finish.ambient = Rgb(0);
-  floor.texture.finish.diffuse = 0;
-  floor.texture.finish.reflection_min = floor.texture.finish.reflection_max = Rgb(0.7);
-  floor.texture.finish.reflection_blur = blur;
+  floor.texture.edit().pigment.color = rgb(0.2, 0.2, 0.2);
+  floor.texture.edit().finish.ambient = Rgb(0);
+  floor.texture.edit().finish.diffuse = 0;
+  floor.texture.edit().finish.reflection_min = floor.texture.edit().finish.reflection_max = Rgb(0.7);
+  floor.texture.edit().finish.reflection_blur = blur;
   s.objects.push_back(floor);
   return s;
 }
@@ -165,18 +165,18 @@ description::Scene edge_scene(double blur) {
   s.background = rgb(0, 0, 0);
   description::Object floor;
   floor.shape = call("plane", {param("normal", Vec3{0, 1, 0}), param("distance", 0.0)});
-  floor.texture.pigment.color = rgb(0, 0, 0);
-  floor.texture.finish.ambient = Rgb(0);
-  floor.texture.finish.diffuse = 0;
-  floor.texture.finish.reflection_min = floor.texture.finish.reflection_max = Rgb(1.0);
-  floor.texture.finish.reflection_blur = blur;
-  floor.texture.finish.reflection_samples = 16;
+  floor.texture.edit().pigment.color = rgb(0, 0, 0);
+  floor.texture.edit().finish.ambient = Rgb(0);
+  floor.texture.edit().finish.diffuse = 0;
+  floor.texture.edit().finish.reflection_min = floor.texture.edit().finish.reflection_max = Rgb(1.0);
+  floor.texture.edit().finish.reflection_blur = blur;
+  floor.texture.edit().finish.reflection_samples = 16;
   s.objects.push_back(floor);
   description::Object ceiling;  // above the camera: only its reflection is seen
   ceiling.shape = call("box", {param("corner1", Vec3{0, 8, -100}), param("corner2", Vec3{100, 8.1, 100})});
-  ceiling.texture.pigment.color = rgb(1, 1, 1);
-  ceiling.texture.finish.ambient = Rgb(1);
-  ceiling.texture.finish.diffuse = 0;
+  ceiling.texture.edit().pigment.color = rgb(1, 1, 1);
+  ceiling.texture.edit().finish.ambient = Rgb(1);
+  ceiling.texture.edit().finish.diffuse = 0;
   s.objects.push_back(ceiling);
   return s;
 }
@@ -208,7 +208,7 @@ description::Scene slab_scene(double blur) {
   s.background = rgb(0.5, 0.6, 0.8);
   description::Object slab;
   slab.shape = call("plane", {param("normal", Vec3{0, 1, 0}), param("distance", 0.0)});
-  slab.texture.pigment.color = Color5{1, 1, 1, 0, 1};
+  slab.texture.edit().pigment.color = Color5{1, 1, 1, 0, 1};
   slab.interior.ior = 1.5;
   slab.interior.blur = blur;
   slab.interior.where = SourceLocation{"test.pov", 4, 1};

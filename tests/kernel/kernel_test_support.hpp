@@ -42,9 +42,9 @@ inline Color5 rgb(double r, double g, double b) { return Color5{r, g, b, 0, 0}; 
 inline description::Object sphere(Vec3 center, double radius, Color5 color) {
   description::Object o;
   o.shape = call("sphere", {param("center", center), param("radius", radius)});
-  o.texture.pigment.color = color;
-  o.texture.pigment.where = SourceLocation{"test.pov", 2, 1};
-  o.texture.finish.where = SourceLocation{"test.pov", 3, 1};
+  o.texture.edit().pigment.color = color;
+  o.texture.edit().pigment.where = SourceLocation{"test.pov", 2, 1};
+  o.texture.edit().finish.where = SourceLocation{"test.pov", 3, 1};
   return o;
 }
 

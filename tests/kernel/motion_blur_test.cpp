@@ -106,7 +106,7 @@ description::Scene scene(const Vec3& centre, const description::Motion* m = null
   s.objects.push_back(ball);
   description::Object back;
   back.shape = call("box", {param("corner1", Vec3{-4, -3, 2}), param("corner2", Vec3{4, 3, 2.5})});
-  back.texture.pigment.color = rgb(0.3, 0.8, 0.4);
+  back.texture.edit().pigment.color = rgb(0.3, 0.8, 0.4);
   s.objects.push_back(back);
   return s;
 }

@@ -24,12 +24,12 @@ constexpr uint64_t kPixels = kW * kH;
 description::Object plane(Vec3 normal, double distance, Color5 colour) {
   description::Object o;
   o.shape = call("plane", {param("normal", normal), param("distance", distance)});
-  o.texture.pigment.color = colour;
+  o.texture.edit().pigment.color = colour;
   return o;
 }
 
 void mirror(description::Object& o, double reflection) {
-  o.texture.finish.reflection_min = o.texture.finish.reflection_max = Rgb{reflection};
+  o.texture.edit().finish.reflection_min = o.texture.edit().finish.reflection_max = Rgb{reflection};
 }
 
 RenderStatistics render(const description::Scene& s, EffectPlan* plan = nullptr) {
@@ -120,7 +120,7 @@ TEST(RayCounts, NoTransparentObjectMeansNoRefractionRaysWhateverTheInterior) {
   EXPECT_EQ(stats.rays.refraction, 0u);
   EXPECT_EQ(stats.rays.reflection, 2 * kPixels);
   // One object's filter lets light through: now it refracts.
-  s.objects[0].texture.pigment.color.filter = 0.5;
+  s.objects[0].texture.edit().pigment.color.filter = 0.5;
   const RenderStatistics glass = render(s, &plan);
   EXPECT_TRUE(plan.enabled(Effect::Refraction));
   EXPECT_GT(glass.rays.refraction, 0u);

@@ -30,10 +30,10 @@ description::Scene scene() {
   s.lights.push_back(point_light({4, 6, -4}, rgb(1, 1, 1)));
   s.objects.push_back(sphere({0, 0, 0}, 1, rgb(1, 0.6, 0.2)));
   s.objects.push_back(sphere({1.6, 0, 0.5}, 0.6, rgb(0.2, 0.4, 1)));
-  s.objects[1].texture.finish.reflection_min = s.objects[1].texture.finish.reflection_max = Rgb{0.4};
+  s.objects[1].texture.edit().finish.reflection_min = s.objects[1].texture.edit().finish.reflection_max = Rgb{0.4};
   description::Object floor;
   floor.shape = test::call("plane", {test::param("normal", Vec3{0, 1, 0}), test::param("distance", -1.0)});
-  floor.texture.pigment.color = rgb(0.8, 0.8, 0.8);
+  floor.texture.edit().pigment.color = rgb(0.8, 0.8, 0.8);
   s.objects.push_back(floor);
   return s;
 }

@@ -65,8 +65,8 @@ TEST(Render, CornerSeesBackground) {
 
 TEST(Render, PhongAndSpecularHighlightsAddLightColour) {
   description::Scene s = head_on_scene();
-  s.objects[0].texture.finish.phong = 0.5;
-  s.objects[0].texture.finish.specular = 0.25;
+  s.objects[0].texture.edit().finish.phong = 0.5;
+  s.objects[0].texture.edit().finish.specular = 0.25;
   RenderOptions o;
   o.width = 33;
   o.height = 33;
@@ -125,7 +125,7 @@ TEST(Render, ReflectionAddsTracedColour) {
   // A mirror-ish sphere reflecting the background straight back:
   // the centre ray reflects into -z where the background is.
   description::Scene s = head_on_scene();
-  s.objects[0].texture.finish.reflection_min = s.objects[0].texture.finish.reflection_max = Rgb{0.5};
+  s.objects[0].texture.edit().finish.reflection_min = s.objects[0].texture.edit().finish.reflection_max = Rgb{0.5};
   RenderOptions o;
   o.width = 33;
   o.height = 33;
@@ -144,8 +144,8 @@ TEST(Render, TransmitShowsBackgroundThrough) {
   // the light behind it through: the back surface sees the background.
   description::Scene s = head_on_scene();
   s.lights.clear();
-  s.objects[0].texture.pigment.color = Color5{1, 1, 1, 0, 0.4};
-  s.objects[0].texture.finish.ambient = Rgb{1.0};
+  s.objects[0].texture.edit().pigment.color = Color5{1, 1, 1, 0, 0.4};
+  s.objects[0].texture.edit().finish.ambient = Rgb{1.0};
   RenderOptions o;
   o.width = 33;
   o.height = 33;
@@ -160,7 +160,7 @@ TEST(Render, TransmitShowsBackgroundThrough) {
 TEST(Render, AdcBailoutCutsWeakRays) {
   // With adc_bailout above the reflection weight no reflection is traced.
   description::Scene s = head_on_scene();
-  s.objects[0].texture.finish.reflection_min = s.objects[0].texture.finish.reflection_max = Rgb{0.1};
+  s.objects[0].texture.edit().finish.reflection_min = s.objects[0].texture.edit().finish.reflection_max = Rgb{0.1};
   s.globals.adc_bailout = 0.2;
   RenderOptions o;
   o.width = 9;
@@ -175,9 +175,9 @@ TEST(Render, AdcBailoutCutsWeakRays) {
 TEST(Render, MaxTraceLevelLimitsDepth) {
   // Two facing mirrors would bounce forever: max_trace_level stops it.
   description::Scene s = head_on_scene();
-  s.objects[0].texture.finish.reflection_min = s.objects[0].texture.finish.reflection_max = Rgb{1.0};
+  s.objects[0].texture.edit().finish.reflection_min = s.objects[0].texture.edit().finish.reflection_max = Rgb{1.0};
   s.objects.push_back(sphere({0, 0, -8}, 2, rgb(1, 1, 1)));
-  s.objects[1].texture.finish.reflection_min = s.objects[1].texture.finish.reflection_max = Rgb{1.0};
+  s.objects[1].texture.edit().finish.reflection_min = s.objects[1].texture.edit().finish.reflection_max = Rgb{1.0};
   s.globals.max_trace_level = 3;
   RenderOptions o;
   o.width = 9;
@@ -191,8 +191,8 @@ TEST(Render, ShadowlessLightGivesDiffuseButNoHighlight) {
   // POV-Ray's shadowless lights are fill lights: no phong, no specular.
   description::Scene s = head_on_scene();
   s.lights[0] = point_light({0, 0, -5}, rgb(1, 1, 1), true);
-  s.objects[0].texture.finish.phong = 0.5;
-  s.objects[0].texture.finish.specular = 0.25;
+  s.objects[0].texture.edit().finish.phong = 0.5;
+  s.objects[0].texture.edit().finish.specular = 0.25;
   RenderOptions o;
   o.width = 33;
   o.height = 33;
@@ -209,10 +209,10 @@ description::Scene scaled(double k, Vec3 shift) {
   s.lights.push_back(point_light(shift + k * Vec3{5, 8, -6}, rgb(1, 1, 1)));
   s.objects.push_back(sphere(shift + k * Vec3{0, 1, 0}, k * 1.0, rgb(1, 0.4, 0.2)));
   s.objects.push_back(sphere(shift + k * Vec3{-0.8, 0.4, -1.5}, k * 0.4, rgb(0.9, 0.9, 0.9)));
-  s.objects[1].texture.finish.reflection_min = s.objects[1].texture.finish.reflection_max = Rgb{0.5};
+  s.objects[1].texture.edit().finish.reflection_min = s.objects[1].texture.edit().finish.reflection_max = Rgb{0.5};
   description::Object floor;
   floor.shape = test::call("plane", {test::param("normal", Vec3{0, 1, 0}), test::param("distance", shift.y)});
-  floor.texture.pigment.color = rgb(0.8, 0.8, 0.8);
+  floor.texture.edit().pigment.color = rgb(0.8, 0.8, 0.8);
   s.objects.push_back(floor);
   return s;
 }

@@ -12,7 +12,7 @@ using test::load;
 using test::scene;
 
 const description::Finish& finish_of(const description::Scene& s, std::size_t i = 0) {
-  return s.objects.at(i).texture.finish;
+  return s.objects.at(i).texture->finish;
 }
 
 TEST(AppearanceScene, ReflectionBlockTakesMinMaxAndOptions) {

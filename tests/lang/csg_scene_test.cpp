@@ -43,7 +43,7 @@ TEST(Csg, AShapeKeywordTakesADeclaredObjectAsObjectDoes) {
   const auto& o = s.objects[0];
   EXPECT_EQ(o.shape.keyword, "sphere");
   EXPECT_TRUE(o.textured);
-  EXPECT_NEAR(o.texture.pigment.color.red, 1, 1e-12);
+  EXPECT_NEAR(o.texture->pigment.color.red, 1, 1e-12);
   EXPECT_NEAR(o.transform[3][2], 1, 1e-12);
 }
 

@@ -168,11 +168,11 @@ TEST(Evaluator, IncludeColorsInc) {
     sphere { 0, 1 pigment { Clear } }
     sphere { 0, CH2RGB(60).x + CH2RGB(60).y * 10 })");
   ASSERT_EQ(s.objects.size(), 6u);
-  EXPECT_EQ(s.objects[0].texture.pigment.color, (Color5{1, 0, 0, 0, 0}));
-  EXPECT_EQ(s.objects[1].texture.pigment.color, (Color5{1, 1, 1, 0, 0}));
-  EXPECT_EQ(s.objects[2].texture.pigment.color, (Color5{0.5, 0.5, 0.5, 0, 0}));
-  EXPECT_NEAR(s.objects[3].texture.pigment.color.red, 0.329412, 1e-9);
-  EXPECT_EQ(s.objects[4].texture.pigment.color, (Color5{1, 1, 1, 1, 0}));
+  EXPECT_EQ(s.objects[0].texture->pigment.color, (Color5{1, 0, 0, 0, 0}));
+  EXPECT_EQ(s.objects[1].texture->pigment.color, (Color5{1, 1, 1, 0, 0}));
+  EXPECT_EQ(s.objects[2].texture->pigment.color, (Color5{0.5, 0.5, 0.5, 0, 0}));
+  EXPECT_NEAR(s.objects[3].texture->pigment.color.red, 0.329412, 1e-9);
+  EXPECT_EQ(s.objects[4].texture->pigment.color, (Color5{1, 1, 1, 1, 0}));
   // CH2RGB(60) = <1, 1, 0> through colors.inc's #switch/#range macro.
   EXPECT_DOUBLE_EQ(std::get<double>(find(s.objects[5].shape, "radius")->value), 11.0);
   // colors.inc restores the #version it found: 3.7, so linear gamma.
@@ -201,10 +201,10 @@ TEST(Evaluator, VersionAndAssumedGamma) {
 TEST(Evaluator, DefaultFinish) {
   auto s = scene("#default { finish { ambient 0.3 phong 0.7 } } sphere { 0, 1 } sphere { 0, 1 finish { phong 0.1 } }");
   ASSERT_EQ(s.objects.size(), 2u);
-  EXPECT_EQ(s.objects[0].texture.finish.ambient, Rgb(0.3));
-  EXPECT_DOUBLE_EQ(s.objects[0].texture.finish.phong, 0.7);
-  EXPECT_DOUBLE_EQ(s.objects[1].texture.finish.phong, 0.1);
-  EXPECT_EQ(s.objects[1].texture.finish.ambient, Rgb(0.3));
+  EXPECT_EQ(s.objects[0].texture->finish.ambient, Rgb(0.3));
+  EXPECT_DOUBLE_EQ(s.objects[0].texture->finish.phong, 0.7);
+  EXPECT_DOUBLE_EQ(s.objects[1].texture->finish.phong, 0.1);
+  EXPECT_EQ(s.objects[1].texture->finish.ambient, Rgb(0.3));
 }
 
 TEST(Evaluator, AMacroAfterAKeywordsValuesGivesItemsOfTheBlock) {

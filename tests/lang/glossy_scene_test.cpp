@@ -9,7 +9,7 @@ TEST(GlossyScene, ReflectionAndInteriorBlur) {
   auto s = scene("sphere { 0, 1 finish { reflection { 0.6 blur 0.1 samples 16 } } "
                  "interior { ior 1.5 blur 0.05 samples 4 } }");
   ASSERT_EQ(s.objects.size(), 1u);
-  const auto& f = s.objects[0].texture.finish;
+  const auto& f = s.objects[0].texture->finish;
   EXPECT_EQ(f.reflection_min, Rgb(0.6));
   EXPECT_EQ(f.reflection_blur, 0.1);
   EXPECT_EQ(f.reflection_samples, 16);
@@ -24,11 +24,11 @@ TEST(GlossyScene, BlurZeroIsTheMirrorAndANewReflectionClearsTheBlur) {
                  "sphere { 0, 1 finish { reflection 0.6 } }\n"
                  "sphere { 0, 1 finish { F reflection { 0.3 } } }");
   ASSERT_EQ(s.objects.size(), 3u);
-  EXPECT_EQ(s.objects[0].texture.finish.reflection_blur, 0.0);
-  EXPECT_EQ(s.objects[1].texture.finish.reflection_blur, 0.0);
-  EXPECT_EQ(s.objects[0].texture.finish.reflection_samples, 8) << "the default";
-  EXPECT_EQ(s.objects[2].texture.finish.reflection_blur, 0.0);
-  EXPECT_EQ(s.objects[2].texture.finish.reflection_min, Rgb(0.3));
+  EXPECT_EQ(s.objects[0].texture->finish.reflection_blur, 0.0);
+  EXPECT_EQ(s.objects[1].texture->finish.reflection_blur, 0.0);
+  EXPECT_EQ(s.objects[0].texture->finish.reflection_samples, 8) << "the default";
+  EXPECT_EQ(s.objects[2].texture->finish.reflection_blur, 0.0);
+  EXPECT_EQ(s.objects[2].texture->finish.reflection_min, Rgb(0.3));
 }
 
 TEST(GlossyScene, BadBlurAndSamplesAreErrorsAtTheValue) {

@@ -11,7 +11,7 @@ using test::load;
 using test::scene;
 
 const description::Pigment& pigment_of(const description::Scene& s, std::size_t i = 0) {
-  return s.objects.at(i).texture.pigment;
+  return s.objects.at(i).texture->pigment;
 }
 
 Vec3 apply(const Mat4& m, const Vec3& p) { return Vec3(m * Vec4(p, 1.0)); }
@@ -70,8 +70,8 @@ TEST(PigmentScene, TransformsAfterTheTextureMoveIt) {
   const auto& o = s.objects[0];
   // The pattern was written in world space after the first translate: its
   // origin sits at <0, 3, 0> in the end, not at the sphere's centre.
-  expect_near(apply(o.transform * o.texture.pigment.transform, {0, 0, 0}), {0, 3, 0});
-  expect_near(apply(o.transform * o.texture.pigment.transform, {1, 0, 0}), {2, 3, 0});
+  expect_near(apply(o.transform * o.texture->pigment.transform, {0, 0, 0}), {0, 3, 0});
+  expect_near(apply(o.transform * o.texture->pigment.transform, {1, 0, 0}), {2, 3, 0});
   // A texture's transform applies after its pigment's.
   expect_near(apply(pigment_of(s, 1).transform, {0, 0, 0}), {2, 0, 0});
   // A declared pigment's transforms come first.
@@ -81,7 +81,7 @@ TEST(PigmentScene, TransformsAfterTheTextureMoveIt) {
 TEST(PigmentScene, UnionTextureGoesToChildrenInTheirOwnSpace) {
   auto s = scene("union { sphere { 0, 1 translate <2, 0, 0> } sphere { 0, 1 } pigment { checker scale 0.5 } rotate y * 90 }");
   for (const auto& o : s.objects) {
-    expect_near(apply(o.transform * o.texture.pigment.transform, {1, 0, 0}), {0, 0, -0.5});
+    expect_near(apply(o.transform * o.texture->pigment.transform, {1, 0, 0}), {0, 0, -0.5});
   }
 }
 
@@ -174,7 +174,7 @@ TEST(PigmentScene, PigmentPatternIsTheGreyOfItsPigment) {
   EXPECT_EQ(a.function->pigment_reads[0].pigment->pattern, Pattern::Checker);
   EXPECT_DOUBLE_EQ(a.function->pigment_reads[0].pigment->transform[0][0], 0.5);
   EXPECT_EQ(a.color_map.back().color, (Color5{0, 0, 1, 0, 0}));
-  const auto& n = s.objects.at(1).texture.normal;
+  const auto& n = s.objects.at(1).texture->normal;
   EXPECT_EQ(n.pattern.pattern, Pattern::Function);
   EXPECT_DOUBLE_EQ(n.amount, 0.7);
 }
@@ -215,7 +215,7 @@ TEST(PigmentScene, MagnetAndFractalExponents) {
   EXPECT_EQ(pigment_of(s, 1).julia_c, Vec2(0.2, 0.3));
   EXPECT_EQ(pigment_of(s, 2).magnet, 0);
   EXPECT_EQ(pigment_of(s, 2).fractal_exponent, 5);
-  const auto& n = s.objects.at(3).texture.normal;
+  const auto& n = s.objects.at(3).texture->normal;
   EXPECT_EQ(n.pattern.magnet, 1);
   EXPECT_DOUBLE_EQ(n.amount, 0.2);
   auto bad = load("sphere { 0, 1 pigment { magnet 3 mandel 30 } }");
@@ -291,7 +291,7 @@ TEST(PigmentScene, WarpsKeepTheSpaceTheyWereWrittenIn) {
   auto s = test::scene(
       "sphere { 0, 1 pigment { bozo scale 2 warp { repeat x * 3 offset <0, 1, 0> flip z } translate y "
       "warp { black_hole <1, 0, 0>, 0.5 strength 2 falloff 3 inverse repeat <4, 0, 0> turbulence <1, 0, 0> } } }");
-  const auto& p = s.objects.at(0).texture.pigment;
+  const auto& p = s.objects.at(0).texture->pigment;
   ASSERT_EQ(p.warps.size(), 2u);
   const auto& r = p.warps[0];
   EXPECT_EQ(r.kind, description::WarpKind::Repeat);
@@ -328,17 +328,17 @@ TEST(PigmentScene, PigmentMapsListsAndAverage) {
       "sphere { 0, 1 pigment { gradient y pigment_map { [0 P] [0.5 rgb <1, 0, 0>] [1 checker scale 2] } } }\n"
       "sphere { 0, 1 pigment { checker pigment { P } pigment { rgb 1 } } }\n"
       "sphere { 0, 1 pigment { average pigment_map { [1 P] [3 P] } } }");
-  const auto& a = s.objects.at(0).texture.pigment;
+  const auto& a = s.objects.at(0).texture->pigment;
   ASSERT_EQ(a.pigment_map.size(), 3u);
   EXPECT_EQ(a.pigment_map[0].pigment.pattern, Pattern::Bozo);
   EXPECT_EQ(a.pigment_map[1].value, 0.5);
   EXPECT_EQ(a.pigment_map[1].pigment.color, (Color5{1, 0, 0, 0, 0}));
   EXPECT_EQ(a.pigment_map[2].pigment.pattern, Pattern::Checker);
-  const auto& b = s.objects.at(1).texture.pigment;
+  const auto& b = s.objects.at(1).texture->pigment;
   ASSERT_EQ(b.pigment_map.size(), 2u);
   EXPECT_EQ(b.pigment_map[1].value, 1.0);
   EXPECT_EQ(b.pigment_map[1].pigment.color, (Color5{1, 1, 1, 0, 0}));
-  const auto& c = s.objects.at(2).texture.pigment;
+  const auto& c = s.objects.at(2).texture->pigment;
   EXPECT_EQ(c.pattern, Pattern::Average);
   EXPECT_EQ(c.pigment_map[1].value, 3.0);
 }

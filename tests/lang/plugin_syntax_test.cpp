@@ -286,7 +286,7 @@ TEST(PluginSyntax, Mesh2FacesThatAllNameOneTextureOfTheListWearIt) {
   auto s = scene(mesh, shape_options());
   ASSERT_EQ(s.objects.size(), 1u);
   EXPECT_TRUE(s.objects[0].textured);
-  EXPECT_NEAR(s.objects[0].texture.pigment.color.blue, 1, 1e-12);
+  EXPECT_NEAR(s.objects[0].texture->pigment.color.blue, 1, 1e-12);
   EXPECT_EQ(find(s.objects[0].shape, "face_indices") != nullptr, true);
   // Faces with different textures: reported once as not rendered.
   const auto r = load(R"(mesh2 { vertex_vectors { 4, <0, 0, 0>, x, y, z }

@@ -88,7 +88,7 @@ TEST(Scene, PrimitivesFromTheCatalog) {
   EXPECT_EQ(find(s.objects[1].shape, "distance")->value, ParameterValue{-1.0});
   EXPECT_EQ(s.objects[2].shape.keyword, "box");
   // POV-Ray's default pigment is black.
-  EXPECT_EQ(s.objects[0].texture.pigment.color, Color5{});
+  EXPECT_EQ(s.objects[0].texture->pigment.color, Color5{});
 }
 
 TEST(Scene, PluginNamedParameterNeedsNoGrammarChange) {
@@ -99,7 +99,7 @@ TEST(Scene, PluginNamedParameterNeedsNoGrammarChange) {
   ASSERT_EQ(call.parameters.size(), 3u);
   EXPECT_EQ(call.parameters[2].name, "depth");
   EXPECT_EQ(call.parameters[2].value, ParameterValue{4.0});
-  EXPECT_EQ(s.objects[0].texture.pigment.color, (Color5{1, 0, 0, 0, 0}));
+  EXPECT_EQ(s.objects[0].texture->pigment.color, (Color5{1, 0, 0, 0, 0}));
   LoadResult r = load("sphereflake { 0, 1 depth 2.5 }");
   EXPECT_EQ(error_of(r).message, "expected an integer for 'depth' of 'sphereflake', found 2.500000");
 }
@@ -109,7 +109,7 @@ TEST(Scene, FinishValues) {
                  "specular 0.3 roughness 0.01 reflection 0.25 emission 0.5 } }\n"
                  "sphere { 0, 1 finish { ambient 0.2 reflection { rgb <0.1, 0.2, 0.3> } } }");
   ASSERT_EQ(s.objects.size(), 2u);
-  const auto& f = s.objects[0].texture.finish;
+  const auto& f = s.objects[0].texture->finish;
   EXPECT_EQ(f.ambient, Rgb(0.1, 0.2, 0.3));
   EXPECT_DOUBLE_EQ(f.diffuse, 0.7);
   EXPECT_DOUBLE_EQ(f.brilliance, 2);
@@ -120,11 +120,11 @@ TEST(Scene, FinishValues) {
   EXPECT_EQ(f.reflection_max, Rgb(0.25));
   EXPECT_EQ(f.reflection_min, Rgb(0.25));
   EXPECT_EQ(f.emission, Rgb(0.5));
-  EXPECT_EQ(s.objects[1].texture.finish.ambient, Rgb(0.2));
-  EXPECT_EQ(s.objects[1].texture.finish.reflection_max, Rgb(0.1, 0.2, 0.3));
+  EXPECT_EQ(s.objects[1].texture->finish.ambient, Rgb(0.2));
+  EXPECT_EQ(s.objects[1].texture->finish.reflection_max, Rgb(0.1, 0.2, 0.3));
   // POV-Ray's documented defaults where nothing was given.
-  EXPECT_DOUBLE_EQ(s.objects[1].texture.finish.diffuse, 0.6);
-  EXPECT_DOUBLE_EQ(s.objects[1].texture.finish.phong_size, 40.0);
+  EXPECT_DOUBLE_EQ(s.objects[1].texture->finish.diffuse, 0.6);
+  EXPECT_DOUBLE_EQ(s.objects[1].texture->finish.phong_size, 40.0);
 }
 
 TEST(Scene, DeclaredTexturesAndObjects) {
@@ -136,11 +136,11 @@ TEST(Scene, DeclaredTexturesAndObjects) {
     object { Ball translate <1, 0, 0> }
     object { Ball pigment { rgb 1 } no_shadow })");
   ASSERT_EQ(s.objects.size(), 2u);
-  EXPECT_EQ(s.objects[0].texture.pigment.color, (Color5{0, 1, 0, 0, 0}));
-  EXPECT_DOUBLE_EQ(s.objects[0].texture.finish.phong, 1.0);
+  EXPECT_EQ(s.objects[0].texture->pigment.color, (Color5{0, 1, 0, 0, 0}));
+  EXPECT_DOUBLE_EQ(s.objects[0].texture->finish.phong, 1.0);
   EXPECT_EQ(apply(s.objects[0].transform, Vec3(0)), Vec3(1, 0, 0));
-  EXPECT_EQ(s.objects[1].texture.pigment.color, (Color5{1, 1, 1, 0, 0}));
-  EXPECT_DOUBLE_EQ(s.objects[1].texture.finish.phong, 1.0);
+  EXPECT_EQ(s.objects[1].texture->pigment.color, (Color5{1, 1, 1, 0, 0}));
+  EXPECT_DOUBLE_EQ(s.objects[1].texture->finish.phong, 1.0);
   EXPECT_TRUE(s.objects[1].no_shadow);
   EXPECT_FALSE(s.objects[0].no_shadow);
 }
@@ -161,10 +161,10 @@ TEST(Scene, UnionIsOneNodeWithItsTransformAndTexture) {
   EXPECT_EQ(apply(u.transform * u.children[0].transform, Vec3(0)), Vec3(1, 5, 0));
   EXPECT_EQ(apply(u.transform * u.children[1].transform, Vec3(0)), Vec3(0, 5, 0));
   EXPECT_TRUE(u.textured);
-  EXPECT_EQ(u.texture.pigment.color, (Color5{1, 0, 0, 0, 0}));
+  EXPECT_EQ(u.texture->pigment.color, (Color5{1, 0, 0, 0, 0}));
   EXPECT_FALSE(u.children[0].textured);
   EXPECT_TRUE(u.children[1].textured);
-  EXPECT_EQ(u.children[1].texture.pigment.color, (Color5{0, 0, 1, 0, 0}));
+  EXPECT_EQ(u.children[1].texture->pigment.color, (Color5{0, 0, 1, 0, 0}));
 }
 
 TEST(Scene, BackgroundAndGlobalSettings) {

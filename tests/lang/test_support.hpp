@@ -104,7 +104,7 @@ inline Vec3 eval_vector(const std::string& expr, const std::string& prelude = ""
 inline Color5 eval_color(const std::string& expr, const std::string& prelude = "") {
   auto s = scene(prelude + "\nsphere { 0, 1 pigment { " + expr + " } }");
   if (s.objects.size() != 1) { ADD_FAILURE() << "no sphere"; return {}; }
-  return s.objects[0].texture.pigment.color;
+  return s.objects[0].texture->pigment.color;
 }
 
 /// The only error of a failed load.

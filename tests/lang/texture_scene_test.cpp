@@ -17,31 +17,31 @@ TEST(TextureScene, NormalPatternsTakeTheirBumpSize) {
                  "sphere { 0, 1 normal { gradient x, 0.3 accuracy 0.01 } }\n"
                  "sphere { 0, 1 normal { wrinkles bump_size 0.9 no_bump_scale } }\n"
                  "sphere { 0, 1 normal { ripples } }");
-  const auto& a = s.objects[0].texture.normal;
+  const auto& a = s.objects[0].texture->normal;
   EXPECT_EQ(a.pattern.pattern, Pattern::Bumps);
   EXPECT_DOUBLE_EQ(a.amount, 0.7);
   EXPECT_DOUBLE_EQ(a.pattern.transform[1][1], 0.2);
-  const auto& b = s.objects[1].texture.normal;
+  const auto& b = s.objects[1].texture->normal;
   EXPECT_EQ(b.pattern.pattern, Pattern::Gradient);
   EXPECT_EQ(b.pattern.gradient, Vec3(1, 0, 0));
   EXPECT_DOUBLE_EQ(b.amount, 0.3);
   EXPECT_DOUBLE_EQ(b.accuracy, 0.01);
-  EXPECT_TRUE(s.objects[2].texture.normal.no_bump_scale);
-  EXPECT_DOUBLE_EQ(s.objects[2].texture.normal.amount, 0.9);
-  EXPECT_DOUBLE_EQ(s.objects[3].texture.normal.amount, 0.5);  // POV-Ray's default
-  EXPECT_TRUE(s.objects[3].texture.normal.present());
+  EXPECT_TRUE(s.objects[2].texture->normal.no_bump_scale);
+  EXPECT_DOUBLE_EQ(s.objects[2].texture->normal.amount, 0.9);
+  EXPECT_DOUBLE_EQ(s.objects[3].texture->normal.amount, 0.5);  // POV-Ray's default
+  EXPECT_TRUE(s.objects[3].texture->normal.present());
 }
 
 TEST(TextureScene, SlopeAndNormalMaps) {
   auto s = scene("#declare N = normal { dents 2 }\n"
                  "sphere { 0, 1 normal { gradient y slope_map { [0 <0, 1>] [0.5 <1, 0>] [1 <0, -1>] } } }\n"
                  "sphere { 0, 1 normal { bozo normal_map { [0.3 bumps 0.4 scale 0.1] [0.7 normal { N }] } } }");
-  const auto& sm = s.objects[0].texture.normal.slope_map;
+  const auto& sm = s.objects[0].texture->normal.slope_map;
   ASSERT_EQ(sm.size(), 3u);
   EXPECT_DOUBLE_EQ(sm[1].value, 0.5);
   EXPECT_DOUBLE_EQ(sm[1].height, 1.0);
   EXPECT_DOUBLE_EQ(sm[2].slope, -1.0);
-  const auto& nm = s.objects[1].texture.normal.normal_map;
+  const auto& nm = s.objects[1].texture->normal.normal_map;
   ASSERT_EQ(nm.size(), 2u);
   EXPECT_EQ(nm[0].normal.pattern.pattern, Pattern::Bumps);
   EXPECT_DOUBLE_EQ(nm[0].normal.amount, 0.4);
@@ -53,18 +53,18 @@ TEST(TextureScene, BumpMapsReadTheirImageAsDataWithBumpSizeAndUseIndex) {
   auto s = scene("sphere { 0, 1 normal { bump_map { png \"/usr/share/povray-3.7/include/test.png\" bump_size 3 use_index once } scale 2 } }\n"
                  "sphere { 0, 1 normal { bump_map { png \"/usr/share/povray-3.7/include/test.png\" interpolate 2 } bump_size 0.4 } }\n"
                  "sphere { 0, 1 normal { bump_map { png \"/usr/share/povray-3.7/include/test.png\" use_index use_color } } }");
-  const auto& a = s.objects[0].texture.normal;
+  const auto& a = s.objects[0].texture->normal;
   EXPECT_EQ(a.pattern.pattern, Pattern::ImageMap);
   EXPECT_TRUE(a.pattern.image.data);
   EXPECT_TRUE(a.pattern.image.use_index);
   EXPECT_TRUE(a.pattern.image.once);
   EXPECT_DOUBLE_EQ(a.amount, 3.0);
   EXPECT_DOUBLE_EQ(a.pattern.transform[1][1], 2.0);
-  const auto& b = s.objects[1].texture.normal;
+  const auto& b = s.objects[1].texture->normal;
   EXPECT_EQ(b.pattern.image.interpolate, 2);
   EXPECT_FALSE(b.pattern.image.use_index);
   EXPECT_DOUBLE_EQ(b.amount, 0.4);
-  EXPECT_FALSE(s.objects[2].texture.normal.pattern.image.use_index);  // the last word wins
+  EXPECT_FALSE(s.objects[2].texture->normal.pattern.image.use_index);  // the last word wins
   // An image_map takes neither.
   auto r = load("sphere { 0, 1 pigment { image_map { png \"/usr/share/povray-3.7/include/test.png\" bump_size 1 } } }");
   EXPECT_FALSE(r.ok());
@@ -75,14 +75,14 @@ TEST(TextureScene, UvMappedNormalsAndTheNormalListForm) {
   auto s = scene("sphere { 0, 1 normal { scale 5 uv_mapping bumps 0.3 scale 0.1 } }\n"
                  "sphere { 0, 1 texture { uv_mapping pigment { checker } normal { dents } } scale 2 }\n"
                  "sphere { 0, 1 normal { checker normal { bumps 0.2 } normal { dents 0.6 } } }");
-  const auto& a = s.objects[0].texture.normal;
+  const auto& a = s.objects[0].texture->normal;
   EXPECT_TRUE(a.pattern.uv_mapping);
   EXPECT_DOUBLE_EQ(a.pattern.transform[0][0], 0.1);  // transforms before uv_mapping do not count
-  const auto& b = s.objects[1].texture;
+  const auto& b = *s.objects[1].texture;
   EXPECT_TRUE(b.pigment.uv_mapping);
   EXPECT_TRUE(b.normal.pattern.uv_mapping);
   EXPECT_DOUBLE_EQ(b.normal.pattern.transform[0][0], 1.0);  // the object's scale does not move it
-  const auto& c = s.objects[2].texture.normal;
+  const auto& c = s.objects[2].texture->normal;
   EXPECT_EQ(c.pattern.pattern, Pattern::Checker);
   ASSERT_EQ(c.normal_map.size(), 2u);
   EXPECT_DOUBLE_EQ(c.normal_map[1].value, 1.0);
@@ -93,7 +93,7 @@ TEST(TextureScene, UvMappedNormalsAndTheNormalListForm) {
 TEST(TextureScene, SecondTextureLiesOnTopAndPigmentChangesTheTop) {
   auto s = scene("sphere { 0, 1 texture { pigment { rgb 1 } } texture { pigment { rgbt <1, 0, 0, 0.5> } }\n"
                  "  texture { pigment { rgbt <0, 0, 1, 0.9> } } pigment { rgbt <0, 1, 0, 0.8> } }");
-  const auto& t = s.objects[0].texture;
+  const auto& t = *s.objects[0].texture;
   EXPECT_EQ(t.pigment.color, (Color5{0, 1, 0, 0, 0.8}));  // the top layer, changed by the pigment
   ASSERT_EQ(t.layers.size(), 2u);
   EXPECT_EQ(t.layers[0].pigment.color, (Color5{1, 0, 0, 0, 0.5}));
@@ -105,7 +105,7 @@ TEST(TextureScene, TextureMapsAndLists) {
   auto s = scene("sphere { 0, 1 texture { gradient x texture_map { [0.2 pigment { rgb 1 } finish { phong 1 }]"
                  " [0.8 texture { pigment { rgb 0 } }] } scale 2 } }\n"
                  "sphere { 0, 1 texture { checker texture { pigment { rgb 1 } } texture { pigment { rgb <1, 0, 0> } } } }");
-  const auto& t = s.objects[0].texture;
+  const auto& t = *s.objects[0].texture;
   ASSERT_TRUE(t.patterned());
   EXPECT_EQ(t.map_pattern.pattern, Pattern::Gradient);
   EXPECT_DOUBLE_EQ(t.map_pattern.transform[0][0], 2.0);
@@ -113,7 +113,7 @@ TEST(TextureScene, TextureMapsAndLists) {
   EXPECT_DOUBLE_EQ(t.texture_map[0].value, 0.2);
   EXPECT_DOUBLE_EQ(t.texture_map[0].texture.finish.phong, 1.0);
   EXPECT_DOUBLE_EQ(t.texture_map[0].texture.pigment.transform[0][0], 1.0);  // moves with the map's pattern
-  const auto& c = s.objects[1].texture;
+  const auto& c = *s.objects[1].texture;
   ASSERT_EQ(c.texture_map.size(), 2u);
   EXPECT_EQ(c.map_pattern.pattern, Pattern::Checker);
   EXPECT_DOUBLE_EQ(c.texture_map[1].value, 1.0);
@@ -124,7 +124,7 @@ TEST(TextureScene, MaterialGivesTextureAndInterior) {
   auto s = scene("#declare M = material { texture { pigment { rgbf <1, 1, 1, 0.9> } } interior { ior 1.5 } }\n"
                  "sphere { 0, 1 material { M } }");
   EXPECT_DOUBLE_EQ(s.objects[0].interior.ior, 1.5);
-  EXPECT_DOUBLE_EQ(s.objects[0].texture.pigment.color.filter, 0.9);
+  EXPECT_DOUBLE_EQ(s.objects[0].texture->pigment.color.filter, 0.9);
   EXPECT_TRUE(s.objects[0].textured);
 }
 

@@ -98,17 +98,17 @@ TEST(Values, BlocksTheRendererDoesNotDrawAreValues) {
   EXPECT_EQ(r.scene->objects.size(), 2u);
   // The material's texture (with the declared normal, scaled) and interior reach the object.
   const auto& m = r.scene->objects[0];
-  EXPECT_EQ(m.texture.normal.pattern.pattern, description::Pattern::Bumps);
-  EXPECT_DOUBLE_EQ(m.texture.normal.amount, 0.5);
-  EXPECT_NEAR(m.texture.normal.pattern.transform[0][0], 0.4, 1e-12);  // scale 0.2, then 2
+  EXPECT_EQ(m.texture->normal.pattern.pattern, description::Pattern::Bumps);
+  EXPECT_DOUBLE_EQ(m.texture->normal.amount, 0.5);
+  EXPECT_NEAR(m.texture->normal.pattern.transform[0][0], 0.4, 1e-12);  // scale 0.2, then 2
   EXPECT_DOUBLE_EQ(m.interior.ior, 1.5);
-  EXPECT_NEAR(r.scene->objects[1].texture.normal.pattern.transform[0][0], 0.2, 1e-12);
+  EXPECT_NEAR(r.scene->objects[1].texture->normal.pattern.transform[0][0], 0.2, 1e-12);
   EXPECT_EQ(r.scene->fogs.size(), 1u);
   // A declared layered texture keeps every layer, the last on top.
   LoadResult l = load("#declare T = texture { pigment { rgb 1 } } texture { pigment { rgbt <1, 0, 0, 0.5> } }\n"
                       "sphere { 0, 1 texture { T } }");
   ASSERT_TRUE(l.ok()) << all_diagnostics(l);
-  const auto& t = l.scene->objects[0].texture;
+  const auto& t = *l.scene->objects[0].texture;
   EXPECT_EQ(t.pigment.color, (Color5{1, 0, 0, 0, 0.5}));
   ASSERT_EQ(t.layers.size(), 1u);
   EXPECT_EQ(t.layers[0].pigment.color, (Color5{1, 1, 1, 0, 0}));

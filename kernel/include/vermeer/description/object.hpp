@@ -12,10 +12,45 @@
 #include <vermeer/description/plugin_call.hpp>
 #include <vermeer/description/texture.hpp>
 
+#include <memory>
 #include <string>
 #include <vector>
 
 namespace vermeer::description {
+
+/// An object's texture, shared by the copies of the object (copy on
+/// write, as VectorList shares a mesh's lists): the language copies an
+/// object at every use (`object { Ball }`, a macro's result), and a
+/// texture is large (about 1.7 kB with its vectors), so a copy shares the
+/// one its source has until one of them changes it. Reading is `*t` or
+/// `t->`; `edit()` gives a texture of the object's own to change.
+class SharedTexture {
+ public:
+  /// The default texture, shared by every object that has no other.
+  SharedTexture() : data_(default_texture()) {}
+  SharedTexture(Texture texture) : data_(std::make_shared<Texture>(std::move(texture))) {}
+  SharedTexture& operator=(Texture texture) {
+    data_ = std::make_shared<Texture>(std::move(texture));
+    return *this;
+  }
+
+  const Texture& operator*() const { return *data_; }
+  const Texture* operator->() const { return data_.get(); }
+  /// The texture, made this object's own first if another shares it.
+  Texture& edit() {
+    if (data_.use_count() > 1) data_ = std::make_shared<Texture>(*data_);
+    return *data_;
+  }
+  /// Whether two share one texture.
+  bool shares(const SharedTexture& other) const { return data_ == other.data_; }
+
+ private:
+  static std::shared_ptr<Texture> default_texture() {
+    static const std::shared_ptr<Texture> none = std::make_shared<Texture>();
+    return none;
+  }
+  std::shared_ptr<Texture> data_;
+};
 
 enum class ObjectKind {
   Primitive,     ///< `shape` names the plugin
@@ -35,7 +70,7 @@ struct Object {
   /// Meaningful when `textured`; otherwise the object takes the texture of
   /// its nearest textured CSG ancestor, or this one (the #default texture)
   /// if none is (POV-Ray 3.7, "CSG": children without a texture inherit).
-  Texture texture;
+  SharedTexture texture;
   /// The object's interior (ior, fade); a CSG's children without one of
   /// their own share their parent's, as in POV-Ray.
   Interior interior;
