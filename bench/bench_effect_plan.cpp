@@ -89,8 +89,8 @@ void BM_RenderEveryPathCompiledIn(benchmark::State& state) {
   description::Scene scene = sphere_grid(10);
   // Behind the camera and above the light: no camera or shadow ray meets it.
   description::Object hidden = bench::phong_sphere({0, 200, -400}, 0.5);
-  hidden.texture.finish.reflection_min = hidden.texture.finish.reflection_max = Rgb{0.5};
-  hidden.texture.pigment.color.transmit = 0.5;
+  hidden.texture.edit().finish.reflection_min = hidden.texture.edit().finish.reflection_max = Rgb{0.5};
+  hidden.texture.edit().pigment.color.transmit = 0.5;
   hidden.interior.ior = 1.5;
   scene.objects.push_back(hidden);
   render(state, scene, nullptr, &g_planned_rays);

@@ -168,11 +168,11 @@ TEST(Evaluator, IncludeColorsInc) {
     sphere { 0, 1 pigment { Clear } }
     sphere { 0, CH2RGB(60).x + CH2RGB(60).y * 10 })");
   ASSERT_EQ(s.objects.size(), 6u);
-  EXPECT_EQ(s.objects[0].texture.pigment.color, (Color5{1, 0, 0, 0, 0}));
-  EXPECT_EQ(s.objects[1].texture.pigment.color, (Color5{1, 1, 1, 0, 0}));
-  EXPECT_EQ(s.objects[2].texture.pigment.color, (Color5{0.5, 0.5, 0.5, 0, 0}));
-  EXPECT_NEAR(s.objects[3].texture.pigment.color.red, 0.329412, 1e-9);
-  EXPECT_EQ(s.objects[4].texture.pigment.color, (Color5{1, 1, 1, 1, 0}));
+  EXPECT_EQ(s.objects[0].texture->pigment.color, (Color5{1, 0, 0, 0, 0}));
+  EXPECT_EQ(s.objects[1].texture->pigment.color, (Color5{1, 1, 1, 0, 0}));
+  EXPECT_EQ(s.objects[2].texture->pigment.color, (Color5{0.5, 0.5, 0.5, 0, 0}));
+  EXPECT_NEAR(s.objects[3].texture->pigment.color.red, 0.329412, 1e-9);
+  EXPECT_EQ(s.objects[4].texture->pigment.color, (Color5{1, 1, 1, 1, 0}));
   // CH2RGB(60) = <1, 1, 0> through colors.inc's #switch/#range macro.
   EXPECT_DOUBLE_EQ(std::get<double>(find(s.objects[5].shape, "radius")->value), 11.0);
   // colors.inc restores the #version it found: 3.7, so linear gamma.
@@ -201,10 +201,10 @@ TEST(Evaluator, VersionAndAssumedGamma) {
 TEST(Evaluator, DefaultFinish) {
   auto s = scene("#default { finish { ambient 0.3 phong 0.7 } } sphere { 0, 1 } sphere { 0, 1 finish { phong 0.1 } }");
   ASSERT_EQ(s.objects.size(), 2u);
-  EXPECT_EQ(s.objects[0].texture.finish.ambient, Rgb(0.3));
-  EXPECT_DOUBLE_EQ(s.objects[0].texture.finish.phong, 0.7);
-  EXPECT_DOUBLE_EQ(s.objects[1].texture.finish.phong, 0.1);
-  EXPECT_EQ(s.objects[1].texture.finish.ambient, Rgb(0.3));
+  EXPECT_EQ(s.objects[0].texture->finish.ambient, Rgb(0.3));
+  EXPECT_DOUBLE_EQ(s.objects[0].texture->finish.phong, 0.7);
+  EXPECT_DOUBLE_EQ(s.objects[1].texture->finish.phong, 0.1);
+  EXPECT_EQ(s.objects[1].texture->finish.ambient, Rgb(0.3));
 }
 
 TEST(Evaluator, AMacroAfterAKeywordsValuesGivesItemsOfTheBlock) {
@@ -219,6 +219,46 @@ sphere { 0, 1 translate x Up() }
   EXPECT_EQ(s.objects[0].transform[3][1], 1.0);
   auto r = load("#macro Two() 2 #end\nsphere { 0, 1 scale 1 Two() }");
   EXPECT_NE(error_of(r).message.find("too many values after 'scale'"), std::string::npos);
+}
+
+TEST(Evaluator, AMacroAfterAnObjectFlagGivesItemsOfTheBlock) {
+  // meshcam_persp_demo.pov: `hollow no_shadow meshcam_placement(...)`.
+  // POV-Ray's no_shadow takes no boolean, hollow an optional one: the
+  // macro's items belong to the object; a macro giving a number is the flag.
+  auto s = scene(R"(
+#macro Up(D) translate D*y #end
+#macro Off() 0 #end
+sphere { 0, 1 hollow no_shadow Up(2) }
+sphere { 0, 1 no_shadow Off() }
+)");
+  ASSERT_EQ(s.objects.size(), 2u);
+  EXPECT_TRUE(s.objects[0].no_shadow);
+  EXPECT_TRUE(s.objects[0].hollow);
+  EXPECT_EQ(s.objects[0].transform[3][1], 2.0);
+  EXPECT_FALSE(s.objects[1].no_shadow);
+}
+
+TEST(Evaluator, AMacroArgumentAfterAnObjectNeedsNoComma) {
+  // shapes.pov: `Align_Object(Center_Object(O, x) -y, <0, 0, 0>)`: POV-Ray
+  // reads an object argument whole and its comma is optional, so `-y` is
+  // the next argument, not a difference.
+  auto s = scene(R"(
+#macro Place(Obj, Axis, Pt) object { Obj translate Axis + Pt } #end
+#macro Same(Obj) object { Obj } #end
+#declare Ball = sphere { 0, 1 }
+object { Place(Same(Ball) -y, <0, 0, 3>) }
+object { Place(Same(Ball) +x*2 - z, <0, 0, 3>) }
+)");
+  ASSERT_EQ(s.objects.size(), 2u);
+  EXPECT_EQ(s.objects[0].transform[3][0], 0.0);
+  EXPECT_EQ(s.objects[0].transform[3][1], -1.0);
+  EXPECT_EQ(s.objects[0].transform[3][2], 3.0);
+  EXPECT_EQ(s.objects[1].transform[3][0], 2.0);
+  EXPECT_EQ(s.objects[1].transform[3][2], 2.0);
+  // Numbers still add up: too few arguments stay an error.
+  auto r = load("#macro Two(A, B) sphere { 0, A + B } #end\n#macro One() 1 #end\nTwo(One() - 2)");
+  EXPECT_NE(error_of(r).message.find("macro 'Two' takes 2 parameter(s), 1 given"), std::string::npos)
+      << error_of(r).message;
 }
 
 }  // namespace

@@ -163,8 +163,9 @@ TEST(PluginSyntax, ComponentBlocksAndListKeywordsAppendEntries) {
 }
 
 TEST(PluginSyntax, AnObjectWhoseFunctionCannotRenderIsLeftOutWithAWarning) {
-  auto r = load(R"(#declare P = function { pattern { bozo } }
-    isosurface { function { P(x, y, z) } }
+  // functions.inc's f_bicorn (internal 4) is not provided yet.
+  auto r = load(R"(#declare P = function { internal(4) }
+    isosurface { function { P(x, y, z, 1, 1) } }
     sphere { 0, 1 })",
                 shape_options());
   ASSERT_TRUE(r.ok()) << all_diagnostics(r);
@@ -205,6 +206,28 @@ TEST(PluginSyntax, AFourthFunctionInAParametricIsAnError) {
   auto r = load(R"(parametric { function { u } function { v } function { 0 } function { 1 } <0, 0>, <1, 1> })",
                 shape_options());
   EXPECT_FALSE(r.ok());
+}
+
+TEST(PluginSyntax, APatternFunctionRendersAsAReadOfItsPattern) {
+  // `function { pattern { bozo scale 2 } }`: a read of a bozo pigment whose
+  // map is the identity ramp, so the kernel gives the pattern's value.
+  auto r = load(R"(#declare P = function { pattern { bozo scale 2 } }
+    isosurface { function { P(x, y, z) - 0.5 } })",
+                shape_options());
+  ASSERT_TRUE(r.ok()) << all_diagnostics(r);
+  ASSERT_EQ(r.scene->objects.size(), 1u);
+  const FunctionRef* f = nullptr;
+  for (const auto& p : r.scene->objects[0].shape.parameters)
+    if (const auto* g = std::get_if<FunctionRef>(&p.value)) f = g;
+  ASSERT_TRUE(f && *f);
+  ASSERT_EQ((*f)->pigment_reads.size(), 1u);
+  const description::Pigment& pigment = *(*f)->pigment_reads[0].pigment;
+  EXPECT_EQ(pigment.pattern, description::Pattern::Bozo);
+  EXPECT_EQ((*f)->pigment_reads[0].component, FunctionPigmentRead::Red);
+  ASSERT_EQ(pigment.color_map.size(), 2u);
+  EXPECT_EQ(pigment.color_map[0].value, 0.0);
+  EXPECT_EQ(pigment.color_map[1].color.red, 1.0);
+  EXPECT_EQ(pigment.transform[0][0], 2.0);
 }
 
 TEST(PluginSyntax, SturmOnAnObjectIsAcceptedWithoutAWord) {
@@ -306,7 +329,7 @@ TEST(PluginSyntax, Mesh2FacesThatAllNameOneTextureOfTheListWearIt) {
   auto s = scene(mesh, shape_options());
   ASSERT_EQ(s.objects.size(), 1u);
   EXPECT_TRUE(s.objects[0].textured);
-  EXPECT_NEAR(s.objects[0].texture.pigment.color.blue, 1, 1e-12);
+  EXPECT_NEAR(s.objects[0].texture->pigment.color.blue, 1, 1e-12);
   EXPECT_EQ(find(s.objects[0].shape, "face_indices") != nullptr, true);
   // Faces with different textures: reported once as not rendered.
   const auto r = load(R"(mesh2 { vertex_vectors { 4, <0, 0, 0>, x, y, z }
@@ -351,7 +374,7 @@ TEST(PluginSyntax, Mesh2FacesWithDifferentTexturesNameThemInFaceTextures) {
   const description::Object& o = s.objects[0];
   ASSERT_EQ(o.texture_list.size(), 3u);
   EXPECT_NEAR(o.texture_list[2].pigment.color.green, 1, 1e-12);
-  EXPECT_NEAR(o.texture.pigment.color.red, 0.5, 1e-12);  // the object's own, for the face without
+  EXPECT_NEAR(o.texture->pigment.color.red, 0.5, 1e-12);  // the object's own, for the face without
   const Parameter* f = find(o.shape, "face_textures");
   ASSERT_NE(f, nullptr);
   const auto& t = std::get<VectorList>(f->value);
