@@ -74,12 +74,13 @@ case "$mode" in
     cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DVERMEER_SANITIZE=ON -DVERMEER_BUILD_BENCHMARKS=OFF
     cmake --build "$build" -j "$jobs"
     # Every finding fails its test. Leaks inside Debian's uninstrumented
-    # libraries are suppressed by name (tests/sanitizer-suppressions.txt).
+    # libraries are suppressed by name (tests/lsan-suppressions.txt), and one
+    # false positive of GCC 12's AddressSanitizer (tests/asan-suppressions.txt).
     # allocator_may_return_null: a refused huge allocation is std::bad_alloc, as
     # without the sanitizer (the out-of-memory tests expect that message).
-    export ASAN_OPTIONS="allocator_may_return_null=1:abort_on_error=0:detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1"
+    export ASAN_OPTIONS="suppressions=$PWD/tests/asan-suppressions.txt:allocator_may_return_null=1:abort_on_error=0:detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1"
     export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-    export LSAN_OPTIONS="suppressions=$PWD/tests/sanitizer-suppressions.txt:print_suppressions=0"
+    export LSAN_OPTIONS="suppressions=$PWD/tests/lsan-suppressions.txt:print_suppressions=0"
     ctest --test-dir "$build" --output-on-failure -j "$jobs"
     ;;
   fuzz)

@@ -4,7 +4,7 @@
 # Undefined behaviour stops the program (-fno-sanitize-recover) so a test
 # fails instead of printing a warning nobody reads. Debian's libraries
 # (Embree, TBB, OpenImageIO, Open MPI) are not instrumented; their leaks
-# are not ours to report (tests/sanitizer-suppressions.txt).
+# are not ours to report (tests/lsan-suppressions.txt).
 option(VERMEER_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 if(VERMEER_SANITIZE)
   set(vermeer_sanitize_flags -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)

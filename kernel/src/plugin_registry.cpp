@@ -33,6 +33,7 @@
 #include <mutex>
 #include <string_view>
 #include <system_error>
+#include <type_traits>
 #include <utility>
 
 namespace vermeer {
@@ -55,11 +56,23 @@ bool is_identifier(std::string_view text) {
   return std::all_of(text.begin(), text.end(), [&](char c) { return alpha(c) || (c >= '0' && c <= '9'); });
 }
 
-bool known_kind(vm_plugin_kind kind) {
+/// The integer a plugin wrote into one of the descriptor's enum fields.
+/// A foreign plugin may have written any value, and loading one outside
+/// the enumerators' range as the enum is undefined behaviour (the
+/// sanitizer job's -fsanitize=enum caught it), so the bytes are read as
+/// the underlying integer and checked before the field is used.
+template <class Enum>
+long raw_value(const Enum& field) {
+  std::underlying_type_t<Enum> value;
+  std::memcpy(&value, &field, sizeof value);
+  return static_cast<long>(value);
+}
+
+bool known_kind(long kind) {
   return kind == VM_PLUGIN_PRIMITIVE || kind == VM_PLUGIN_CAMERA || kind == VM_PLUGIN_LIGHT;
 }
 
-bool known_type(vm_param_type type) { return type >= VM_PARAM_FLOAT && type <= VM_PARAM_IMAGE; }
+bool known_type(long type) { return type >= VM_PARAM_FLOAT && type <= VM_PARAM_IMAGE; }
 
 bool is_whole(double value) {
   // The range check keeps the later cast to int (ParameterMap::get_int) defined.
@@ -101,7 +114,7 @@ PluginDeclaration declaration_from(const vm_plugin_descriptor& d, const fs::path
   const std::string keyword = d.keyword;
   if (!is_identifier(keyword)) fail("keyword " + in_quotes(keyword) + " is not an identifier");
   const std::string what = in_quotes(keyword);
-  if (!known_kind(d.kind)) fail(what + " has unknown kind " + std::to_string(static_cast<long>(d.kind)));
+  if (!known_kind(raw_value(d.kind))) fail(what + " has unknown kind " + std::to_string(raw_value(d.kind)));
   if (!d.create) fail(what + " has no create function");
   if (!d.destroy) fail(what + " has no destroy function");
   if (d.param_count > 0 && !d.params)
@@ -120,8 +133,8 @@ PluginDeclaration declaration_from(const vm_plugin_descriptor& d, const fs::path
     if (!p.name || !*p.name) fail(what + " parameter " + std::to_string(i + 1) + " has no name");
     const std::string name = p.name;
     if (!is_identifier(name)) fail(what + " parameter " + in_quotes(name) + " is not an identifier");
-    if (!known_type(p.type))
-      fail(what + " parameter " + in_quotes(name) + " has unknown type " + std::to_string(static_cast<long>(p.type)));
+    if (!known_type(raw_value(p.type)))
+      fail(what + " parameter " + in_quotes(name) + " has unknown type " + std::to_string(raw_value(p.type)));
     if (out.find(name)) fail(what + " declares parameter " + in_quotes(name) + " twice");
     if (p.positional && !first_named.empty())
       fail(what + " positional parameter " + in_quotes(name) + " comes after named parameter " +

@@ -119,8 +119,10 @@ TEST_P(SceneErrors, ReportedAtTheirPositionWithNoOutput) {
 
   std::vector<std::string> argv = {VERMEER_EXECUTABLE, "render", file, "+W8", "+H8"};
   argv.insert(argv.end(), scene.args.begin(), scene.args.end());
-  const auto r = vermeer::cli::run_process(argv, dir, std::chrono::seconds(60));
-  EXPECT_FALSE(r.timed_out) << "no answer within 60 s";
+  // Each answer within a minute (several under the sanitizers, which run
+  // the 10 million iterations of endless_while several times slower).
+  const auto r = vermeer::cli::run_process(argv, dir, std::chrono::seconds(60 * VERMEER_TEST_TIME_SCALE));
+  EXPECT_FALSE(r.timed_out) << "no answer in time";
   EXPECT_EQ(r.exit_code, scene.exit_code) << r.err.substr(0, 2000);
   const auto err = lines(r.err);
   ASSERT_FALSE(err.empty());

@@ -9,4 +9,5 @@ add_test(NAME Corpus.PovrayExamplesSubsetKeepsMatching
           +W160 +H120 --timeout 120 --jobs 1
           --cache "${CMAKE_BINARY_DIR}/povray-cache"
           -o "${CMAKE_BINARY_DIR}/test-artifacts/corpus")
-set_tests_properties(Corpus.PovrayExamplesSubsetKeepsMatching PROPERTIES TIMEOUT 1200)
+math(EXPR vermeer_corpus_timeout "1200 * ${VERMEER_TEST_TIMEOUT_SCALE}")
+set_tests_properties(Corpus.PovrayExamplesSubsetKeepsMatching PROPERTIES TIMEOUT ${vermeer_corpus_timeout})

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <csignal>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -54,7 +55,15 @@ TEST_F(PluginFailures, AThrowingPluginFailsTheRenderWithItsMessage) {
 TEST_F(PluginFailures, ACrashingPluginLeavesTheImageOnDiskAsItWas) {
   write("out.png", "the image of an earlier render");
   write("s.pov", std::string(kCamera) + "test_crash { }\n");
+  // Built with AddressSanitizer (the sanitizer job), vermeer would catch
+  // the SIGSEGV itself, report it and exit 1; the crash this test is
+  // about is the plain one, so the child is told to leave it alone.
+  const char* asan = std::getenv("ASAN_OPTIONS");
+  const std::string previous = asan ? asan : "";
+  setenv("ASAN_OPTIONS", (previous + (previous.empty() ? "" : ":") + "handle_segv=0").c_str(), 1);
   const auto r = vermeer("s.pov");
+  if (asan) setenv("ASAN_OPTIONS", previous.c_str(), 1);
+  else unsetenv("ASAN_OPTIONS");
   EXPECT_EQ(r.signal, SIGSEGV) << "exit " << r.exit_code << ": " << r.err;
   EXPECT_EQ(read("out.png"), "the image of an earlier render");
   for (const auto& entry : fs::directory_iterator(dir_))
