@@ -5,6 +5,7 @@
 // spawned from a hit never re-hits the surface it left, from 1e-4 to 1e6).
 // The torus is checked against an independent long double reference.
 #include "kernel_test_support.hpp"
+#include "primitive_test_support.hpp"
 #include "sampler.hpp"
 #include "spawn.hpp"
 
@@ -53,16 +54,7 @@ PluginObject<Primitive> superellipsoid(double e, double n) {
   return make("superellipsoid", {param("exponents", Vec3{e, n, 0})});
 }
 
-/// Collects all_hits() output.
-struct Collect final : HitSink {
-  std::vector<SurfaceHit> hits;
-  std::vector<bool> entering;
-  bool add(const SurfaceHit& h, bool e) noexcept override {
-    hits.push_back(h);
-    entering.push_back(e);
-    return true;
-  }
-};
+using Collect = test::CollectHits;
 
 Collect all_hits(const Primitive& p, const Ray& r) {
   Collect c;
