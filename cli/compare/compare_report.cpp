@@ -1,5 +1,7 @@
 #include "compare_report.hpp"
 
+#include "../html_escape.hpp"
+
 #include <cmath>
 #include <cstdio>
 
@@ -12,20 +14,6 @@ nlohmann::json run_json(const RendererRun& r) {
           {"seconds", r.wall_seconds}, {"peak_memory_kib", r.peak_memory_kib},
           {"image", r.image},     {"log_tail", r.log_tail},
           {"cached", r.cached}};
-}
-
-std::string escape(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
 }
 
 std::string number(double v, const char* format) {
@@ -67,7 +55,7 @@ nlohmann::json to_json(const CompareReport& r) {
 std::string to_html(const CompareReport& r) {
   std::string rows;
   auto row = [&](const std::string& name, const std::string& value) {
-    rows += "<tr><th>" + escape(name) + "</th><td>" + escape(value) + "</td></tr>\n";
+    rows += "<tr><th>" + html_escape(name) + "</th><td>" + html_escape(value) + "</td></tr>\n";
   };
   if (r.compared) {
     row("PSNR", number(r.psnr, "%.2f dB"));
@@ -85,7 +73,7 @@ std::string to_html(const CompareReport& r) {
   if (r.povray.ok && r.vermeer.ok && r.vermeer.wall_seconds > 0)
     row("time ratio POV-Ray / vermeer", number(r.povray.wall_seconds / r.vermeer.wall_seconds, "%.2f"));
   std::string missing;
-  for (const auto& w : r.not_rendered) missing += "<li>" + escape(w) + "</li>\n";
+  for (const auto& w : r.not_rendered) missing += "<li>" + html_escape(w) + "</li>\n";
   if (missing.empty()) missing = "<li>none</li>\n";
 
   std::string images;
@@ -108,12 +96,12 @@ update();
 </script>)";
   } else {
     for (const RendererRun* run : {&r.povray, &r.vermeer})
-      if (!run->ok) images += "<h2>" + escape(run->name) + " failed</h2><pre>" + escape(run->log_tail) + "</pre>\n";
+      if (!run->ok) images += "<h2>" + html_escape(run->name) + " failed</h2><pre>" + html_escape(run->log_tail) + "</pre>\n";
   }
 
   return R"(<!DOCTYPE html>
 <html lang="en"><head><meta charset="utf-8"><title>vermeer compare: )" +
-         escape(r.scene) + R"(</title>
+         html_escape(r.scene) + R"(</title>
 <style>
 body { font-family: sans-serif; margin: 2em; color: #222; }
 table { border-collapse: collapse; } th, td { padding: 0.2em 1em; text-align: left; border-bottom: 1px solid #ddd; }
@@ -122,7 +110,7 @@ table { border-collapse: collapse; } th, td { padding: 0.2em 1em; text-align: le
 .slider .top img { display: block; } .slider > img { display: block; }
 .status { font-weight: bold; }
 </style></head><body>
-<h1>)" + escape(r.scene) + R"(</h1>
+<h1>)" + html_escape(r.scene) + R"(</h1>
 <p class="status">)" + (r.within_bounds ? std::string("within the bounds given") : std::string("OUTSIDE the bounds given")) +
          R"(</p>
 <table>

@@ -1,5 +1,7 @@
 #include "sweep_plot.hpp"
 
+#include "../html_escape.hpp"
+
 #include "bitmap_font.hpp"
 
 #include <algorithm>
@@ -77,18 +79,6 @@ struct PlotLayout {
 const char* kXLabel = "render time (seconds)";
 const char* kYLabel = "RMSE against the reference";
 
-std::string escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '&') out += "&amp;";
-    else if (c == '"') out += "&quot;";
-    else out += c;
-  }
-  return out;
-}
-
 // ---- the raster --------------------------------------------------------
 
 class Canvas {
@@ -164,7 +154,7 @@ std::string plot_svg(const Plot& plot) {
                 "font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"100%%\" height=\"100%%\" fill=\"white\"/>\n",
                 kWidth, kHeight, kWidth, kHeight);
   s += b;
-  std::snprintf(b, sizeof b, "<text x=\"%g\" y=\"24\" font-size=\"15\">%s</text>\n", kLeft, escape(plot.title).c_str());
+  std::snprintf(b, sizeof b, "<text x=\"%g\" y=\"24\" font-size=\"15\">%s</text>\n", kLeft, html_escape(plot.title).c_str());
   s += b;
   PlotLayout::decades(L.x0, L.x1, [&](double v, bool major) {
     const double x = L.px(v);
@@ -215,11 +205,11 @@ std::string plot_svg(const Plot& plot) {
     for (const PlotPoint& p : c.points) {
       if (!placeable(p)) continue;
       std::snprintf(b, sizeof b, "<g><title>%s=%s: %g s, RMSE %g</title><circle cx=\"%.1f\" cy=\"%.1f\" r=\"3.5\" fill=\"%s\"/></g>\n",
-                    escape(c.name).c_str(), escape(p.label).c_str(), p.seconds, p.rmse, L.px(p.seconds), L.py(p.rmse),
+                    html_escape(c.name).c_str(), html_escape(p.label).c_str(), p.seconds, p.rmse, L.px(p.seconds), L.py(p.rmse),
                     colour.c_str());
       s += b;
       std::snprintf(b, sizeof b, "<text x=\"%.1f\" y=\"%.1f\" font-size=\"10\" fill=\"%s\">%s</text>\n",
-                    L.px(p.seconds) + 5, L.py(p.rmse) - 5, colour.c_str(), escape(p.label).c_str());
+                    L.px(p.seconds) + 5, L.py(p.rmse) - 5, colour.c_str(), html_escape(p.label).c_str());
       s += b;
     }
     const double ly = PlotLayout::legend_y(i);
@@ -227,7 +217,7 @@ std::string plot_svg(const Plot& plot) {
                   "<line x1=\"%g\" y1=\"%g\" x2=\"%g\" y2=\"%g\" stroke=\"%s\" stroke-width=\"2\"%s/>\n"
                   "<text x=\"%g\" y=\"%g\">%s</text>\n",
                   PlotLayout::kLegendX, ly, PlotLayout::kLegendX + 24, ly, colour.c_str(),
-                  c.dashed ? " stroke-dasharray=\"6 4\"" : "", PlotLayout::kLegendX + 30, ly + 4, escape(c.name).c_str());
+                  c.dashed ? " stroke-dasharray=\"6 4\"" : "", PlotLayout::kLegendX + 30, ly + 4, html_escape(c.name).c_str());
     s += b;
     s += "</g>\n";
   }

@@ -1,5 +1,7 @@
 #include "sweep_report.hpp"
 
+#include "../html_escape.hpp"
+
 #include "sweep_parameter.hpp"
 
 #include <vermeer/kernel/error.hpp>
@@ -22,18 +24,6 @@ std::string csv_field(const std::string& s) {
   std::string out = "\"";
   for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
   return out + "\"";
-}
-
-std::string html_escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '&') out += "&amp;";
-    else if (c == '"') out += "&quot;";
-    else out += c;
-  }
-  return out;
 }
 
 std::string curve_name(const SweepRow& row) {
