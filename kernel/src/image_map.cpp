@@ -82,11 +82,10 @@ bool map_point(const description::ImageMap& m, double w, double h, const Vec3& p
   }
 }
 
-/// One pixel at image coordinates, wrapped (or, for `once`, clamped to the
-/// edge), with filter all and transmit all added (no_interpolation).
-Color5 pixel_at(const description::ImageMap& m, const ImageMapImage& img, double x, double y) {
+/// The pixel holding image coordinates (x, y): wrapped, or for `once`
+/// clamped to the edge.
+void pixel_of(const description::ImageMap& m, const ImageMapImage& img, double x, double y, int& ix, int& iy) {
   const int w = img.width(), h = img.height();
-  int ix, iy;
   if (m.once) {
     ix = x < 0.0 ? 0 : x >= w ? w - 1 : static_cast<int>(x);
     iy = y < 0.0 ? 0 : y >= h ? h - 1 : static_cast<int>(y);
@@ -94,6 +93,13 @@ Color5 pixel_at(const description::ImageMap& m, const ImageMapImage& img, double
     ix = std::min(w - 1, static_cast<int>(wrap(x, w)));
     iy = std::min(h - 1, static_cast<int>(wrap(y, h)));
   }
+}
+
+/// One pixel at image coordinates, with filter all and transmit all
+/// added (no_interpolation).
+Color5 pixel_at(const description::ImageMap& m, const ImageMapImage& img, double x, double y) {
+  int ix, iy;
+  pixel_of(m, img, x, y, ix, iy);
   Color5 c = img.pixel(ix, iy);
   c.filter += m.filter_all;
   c.transmit += m.transmit_all;
@@ -112,22 +118,15 @@ Color5 weighted(const Color5 (&c)[4], const double (&f)[4]) {
   return out;
 }
 
-/// Bilinear (2) and normalised-distance (4) interpolation between the four
-/// pixels around the point (Interp, bilinear, norm_dist).
 /// The palette index of the pixel pixel_at reads, or -1.
 int index_at(const description::ImageMap& m, const ImageMapImage& img, double x, double y) {
-  const int w = img.width(), h = img.height();
   int ix, iy;
-  if (m.once) {
-    ix = x < 0.0 ? 0 : x >= w ? w - 1 : static_cast<int>(x);
-    iy = y < 0.0 ? 0 : y >= h ? h - 1 : static_cast<int>(y);
-  } else {
-    ix = std::min(w - 1, static_cast<int>(wrap(x, w)));
-    iy = std::min(h - 1, static_cast<int>(wrap(y, h)));
-  }
+  pixel_of(m, img, x, y, ix, iy);
   return img.index(ix, iy);
 }
 
+/// Bilinear (2) and normalised-distance (4) interpolation between the four
+/// pixels around the point (Interp, bilinear, norm_dist).
 Color5 interpolate4(const description::ImageMap& m, const ImageMapImage& img, double x, double y, int& index) {
   x += 0.5;
   y += 0.5;
