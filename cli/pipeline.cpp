@@ -338,12 +338,13 @@ int render_frame(const Session& session, const AnimationFrame& frame) {
     sharing.emplace(session.cluster, checkpoint, stats.threads, shared_state, options);
   }
 
-  // OpenImageIO's start-up costs about 0.4 s of CPU: pay it on another
-  // thread while the image renders. Not earlier: its dlopen holds the
-  // dynamic loader's lock for all of that time, and parsing and building
-  // load libraries too (TBB's allocator, Embree's), so started before them
-  // it held a tiny scene's parse or build up by 1-3 s on a busy machine.
-  if (request.write_output) preload_image_io();
+  // A format other than PNG needs OpenImageIO, whose start-up costs
+  // 0.6-0.7 s of CPU: pay it on another thread while the image renders. Not
+  // earlier: its dlopen holds the dynamic loader's lock for all of that
+  // time, and parsing and building load libraries too (TBB's allocator,
+  // Embree's), so started before them it held a tiny scene's parse or build
+  // up by 1-3 s on a busy machine.
+  if (request.write_output) prepare_image_output(image);
   const auto render_start = Clock::now();
   try {
     scene->render(options, stats.render, checkpoint);

@@ -14,7 +14,8 @@ target_compile_features(vermeer_sdk INTERFACE cxx_std_20)
 # The image-file module: the only code that links OpenImageIO, loaded at
 # run time (see image_io/image_io_abi.h for why).
 add_library(vermeer_image_io MODULE image_io/oiio_image_io.cpp)
-# libpng (which OpenImageIO reads PNG with) for palette indices (height fields).
+# libpng (which OpenImageIO reads PNG with) for palette indices (height fields);
+# the kernel writes PNG with it too (kernel/src/png_writer.hpp).
 find_package(PNG REQUIRED)
 target_link_libraries(vermeer_image_io PRIVATE OpenImageIO::OpenImageIO PNG::PNG)
 set_target_properties(vermeer_image_io PROPERTIES PREFIX "" CXX_VISIBILITY_PRESET hidden

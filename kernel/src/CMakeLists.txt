@@ -5,7 +5,7 @@ target_include_directories(vermeer_kernel PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/..
                                           PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(vermeer_kernel
   PUBLIC vermeer::sdk
-  PRIVATE embree TBB::tbb ${CMAKE_DL_LIBS} Threads::Threads)
+  PRIVATE embree TBB::tbb PNG::PNG ${CMAKE_DL_LIBS} Threads::Threads)
 add_dependencies(vermeer_kernel vermeer_image_io)
 # Where an installed vermeer looks for its plugins: relative to its own
 # folder (so an install can be moved or made with --prefix), and at the

@@ -1,6 +1,8 @@
 // Loading the image-file module on a background thread, and the simple
-// read/write entry points over it.
+// read/write entry points over it (PNG files are written without it:
+// png_writer.hpp).
 #include "image_io_module.hpp"
+#include "png_writer.hpp"
 
 #include <vermeer/kernel/error.hpp>
 #include <vermeer/kernel/image_io.hpp>
@@ -114,16 +116,21 @@ FloatImage read_image_file(const fs::path& path) {
 }
 
 void write_image_file(const fs::path& path, const FloatImage& image) {
-  const ImageIoModule& io = image_io_module();
   std::vector<unsigned char> bytes(image.pixels.size());
   for (size_t i = 0; i < bytes.size(); ++i) {
     const float v = image.pixels[i] < 0.0f ? 0.0f : image.pixels[i] > 1.0f ? 1.0f : image.pixels[i];
     bytes[i] = static_cast<unsigned char>(v * 255.0f + 0.5f);
   }
+  if (is_png_path(path)) {
+    const std::string error =
+        write_png(path, PngPixels{image.width, image.height, image.channels, 8, bytes.data()}, PngTransfer::unstated);
+    if (!error.empty()) throw KernelError("cannot write image '" + path.string() + "': " + error);
+    return;
+  }
   const vm_image_write_request request{path.c_str(), path.c_str(), image.width, image.height, image.channels, -1,
                                        VM_IMAGE_UINT8, bytes.data(), 0};
   char error[1024] = "";
-  if (!io.write(&request, error, sizeof error))
+  if (!image_io_module().write(&request, error, sizeof error))
     throw KernelError("cannot write image '" + path.string() + "': " + error);
 }
 

@@ -1,13 +1,15 @@
-// Image output through the image-file module (OpenImageIO; image_io.cpp)
-// with POV-Ray 3.7's gamma rule
-// (gamma.hpp). The file is written beside its destination under a
+// Image output with POV-Ray 3.7's gamma rule (gamma.hpp): PNG through
+// libpng (png_writer.hpp says why), every other format through the
+// image-file module (OpenImageIO; image_io.cpp). The file is written beside its destination under a
 // temporary name and renamed over it only when complete, so an existing
 // image survives any failure (DESIGN-NOTES 8).
 #include <vermeer/kernel/error.hpp>
+#include <vermeer/kernel/image_io.hpp>
 #include <vermeer/kernel/image_output.hpp>
 
 #include "gamma.hpp"
 #include "image_io_module.hpp"
+#include "png_writer.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -49,7 +51,28 @@ double file_value(double value, bool float_file, const OutputOptions& options) {
   return float_file ? linear : gamma::encode_file(linear, options.file_gamma);
 }
 
+/// PNG stores colour apart from alpha. OpenImageIO, which wrote our PNG
+/// files before, takes pixels as premultiplied and divides each stored
+/// sample by the pixel's alpha, in integers and after the transfer curve
+/// (its PNG writer, gamma 1); the files keep that rule, so they are what they
+/// were. (Whether the film's colour is premultiplied at all is another
+/// question: docs/fidelity.md, "+UA".)
+void divide_by_alpha(std::vector<uint16_t>& samples, int channels, unsigned max_value) {
+  for (size_t at = 0; at + static_cast<size_t>(channels) <= samples.size(); at += static_cast<size_t>(channels)) {
+    const unsigned alpha = samples[at + static_cast<size_t>(channels) - 1];
+    if (alpha == 0) continue;
+    for (int k = 0; k + 1 < channels; ++k) {
+      uint16_t& c = samples[at + static_cast<size_t>(k)];
+      c = static_cast<uint16_t>(std::min(max_value, static_cast<unsigned>(c) * max_value / alpha));
+    }
+  }
+}
+
 }  // namespace
+
+void prepare_image_output(const std::filesystem::path& path) {
+  if (!is_png_path(path)) preload_image_io();
+}
 
 double encode_channel(double value, const OutputOptions& options) {
   return static_cast<double>(gamma::quantize(file_value(value, false, options), 255));
@@ -59,8 +82,6 @@ void write_image(const Film& film, const std::filesystem::path& path, const Outp
   if (film.width() <= 0 || film.height() <= 0) throw KernelError("cannot write an empty image to " + path.string());
   if (options.bits_per_channel != 8 && options.bits_per_channel != 16)
     throw KernelError("bits per channel must be 8 or 16, not " + std::to_string(options.bits_per_channel));
-
-  const ImageIoModule& io = image_io_module();
 
   const bool linear_file = is_float_format(path);
   const int channels = options.alpha ? 4 : 3;
@@ -92,6 +113,9 @@ void write_image(const Film& film, const std::filesystem::path& path, const Outp
       }
     }
 
+  const bool png = is_png_path(path);
+  if (png && options.alpha) divide_by_alpha(ipixels, channels, max_value);
+
   std::vector<uint8_t> bytes;
   const void* data = nullptr;
   int data_type = VM_IMAGE_UINT8;
@@ -108,10 +132,19 @@ void write_image(const Film& film, const std::filesystem::path& path, const Outp
 
   // The format follows the destination's extension, not the temporary name.
   const std::filesystem::path tmp = temporary_beside(path);
-  const vm_image_write_request request{tmp.c_str(), path.c_str(), w, h, channels, options.alpha ? 3 : -1,
-                                       data_type, data, srgb ? 1 : 0};
-  char error[1024] = "";
-  if (!io.write(&request, error, sizeof error)) {
+  std::string error;
+  if (png) {
+    const PngTransfer transfer = srgb ? PngTransfer::srgb
+                                 : options.gamma_correction ? PngTransfer::power
+                                                            : PngTransfer::unstated;
+    error = write_png(tmp, PngPixels{w, h, channels, max_value == 255u ? 8 : 16, data}, transfer, options.file_gamma);
+  } else {
+    const vm_image_write_request request{tmp.c_str(), path.c_str(), w, h, channels, options.alpha ? 3 : -1,
+                                         data_type, data, srgb ? 1 : 0};
+    char message[1024] = "";
+    if (!image_io_module().write(&request, message, sizeof message)) error = message;
+  }
+  if (!error.empty()) {
     remove_quietly(tmp);
     throw KernelError("cannot write " + path.string() + ": " + error);
   }

@@ -418,3 +418,21 @@ TEST_F(CommandLine, AChainOfStraightThroughSurfacesEnds) {
   const auto stats = nlohmann::json::parse(read(dir_ / "s.json"));
   EXPECT_GT(stats["rays"]["depth_limited"].get<long>(), 0) << stats.dump(2);
 }
+
+// PNG output is written with libpng: a render to PNG never loads
+// OpenImageIO's 260 libraries (docs/performance.md, "The image module's
+// cost"), while a format only OpenImageIO writes does. The dynamic linker's
+// own trace (LD_DEBUG=files) names every library the process opens.
+TEST_F(CommandLine, APngRenderDoesNotLoadOpenImageIoButAnExrRenderDoes) {
+  const fs::path scene = write("scene.pov", kValidScene);
+  setenv("LD_DEBUG", "files", 1);
+  const ProcessResult png = vermeer({"render", scene.string(), "-o", (dir_ / "out.png").string(), "--width", "8", "--height", "6"});
+  const ProcessResult exr = vermeer({"render", scene.string(), "-o", (dir_ / "out.exr").string(), "--width", "8", "--height", "6"});
+  unsetenv("LD_DEBUG");
+  ASSERT_EQ(png.exit_code, 0) << png.err;
+  ASSERT_EQ(exr.exit_code, 0) << exr.err;
+  EXPECT_TRUE(fs::exists(dir_ / "out.png"));
+  EXPECT_TRUE(fs::exists(dir_ / "out.exr"));
+  EXPECT_EQ(png.err.find("libOpenImageIO"), std::string::npos);
+  EXPECT_NE(exr.err.find("libOpenImageIO"), std::string::npos);
+}

@@ -4,8 +4,12 @@
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <string>
 #include <unistd.h>
 #include <vector>
 
@@ -32,6 +36,47 @@ std::vector<unsigned char> read_rgb8(const fs::path& path, int& w, int& h, int& 
   EXPECT_TRUE(in->read_image(0, 0, 0, channels, OIIO::TypeDesc::UINT8, px.data()));
   in->close();
   return px;
+}
+
+/// Every sample as the file stores it (alpha not multiplied in), as 16-bit
+/// values (8-bit files scaled by 257).
+std::vector<uint16_t> read_stored(const fs::path& path, int& channels) {
+  OIIO::ImageSpec config;
+  config.attribute("oiio:UnassociatedAlpha", 1);
+  auto in = OIIO::ImageInput::open(path.string(), &config);
+  EXPECT_TRUE(in) << OIIO::geterror();
+  if (!in) return {};
+  const OIIO::ImageSpec& spec = in->spec();
+  channels = spec.nchannels;
+  std::vector<uint16_t> px(static_cast<size_t>(spec.width) * spec.height * spec.nchannels);
+  EXPECT_TRUE(in->read_image(0, 0, 0, channels, OIIO::TypeDesc::UINT16, px.data()));
+  in->close();
+  return px;
+}
+
+/// A film of varied colours and coverage, to compare writers on.
+Film varied_film() {
+  Film film(7, 5);
+  for (int y = 0; y < 5; ++y)
+    for (int x = 0; x < 7; ++x) {
+      film.add_sample(x, y, Rgb{x / 6.0, y / 4.0, 0.013 * (x + 7 * y)}, (x + y) % 3 == 0 ? 1.0 : 0.0);
+      film.add_sample(x, y, Rgb{0.5, 0.001 * x, 1.2}, 1.0);
+    }
+  return film;
+}
+
+/// The bodies of a PNG file's chunks of one type, in file order.
+std::vector<std::string> png_chunks(const fs::path& path, const std::string& type) {
+  std::ifstream in(path, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::vector<std::string> out;
+  for (size_t at = 8; at + 12 <= bytes.size();) {
+    const auto byte = [&](size_t i) { return static_cast<uint32_t>(static_cast<unsigned char>(bytes[i])); };
+    const uint32_t length = byte(at) << 24 | byte(at + 1) << 16 | byte(at + 2) << 8 | byte(at + 3);
+    if (bytes.compare(at + 4, 4, type) == 0) out.push_back(bytes.substr(at + 8, length));
+    at += 12 + length;
+  }
+  return out;
 }
 
 TEST(EncodeChannel, SrgbOfLinearValues) {
@@ -138,6 +183,74 @@ TEST(WriteImage, ReplacesAnExistingImage) {
   int w = 0, h = 0, c = 0;
   read_rgb8(path, w, h, c);
   EXPECT_EQ(w, 4);
+}
+
+// PNG goes through libpng, other formats through OpenImageIO. The PNG must
+// hold what OpenImageIO's own PNG writer made of the same samples (taken
+// from a TIFF, which stores them as given): 8 and 16 bits, with alpha.
+TEST(WriteImage, PngHoldsWhatOpenImageIoWroteForTheSameSamples) {
+  const Film film = varied_film();
+  for (const int bits : {8, 16}) {
+    OutputOptions o;
+    o.alpha = true;
+    o.bits_per_channel = bits;
+    const std::string tag = std::to_string(bits);
+    const fs::path png = scratch("ours-" + tag + ".png"), tif = scratch("samples-" + tag + ".tif"),
+                   theirs = scratch("theirs-" + tag + ".png");
+    write_image(film, png, o);
+    write_image(film, tif, o);
+    const OIIO::TypeDesc type = bits == 8 ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::UINT16;
+    {
+      auto in = OIIO::ImageInput::open(tif.string());
+      ASSERT_TRUE(in);
+      OIIO::ImageSpec spec = in->spec();
+      std::vector<unsigned char> samples(spec.image_bytes());
+      ASSERT_TRUE(in->read_image(0, 0, 0, spec.nchannels, type, samples.data()));
+      spec.set_format(type);
+      spec.attribute("oiio:ColorSpace", "sRGB");
+      auto out = OIIO::ImageOutput::create(theirs.string());
+      ASSERT_TRUE(out && out->open(theirs.string(), spec) && out->write_image(type, samples.data()) && out->close());
+    }
+    int ours_channels = 0, theirs_channels = 0;
+    const std::vector<uint16_t> a = read_stored(png, ours_channels);
+    const std::vector<uint16_t> b = read_stored(theirs, theirs_channels);
+    EXPECT_EQ(ours_channels, 4);
+    EXPECT_EQ(theirs_channels, 4);
+    EXPECT_EQ(a, b) << bits << " bits";
+    // Not all alike: the film's gradients reached the file.
+    ASSERT_FALSE(a.empty());
+    EXPECT_GT(*std::max_element(a.begin(), a.end()), *std::min_element(a.begin(), a.end()));
+  }
+}
+
+// The file says how its values are encoded: sRGB by default (PNG's sRGB
+// chunk with its gAMA 1/2.2 and cHRM fallbacks), a power law as a gAMA of
+// 1 / File_Gamma (POV-Ray 3.7 writes the same), and nothing when gamma
+// correction is off.
+TEST(WriteImage, PngStatesItsTransferCurve) {
+  const Film film = varied_film();
+  const fs::path srgb = scratch("srgb.png"), power = scratch("power.png"), plain = scratch("plain.png");
+  write_image(film, srgb, OutputOptions{});
+  OutputOptions gamma;
+  gamma.file_gamma = 2.5;
+  write_image(film, power, gamma);
+  OutputOptions off;
+  off.gamma_correction = false;
+  write_image(film, plain, off);
+
+  EXPECT_EQ(png_chunks(srgb, "sRGB").size(), 1u);
+  EXPECT_EQ(png_chunks(srgb, "cHRM").size(), 1u);
+  ASSERT_EQ(png_chunks(srgb, "gAMA").size(), 1u);
+  EXPECT_EQ(png_chunks(srgb, "gAMA")[0], std::string("\x00\x00\xb1\x8f", 4));  // 45455: 1/2.2
+  EXPECT_TRUE(png_chunks(power, "sRGB").empty());
+  ASSERT_EQ(png_chunks(power, "gAMA").size(), 1u);
+  EXPECT_EQ(png_chunks(power, "gAMA")[0], std::string("\x00\x00\x9c\x40", 4));  // 40000: 1/2.5
+  EXPECT_TRUE(png_chunks(plain, "sRGB").empty());
+  EXPECT_TRUE(png_chunks(plain, "gAMA").empty());
+  // OpenImageIO reads the first as sRGB, as it did when it wrote them.
+  auto in = OIIO::ImageInput::open(srgb.string());
+  ASSERT_TRUE(in);
+  EXPECT_EQ(in->spec().get_string_attribute("oiio:ColorSpace"), "sRGB");
 }
 
 }  // namespace

@@ -1,8 +1,9 @@
 #pragma once
 // Image files in and out, through the image-file module that holds
-// OpenImageIO. Call preload_image_io() early (the command line does, first
-// thing): the module then loads on a background thread while the scene is
-// parsed and rendered, instead of costing its start-up before main().
+// OpenImageIO (PNG output excepted: libpng writes it, without the module).
+// preload_image_io() starts loading the module on a background thread, so
+// its start-up overlaps other work instead of preceding main(); the command
+// line asks for it through prepare_image_output() as the render starts.
 
 #include <filesystem>
 #include <vector>
@@ -36,7 +37,7 @@ void set_input_image_pixel_limit(unsigned long long pixels);
 unsigned long long input_image_pixel_limit();
 
 /// Writes values in [0,1] as 8 bits per channel, the format chosen by the
-/// extension. Throws KernelError naming the file. (Renders go through
+/// extension (PNG with no gamma chunk). Throws KernelError naming the file. (Renders go through
 /// write_image in image_output.hpp, which adds gamma and the safe rename.)
 void write_image_file(const std::filesystem::path& path, const FloatImage& image);
 

@@ -1,6 +1,6 @@
 #pragma once
-// Writes a film with OpenImageIO, the format chosen by the file's
-// extension (PNG, EXR, TIFF, JPEG, ...), encoded with POV-Ray 3.7's gamma
+// Writes a film in the format its file's extension names: PNG with libpng,
+// the others (EXR, TIFF, JPEG, ...) with OpenImageIO; encoded with POV-Ray 3.7's gamma
 // rules: scene colours are in assumed_gamma space, the file is written in
 // the file's own gamma (sRGB by default).
 
@@ -26,6 +26,10 @@ struct OutputOptions {
 /// so an existing file is never half-overwritten. Throws KernelError on
 /// failure, leaving any existing file untouched.
 void write_image(const Film& film, const std::filesystem::path& path, const OutputOptions& options);
+
+/// Starts loading, in the background, what writing to `path` will need:
+/// the OpenImageIO module for formats other than PNG, nothing for PNG.
+void prepare_image_output(const std::filesystem::path& path);
 
 /// The 8-bit value POV-Ray would store for a linear scene value (for tests).
 double encode_channel(double value, const OutputOptions& options);
