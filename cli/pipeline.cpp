@@ -120,6 +120,7 @@ RenderOptions render_options(const RenderRequest& request, const std::optional<P
   options.height = request.height;
   options.threads = request.threads;
   options.antialias = request.antialias;
+  options.output_alpha = request.alpha;
   options.antialias_threshold = request.antialias_threshold;
   options.antialias_depth = request.antialias_depth;
   options.antialias_jitter = request.antialias_jitter;

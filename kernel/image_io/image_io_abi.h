@@ -22,6 +22,7 @@ typedef struct vm_image_write_request {
   int type;                 /* VM_IMAGE_* of pixels */
   const void* pixels;       /* row-major from the top row, interleaved channels */
   int srgb;                 /* mark the file as sRGB-encoded */
+  int unassociated_alpha;   /* colour is stored apart from alpha (not premultiplied) */
 } vm_image_write_request;
 
 typedef struct vm_image_read_result {

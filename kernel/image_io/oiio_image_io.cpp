@@ -86,6 +86,9 @@ extern "C" __attribute__((visibility("default"))) int vermeer_image_io_write(con
     OIIO::ImageSpec spec(r->width, r->height, r->channels, type_of(r->type));
     if (r->alpha_channel >= 0) spec.alpha_channel = r->alpha_channel;
     if (r->srgb) spec.attribute("oiio:ColorSpace", "sRGB");
+    // Otherwise OpenImageIO takes the pixels as premultiplied and divides
+    // them by alpha itself for formats that store colour apart from it.
+    if (r->unassociated_alpha) spec.attribute("oiio:UnassociatedAlpha", 1);
     if (!out->open(r->path, spec)) return fail(error, error_size, out->geterror());
     const bool wrote = out->write_image(type_of(r->type), r->pixels);
     const std::string write_error = wrote ? std::string() : out->geterror();

@@ -128,7 +128,7 @@ void write_image_file(const fs::path& path, const FloatImage& image) {
     return;
   }
   const vm_image_write_request request{path.c_str(), path.c_str(), image.width, image.height, image.channels, -1,
-                                       VM_IMAGE_UINT8, bytes.data(), 0};
+                                       VM_IMAGE_UINT8, bytes.data(), 0, 1};
   char error[1024] = "";
   if (!image_io_module().write(&request, error, sizeof error))
     throw KernelError("cannot write image '" + path.string() + "': " + error);

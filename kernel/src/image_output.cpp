@@ -51,23 +51,6 @@ double file_value(double value, bool float_file, const OutputOptions& options) {
   return float_file ? linear : gamma::encode_file(linear, options.file_gamma);
 }
 
-/// PNG stores colour apart from alpha. OpenImageIO, which wrote our PNG
-/// files before, takes pixels as premultiplied and divides each stored
-/// sample by the pixel's alpha, in integers and after the transfer curve
-/// (its PNG writer, gamma 1); the files keep that rule, so they are what they
-/// were. (Whether the film's colour is premultiplied at all is another
-/// question: docs/fidelity.md, "+UA".)
-void divide_by_alpha(std::vector<uint16_t>& samples, int channels, unsigned max_value) {
-  for (size_t at = 0; at + static_cast<size_t>(channels) <= samples.size(); at += static_cast<size_t>(channels)) {
-    const unsigned alpha = samples[at + static_cast<size_t>(channels) - 1];
-    if (alpha == 0) continue;
-    for (int k = 0; k + 1 < channels; ++k) {
-      uint16_t& c = samples[at + static_cast<size_t>(k)];
-      c = static_cast<uint16_t>(std::min(max_value, static_cast<unsigned>(c) * max_value / alpha));
-    }
-  }
-}
-
 }  // namespace
 
 void prepare_image_output(const std::filesystem::path& path) {
@@ -96,7 +79,12 @@ void write_image(const Film& film, const std::filesystem::path& path, const Outp
 
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
-      const Rgb c = film.mean(x, y);
+      const double a = options.alpha ? std::clamp(film.alpha(x, y), 0.0, 1.0) : 1.0;
+      // The film's colour is premultiplied by coverage under +UA. Integer
+      // files store it apart from alpha, divided in linear light before
+      // the transfer curve, as POV-Ray 3.7 writes them; floating-point
+      // ones (EXR) keep it premultiplied, their convention.
+      const Rgb c = options.alpha && !linear_file && a > 0.0 ? film.mean(x, y) / a : film.mean(x, y);
       const size_t base = (static_cast<size_t>(y) * static_cast<size_t>(w) + static_cast<size_t>(x)) *
                           static_cast<size_t>(channels);
       for (int k = 0; k < 3; ++k) {
@@ -107,15 +95,12 @@ void write_image(const Film& film, const std::filesystem::path& path, const Outp
           ipixels[base + k] = static_cast<uint16_t>(gamma::quantize(v, max_value));
       }
       if (options.alpha) {
-        const double a = std::clamp(film.alpha(x, y), 0.0, 1.0);
         if (linear_file) fpixels[base + 3] = static_cast<float>(a);
         else ipixels[base + 3] = static_cast<uint16_t>(gamma::quantize(a, max_value));
       }
     }
 
   const bool png = is_png_path(path);
-  if (png && options.alpha) divide_by_alpha(ipixels, channels, max_value);
-
   std::vector<uint8_t> bytes;
   const void* data = nullptr;
   int data_type = VM_IMAGE_UINT8;
@@ -140,7 +125,7 @@ void write_image(const Film& film, const std::filesystem::path& path, const Outp
     error = write_png(tmp, PngPixels{w, h, channels, max_value == 255u ? 8 : 16, data}, transfer, options.file_gamma);
   } else {
     const vm_image_write_request request{tmp.c_str(), path.c_str(), w, h, channels, options.alpha ? 3 : -1,
-                                         data_type, data, srgb ? 1 : 0};
+                                         data_type, data, srgb ? 1 : 0, linear_file ? 0 : 1};
     char message[1024] = "";
     if (!image_io_module().write(&request, message, sizeof message)) error = message;
   }

@@ -72,7 +72,7 @@ class RenderedScene final : public KernelScene {
     built_ = build_kernel_scene(scene, plugins);
     accel_ = std::make_unique<EmbreeScene>(built_, built_.camera.position);
     plan_ = plan_effects(scene, built_, options);
-    integrator_ = make_whitted_integrator(built_, *accel_, plan_);
+    integrator_ = make_whitted_integrator(built_, *accel_, plan_, options.output_alpha);
     if (plan_.enabled(Effect::DepthOfField)) focal_blur_.emplace(built_.camera.camera->lens_sampling());
     motion_blur_ = plan_.enabled(Effect::MotionBlur);
     shutter_open_ = built_.camera.shutter_open;

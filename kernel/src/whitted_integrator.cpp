@@ -48,6 +48,29 @@ double greyscale(const Rgb& c) { return 0.297 * c.x + 0.589 * c.y + 0.114 * c.z;
 Rgb rgb_of(const Color5& c) { return {c.red, c.green, c.blue}; }
 /// What a surface lets through: colour times filter plus transmit.
 Rgb rgb_transmit(const Color5& c) { return rgb_of(c) * c.filter + Rgb{c.transmit}; }
+
+/// How the ray being traced on this thread sees the background: POV-Ray's
+/// trace ticket's alphaBackground (trace.cpp). A camera ray sets it from
+/// +UA, a transmitted ray keeps it, a reflected ray sees the background
+/// opaque (ComputeReflection clears it for the reflected ray and restores
+/// it after). Per thread, because one thread traces one camera ray's tree
+/// at a time, depth first.
+class BackgroundSeen {
+ public:
+  enum Mode { opaque, transparent };
+  explicit BackgroundSeen(Mode mode) : saved_(current()) { current() = mode; }
+  ~BackgroundSeen() { current() = saved_; }
+  BackgroundSeen(const BackgroundSeen&) = delete;
+  BackgroundSeen& operator=(const BackgroundSeen&) = delete;
+  static Mode now() { return current(); }
+
+ private:
+  static Mode& current() {
+    thread_local Mode mode = opaque;
+    return mode;
+  }
+  Mode saved_;
+};
 bool negligible(const Rgb& c) {
   return std::abs(c.x) < kPovEpsilon && std::abs(c.y) < kPovEpsilon && std::abs(c.z) < kPovEpsilon;
 }
@@ -91,7 +114,8 @@ struct ShadingPoint {
 template <bool kShadows, bool kReflection, bool kRefraction, bool kArea, bool kDispersion>
 class Whitted final : public Integrator {
  public:
-  Whitted(const BuiltScene& scene, const EmbreeScene& accel) : scene_(scene), accel_(accel) {
+  Whitted(const BuiltScene& scene, const EmbreeScene& accel, bool output_alpha)
+      : scene_(scene), accel_(accel), output_alpha_(output_alpha) {
     max_level_ = std::max(scene.globals.max_trace_level, 1);
     bailout_ = scene.globals.adc_bailout;
     // Camera rays start inside every object that contains the camera
@@ -121,6 +145,7 @@ class Whitted final : public Integrator {
 
   TraceResult trace_camera_ray(const Ray& ray, RayCounters& counters) const noexcept override {
     ++counters.camera;
+    const BackgroundSeen seen(output_alpha_ ? BackgroundSeen::transparent : BackgroundSeen::opaque);
     return trace(ray, 1.0, 0, camera_inside_, counters);
   }
 
@@ -145,6 +170,14 @@ class Whitted final : public Integrator {
   /// beneath through its filter and transmit, and the background beneath
   /// them all as one more opaque layer.
   TraceResult background(const Ray& ray) const {
+    if (BackgroundSeen::now() == BackgroundSeen::transparent && scene_.globals.before_3_7) {
+      // POV-Ray 3.7 keeps 3.6's rule for older scenes: under +UA nothing
+      // behind the objects is seen, sky sphere included - fully
+      // transparent, black as the premultiplied colour must be.
+      TraceResult clear;
+      clear.transmit = 1.0;
+      return clear;
+    }
     const Color5& b = scene_.background;
     const ScopedSurface no_surface;  // the sky's patterns see no surface
     TraceResult r;
@@ -158,10 +191,16 @@ class Whitted final : public Integrator {
         filter *= rgb_transmit(c);
       }
     }
-    // Without an alpha channel POV-Ray 3.7 ignores the background's filter
-    // and transmit for colour; the transmit channel reports how much of it
-    // would be transparent with one.
-    r.color += rgb_of(b) * filter;
+    if (BackgroundSeen::now() == BackgroundSeen::opaque) {
+      // Without an alpha channel POV-Ray 3.7 ignores the background's
+      // filter and transmit for colour; the transmit channel reports how
+      // much of it would be transparent with one.
+      r.color += rgb_of(b) * filter;
+    } else {
+      // With one (+UA), the background is one more layer of its own
+      // opacity, and the colour premultiplied by it (ComputeSky, 3.7 rules).
+      r.color += rgb_of(b) * (1.0 - b.filter - b.transmit) * filter;
+    }
     r.transmit = std::min(1.0, std::abs(greyscale(filter * rgb_transmit(b))));
     return r;
   }
@@ -418,6 +457,7 @@ class Whitted final : public Integrator {
       else r -= 2.0 * into * raw;
     }
     r = glm::normalize(r);
+    const BackgroundSeen opaque_behind_mirror(BackgroundSeen::opaque);
     Rgb c;
     if (f.reflection_blur > 0.0) {
       c = glossy(sp, r, f.reflection_blur, f.reflection_samples, 1.0, 0x676c6f7373790001ull + level, weight, level,
@@ -923,20 +963,21 @@ class Whitted final : public Integrator {
   const BuiltScene& scene_;
   const EmbreeScene& accel_;
   InteriorList camera_inside_;
+  bool output_alpha_ = false;
   int max_level_ = 5;
   double bailout_ = 1.0 / 255.0;
 };
 
 template <bool S, bool R, bool T, bool A, bool D>
-std::unique_ptr<Integrator> make(const BuiltScene& scene, const EmbreeScene& accel) {
-  return std::make_unique<Whitted<S, R, T, A, D>>(scene, accel);
+std::unique_ptr<Integrator> make(const BuiltScene& scene, const EmbreeScene& accel, bool output_alpha) {
+  return std::make_unique<Whitted<S, R, T, A, D>>(scene, accel, output_alpha);
 }
 
 }  // namespace
 
 std::unique_ptr<Integrator> make_whitted_integrator(const BuiltScene& scene, const EmbreeScene& accel,
-                                                    const EffectPlan& plan) {
-  using Factory = std::unique_ptr<Integrator> (*)(const BuiltScene&, const EmbreeScene&);
+                                                    const EffectPlan& plan, bool output_alpha) {
+  using Factory = std::unique_ptr<Integrator> (*)(const BuiltScene&, const EmbreeScene&, bool);
   // Area shadows only with shadows: eight plain paths, four with area
   // lights; dispersion only with refraction: six more.
   static constexpr Factory table[18] = {
@@ -961,7 +1002,7 @@ std::unique_ptr<Integrator> make_whitted_integrator(const BuiltScene& scene, con
     const int rest = (reflection ? 2 : 0) + (refraction ? 1 : 0);
     index = area ? 8 + rest : (shadows ? 4 : 0) + rest;
   }
-  return table[index](scene, accel);
+  return table[index](scene, accel, output_alpha);
 }
 
 }  // namespace vermeer

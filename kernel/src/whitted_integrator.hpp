@@ -29,7 +29,9 @@ class Integrator {
 /// The integrator compiled for exactly the effects the plan turns on: a
 /// template instance per combination, so an effect that is off has no
 /// code on the ray path (DESIGN-NOTES 7).
+/// `output_alpha`: RenderOptions::output_alpha (the background POV-Ray's
+/// +UA makes transparent).
 std::unique_ptr<Integrator> make_whitted_integrator(const BuiltScene& scene, const EmbreeScene& accel,
-                                                    const EffectPlan& plan);
+                                                    const EffectPlan& plan, bool output_alpha = false);
 
 }  // namespace vermeer

@@ -1123,7 +1123,10 @@ description::Scene SceneBuilder::finish(double version, bool version_given, cons
   // altogether: colours are written to the file as the scene gives them.
   // Input images: POV-Ray's gamma modes "none" and "3.6" both leave
   // their values as stored (Parse_Image).
-  if (!version_given || version < 3.7 - 1e-9) scene_.globals.decode_image_gamma = false;
+  if (!version_given || version < 3.7 - 1e-9) {
+    scene_.globals.decode_image_gamma = false;
+    scene_.globals.before_3_7 = true;
+  }
   if (!gamma_given_) {
     if (!version_given || version < 3.7 - 1e-9) {
       scene_.globals.assumed_gamma = 1.0;

@@ -186,7 +186,7 @@ TEST(WriteImage, ReplacesAnExistingImage) {
 }
 
 // PNG goes through libpng, other formats through OpenImageIO. The PNG must
-// hold what OpenImageIO's own PNG writer made of the same samples (taken
+// hold what OpenImageIO's own PNG writer makes of the same samples (taken
 // from a TIFF, which stores them as given): 8 and 16 bits, with alpha.
 TEST(WriteImage, PngHoldsWhatOpenImageIoWroteForTheSameSamples) {
   const Film film = varied_film();
@@ -201,13 +201,16 @@ TEST(WriteImage, PngHoldsWhatOpenImageIoWroteForTheSameSamples) {
     write_image(film, tif, o);
     const OIIO::TypeDesc type = bits == 8 ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::UINT16;
     {
-      auto in = OIIO::ImageInput::open(tif.string());
+      OIIO::ImageSpec config;  // the samples as stored, not premultiplied on reading
+      config.attribute("oiio:UnassociatedAlpha", 1);
+      auto in = OIIO::ImageInput::open(tif.string(), &config);
       ASSERT_TRUE(in);
       OIIO::ImageSpec spec = in->spec();
       std::vector<unsigned char> samples(spec.image_bytes());
       ASSERT_TRUE(in->read_image(0, 0, 0, spec.nchannels, type, samples.data()));
       spec.set_format(type);
       spec.attribute("oiio:ColorSpace", "sRGB");
+      spec.attribute("oiio:UnassociatedAlpha", 1);
       auto out = OIIO::ImageOutput::create(theirs.string());
       ASSERT_TRUE(out && out->open(theirs.string(), spec) && out->write_image(type, samples.data()) && out->close());
     }
@@ -221,6 +224,37 @@ TEST(WriteImage, PngHoldsWhatOpenImageIoWroteForTheSameSamples) {
     ASSERT_FALSE(a.empty());
     EXPECT_GT(*std::max_element(a.begin(), a.end()), *std::min_element(a.begin(), a.end()));
   }
+}
+
+// Under +UA the film's colour is premultiplied by coverage; an integer file
+// stores it divided by alpha in linear light and then encoded (POV-Ray 3.7's
+// rule), a floating-point one keeps it premultiplied.
+TEST(WriteImage, AlphaFilesStoreColourApartFromAlphaDividedInLinearLight) {
+  Film film(2, 1);
+  film.add_sample(0, 0, Rgb{0.25, 0.125, 0.0625}, 0.5);  // (0.5, 0.25, 0.125) at half coverage
+  film.add_sample(1, 0, Rgb{0.0}, 0.0);                   // nothing: black, transparent
+  OutputOptions o;
+  o.alpha = true;
+  for (const char* name : {"alpha-linear.png", "alpha-linear.tif"}) {
+    const fs::path path = scratch(name);
+    write_image(film, path, o);
+    int channels = 0;
+    const std::vector<uint16_t> px = read_stored(path, channels);
+    ASSERT_EQ(channels, 4) << name;
+    EXPECT_EQ(px[0], 257 * encode_channel(0.5, o)) << name;
+    EXPECT_EQ(px[1], 257 * encode_channel(0.25, o)) << name;
+    EXPECT_EQ(px[2], 257 * encode_channel(0.125, o)) << name;
+    EXPECT_EQ(px[3], 257 * 128) << name;
+    EXPECT_EQ(px[4] + px[5] + px[6] + px[7], 0) << name;
+  }
+  const fs::path exr = scratch("alpha-linear.exr");
+  write_image(film, exr, o);
+  auto in = OIIO::ImageInput::open(exr.string());
+  ASSERT_TRUE(in);
+  std::vector<float> f(8);
+  ASSERT_TRUE(in->read_image(0, 0, 0, 4, OIIO::TypeDesc::FLOAT, f.data()));
+  EXPECT_FLOAT_EQ(f[0], 0.25f);
+  EXPECT_FLOAT_EQ(f[3], 0.5f);
 }
 
 // The file says how its values are encoded: sRGB by default (PNG's sRGB

@@ -25,6 +25,10 @@ struct GlobalSettings {
   /// curves and re-encoded in assumed_gamma, as POV-Ray 3.7 does; false in
   /// a pre-3.7 scene, where their values are used as stored.
   bool decode_image_gamma = true;
+  /// A scene whose #version is before 3.7, or that has none (POV-Ray 3.7
+  /// takes that as 3.62): where POV-Ray 3.7 keeps 3.6's rules for such a
+  /// scene, so does the kernel (so far: the background under +UA).
+  bool before_3_7 = false;
   int max_trace_level = 5;
   double adc_bailout = 1.0 / 255.0;
   /// Schlick's approximation in place of the exact Fresnel equations for

@@ -24,6 +24,11 @@ struct RenderOptions {
   int threads = 0;           ///< 0: all cores
   int tile_size = 16;
   bool antialias = false;    ///< POV-Ray +A
+  /// POV-Ray +UA (Output_Alpha): camera and transmitted rays see the
+  /// background's filter and transmit, so the film holds colour multiplied
+  /// by coverage (premultiplied) and alpha; without it the background is
+  /// opaque. Reflected rays always see it opaque (POV-Ray 3.7's trace.cpp).
+  bool output_alpha = false;
   double antialias_threshold = 0.3;
   int antialias_depth = 3;   ///< POV-Ray +R
   /// POV-Ray +J: how far (in cells, 0..1) supersamples are jittered from
