@@ -221,6 +221,11 @@ EItem Evaluator::evaluate_block(const ast::Item& item) {
       pattern_function(item.items[0], f);
     out.args.push_back(std::move(f));
     out.arg_where.push_back(item.where);
+    // height_field's `function W, H { ... }`: the resolution follows the function.
+    for (const auto& a : item.args) {
+      out.args.push_back(eval(a));
+      out.arg_where.push_back(a.where);
+    }
     return out;
   }
   EItem out;

@@ -51,9 +51,11 @@ bool povray_item_not_rendered_yet(const std::string& object, const std::string& 
 
 bool povray_form_not_rendered_yet(const std::string& object, const std::string& item) {
   // Forms of an object that its plugin does not take yet: the whole object
-  // is reported once and left out (a height field from a function is made
-  // from a pigment function, which does not run while rendering yet).
-  return object == "height_field" && item == "function";
+  // is reported once and left out. None at present (height_field's
+  // `function W, H { ... }` is read by SceneBuilder::primitive).
+  (void)object;
+  (void)item;
+  return false;
 }
 
 bool ignored_statement(const std::string& k) {
@@ -756,6 +758,34 @@ ObjectValue SceneBuilder::primitive(const PluginDeclaration& decl, const EItem& 
         p && p->type == VM_PARAM_FUNCTION && item.kind == EItem::Kind::Block) {
       // `function { ... }` inside the object: evaluated as a FunctionValue.
       if (item.args.empty()) reporter_.fail(item.where, "expected a function for '" + p->name + "'");
+      // POV-Ray's function image (Parse_Image, "Height Field"): `function W,
+      // H { ... }` samples the function on a W x H grid; the plugin declares
+      // `<name>_resolution` for it. Its function may be a pigment function,
+      // whose grey the plugin then reads (image_height_at reads a colour
+      // image of 16 bits by its grey).
+      const ParameterDeclaration* resolution = decl.find(p->name + "_resolution");
+      if (item.args.size() > 1) {
+        if (!resolution || resolution->type != VM_PARAM_VECTOR || item.args.size() != 3)
+          reporter_.fail(item.arg_where[1], "'" + p->name + "' of '" + decl.keyword + "' takes no resolution");
+        double w = 0, h = 0;
+        if (!to_float(item.args[1], w))
+          reporter_.fail(item.arg_where[1], "expected the number of columns after 'function', found " + type_name(item.args[1]));
+        if (!to_float(item.args[2], h))
+          reporter_.fail(item.arg_where[2], "expected the number of rows after 'function', found " + type_name(item.args[2]));
+        add_parameter(out.parts[0].object.shape, Parameter{resolution->name, Vec3{w, h, 0.0}, item.arg_where[1], true});
+      } else if (resolution && resolution->type == VM_PARAM_VECTOR) {
+        reporter_.fail(item.where, "'" + p->name + "' of '" + decl.keyword + "' needs its resolution: 'function W, H { ... }'");
+      }
+      if (const auto* f = std::get_if<FunctionValue>(&item.args[0]); f && !f->program && f->pigment && resolution) {
+        auto grey = std::make_shared<Function>();
+        grey->parameters = {"x", "y", "z"};
+        grey->where = item.where;
+        grey->code = {{FunctionOpCode::Argument, 0}, {FunctionOpCode::Argument, 1}, {FunctionOpCode::Argument, 2},
+                      {FunctionOpCode::Read, 0}};
+        grey->pigment_reads = {{f->pigment, FunctionPigmentRead::Gray}};
+        add_parameter(out.parts[0].object.shape, Parameter{p->name, FunctionRef(std::move(grey)), item.where, true});
+        continue;
+      }
       if (const auto* f = std::get_if<FunctionValue>(&item.args[0]); f && !f->program) {
         // Valid POV-Ray that cannot run while rendering yet (pattern
         // functions, functions.inc internals not provided): the object is

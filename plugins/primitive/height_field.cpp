@@ -1,12 +1,16 @@
 /// @plugin height_field
 /// A surface of heights read from an image (POV-Ray 3.7 documentation,
 /// "Height Field"): `height_field { [png | gif | tga | ppm | pgm | ...] "file"
-///   [smooth] [water_level L] [hierarchy on|off] }`, in the unit cube: x and z
-/// from 0 to 1 across the image (z = 0 at its bottom row), y the height.
+///   [smooth] [water_level L] [hierarchy on|off] }`, or sampled from a
+/// function, `height_field { function W, H { F } ... }`, in the unit cube:
+/// x and z from 0 to 1 across the image (z = 0 at its bottom row), y the
+/// height.
 ///
-/// | parameter   | type  | placement    | default  | meaning                                        |
-/// |-------------|-------|--------------|----------|------------------------------------------------|
-/// | file        | image | positional 1 | required | the image; the kernel reads it (OpenImageIO)   |
+/// | parameter           | type     | placement    | default | meaning                                        |
+/// |---------------------|----------|--------------|---------|------------------------------------------------|
+/// | file                | image    | positional 1 | none    | the image; the kernel reads it (OpenImageIO)   |
+/// | function            | function | named        | none    | F(x, y, z), sampled instead of an image         |
+/// | function_resolution | vector   | named        | <0,0,0> | <W, H>: the grid F is sampled on (the language's `function W, H`) |
 /// | png, gif, … | bool  | named        | off      | the file's type: accepted, the file tells      |
 /// | smooth      | bool  | named        | off      | normals interpolated over each cell            |
 /// | water_level | float | named        | 0        | the part below this height (0..1) is cut away  |
@@ -20,6 +24,16 @@
 /// (x+1, z) to (x, z+1)); `smooth` interpolates vertex normals (POV-Ray's
 /// smooth_height_field: the four neighbouring triangles' normals, kept to
 /// 1/32767) bilinearly over the cell.
+///
+/// A function is sampled as POV-Ray's function image (Make_Pattern_Image,
+/// parstxtr.cpp): a W x H grey image of 16 bits whose column j and row i
+/// (from the top) hold F(j / (W - 1), i / (H - 1), 0), stored as F times
+/// 65535 truncated to 16 bits in float (so values wrap: 1.25 is 0.25, -0.25
+/// is 0.75, as POV-Ray's build does), then read as any grey image. A
+/// pigment function (`function W, H { pigment { ... } }`) comes from the
+/// language as the read of its grey (0.297 r + 0.589 g + 0.114 b), which
+/// POV-Ray computes from channels it first rounds to 16 bits each: heights
+/// may differ from POV-Ray's by one step of 1/65536.
 ///
 /// Without a water level the triangles go to the kernel, which intersects
 /// them natively (Embree, refined by the watertight test in double). Else,
@@ -35,6 +49,7 @@
 #include "support/triangle_math.hpp"
 
 #include <vermeer/float_error.hpp>
+#include <vermeer/function.hpp>
 #include <vermeer/image.hpp>
 #include <vermeer/plugin.hpp>
 
@@ -54,6 +69,16 @@ constexpr const char* kFileTypes[] = {"png", "gif", "tga", "iff", "ppm", "pgm", 
 constexpr double kOffset = 0.001;  // POV-Ray's HFIELD_OFFSET, in height units (1/65536)
 constexpr double kTop = 65536.0;   // the heights' range in the unit cube
 
+/// A function's value as a pixel of POV-Ray's 16-bit function image: the
+/// float product with 65535 truncated to an integer and kept modulo 2^16,
+/// as the conversion does on the platforms POV-Ray is built for (a product
+/// beyond the 32-bit range converts to INT_MIN there, whose low bits are 0).
+std::uint16_t function_height(double value) {
+  const float scaled = static_cast<float>(value) * 65535.0f;
+  if (!(std::abs(scaled) < 2147483648.0f)) return 0;
+  return static_cast<std::uint16_t>(static_cast<std::int32_t>(scaled));
+}
+
 /// POV-Ray's image_height_at, one pixel (x, y from the top row).
 std::uint16_t image_height(const Image& image, int x, int y) {
   const std::size_t i = static_cast<std::size_t>(y) * image.width + x;
@@ -70,23 +95,23 @@ class HeightField final : public Primitive {
   explicit HeightField(const ParameterMap& p) : smooth_(p.get_bool("smooth")) {
     for (const char* type : kFileTypes) (void)p.get_bool(type);
     (void)p.get_bool("hierarchy");
-    const ImageRef& image = p.get_image("file");
-    if (!image || image->width < 2 || image->height < 2)
-      throw ParameterError("height_field: the image must be at least 2 x 2 pixels", p.where("file"));
-    width_ = image->width;
-    depth_ = image->height;
-    heights_.resize(static_cast<std::size_t>(width_) * depth_);
+    const bool from_file = p.given("file"), from_function = p.given("function");
+    if (from_file == from_function)
+      throw ParameterError(from_file ? "height_field takes an image file or a function, not both"
+                                     : "height_field needs an image file or 'function W, H { ... }'",
+                           from_file ? p.where("function") : p.owner());
+    if (from_file) read_image(p);
+    else sample_function(p);
     double low = 65535, high = 0;
-    for (int z = 0; z < depth_; ++z)
-      for (int x = 0; x < width_; ++x) {
-        const double h = image_height(*image, x, depth_ - z - 1);
-        heights_[static_cast<std::size_t>(z) * width_ + x] = h;
-        low = std::min(low, h);
-        high = std::max(high, h);
-      }
+    for (const double h : heights_) {
+      low = std::min(low, h);
+      high = std::max(high, h);
+    }
     const double water = p.get_float("water_level");
     water_ = kTop * water;
-    clipped_by_water_ = water_ > low - kOffset;
+    // Only a water level above the lowest height cuts anything away (the
+    // box bottom is max(low, water) - offset either way).
+    clipped_by_water_ = water_ > low;
     bottom_ = std::max(low, water_) - kOffset;
     top_ = high + kOffset;
     scale_ = Vec3{width_ - 1.0, kTop, depth_ - 1.0};
@@ -152,6 +177,44 @@ class HeightField final : public Primitive {
   }
 
  private:
+  void read_image(const ParameterMap& p) {
+    const ImageRef& image = p.get_image("file");
+    if (!image || image->width < 2 || image->height < 2)
+      throw ParameterError("height_field: the image must be at least 2 x 2 pixels", p.where("file"));
+    width_ = image->width;
+    depth_ = image->height;
+    heights_.resize(static_cast<std::size_t>(width_) * depth_);
+    for (int z = 0; z < depth_; ++z)
+      for (int x = 0; x < width_; ++x) heights_[static_cast<std::size_t>(z) * width_ + x] = image_height(*image, x, depth_ - z - 1);
+  }
+
+  /// POV-Ray's function image (Make_Pattern_Image): W x H samples, row i
+  /// from the top at y = i / (H - 1); the height field's row z is the
+  /// image's row H - 1 - z, as for a file.
+  void sample_function(const ParameterMap& p) {
+    const FunctionRef& f = p.get_function("function");
+    if (!f || f->arity() > 3)
+      throw ParameterError("the height_field function takes at most three parameters (x, y, z)", p.where("function"));
+    if (!p.given("function_resolution"))
+      throw ParameterError("a height_field function needs its resolution: 'function W, H { ... }'", p.where("function"));
+    const Vec3 resolution = p.get_vector("function_resolution");
+    // POV-Ray rounds the resolution to the nearest integer (int(W + 0.5)).
+    const double w = std::floor(resolution.x + 0.5), h = std::floor(resolution.y + 0.5);
+    constexpr double kMaxSamples = 1 << 28;  // 2 GB of heights: beyond that a typo, not a terrain
+    if (!(w >= 2 && h >= 2) || w * h > kMaxSamples)
+      throw ParameterError("the height_field function's resolution must be at least 2 x 2 and at most 2^28 samples",
+                           p.where("function_resolution"));
+    width_ = static_cast<int>(w);
+    depth_ = static_cast<int>(h);
+    heights_.resize(static_cast<std::size_t>(width_) * depth_);
+    for (int i = 0; i < depth_; ++i) {
+      const double y = static_cast<double>(i) / (depth_ - 1);
+      const int z = depth_ - 1 - i;
+      for (int j = 0; j < width_; ++j)
+        heights_[static_cast<std::size_t>(z) * width_ + j] = function_height((*f)(static_cast<double>(j) / (width_ - 1), y, 0.0));
+    }
+  }
+
   double height(int x, int z) const {
     x = std::clamp(x, 0, width_ - 1);
     z = std::clamp(z, 0, depth_ - 1);
@@ -352,7 +415,10 @@ class HeightField final : public Primitive {
 };
 
 const vm_param_decl kParams[] = {
-    {"file", VM_PARAM_IMAGE, 1, 1, {0, 0, 0, 0, 0}, nullptr, "the image whose pixels are the heights"},
+    {"file", VM_PARAM_IMAGE, 1, 0, {0, 0, 0, 0, 0}, nullptr, "the image whose pixels are the heights"},
+    vm_param_decl{"function", VM_PARAM_FUNCTION, 0, 0, {0, 0, 0, 0, 0}, nullptr,
+                  "F(x, y, z) sampled at x, y in [0, 1], z = 0, instead of an image: `function W, H { F }`"},
+    with_default("function_resolution", Vec3{0}, "<W, H>: the function's grid (the language's `function W, H`)"),
     flag("png", "the file is a PNG (accepted: the file itself says)"),
     flag("gif", "the file is a GIF (accepted: the file itself says)"),
     flag("tga", "the file is a TGA (accepted: the file itself says)"),
@@ -374,4 +440,4 @@ const vm_param_decl kParams[] = {
 
 }  // namespace
 
-VERMEER_PRIMITIVE_PLUGIN(HeightField, "height_field", "a surface of heights read from an image", kParams)
+VERMEER_PRIMITIVE_PLUGIN(HeightField, "height_field", "a surface of heights read from an image or sampled from a function", kParams)

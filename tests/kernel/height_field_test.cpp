@@ -2,9 +2,11 @@
 // parameter behind it (VM_PARAM_IMAGE: the kernel reads the file): heights
 // of grey, colour and palette images as POV-Ray takes them, hits on
 // vertices and across cells, the grid walk against every triangle, the
-// inside rule, smooth normals, the water level, and unreadable files.
+// inside rule, smooth normals, the water level, unreadable files, and
+// height fields sampled from a function (`function W, H { ... }`).
 #include "primitive_test_support.hpp"
 
+#include <vermeer/function.hpp>
 #include <vermeer/kernel/error.hpp>
 #include <vermeer/kernel/image_io.hpp>
 
@@ -243,6 +245,73 @@ TEST(HeightField, UnreadableImagesAreErrorsAtTheName) {
   }
   const fs::path tiny = write_image("tiny.png", 1, 4, 1, [](int, int, int) { return 9.0f; });
   EXPECT_THROW(height_field(tiny), KernelError);
+}
+
+/// a * x + b * y + c as a compiled function.
+FunctionRef linear(double a, double b, double c) {
+  using C = FunctionOpCode;
+  auto f = std::make_shared<Function>();
+  f->parameters = {"x", "y", "z"};
+  f->constants = {a, b, c};
+  f->code = {{C::Constant, 0}, {C::Argument, 0}, {C::Multiply, 0}, {C::Constant, 1}, {C::Argument, 1},
+             {C::Multiply, 0}, {C::Add, 0},      {C::Constant, 2}, {C::Add, 0}};
+  return f;
+}
+
+PluginObject<Primitive> function_field(FunctionRef f, Vec3 resolution, std::vector<Parameter> more = {}) {
+  std::vector<Parameter> ps{param("function", std::move(f)), param("function_resolution", resolution)};
+  for (auto& p : more) ps.push_back(std::move(p));
+  return plugins().create_primitive(call("height_field", std::move(ps)));
+}
+
+TEST(HeightField, AFunctionIsSampledOnItsGridAsPovRaysFunctionImage) {
+  // F = 0.2 x + 0.7 y on 5 x 4 samples: column j at x = j / 4, image row i
+  // (from the top) at y = i / 3, and the field's row z is the image's row
+  // 3 - z, so z = 0 is y = 1. Stored as F * 65535 truncated to 16 bits.
+  auto hf = function_field(linear(0.2, 0.7, 0), Vec3{5, 4, 0});
+  for (int z = 0; z < 4; ++z)
+    for (int j = 0; j < 5; ++j) {
+      const double f = 0.2 * (j / 4.0) + 0.7 * ((3 - z) / 3.0);
+      const double expected = std::floor(float(f) * 65535.0f) / 65536.0;
+      const double px = std::min(j / 4.0, 1.0 - 1e-12), pz = std::min(z / 3.0, 1.0 - 1e-12);
+      EXPECT_NEAR(height_at(*hf, px, pz), expected, 1e-9) << j << ", " << z;
+    }
+  // A resolution is rounded to the nearest whole number (POV-Ray's int(W + 0.5)).
+  auto rounded = function_field(linear(0.2, 0.7, 0), Vec3{4.6, 3.5, 0});
+  EXPECT_NEAR(height_at(*rounded, 0.25, 0), height_at(*hf, 0.25, 0), 1e-12);
+  // The field hands its triangles to the kernel as an image's does (its
+  // lowest height is 0, which the default water level 0 does not cut).
+  TriangleArrays tris;
+  ASSERT_TRUE(hf->triangles(tris));
+  EXPECT_EQ(tris.triangle_count, 2u * 4 * 3);
+}
+
+TEST(HeightField, FunctionHeightsAgreeWithPovRaysTrace) {
+  // Figures from POV-Ray 3.7.0.10's trace() straight down at (x, z) on the
+  // same height fields (`height_field { function 5, 5 { ... } }`).
+  struct Probe {
+    FunctionRef f;
+    double x, z, povray_y;
+  };
+  const Probe probes[] = {
+      {linear(0, 1, 0), 0.01, 0.01, 0.989985},    {linear(0, 1, 0), 0.01, 0.5, 0.499985},
+      {linear(0, 1, 0), 0.5, 0.99, 0.009999},     {linear(1.25, 0, 0), 0.5, 0.5, 0.624985},
+      {linear(1.25, 0, 0), 0.74, 0.5, 0.924985},  // 1.25 x wraps past 1: 0.25 at x = 1
+      {linear(1.25, 0, 0), 0.99, 0.5, 0.277470},  {linear(0, 0, -0.25), 0.3, 0.3, 0.750015},  // -0.25 wraps to 0.75
+  };
+  for (const Probe& p : probes) {
+    auto hf = function_field(p.f, Vec3{5, 5, 0});
+    EXPECT_NEAR(height_at(*hf, p.x, p.z), p.povray_y, 2e-6) << p.x << ", " << p.z;
+  }
+}
+
+TEST(HeightField, AFunctionNeedsItsResolutionAndExcludesAFile) {
+  EXPECT_THROW(plugins().create_primitive(call("height_field", {})), KernelError);
+  EXPECT_THROW(plugins().create_primitive(call("height_field", {param("function", linear(0, 1, 0))})), KernelError);
+  EXPECT_THROW(function_field(linear(0, 1, 0), Vec3{1, 5, 0}), KernelError);
+  EXPECT_THROW(function_field(linear(0, 1, 0), Vec3{1e6, 1e6, 0}), KernelError);
+  const fs::path ramp = write_image("ramp3.png", 3, 3, 1, [](int x, int, int) { return float(60 * x); });
+  EXPECT_THROW(function_field(linear(0, 1, 0), Vec3{5, 5, 0}, {param("file", ramp.string())}), KernelError);
 }
 
 }  // namespace

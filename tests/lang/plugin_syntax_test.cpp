@@ -53,8 +53,9 @@ const PluginCatalog& shapes() {
     PluginDeclaration hf;
     hf.kind = VM_PLUGIN_PRIMITIVE;
     hf.keyword = "height_field";
-    hf.parameters = {param("file", VM_PARAM_IMAGE, true, true), param("png", VM_PARAM_BOOL, false),
-                     param("smooth", VM_PARAM_BOOL, false)};
+    hf.parameters = {param("file", VM_PARAM_IMAGE, true, false), param("png", VM_PARAM_BOOL, false),
+                     param("smooth", VM_PARAM_BOOL, false), param("function", VM_PARAM_FUNCTION, false),
+                     param("function_resolution", VM_PARAM_VECTOR, false)};
     c.plugins.push_back(hf);
     PluginDeclaration par;
     par.kind = VM_PLUGIN_PRIMITIVE;
@@ -421,6 +422,31 @@ TEST(PluginSyntax, AFileTypeFlagBeforeTheImageNameGoesOnToIt) {
   EXPECT_NE(std::get<std::string>(file->value).find("plasma3.png"), std::string::npos);
   ASSERT_NE(find(c, "png"), nullptr);
   EXPECT_TRUE(std::get<bool>(find(c, "png")->value));
+}
+
+TEST(PluginSyntax, AHeightFieldFunctionGivesItsResolution) {
+  // POV-Ray 3.7 "Height Field": `function W, H { ... }` samples the function
+  // on a W x H grid (Parse_Image).
+  const auto c = only_call("height_field { function 5, 4 { x * 0.5 } smooth }");
+  ASSERT_NE(find(c, "function_resolution"), nullptr);
+  EXPECT_EQ(std::get<Vec3>(find(c, "function_resolution")->value), Vec3(5, 4, 0));
+  EXPECT_NEAR(function_of(c)(0.6, 0, 0), 0.3, 1e-12);
+  EXPECT_TRUE(std::get<bool>(find(c, "smooth")->value));
+  // A pigment function (as every example scene writes it): its grey is read.
+  const auto p = only_call("#declare N = 300;\nheight_field { function N, N { pigment { gradient x } } }");
+  EXPECT_EQ(std::get<Vec3>(find(p, "function_resolution")->value), Vec3(300, 300, 0));
+  const Function& grey = function_of(p);
+  ASSERT_EQ(grey.pigment_reads.size(), 1u);
+  EXPECT_EQ(grey.pigment_reads[0].component, FunctionPigmentRead::Gray);
+  ASSERT_NE(grey.pigment_reads[0].pigment, nullptr);
+  // Without a resolution, or a resolution where none is taken: errors at the function.
+  const auto bare = load("height_field {\n function { x } }", shape_options());
+  EXPECT_NE(error_of(bare).message.find("needs its resolution"), std::string::npos) << all_diagnostics(bare);
+  EXPECT_EQ(error_of(bare).where.line, 2);
+  const auto iso = load("isosurface { function 5, 5 { x } }", shape_options());
+  EXPECT_NE(error_of(iso).message.find("takes no resolution"), std::string::npos) << all_diagnostics(iso);
+  const auto word = load("height_field { function \"a\", 5 { x } }", shape_options());
+  EXPECT_FALSE(word.ok());
 }
 
 }  // namespace
