@@ -760,7 +760,7 @@ class Whitted final : public Integrator {
           // The side the shadow ray meets: its inner one wears the interior_texture.
           const Material& m = object.material;
           const bool inner = m.interior_texture && glm::dot(object.inverse ? -n : n, L) > 0;
-          through = (inner ? *m.interior_texture : m.texture).shadow_filter(record.hit.point, record.hit.uv);
+          through = shadow_filter(m, inner ? *m.interior_texture : m.texture, record.hit);
         }
         if (in.caustics != 0.0) {
           const double nl = glm::length(n);
@@ -784,6 +784,25 @@ class Whitted final : public Integrator {
       }
       return Rgb{0};
     }
+  }
+
+  /// What a surface lets through to a shadow ray: its texture's filter, or
+  /// a mesh face's own texture's, or its corners' textures' weighted by the
+  /// hit's barycentric coordinates (POV-Ray's ComputeShadowColour sums the
+  /// weighted filter colours of Determine_Textures' list), as shade() does
+  /// for the lit colour.
+  static Rgb shadow_filter(const Material& m, const CompiledTexture& texture, const SurfaceHit& hit) noexcept {
+    if (hit.texture[0] < 0 || m.texture_list.empty()) return texture.shadow_filter(hit.point, hit.uv);
+    Rgb sum{0.0};
+    double total = 0.0;
+    for (int k = 0; k < 3; ++k) {
+      const int i = hit.texture[k];
+      const double w = hit.texture_weight[k];
+      if (i < 0 || static_cast<size_t>(i) >= m.texture_list.size() || !(w > 0)) continue;
+      sum += w * m.texture_list[static_cast<size_t>(i)].shadow_filter(hit.point, hit.uv);
+      total += w;
+    }
+    return total > 0 ? sum / total : texture.shadow_filter(hit.point, hit.uv);
   }
 
   /// POV-Ray's ComputeFog, for a ray segment of length `depth` outside

@@ -269,6 +269,49 @@ TEST(Shadows, LightFadesInsideTheObjectItCrosses) {
   expect_rgb(centre(s), Rgb(1.0 / 9.0), 1e-6);
 }
 
+TEST(Shadows, AMeshFaceFiltersWithItsOwnTexture) {
+  // A white floor seen from below a mesh2 square, the light straight above:
+  // the floor point's shadow ray crosses the square at (0.2, 0, -0.3), on
+  // face 0. The faces wear texture_list entries of their own, which filter
+  // the shadow (POV-Ray's ComputeShadowColour filters by the textures
+  // Determine_Textures gives); the object's own texture is opaque.
+  auto floor_with = [](std::vector<Parameter> face_textures) {
+    description::Scene s;
+    s.camera = camera({0.2, -1, -0.3}, {0.2, -2, -0.3 + 1e-4});
+    s.lights.push_back(point_light({0.2, 20, -0.3}, rgb(1, 1, 1)));
+    description::Object floor = plane({0, 1, 0}, -2, rgb(1, 1, 1));
+    floor.texture.edit().finish.ambient = Rgb(0);
+    floor.texture.edit().finish.diffuse = 1;
+    s.objects.push_back(floor);
+    description::Object mesh;
+    std::vector<Parameter> ps{test::param("vertex_vectors", VectorList{{-1, 0, -1}, {1, 0, -1}, {1, 0, 1}, {-1, 0, 1}}),
+                              test::param("face_indices", VectorList{{0, 1, 2}, {0, 2, 3}})};
+    for (auto& p : face_textures) ps.push_back(std::move(p));
+    mesh.shape = test::call("mesh2", std::move(ps));
+    mesh.texture.edit().pigment.color = rgb(0.3, 0.3, 0.3);
+    description::Texture clear;
+    clear.pigment.color = Color5{1, 0.5, 0.25, 1, 0};
+    description::Texture opaque;
+    opaque.pigment.color = rgb(0.9, 0.9, 0.9);
+    mesh.texture_list = {clear, opaque};
+    s.objects.push_back(mesh);
+    return centre(s);
+  };
+  const Rgb filter{1, 0.5, 0.25};
+  // Face 0 wears the clear texture, face 1 the opaque one.
+  expect_rgb(floor_with({test::param("face_textures", VectorList{{0, 0, 0}, {1, 1, 1}})}), filter, 1e-6);
+  // The other way round, and with no face textures: the shadow is black.
+  expect_rgb(floor_with({test::param("face_textures", VectorList{{1, 1, 1}, {0, 0, 0}})}), Rgb(0), 1e-12);
+  expect_rgb(floor_with({}), Rgb(0), 1e-12);
+  // Corner textures, clear at corners 0 and 1 and opaque at corner 2: the
+  // filter is the blend by the crossing's barycentric weights. At (x, z)
+  // corner 2's weight is (1 + z) / 2 (0.35 at z = -0.3). The centre ray
+  // meets the floor at z = -0.3 + 1e-4, where the camera looks, and the
+  // shadow ray from there to the light crosses y = 0 at z = -0.3 + 1e-4 * 20 / 22.
+  const double clear_weight = 1.0 - (1.0 + (-0.3 + 1e-4 * 20.0 / 22.0)) / 2.0;
+  expect_rgb(floor_with({test::param("face_textures", VectorList{{0, 0, 1}, {1, 1, 1}})}), clear_weight * filter, 1e-7);
+}
+
 TEST(InteriorTexture, TheInnerSideWearsItAndTheOuterSideTheTexture) {
   // Ambient only, so each side shows its pigment's colour as it is.
   auto lit_by_ambient = [](description::Texture& t, Color5 c) {
