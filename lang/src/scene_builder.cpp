@@ -293,8 +293,7 @@ Parameter SceneBuilder::positional(const ParameterDeclaration& decl, const std::
 }
 
 void SceneBuilder::component_entry(VectorList& list, const std::string& owner, const EItem& block,
-                                   const EItem** texture) {
-  if (texture) *texture = nullptr;
+                                   std::vector<description::Texture>* textures) {
   // A plugin that declares `component_<shape>` takes `<shape> { ... }`
   // blocks as components (POV-Ray 3.7 "Blob": `sphere { <C>, Radius,
   // [strength] S }`). Each becomes one entry of the list: <n, n, n> for its
@@ -329,8 +328,28 @@ void SceneBuilder::component_entry(VectorList& list, const std::string& owner, c
       continue;
     }
     if (auto t = transform_item(item)) { m = *t * m; continue; }
-    if (texture && item.keyword == "texture" && item.kind == EItem::Kind::Block) {
-      *texture = &item;  // a mesh triangle's own texture (POV-Ray 3.7 "Mesh")
+    if (textures && (item.keyword == "texture" || item.keyword == "texture_list") &&
+        item.kind == EItem::Kind::Block) {
+      // A mesh triangle's own texture, or its corners' three (POV-Ray 3.7
+      // "Mesh": Parse_Mesh_Texture's `texture_list { T1, T2, T3 }`).
+      if (!textures->empty())
+        reporter_.fail(item.where, "a triangle of 'mesh' takes one 'texture' or one 'texture_list'");
+      if (item.keyword == "texture") {
+        textures->push_back(this->texture(item, default_texture_));
+        continue;
+      }
+      for (const EItem& t : item.children) {
+        if (t.kind == EItem::Kind::Block && t.keyword == "texture") {
+          textures->push_back(this->texture(t, default_texture_));
+        } else if (const auto* v = t.kind == EItem::Kind::Value ? std::get_if<TextureValue>(&t.args[0]) : nullptr) {
+          textures->push_back(v->texture);
+        } else {
+          reporter_.fail(t.where, "expected a texture in the 'texture_list' of " + where_text);
+        }
+      }
+      if (textures->size() != 3)
+        reporter_.fail(item.where, "the 'texture_list' of " + where_text + " takes three textures, one per corner, found " +
+                                       std::to_string(textures->size()));
       continue;
     }
     if (item.keyword == "texture" || item.keyword == "pigment" || item.keyword == "finish" || item.keyword == "normal") {
@@ -867,24 +886,25 @@ ObjectValue SceneBuilder::primitive(const PluginDeclaration& decl, const EItem& 
         component_entry(std::get<VectorList>(it->value), decl.keyword, item);
         continue;
       }
-      // A mesh's triangle may wear its own texture: it joins the object's
-      // texture list and the block's index goes to `<keyword>_textures`.
-      const EItem* own = nullptr;
+      // A mesh's triangle may wear its own texture, or one per corner: they
+      // join the object's texture list and the block's indices go to
+      // `<keyword>_textures`, <i, i, i> or the corners' <i1, i2, i3>.
+      std::vector<description::Texture> own;
       component_entry(std::get<VectorList>(it->value), decl.keyword, item, &own);
-      double index = -1;
-      if (own) {
-        description::Texture texture = this->texture(*own, default_texture_);
-        move_patterns(texture, glm::inverse(out.parts[0].object.transform));
-        index = static_cast<double>(texture_list.size());
-        texture_list.push_back(std::move(texture));
+      Vec3 index{-1.0};
+      for (std::size_t k = 0; k < own.size(); ++k) {
+        move_patterns(own[k], glm::inverse(out.parts[0].object.transform));
+        index[static_cast<int>(k)] = static_cast<double>(texture_list.size());
+        texture_list.push_back(std::move(own[k]));
         triangle_textures = true;
       }
+      if (own.size() == 1) index = Vec3{index.x};
       auto t = std::find_if(params.begin(), params.end(), [&](const Parameter& q) { return q.name == textures->name; });
       if (t == params.end()) {
         params.push_back(Parameter{textures->name, VectorList{}, item.where, true});
         t = params.end() - 1;
       }
-      std::get<VectorList>(t->value).push_back(Vec3{index});
+      std::get<VectorList>(t->value).push_back(index);
       continue;
     }
     if (object_modifier(out, item)) continue;

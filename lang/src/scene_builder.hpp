@@ -103,10 +103,11 @@ class SceneBuilder {
                            std::vector<std::pair<std::size_t, double>>* face_textures = nullptr);
   /// One component block (`sphere { <c>, r, strength s scale 2 }` in a
   /// blob) appended to the list parameter `component_<keyword>`. With
-  /// `texture`, the block's own `texture { ... }` (a mesh's triangle) is
-  /// left there (null when it has none) instead of being reported.
+  /// `textures`, the block's own textures (a mesh triangle's `texture { T }`,
+  /// or its corners' `texture_list { T1, T2, T3 }`) are appended there
+  /// instead of being reported.
   void component_entry(VectorList& list, const std::string& owner, const EItem& block,
-                       const EItem** texture = nullptr);
+                       std::vector<description::Texture>* textures = nullptr);
   void add_parameter(description::PluginCall& call, Parameter p);
   std::string accepted(const PluginDeclaration& decl, bool modifiers) const;
 

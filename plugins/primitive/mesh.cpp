@@ -8,9 +8,13 @@
 /// file that names it, then in the working folder. Zero-area triangles are
 /// dropped (with a warning that counts them when written inline). A
 /// triangle's own texture (`triangle { a, b, c texture { T } }`) wins over
-/// the mesh's, as in POV-Ray: the language puts the textures in the
-/// object's texture list and their indices, one per block, in
-/// `triangle_textures` / `smooth_triangle_textures` (-1: none).
+/// the mesh's, as in POV-Ray; `texture_list { T1, T2, T3 }` gives its
+/// corners a texture each, lit and blended by the hit's barycentric
+/// weights (POV-Ray's Parse_Mesh_Texture and Mesh::Determine_Textures). The
+/// language puts the textures in the object's texture list and their
+/// indices, one entry per block, in `triangle_textures` /
+/// `smooth_triangle_textures`: <i, i, i> for one texture, the corners'
+/// <i1, i2, i3>, -1 for none.
 ///
 /// | parameter                 | type        | placement | default  | meaning                                  |
 /// |---------------------------|-------------|-----------|----------|------------------------------------------|
@@ -19,7 +23,7 @@
 /// | file                      | string      | named     | none     | the mesh file (instead of triangles)     |
 /// | smooth                    | bool        | named     | off      | interpolate a file's normals, or computed ones |
 /// | inside_vector             | vector      | named     | <0,0,0>  | direction of the inside test; zero: no inside |
-/// | triangle_textures         | vector list | named     | none     | per triangle block, its texture's index  |
+/// | triangle_textures         | vector list | named     | none     | per triangle block, its corners' texture indices |
 /// | smooth_triangle_textures  | vector list | named     | none     | per smooth_triangle block, likewise      |
 ///
 /// A missing or unreadable file, or a mesh with no triangle, is an error.
@@ -112,7 +116,7 @@ class Mesh final : public TriangleMesh {
     struct Face {
       Vec3 v[3], n[3];
       bool smooth;
-      int texture;
+      int texture[3];  ///< its corners' textures (all three alike: the face's), -1 none
     };
     std::vector<Face> faces;
     bool any_texture = false;
@@ -135,13 +139,19 @@ class Mesh final : public TriangleMesh {
         const Vec3* v = &list[i + 1];
         Face f{};
         f.smooth = smooth_entry;
-        f.texture = -1;
+        f.texture[0] = f.texture[1] = f.texture[2] = -1;
         if (!textures.empty()) {
           if (block >= textures.size())
             throw ParameterError(std::string(textures_name) + " has fewer entries than there are triangles",
                                  p.where(textures_name));
-          f.texture = static_cast<int>(textures[block].x);
-          any_texture = any_texture || f.texture >= 0;
+          const Vec3& t = textures[block];
+          for (int k = 0; k < 3; ++k) {
+            f.texture[k] = static_cast<int>(t[k]);
+            any_texture = any_texture || f.texture[k] >= 0;
+          }
+          if ((f.texture[0] < 0) != (f.texture[1] < 0) || (f.texture[0] < 0) != (f.texture[2] < 0))
+            throw ParameterError(std::string(textures_name) + ": a triangle names a texture for some corners only",
+                                 p.where(textures_name));
         }
         ++block;
         for (int k = 0; k < 3; ++k) {
@@ -164,7 +174,7 @@ class Mesh final : public TriangleMesh {
       const auto base = static_cast<std::uint32_t>(positions_.size() / 3);
       for (int k = 0; k < 3; ++k) positions_.insert(positions_.end(), {f.v[k].x, f.v[k].y, f.v[k].z});
       indices_.insert(indices_.end(), {base, base + 1, base + 2});
-      if (any_texture) corner_textures_.push_back({f.texture, f.texture, f.texture});
+      if (any_texture) corner_textures_.push_back({f.texture[0], f.texture[1], f.texture[2]});
       if (any_smooth)
         for (int k = 0; k < 3; ++k)
           // A flat triangle among smooth ones keeps its face normal; so does
@@ -188,8 +198,8 @@ const vm_param_decl kParams[] = {
     flag("smooth", "interpolate vertex normals (the file's, or computed from the faces)"),
     with_default("inside_vector", Vec3{0}, "direction of the ray the inside test casts; zero: nothing is inside"),
     vm_param_decl{"triangle_textures", VM_PARAM_VECTOR_LIST, 0, 0, {0, 0, 0, 0, 0}, nullptr,
-                  "per triangle block, the index of its own texture in the object's texture list, -1 for none "
-                  "(the language fills it)"},
+                  "per triangle block, its corners' indices in the object's texture list (all three alike for "
+                  "one texture), -1 for none (the language fills it)"},
     vm_param_decl{"smooth_triangle_textures", VM_PARAM_VECTOR_LIST, 0, 0, {0, 0, 0, 0, 0}, nullptr,
                   "per smooth_triangle block, likewise"},
 };

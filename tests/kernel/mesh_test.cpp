@@ -223,6 +223,31 @@ TEST(MeshTriangles, EachTriangleWearsItsOwnTexture) {
                KernelError);
 }
 
+TEST(MeshTriangles, CornerTexturesAreWeightedByTheHitsBarycentricCoordinates) {
+  // `triangle { a, b, c texture_list { T0, T1, T2 } }` (POV-Ray's
+  // Parse_Mesh_Texture): the language hands <i0, i1, i2>.
+  VectorList flat;
+  entry(flat, {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}});
+  entry(flat, {{1, 0, 0}, {1, 1, 0}, {0, 1, 0}});
+  auto m = test::plugins().create_primitive(call(
+      "mesh", {param("component_triangle", flat), param("triangle_textures", VectorList{Vec3{0, 1, 2}, Vec3{-1}})}));
+  SurfaceHit h;
+  ASSERT_TRUE(m->intersect(Ray{{0.2, 0.3, -1}, {0, 0, 1}}, 0, kInfinity, h));
+  EXPECT_EQ(h.texture[0], 0);
+  EXPECT_EQ(h.texture[1], 1);
+  EXPECT_EQ(h.texture[2], 2);
+  // The weights are the corners' barycentric coordinates of (0.2, 0.3).
+  EXPECT_NEAR(h.texture_weight[0], 0.5, 1e-12);
+  EXPECT_NEAR(h.texture_weight[1], 0.2, 1e-12);
+  EXPECT_NEAR(h.texture_weight[2], 0.3, 1e-12);
+  ASSERT_TRUE(m->intersect(Ray{{0.8, 0.7, -1}, {0, 0, 1}}, 0, kInfinity, h));
+  EXPECT_EQ(h.texture[0], -1);  // the second triangle wears the mesh's texture
+  // Some corners with a texture and others without: an error.
+  EXPECT_THROW(test::plugins().create_primitive(call(
+                   "mesh", {param("component_triangle", flat), param("triangle_textures", VectorList{Vec3{0, -1, 2}, Vec3{-1}})})),
+               KernelError);
+}
+
 TEST(MeshTriangles, NeedsTrianglesOrAFileNotBoth) {
   EXPECT_THROW(test::plugins().create_primitive(call("mesh", {})), KernelError);
   VectorList flat;

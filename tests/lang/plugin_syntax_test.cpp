@@ -449,5 +449,28 @@ TEST(PluginSyntax, AHeightFieldFunctionGivesItsResolution) {
   EXPECT_FALSE(word.ok());
 }
 
+TEST(PluginSyntax, AMeshTrianglesTextureListGivesEachCornerItsTexture) {
+  // POV-Ray 3.7 "Mesh" (Parse_Mesh_Texture): `texture_list { T1, T2, T3 }`.
+  auto s = scene(R"(#declare R = texture { pigment { rgb <1, 0, 0> } }
+    #declare G = texture { pigment { rgb <0, 1, 0> } }
+    mesh { triangle { <0, 0, 0>, x, y texture_list { R, G, R } } triangle { x, y, z texture { G } } })",
+                 face_texture_options());
+  ASSERT_EQ(s.objects.size(), 1u);
+  const description::Object& o = s.objects[0];
+  ASSERT_EQ(o.texture_list.size(), 4u);
+  EXPECT_NEAR(o.texture_list[1].pigment.color.green, 1, 1e-12);
+  const auto& t = std::get<VectorList>(find(o.shape, "triangle_textures")->value);
+  ASSERT_EQ(t.size(), 2u);
+  EXPECT_EQ(t[0], Vec3(0, 1, 2));
+  EXPECT_EQ(t[1], Vec3(3));
+  const auto two = load("#declare R = texture { pigment { rgb 1 } }\nmesh { triangle { <0, 0, 0>, x, y\n texture_list { R, R } } }",
+                        face_texture_options());
+  EXPECT_NE(error_of(two).message.find("takes three textures"), std::string::npos) << all_diagnostics(two);
+  EXPECT_EQ(error_of(two).where.line, 3);
+  const auto both = load("#declare R = texture { pigment { rgb 1 } }\nmesh { triangle { <0, 0, 0>, x, y texture { R }\n texture_list { R, R, R } } }",
+                         face_texture_options());
+  EXPECT_NE(error_of(both).message.find("one 'texture' or one 'texture_list'"), std::string::npos) << all_diagnostics(both);
+}
+
 }  // namespace
 }  // namespace vermeer::lang::test
