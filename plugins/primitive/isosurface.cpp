@@ -204,10 +204,8 @@ class Isosurface final : public Primitive {
 const vm_param_decl kParams[] = {
     vm_param_decl{"function", VM_PARAM_FUNCTION, 0, 1, {0, 0, 0, 0, 0}, nullptr,
                   "F(x, y, z); the solid is where F < threshold"},
-    vm_param_decl{"contained_by_box", VM_PARAM_VECTOR_LIST, 0, 0, {0, 0, 0, 0, 0}, nullptr,
-                  "contained_by { box { corner1, corner2 } } (default box { -1, 1 })"},
-    vm_param_decl{"contained_by_sphere", VM_PARAM_VECTOR_LIST, 0, 0, {0, 0, 0, 0, 0}, nullptr,
-                  "contained_by { sphere { center, radius } }"},
+    plugin_support::kContainedByBox,
+    plugin_support::kContainedBySphere,
     with_default("threshold", 0.0, "the level of F that is the surface"),
     with_default("accuracy", 0.001, "the root search stops at intervals this short"),
     with_default("max_gradient", 1.1, "a bound on the gradient of F along the ray"),

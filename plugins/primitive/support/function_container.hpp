@@ -7,6 +7,7 @@
 
 #include <vermeer/math.hpp>
 #include <vermeer/parameters.hpp>
+#include <vermeer/plugin_abi.h>
 #include <vermeer/ray.hpp>
 
 #include <algorithm>
@@ -15,6 +16,14 @@
 #include <utility>
 
 namespace vermeer::plugin_support {
+
+/// The two parameters FunctionContainer::from reads, for the declarations
+/// of the primitives that take a container (the language fills them from
+/// `contained_by { box { ... } }` and `contained_by { sphere { ... } }`).
+inline constexpr vm_param_decl kContainedByBox{"contained_by_box", VM_PARAM_VECTOR_LIST, 0, 0, {0, 0, 0, 0, 0}, nullptr,
+                                               "contained_by { box { corner1, corner2 } } (default box { -1, 1 })"};
+inline constexpr vm_param_decl kContainedBySphere{"contained_by_sphere", VM_PARAM_VECTOR_LIST, 0, 0, {0, 0, 0, 0, 0},
+                                                  nullptr, "contained_by { sphere { center, radius } }"};
 
 struct FunctionContainer {
   bool sphere = false;
