@@ -71,3 +71,7 @@ target_link_libraries(height_field_test PRIVATE PNG::PNG)
 # test reads the double Gauss of the examples.
 target_include_directories(realistic_camera_test PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/../../plugins/camera")
 target_compile_definitions(realistic_camera_test PRIVATE VERMEER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# Every primitive plugin on the same questions (issue #5's "Done when").
+vermeer_add_test(primitive_conformance_test SOURCES primitive_conformance_test.cpp LIBS vermeer::kernel)
+target_include_directories(primitive_conformance_test PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+add_dependencies(primitive_conformance_test vermeer_plugins)

@@ -363,6 +363,32 @@ TEST(InteriorTexture, ACameraOutsideAnInverseClipObjectIsOutsideEverySolid) {
   expect_rgb(centre(s), Rgb(1, 1, 1), 1e-6);  // the sky through a thick white fog
 }
 
+TEST(Fog, FillsHollowObjectsButNotSolidOnes) {
+  // POV-Ray 3.7 "Hollow": fog (and media) fill a hollow object's inside; a
+  // solid one's inside is not atmosphere. The centre ray crosses 4 of air,
+  // 2 of a clear unit sphere, then 2 of air to a black wall: a constant
+  // white fog of distance 4 leaves exp(-6/4) of the wall's black through a
+  // solid sphere, exp(-8/4) through a hollow one.
+  auto through = [](bool hollow) {
+    description::Scene s;
+    s.camera = camera({0, 0, -5}, {0, 0, 0});
+    description::Fog fog;
+    fog.distance = 4.0;
+    fog.color = Color5{1, 1, 1, 0, 0};
+    s.fogs.push_back(fog);
+    description::Object wall = plane({0, 0, -1}, -3, rgb(0, 0, 0));
+    dark(wall.texture.edit().finish);
+    s.objects.push_back(wall);
+    description::Object glass = sphere({0, 0, 0}, 1, Color5{1, 1, 1, 0, 1});
+    dark(glass.texture.edit().finish);
+    glass.hollow = hollow;
+    s.objects.push_back(glass);
+    return centre(s);
+  };
+  expect_rgb(through(false), Rgb(1.0 - std::exp(-6.0 / 4.0)), 1e-6);
+  expect_rgb(through(true), Rgb(1.0 - std::exp(-8.0 / 4.0)), 1e-6);
+}
+
 TEST(InteriorTexture, CsgChildrenWithoutOneInheritTheirParents) {
   description::Scene s;
   s.camera = camera({0, 0, 0}, {0, 0, 1});
