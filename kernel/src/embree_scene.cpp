@@ -251,6 +251,14 @@ void triangle_filter(const RTCFilterFunctionNArguments* args) {
 
 void error_callback(void*, RTCError, const char*) {}
 
+/// Robust traversal, and filters set per query (RTCIntersectContext::filter)
+/// rather than per geometry: Embree calls a geometry's filter for every
+/// candidate of every query, which a closest-hit query with nothing to
+/// filter paid for (bench_geometry's ratio to bare Embree, median of runs
+/// on a loaded machine: 1.53 with the geometry filter, 1.31 without).
+constexpr RTCSceneFlags kSceneFlags =
+    static_cast<RTCSceneFlags>(static_cast<int>(RTC_SCENE_FLAG_ROBUST) | static_cast<int>(RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION));
+
 }  // namespace
 
 EmbreeScene::EmbreeScene(const BuiltScene& scene, const Vec3& reference) : built_(scene), reference_(reference) {
@@ -259,7 +267,10 @@ EmbreeScene::EmbreeScene(const BuiltScene& scene, const Vec3& reference) : built
   rtcSetDeviceErrorFunction(device_, error_callback, nullptr);
   scene_ = rtcNewScene(device_);
   // Robust traversal: no culling shortcuts that could miss a padded box.
-  rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_ROBUST);
+  // The triangles' filter is the query's (a context filter), so a plain
+  // closest-hit query, which refines only Embree's final candidate, runs
+  // with none at all.
+  rtcSetSceneFlags(scene_, kSceneFlags);
 
   geometries_.reserve(scene.solids.size());
   // How many solids use each mesh: a mesh used more than once is one Embree
@@ -386,9 +397,7 @@ RTCGeometry EmbreeScene::triangle_geometry(const Primitive& primitive, const Tra
       indices[3 * k + i] = static_cast<unsigned>(3 * k + i);
     }
   }
-  rtcSetGeometryUserData(geometry, record);
-  rtcSetGeometryIntersectFilterFunction(geometry, triangle_filter);
-  rtcSetGeometryOccludedFilterFunction(geometry, triangle_filter);
+  rtcSetGeometryUserData(geometry, record);  // triangle_filter runs as the query's context filter
   rtcCommitGeometry(geometry);
   return geometry;
 }
@@ -410,7 +419,7 @@ void EmbreeScene::add_instance(EmbreeGeometryRecord& g) {
   RTCScene& prototype = prototypes_[object.primitive.get()];
   if (!prototype) {
     prototype = rtcNewScene(device_);
-    rtcSetSceneFlags(prototype, RTC_SCENE_FLAG_ROBUST);
+    rtcSetSceneFlags(prototype, kSceneFlags);
     prototype_records_.push_back(std::make_unique<EmbreeGeometryRecord>(EmbreeGeometryRecord{-1, {}, true}));
     RTCGeometry geometry = triangle_geometry(*object.primitive, nullptr, prototype_records_.back().get(), object.where);
     rtcAttachGeometry(prototype, geometry);
@@ -472,6 +481,9 @@ bool EmbreeScene::intersect(const Ray& ray, double t_min, double t_max, HitRecor
   q.refine_in_filter = false;
   q.instance_nodes = &instance_nodes_;
   q.occluded = false;
+  // Shadow rays skip no_shadow meshes in the filter; other closest-hit
+  // queries need none on the first pass.
+  q.embree.filter = shadow_casters_only ? triangle_filter : nullptr;
   // Unbounded objects first: their hit (if any) tightens Embree's range.
   for (int index : unbounded_) {
     HitRecord candidate;
@@ -506,6 +518,7 @@ bool EmbreeScene::intersect(const Ray& ray, double t_min, double t_max, HitRecor
     return true;
   }
   q.refine_in_filter = true;
+  q.embree.filter = triangle_filter;
   set_ray(ray, t_min, record.t, rayhit.ray);
   rayhit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
   rayhit.hit.primID = RTC_INVALID_GEOMETRY_ID;
@@ -528,6 +541,7 @@ bool EmbreeScene::occluded(const Ray& ray, double t_min, double t_max) const noe
   q.refine_in_filter = false;
   q.instance_nodes = &instance_nodes_;
   q.occluded = false;
+  q.embree.filter = triangle_filter;  // each candidate refined; the first that holds occludes
   for (int index : unbounded_)
     if (occludes(q, index, t_max)) return true;
   if (geometries_.empty()) return false;
