@@ -37,14 +37,14 @@ std::vector<Leaf> leaves(const std::vector<description::Object>& objects) {
 std::optional<lang::GeometryHit> KernelGeometryQueries::trace(const std::vector<description::Object>& object,
                                                               const Vec3& origin, const Vec3& direction) const {
   // Built as a render builds it, so CSG is exact (object_query.hpp).
-  const ObjectQuery query(object, registry_);
+  const ObjectQuery query(object, registry_, &cache_);
   const auto hit = query.trace(origin, direction);
   if (!hit) return std::nullopt;
   return lang::GeometryHit{hit->point, hit->normal};
 }
 
 bool KernelGeometryQueries::inside(const std::vector<description::Object>& object, const Vec3& point) const {
-  return ObjectQuery(object, registry_).inside(point);
+  return ObjectQuery(object, registry_, &cache_).inside(point);
 }
 
 std::pair<Vec3, Vec3> KernelGeometryQueries::bounds(const std::vector<description::Object>& object) const {

@@ -4,6 +4,7 @@
 // registry, and queried in its own object space; and pattern functions
 // called while parsing, bound to the kernel's pigments.
 
+#include <vermeer/kernel/object_query.hpp>
 #include <vermeer/kernel/plugin_registry.hpp>
 #include <vermeer/lang/load.hpp>
 
@@ -22,6 +23,8 @@ class KernelGeometryQueries : public lang::GeometryQueries {
 
  private:
   const PluginRegistry& registry_;
+  /// The objects' primitives, kept from one trace() or inside() to the next.
+  mutable ObjectQueryCache cache_;
 };
 
 }  // namespace vermeer::cli

@@ -32,12 +32,17 @@ class Closest final : public CsgSink {
 
 }  // namespace
 
-ObjectQuery::ObjectQuery(const std::vector<description::Object>& objects, const PluginRegistry& plugins) {
+ObjectQueryCache::ObjectQueryCache() : primitives_(std::make_unique<PrimitiveCache>()) {}
+ObjectQueryCache::~ObjectQueryCache() = default;
+
+ObjectQuery::ObjectQuery(const std::vector<description::Object>& objects, const PluginRegistry& plugins,
+                         ObjectQueryCache* cache) {
   description::Scene scene;
   scene.objects = objects;
-  // A scene is built with a camera; the queries never use it.
+  // A scene is built with a camera; the queries never use it. Every query's
+  // scene has the default global settings, so kept primitives stay valid.
   scene.camera.projection.keyword = "perspective";
-  scene_ = std::make_unique<BuiltScene>(build_kernel_scene(scene, plugins));
+  scene_ = std::make_unique<BuiltScene>(build_kernel_scene(scene, plugins, cache ? cache->primitives_.get() : nullptr));
 }
 
 ObjectQuery::~ObjectQuery() = default;

@@ -53,8 +53,9 @@ Bounds3 union_bounds(const Bounds3& a, const Bounds3& b) {
 /// nodes, composing transforms, inheriting textures and no_shadow.
 class TreeBuilder {
  public:
-  TreeBuilder(const PluginRegistry& plugins, BuiltScene& built, const description::GlobalSettings& globals)
-      : plugins_(plugins), built_(built), globals_(globals) {}
+  TreeBuilder(const PluginRegistry& plugins, BuiltScene& built, const description::GlobalSettings& globals,
+              PrimitiveCache* kept)
+      : plugins_(plugins), built_(built), globals_(globals), kept_(kept) {}
 
   /// `inherited`: the nearest textured ancestor's texture, or null;
   /// `flipped`: the orientation parity of the ancestors.
@@ -190,10 +191,19 @@ class TreeBuilder {
   /// share it; equality is checked in full, since a macro can write
   /// different values at one position.
   std::shared_ptr<const Primitive> primitive_for(const description::PluginCall& call) {
-    auto& candidates = cache_[std::make_tuple(call.keyword, call.where.file, call.where.line, call.where.column,
-                                              fingerprint(call))];
+    const auto key = std::make_tuple(call.keyword, call.where.file, call.where.line, call.where.column, fingerprint(call));
+    auto& candidates = cache_[key];
     for (const auto& [known, primitive] : candidates)
       if (same_values(*known, call)) return primitive;
+    if (kept_) {
+      // An earlier build's (a parse-time query of the same object).
+      auto& earlier = kept_->entries[key];
+      for (const auto& [known, primitive] : earlier)
+        if (same_values(known, call)) {
+          candidates.emplace_back(&call, primitive);
+          return primitive;
+        }
+    }
     // A function that reads pigments gets them bound before the plugin sees it.
     description::PluginCall bound = call;
     for (auto& parameter : bound.parameters)
@@ -202,6 +212,15 @@ class TreeBuilder {
     if (!created) throw KernelError("the primitive plugin created no object", call.where);
     std::shared_ptr<const Primitive> shared(std::move(created));
     candidates.emplace_back(&call, shared);
+    if (kept_) {
+      // Kept for later builds, within a bound: a parse that queries many
+      // different objects keeps only the latest.
+      if (++kept_->size > 4096) {
+        kept_->entries.clear();
+        kept_->size = 1;
+      }
+      kept_->entries[key].emplace_back(call, shared);
+    }
     return shared;
   }
   /// A cheap hash of the values (a loop writes many calls at one position):
@@ -283,11 +302,12 @@ class TreeBuilder {
   std::shared_ptr<const MotionPath> motion_;  ///< the motion of the solid being built (null: static)
   bool may_move_ = true;  ///< the node being built would be a solid (top level, or a part of a split union)
   const description::GlobalSettings& globals_;
+  PrimitiveCache* kept_ = nullptr;  ///< an earlier build's primitives, or null
 };
 
 }  // namespace
 
-BuiltScene build_kernel_scene(const description::Scene& scene, const PluginRegistry& plugins) {
+BuiltScene build_kernel_scene(const description::Scene& scene, const PluginRegistry& plugins, PrimitiveCache* kept) {
   BuiltScene built;
   built.background = scene.background;
   for (const auto& p : scene.sky_sphere.pigments)
@@ -332,7 +352,7 @@ BuiltScene build_kernel_scene(const description::Scene& scene, const PluginRegis
   }
 
   built.objects.reserve(scene.objects.size());
-  TreeBuilder tree(plugins, built, scene.globals);
+  TreeBuilder tree(plugins, built, scene.globals, kept);
   for (const auto& object : scene.objects)
     tree.add_solid(tree.build(object, Mat4(1.0), nullptr, Mat4(1.0), nullptr, false, false));
   return built;

@@ -10,7 +10,10 @@
 #include <vermeer/kernel/object_query.hpp>
 #include <vermeer/kernel/plugin_registry.hpp>
 
+#include <map>
 #include <memory>
+#include <string>
+#include <tuple>
 #include <optional>
 #include <vector>
 
@@ -123,9 +126,21 @@ struct BuiltScene {
   std::vector<std::string> warnings;
 };
 
+/// Primitives kept from one build for the next (ObjectQueryCache): each
+/// with a copy of its call, by keyword, position and value fingerprint.
+struct PrimitiveCache {
+  std::map<std::tuple<std::string, std::string, int, int, size_t>,
+           std::vector<std::pair<description::PluginCall, std::shared_ptr<const Primitive>>>>
+      entries;
+  std::size_t size = 0;
+};
+
 /// Creates every plugin object through the registry. Throws KernelError
-/// (with the scene position) when a plugin refuses its parameters.
-BuiltScene build_kernel_scene(const description::Scene& scene, const PluginRegistry& plugins);
+/// (with the scene position) when a plugin refuses its parameters. With
+/// `kept`, equal calls reuse the primitives an earlier build made (and this
+/// build's are kept); the scenes must share their global settings.
+BuiltScene build_kernel_scene(const description::Scene& scene, const PluginRegistry& plugins,
+                              PrimitiveCache* kept = nullptr);
 
 /// World-space bounds of object-space bounds under a transform (the eight
 /// corners, widened by their rounding).

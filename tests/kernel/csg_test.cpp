@@ -75,6 +75,26 @@ std::vector<CsgHit> sorted_hits(const BuiltScene& s, int node, const Ray& r) {
   return c.hits;
 }
 
+TEST(CsgTree, AKeptCacheSharesPrimitivesAcrossBuilds) {
+  // ObjectQueryCache's store: a parse that traces one object many times
+  // builds its plugin objects once; a call with other values gets its own.
+  auto scene_of = [](double radius) {
+    description::Scene d;
+    d.camera.projection.keyword = "perspective";
+    d.objects.push_back(test::sphere({0, 0, 0}, radius, test::rgb(1, 1, 1)));
+    return d;
+  };
+  PrimitiveCache kept;
+  const BuiltScene a = build_kernel_scene(scene_of(1), test::plugins(), &kept);
+  const BuiltScene b = build_kernel_scene(scene_of(1), test::plugins(), &kept);
+  const BuiltScene c = build_kernel_scene(scene_of(2), test::plugins(), &kept);
+  const BuiltScene d = build_kernel_scene(scene_of(1), test::plugins());
+  EXPECT_EQ(a.objects[0].primitive.get(), b.objects[0].primitive.get());
+  EXPECT_NE(a.objects[0].primitive.get(), c.objects[0].primitive.get());
+  EXPECT_NE(a.objects[0].primitive.get(), d.objects[0].primitive.get());
+  EXPECT_EQ(kept.size, 2u);
+}
+
 TEST(CsgTree, PlainUnionsAreSplitIntoTheirParts) {
   Built b({csg(ObjectKind::Union, {sphere({-2, 0, 0}, 1), csg(ObjectKind::Union, {sphere({2, 0, 0}, 1), box({0, 3, 0}, {1, 4, 1})})})});
   EXPECT_EQ(b.scene.solids.size(), 3u);

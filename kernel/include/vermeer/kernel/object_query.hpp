@@ -15,12 +15,30 @@
 namespace vermeer {
 
 struct BuiltScene;
+struct PrimitiveCache;
+
+/// Plugin objects kept from one query's build for the next: a parse that
+/// traces one declared object many times (advanced/landscape.pov places 625
+/// trees with trace() on a 500 x 500 function height field) builds its
+/// primitives once. Equal plugin calls, compared in full, share.
+class ObjectQueryCache {
+ public:
+  ObjectQueryCache();
+  ~ObjectQueryCache();
+  ObjectQueryCache(const ObjectQueryCache&) = delete;
+  ObjectQueryCache& operator=(const ObjectQueryCache&) = delete;
+
+ private:
+  friend class ObjectQuery;
+  std::unique_ptr<PrimitiveCache> primitives_;
+};
 
 class ObjectQuery {
  public:
   /// Builds the objects' plugins. Throws KernelError when a plugin refuses
   /// its parameters.
-  ObjectQuery(const std::vector<description::Object>& objects, const PluginRegistry& plugins);
+  ObjectQuery(const std::vector<description::Object>& objects, const PluginRegistry& plugins,
+              ObjectQueryCache* cache = nullptr);
   ~ObjectQuery();
   ObjectQuery(const ObjectQuery&) = delete;
   ObjectQuery& operator=(const ObjectQuery&) = delete;
