@@ -53,8 +53,9 @@ const PluginCatalog& shapes() {
     PluginDeclaration hf;
     hf.kind = VM_PLUGIN_PRIMITIVE;
     hf.keyword = "height_field";
-    hf.parameters = {param("file", VM_PARAM_IMAGE, true, true), param("png", VM_PARAM_BOOL, false),
-                     param("smooth", VM_PARAM_BOOL, false)};
+    hf.parameters = {param("file", VM_PARAM_IMAGE, true, false), param("png", VM_PARAM_BOOL, false),
+                     param("smooth", VM_PARAM_BOOL, false), param("function", VM_PARAM_FUNCTION, false),
+                     param("function_resolution", VM_PARAM_VECTOR, false)};
     c.plugins.push_back(hf);
     PluginDeclaration par;
     par.kind = VM_PLUGIN_PRIMITIVE;
@@ -421,6 +422,54 @@ TEST(PluginSyntax, AFileTypeFlagBeforeTheImageNameGoesOnToIt) {
   EXPECT_NE(std::get<std::string>(file->value).find("plasma3.png"), std::string::npos);
   ASSERT_NE(find(c, "png"), nullptr);
   EXPECT_TRUE(std::get<bool>(find(c, "png")->value));
+}
+
+TEST(PluginSyntax, AHeightFieldFunctionGivesItsResolution) {
+  // POV-Ray 3.7 "Height Field": `function W, H { ... }` samples the function
+  // on a W x H grid (Parse_Image).
+  const auto c = only_call("height_field { function 5, 4 { x * 0.5 } smooth }");
+  ASSERT_NE(find(c, "function_resolution"), nullptr);
+  EXPECT_EQ(std::get<Vec3>(find(c, "function_resolution")->value), Vec3(5, 4, 0));
+  EXPECT_NEAR(function_of(c)(0.6, 0, 0), 0.3, 1e-12);
+  EXPECT_TRUE(std::get<bool>(find(c, "smooth")->value));
+  // A pigment function (as every example scene writes it): its grey is read.
+  const auto p = only_call("#declare N = 300;\nheight_field { function N, N { pigment { gradient x } } }");
+  EXPECT_EQ(std::get<Vec3>(find(p, "function_resolution")->value), Vec3(300, 300, 0));
+  const Function& grey = function_of(p);
+  ASSERT_EQ(grey.pigment_reads.size(), 1u);
+  EXPECT_EQ(grey.pigment_reads[0].component, FunctionPigmentRead::Gray);
+  ASSERT_NE(grey.pigment_reads[0].pigment, nullptr);
+  // Without a resolution, or a resolution where none is taken: errors at the function.
+  const auto bare = load("height_field {\n function { x } }", shape_options());
+  EXPECT_NE(error_of(bare).message.find("needs its resolution"), std::string::npos) << all_diagnostics(bare);
+  EXPECT_EQ(error_of(bare).where.line, 2);
+  const auto iso = load("isosurface { function 5, 5 { x } }", shape_options());
+  EXPECT_NE(error_of(iso).message.find("takes no resolution"), std::string::npos) << all_diagnostics(iso);
+  const auto word = load("height_field { function \"a\", 5 { x } }", shape_options());
+  EXPECT_FALSE(word.ok());
+}
+
+TEST(PluginSyntax, AMeshTrianglesTextureListGivesEachCornerItsTexture) {
+  // POV-Ray 3.7 "Mesh" (Parse_Mesh_Texture): `texture_list { T1, T2, T3 }`.
+  auto s = scene(R"(#declare R = texture { pigment { rgb <1, 0, 0> } }
+    #declare G = texture { pigment { rgb <0, 1, 0> } }
+    mesh { triangle { <0, 0, 0>, x, y texture_list { R, G, R } } triangle { x, y, z texture { G } } })",
+                 face_texture_options());
+  ASSERT_EQ(s.objects.size(), 1u);
+  const description::Object& o = s.objects[0];
+  ASSERT_EQ(o.texture_list.size(), 4u);
+  EXPECT_NEAR(o.texture_list[1].pigment.color.green, 1, 1e-12);
+  const auto& t = std::get<VectorList>(find(o.shape, "triangle_textures")->value);
+  ASSERT_EQ(t.size(), 2u);
+  EXPECT_EQ(t[0], Vec3(0, 1, 2));
+  EXPECT_EQ(t[1], Vec3(3));
+  const auto two = load("#declare R = texture { pigment { rgb 1 } }\nmesh { triangle { <0, 0, 0>, x, y\n texture_list { R, R } } }",
+                        face_texture_options());
+  EXPECT_NE(error_of(two).message.find("takes three textures"), std::string::npos) << all_diagnostics(two);
+  EXPECT_EQ(error_of(two).where.line, 3);
+  const auto both = load("#declare R = texture { pigment { rgb 1 } }\nmesh { triangle { <0, 0, 0>, x, y texture { R }\n texture_list { R, R, R } } }",
+                         face_texture_options());
+  EXPECT_NE(error_of(both).message.find("one 'texture' or one 'texture_list'"), std::string::npos) << all_diagnostics(both);
 }
 
 }  // namespace
