@@ -274,11 +274,12 @@ CompiledFunction compile_function(const std::vector<std::string>& params, const 
       const int number = static_cast<int>(e.operands[0].number);
       const int arity = internal_function_arity(number);
       if (arity == 0)
-        throw CompileError{"internal function " + std::to_string(number) + " of functions.inc is not provided yet",
+        throw CompileError{"internal function " + std::to_string(number) +
+                               " is not one that functions.inc declares (0 to 76, 78)",
                            e.where};
       for (int i = 0; i < arity; ++i) {
-        static const char* const names[] = {"x", "y", "z", "P0", "P1", "P2", "P3", "P4", "P5", "P6"};
-        program->parameters.emplace_back(i < 10 ? names[i] : "P");
+        static const char* const xyz_names[] = {"x", "y", "z"};
+        program->parameters.emplace_back(i < 3 ? std::string(xyz_names[i]) : "P" + std::to_string(i - 3));
         program->code.push_back({C::Argument, i});
       }
       program->code.push_back({C::Internal, number});

@@ -82,10 +82,9 @@ constexpr Group kGroups[] = {
     {"Functions", WordKind::Function, KeywordStatus::Partial,
      "needs the renderer's geometry: an error without it (vermeer check and render provide it)",
      "trace inside min_extent max_extent"},
-    {"Functions", WordKind::Function, KeywordStatus::Partial,
-     "functions.inc's internal functions 17, 29, 47, 57, 59, 60, 61, 68, 69, 70, 76 and 78 (f_ellipsoid, f_hetero_mf, "
-     "f_ph, f_r, f_ridged_mf, f_rounded_box, f_sphere, f_superellipsoid, f_th, f_torus, f_noise3d, f_noise_generator) "
-     "evaluate while parsing and while rendering; the others are declared, and a function using one is not rendered",
+    {"Functions", WordKind::Function, KeywordStatus::Works,
+     "functions.inc's internal functions, all 78 it declares (internal(0) f_algbr_cyl1 to internal(78) "
+     "f_noise_generator; 77, POV-Ray's own f_pattern, is not declared), evaluate while parsing and while rendering",
      "internal"},
     {"Colours", WordKind::ColorWord, KeywordStatus::Works, "", "color colour"},
     {"Colours", WordKind::ColorPrefix, KeywordStatus::Works, "", "rgb rgbf rgbt rgbft srgb srgbf srgbt srgbft"},

@@ -1015,10 +1015,10 @@ void SceneBuilder::global_settings(const EItem& block) {
       const Color5 c = one_color(item);
       scene_.globals.irid_wavelength = Rgb(c.red, c.green, c.blue);
     } else if (k == "noise_generator") {
-      const double g = one_float(item);
-      if (g != 1 && g != 2 && g != 3) reporter_.fail(item.arg_where[0], "noise_generator must be 1, 2 or 3");
-      if (g == 3) reporter_.unsupported("noise_generator 3 (rendered with 2)", item.where);
-      scene_.globals.noise_generator = g == 1 ? 1 : 2;
+      // POV-Ray truncates the value (parse.cpp's (int) Parse_Float()).
+      const double g = std::trunc(one_float(item));
+      if (!(g >= 1 && g <= 3)) reporter_.fail(item.arg_where[0], "noise_generator must be 1, 2 or 3");
+      scene_.globals.noise_generator = static_cast<int>(g);
     } else if (item.kind == EItem::Kind::Value) {
       reporter_.fail(item.where, "unexpected value in 'global_settings'");
     } else {

@@ -584,10 +584,10 @@ description::Pigment SceneBuilder::pigment(const EItem& block, description::Pigm
         continue;
       }
       if (k == "noise_generator") {
-        const double g = one_float(item);
-        if (g != 1 && g != 2 && g != 3) reporter_.fail(item.arg_where[0], "noise_generator must be 1, 2 or 3");
-        if (g == 3) reporter_.unsupported("noise_generator 3 (rendered with 2)", item.where);
-        base.noise_generator = g == 1 ? 1 : 2;
+        // POV-Ray truncates the value; 0 names the scene's generator (parstxtr.cpp).
+        const double g = std::trunc(one_float(item));
+        if (!(g >= 0 && g <= 3)) reporter_.fail(item.arg_where[0], "noise_generator must be 0, 1, 2 or 3");
+        base.noise_generator = static_cast<int>(g);
         continue;
       }
       if (k == "frequency") { base.frequency = one_float(item); continue; }

@@ -8,6 +8,6 @@ target_include_directories(vermeer_lang_tests PRIVATE ${PROJECT_SOURCE_DIR}/lang
 # The corpus: POV-Ray's include files and example scenes (Debian's
 # povray-includes and povray-examples), with the real plugins' declarations.
 vermeer_add_test(vermeer_lang_corpus_tests
-  SOURCES corpus_test.cpp reference_test.cpp parse_time_noise_test.cpp
+  SOURCES corpus_test.cpp reference_test.cpp parse_time_noise_test.cpp internal_functions_test.cpp
   LIBS vermeer::lang vermeer::kernel vermeer_cli_lib)
 add_dependencies(vermeer_lang_corpus_tests vermeer_plugins)

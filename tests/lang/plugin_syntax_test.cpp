@@ -163,9 +163,9 @@ TEST(PluginSyntax, ComponentBlocksAndListKeywordsAppendEntries) {
 }
 
 TEST(PluginSyntax, AnObjectWhoseFunctionCannotRenderIsLeftOutWithAWarning) {
-  // functions.inc's f_bicorn (internal 4) is not provided yet.
-  auto r = load(R"(#declare P = function { internal(4) }
-    isosurface { function { P(x, y, z, 1, 1) } }
+  // internal(77) is POV-Ray's own f_pattern, which functions.inc does not declare.
+  auto r = load(R"(#declare P = function { internal(77) }
+    isosurface { function { P(x, y, z) } }
     sphere { 0, 1 })",
                 shape_options());
   ASSERT_TRUE(r.ok()) << all_diagnostics(r);

@@ -11,6 +11,7 @@
 // Embree's callbacks. Both arms of `c ? a : b` and select() are evaluated
 // (they have no side effects) and one is kept.
 
+#include <vermeer/functions_inc.hpp>
 #include <vermeer/math.hpp>
 #include <vermeer/noise.hpp>
 #include <vermeer/source_location.hpp>
@@ -72,7 +73,7 @@ struct FunctionOp {
 
 /// The internal functions of POV-Ray's functions.inc that a compiled
 /// function may call (POV-Ray 3.7, "functions.inc"), by number, with the
-/// count of operands each takes; 0 when not provided.
+/// count of operands each takes; 0 when not provided (functions_inc.hpp).
 inline int internal_function_arity(int number);
 
 class Function {
@@ -108,120 +109,7 @@ using FunctionRef = std::shared_ptr<const Function>;
 
 // ---------------------------------------------------------------- implementation
 
-namespace function_detail {
-
-/// The noise generator a noise function's parameter names (fnintern.cpp
-/// takes it modulo 4): 2 and 3 are the range-corrected noise (3, Perlin's
-/// solid noise, is drawn as 2, as the kernel's patterns do), 0 and 1 the
-/// original one.
-inline int noise_generator_of(double parameter) noexcept {
-  const int g = static_cast<int>(parameter) & 3;
-  return g >= 2 ? g : 1;
-}
-
-/// f_hetero_mf(x, y, z, H, lacunarity, octaves, offset, T, generator):
-/// Musgrave's heterogeneous multifractal (fnintern.cpp's f_hetero_mf):
-/// octaves of signed noise, each scaled by f^-H and by the signal so far
-/// raised to T; a fractional octave count adds part of one more.
-inline double hetero_mf(const double* a) noexcept {
-  const int generator = noise_generator_of(a[8]);
-  Vec3 p(a[0], a[1], a[2]);
-  double signal = (pov_noise(p, generator) * 2.0 - 1.0) + a[6];
-  p *= a[4];
-  const double step = std::pow(a[4], -a[3]);
-  double weight = step;
-  for (int i = 1; i < a[5]; ++i) {
-    double increment = ((pov_noise(p, generator) * 2.0 - 1.0) + a[6]) * weight;
-    for (int k = static_cast<int>(a[7]); k > 0; --k) increment *= signal;
-    signal += increment;
-    p *= a[4];
-    weight *= step;
-  }
-  const double rest = a[5] - static_cast<int>(a[5]);
-  if (rest != 0.0) signal += rest * (((pov_noise(p, generator) * 2.0 - 1.0) + a[6]) * weight) * signal;
-  return signal;
-}
-
-/// f_ridged_mf(x, y, z, H, lacunarity, octaves, offset, gain, generator):
-/// Musgrave's ridged multifractal (fnintern.cpp's f_ridged_mf): octaves of
-/// (offset - |signed noise|)^2, each weighted by the one before times the
-/// gain (kept in [0, 1]) and by f^-H.
-inline double ridged_mf(const double* a) noexcept {
-  const int generator = noise_generator_of(a[8]);
-  Vec3 p(a[0], a[1], a[2]);
-  auto ridge = [&] {
-    const double n = std::abs(pov_noise(p, generator) * 2.0 - 1.0);
-    return (a[6] - n) * (a[6] - n);
-  };
-  double signal = ridge();
-  double result = signal;
-  double frequency = 1.0;
-  for (int i = 1; i < a[5]; ++i) {
-    frequency *= a[4];
-    p *= a[4];
-    const double weight = std::min(std::max(signal * a[7], 0.0), 1.0);
-    signal = ridge() * weight;
-    result += signal * std::pow(frequency, -a[3]);
-  }
-  return result;
-}
-
-/// functions.inc's internal functions (POV-Ray 3.7's fnintern.cpp gives
-/// the formulas; the parameters follow functions.inc's comments).
-/// `noise_generator` is the scene's (global_settings), for f_noise3d.
-inline double internal(int number, const double* a, int noise_generator = 2) noexcept {
-  switch (number) {
-    case 17:  // f_ellipsoid(x, y, z, A, B, C): sqrt(x^2 A^2 + y^2 B^2 + z^2 C^2)
-      return std::sqrt(a[0] * a[0] * a[3] * a[3] + a[1] * a[1] * a[4] * a[4] + a[2] * a[2] * a[5] * a[5]);
-    case 29: return hetero_mf(a);
-    case 47:  // f_ph(x, y, z): the angle from the y axis
-      return std::atan2(std::sqrt(a[0] * a[0] + a[2] * a[2]), a[1]);
-    case 57:  // f_r(x, y, z): distance from the origin
-      return std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
-    case 59: return ridged_mf(a);
-    case 60: {  // f_rounded_box(x, y, z, radius, half_x, half_y, half_z): the distance to the inner box, less the radius
-      const double r = a[3];
-      const double dx = std::max(std::abs(a[0]) - (a[4] - r), 0.0), dy = std::max(std::abs(a[1]) - (a[5] - r), 0.0),
-                   dz = std::max(std::abs(a[2]) - (a[6] - r), 0.0);
-      return -r + std::sqrt(dx * dx + dy * dy + dz * dz) - 1e-6;
-    }
-    case 61:  // f_sphere(x, y, z, radius)
-      return std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]) - a[3];
-    case 68: {  // f_superellipsoid(x, y, z, e, n): positive inside
-      const double p = 2 / a[3], n = 1 / a[4];
-      return 1 - std::pow(std::pow(std::pow(std::abs(a[0]), p) + std::pow(std::abs(a[1]), p), a[3] * n) +
-                              std::pow(std::abs(a[2]), 2 * n),
-                          a[4] * 0.5);
-    }
-    case 69:  // f_th(x, y, z): the angle about the y axis
-      return std::atan2(a[0], a[2]);
-    case 70: {  // f_torus(x, y, z, major, minor)
-      const double rho = std::sqrt(a[0] * a[0] + a[2] * a[2]) - a[3];
-      return std::sqrt(rho * rho + a[1] * a[1]) - a[4];
-    }
-    case 76:  // f_noise3d(x, y, z): the scene's noise, in [0, 1]
-      return pov_noise(Vec3(a[0], a[1], a[2]), noise_generator);
-    case 78:  // f_noise_generator(x, y, z, generator)
-      return pov_noise(Vec3(a[0], a[1], a[2]), noise_generator_of(a[3]));
-    default: return 0.0;
-  }
-}
-
-}  // namespace function_detail
-
-inline int internal_function_arity(int number) {
-  switch (number) {
-    case 17: return 6;
-    case 47: case 57: case 69: return 3;
-    case 60: return 7;
-    case 61: return 4;
-    case 68: case 70: return 5;
-    case 76: return 3;
-    case 78: return 4;
-    case 29: case 59: return 9;
-    default: return 0;
-  }
-}
+inline int internal_function_arity(int number) { return functions_inc::arity(number); }
 
 inline int Function::stack_depth() const noexcept {
   int depth = 0, most = 0;
@@ -304,7 +192,7 @@ inline double Function::operator()(const double* args) const noexcept {
       case C::Internal: {
         const int k = internal_function_arity(op.index);
         n -= k - 1;
-        s[n - 1] = function_detail::internal(op.index, &s[n - 1], noise_generator);
+        s[n - 1] = functions_inc::evaluate(op.index, &s[n - 1], noise_generator);
         break;
       }
       case C::Read: {

@@ -1,7 +1,8 @@
 #pragma once
 // POV-Ray 3.7's lattice noise ("Noise Generators"; texture.cpp: Noise,
-// DNoise, Turbulence, DTurbulence), header-only so that everything that
-// evaluates noise shares one implementation: the kernel's patterns, warps
+// DNoise, Turbulence, DTurbulence; generator 3 is solid_noise.hpp's),
+// header-only so that everything that evaluates noise shares one
+// implementation: the kernel's patterns, warps
 // and fog, a plugin's compiled function (functions.inc's f_noise3d), and
 // the language's vturbulence() while a scene is parsed.
 //
@@ -15,6 +16,7 @@
 // Initialize_Noise sets).
 
 #include <vermeer/math.hpp>
+#include <vermeer/solid_noise.hpp>
 
 #include <algorithm>
 #include <array>
@@ -25,7 +27,8 @@
 namespace vermeer {
 
 /// Scalar noise in [0, 1]; generator 1 is POV-Ray's original range,
-/// any other (2, 3.7's default) its range-corrected one.
+/// 3 its Perlin-style gradient noise (solid_noise.hpp), any other (2,
+/// 3.7's default) its range-corrected lattice noise.
 inline double pov_noise(const Vec3& p, int generator);
 
 /// POV-Ray's Hash3d: the noise table's hash of three integers (each taken
@@ -164,6 +167,7 @@ inline int pov_hash3d(int a, int b, int c) {
 }
 
 inline double pov_noise(const Vec3& p, int generator) {
+  if (generator == 3) return pov_solid_noise(p);
   using noise_detail::corner;
   const noise_detail::Lattice l(p);
   const double tx = 1 - l.sx, ty = 1 - l.sy, tz = 1 - l.sz;

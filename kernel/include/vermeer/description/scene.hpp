@@ -34,7 +34,7 @@ struct GlobalSettings {
   Rgb ambient_light{1.0};
   Rgb irid_wavelength{0.70, 0.52, 0.48};  ///< POV-Ray 3.7's defaults (scene.cpp), in micrometres
   int number_of_waves = 10;  ///< wave sources of ripples and waves (POV-Ray's default 10)
-  int noise_generator = 2;  ///< for patterns that do not choose one (1 or 2; POV-Ray 3.7's default 2)
+  int noise_generator = 2;  ///< for patterns that do not choose one (1 to 3; POV-Ray 3.7's default 2)
 };
 
 struct Scene {

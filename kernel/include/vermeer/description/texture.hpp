@@ -186,7 +186,7 @@ struct Pigment {
   int octaves = 6;
   double omega = 0.5, lambda = 2.0;
   double agate_turb = 1.0;           ///< agate
-  int noise_generator = 0;           ///< 1 or 2; 0: the scene's (GlobalSettings::noise_generator)
+  int noise_generator = 0;           ///< 1 to 3; 0: the scene's (GlobalSettings::noise_generator)
   int number_of_waves = 10;          ///< ripples, waves: the kernel sets the scene's (GlobalSettings::number_of_waves)
   WaveType wave = WaveType::Ramp;
   double wave_exponent = 1.0;        ///< poly_wave
