@@ -18,6 +18,11 @@ class PigmentComponent final : public FunctionSource {
       : pigment_(std::move(pigment)), component_(component) {}
 
   double operator()(double x, double y, double z) const noexcept override {
+    if (component_ == FunctionPigmentRead::PatternValue) {
+      // f_pattern: Warp_EPoint then Evaluate_TPat at the point in pattern space.
+      const auto& pattern = pigment_->pattern;
+      return pattern ? shaped_pattern_value(pattern->pigment, pattern->pattern_point(Vec3(x, y, z), Vec2(0.0))) : 0.0;
+    }
     const Color5 c = pigment_->at(Vec3(x, y, z));
     switch (component_) {
       case FunctionPigmentRead::Red: return c.red;
@@ -26,6 +31,7 @@ class PigmentComponent final : public FunctionSource {
       case FunctionPigmentRead::Filter: return c.filter;
       case FunctionPigmentRead::Transmit: return c.transmit;
       case FunctionPigmentRead::Gray: return 0.297 * c.red + 0.589 * c.green + 0.114 * c.blue;
+      case FunctionPigmentRead::PatternValue: break;
     }
     return 0.0;
   }

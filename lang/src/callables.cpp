@@ -157,6 +157,7 @@ Value Evaluator::call_function(const FunctionValue& f, const ast::Expr& call) {
     reporter_.fail(call.where, "function '" + call.text + "' takes " + std::to_string(params.size()) +
                                    " parameter(s), " + std::to_string(call.operands.size()) + " given");
   std::unordered_map<std::string, double> frame;
+  if (f.pigment && params.size() == 3) return call_pigment(f, call);
   if (runs_program) {
     std::vector<double> values;
     for (const auto& a : call.operands) values.push_back(eval_float(a, "a function argument"));
@@ -215,6 +216,37 @@ double Evaluator::call_program(const FunctionValue& f, const std::vector<double>
     reporter_.fail(call.where, "function '" + call.text + "' takes " + std::to_string(bound->arity()) + " argument(s), " +
                                    std::to_string(args.size()) + " given");
   return (*bound)(args.data());
+}
+
+Value Evaluator::call_pigment(const FunctionValue& f, const ast::Expr& call) {
+  // POV-Ray 3.7 "User-Defined Functions": a pigment function gives a
+  // colour; called while parsing, it is Compute_Pigment's colour at the
+  // point (fnintern.cpp's f_pigment), all five components. The renderer's
+  // pigments compute it, as while rendering: one read per component, bound
+  // once per pigment and noise generator.
+  double point[3];
+  for (std::size_t i = 0; i < 3; ++i) point[i] = eval_float(call.operands[i], "a function argument");
+  const description::GlobalSettings& globals = builder_.globals();
+  FunctionRef& bound = bound_pigments_[f.pigment.get()];
+  if (!bound || bound->noise_generator != globals.noise_generator) {
+    auto reads = std::make_shared<Function>();
+    reads->parameters = {"x", "y", "z"};
+    reads->where = f.where;
+    reads->code = {{FunctionOpCode::Argument, 0}, {FunctionOpCode::Argument, 1}, {FunctionOpCode::Argument, 2},
+                   {FunctionOpCode::Read, 0}};
+    for (auto c : {FunctionPigmentRead::Red, FunctionPigmentRead::Green, FunctionPigmentRead::Blue,
+                   FunctionPigmentRead::Filter, FunctionPigmentRead::Transmit})
+      reads->pigment_reads.push_back({f.pigment, c});
+    bound = options_.geometry ? options_.geometry->bind_function(reads, globals) : nullptr;
+    if (!bound || bound->sources.size() != 5)
+      reporter_.fail(call.where, "pigment function '" + call.text + "' called while parsing needs the renderer's "
+                                 "pigments, which this load was not given");
+  }
+  Vector colour;
+  colour.size = 5;
+  for (std::size_t k = 0; k < 5; ++k)
+    colour.c[k] = bound->sources[k] ? (*bound->sources[k])(point[0], point[1], point[2]) : 0.0;
+  return colour;
 }
 
 Value Evaluator::call_spline(const SplineValue& s, const ast::Expr& call) {

@@ -165,9 +165,11 @@ Evaluator::Flow Evaluator::run_items(const ast::ItemList& items, Sink& sink) {
 void Evaluator::pattern_function(const ast::Item& pattern, FunctionValue& f) {
   // `function { pattern { ... } }` ("User-Defined Functions"): the
   // pattern's value at the point, with its modifiers (turbulence, warps,
-  // transforms). Described as a read of a pigment of that pattern whose
-  // colour map is the identity ramp, [0 rgb 0] to [1 rgb 1], so the kernel
-  // evaluates it with its own patterns, while rendering and while parsing.
+  // transforms, frequency, wave type), unclamped (fnintern.cpp's f_pattern
+  // is Evaluate_TPat's value: hexagon's third colour is 2). Described as a
+  // read of a pigment of that pattern, so the kernel evaluates it with its
+  // own patterns, while rendering and while parsing (its colour map, the
+  // identity ramp [0 rgb 0] to [1 rgb 1], keeps it a complete pigment).
   EItem body = evaluate_block(pattern);
   body.keyword = "pigment";
   const std::optional<Value> v = builder_.value_of(body);
@@ -181,7 +183,7 @@ void Evaluator::pattern_function(const ast::Item& pattern, FunctionValue& f) {
   program->where = pattern.where;
   program->code = {{FunctionOpCode::Argument, 0}, {FunctionOpCode::Argument, 1}, {FunctionOpCode::Argument, 2},
                    {FunctionOpCode::Read, 0}};
-  program->pigment_reads = {{std::move(ramp), FunctionPigmentRead::Red}};
+  program->pigment_reads = {{std::move(ramp), FunctionPigmentRead::PatternValue}};
   f.program = std::move(program);
   f.compile_error.clear();
 }

@@ -123,6 +123,9 @@ class Evaluator {
   /// (internal functions, pattern functions): the program, bound to the
   /// renderer's pigments and the scene's noise generator, at `args`.
   double call_program(const FunctionValue& f, const std::vector<double>& args, const ast::Expr& call);
+  /// `function { pigment { ... } }` called while parsing: the pigment's
+  /// colour (rgbft) at the point, from the renderer's pigments.
+  Value call_pigment(const FunctionValue& f, const ast::Expr& call);
   Value call_spline(const SplineValue& s, const ast::Expr& call);
   Value call_value(const Value& v, const ast::Expr& call);
   Value block_value(const ast::Item& block);
@@ -156,6 +159,8 @@ class Evaluator {
   std::vector<std::unordered_map<std::string, double>> function_frames_;
   /// call_program's bound programs, by the compiled one (kept alive here).
   std::map<const Function*, std::pair<FunctionRef, FunctionRef>> bound_programs_;
+  /// call_pigment's bound reads of each pigment's five components, by the pigment.
+  std::map<const description::Pigment*, FunctionRef> bound_pigments_;
   std::map<std::tuple<int, std::size_t, std::size_t>, std::shared_ptr<const ast::ItemList>> parsed_;
   /// Deferred texts parsed with a branch chosen.
   std::map<std::pair<const ast::DeferredText*, std::size_t>, std::shared_ptr<const ast::ItemList>> resolved_;

@@ -215,8 +215,9 @@ Value Evaluator::dot(const Value& v, const std::string& member, const SourceLoca
   if (std::holds_alternative<double>(v) || !to_components(v, c))
     reporter_.fail(where, "'." + member + "' needs a vector or colour, found " + type_name(v));
   if (member == "gray" || member == "grey") {
-    // POV-Ray's grey value of a colour: 0.3 red + 0.59 green + 0.11 blue.
-    return 0.3 * c.c[0] + 0.59 * c.c[1] + 0.11 * (c.size > 2 ? c.c[2] : 0.0);
+    // POV-Ray 3.7's grey value of a colour (express.cpp's GREY_SCALE,
+    // colour.h): 0.297 red + 0.589 green + 0.114 blue.
+    return 0.297 * c.c[0] + 0.589 * c.c[1] + 0.114 * (c.size > 2 ? c.c[2] : 0.0);
   }
   int index = -1;
   if (member == "x" || member == "u" || member == "red") index = 0;

@@ -139,6 +139,10 @@ constexpr Group kGroups[] = {
      "major_radius pigment_map"},
     {"Scene", WordKind::Statement, KeywordStatus::Works, "pigments layered over the background", "sky_sphere"},
     {"Patterns", WordKind::Statement, KeywordStatus::Works,
+     "in global_settings (1, 2 or 3) and in a pattern (0 for the scene's): POV-Ray's original noise, its "
+     "range-corrected one and its Perlin-style solid noise, bit for bit",
+     "noise_generator"},
+    {"Patterns", WordKind::Statement, KeywordStatus::Works,
      "slope <direction> and slope { [point_at] <direction>, low, high altitude <direction>, low, high }: the "
      "shading normal's angle (after the layer's normal), mixed with the height",
      "slope altitude"},

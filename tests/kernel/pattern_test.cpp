@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 
@@ -298,6 +299,31 @@ TEST(Pattern, BoundPigmentReadsEvaluateTheirPigmentsComponents) {
   // A function that reads no pigment is returned as it is.
   auto plain = std::make_shared<const Function>();
   EXPECT_EQ(bind_function(plain, description::GlobalSettings{}), plain);
+}
+
+TEST(Pattern, BoundPatternValueReadsAreUnclamped) {
+  // function { pattern { hexagon } }: fnintern.cpp's f_pattern gives
+  // Evaluate_TPat's value, 2 in hexagon's third colour, not a colour map's 1;
+  // with frequency 2 the value wraps as Evaluate_TPat's modulus does.
+  Pigment p = with(Pattern::Hexagon);
+  p.frequency = 0.0;  // as the language sets it for list patterns
+  p.color_map = {{0.0, Color5{0, 0, 0, 0, 0}}, {1.0, Color5{1, 1, 1, 0, 0}}};
+  auto f = std::make_shared<Function>();
+  f->parameters = {"x", "y", "z"};
+  using C = FunctionOpCode;
+  f->code = {{C::Argument, 0}, {C::Argument, 1}, {C::Argument, 2}, {C::Read, 0}};
+  f->pigment_reads = {{std::make_shared<const Pigment>(p), FunctionPigmentRead::PatternValue}};
+  const FunctionRef bound = bind_function(f, description::GlobalSettings{});
+  double most = 0.0;
+  for (double x = -2; x <= 2; x += 0.05) most = std::max(most, (*bound)(x, 0, 0.3));
+  EXPECT_EQ(most, 2.0);
+  Pigment g = with(Pattern::Gradient);
+  g.gradient = Vec3(1, 0, 0);
+  g.frequency = 2.0;
+  g.color_map = p.color_map;
+  f->pigment_reads = {{std::make_shared<const Pigment>(g), FunctionPigmentRead::PatternValue}};
+  EXPECT_NEAR((*bind_function(f, description::GlobalSettings{}))(0.3, 0, 0), 0.6, 1e-12);
+  EXPECT_NEAR((*bind_function(f, description::GlobalSettings{}))(0.7, 0, 0), std::fmod(1.4, 1.00001), 1e-12);
 }
 
 TEST(Pattern, SlopeIsTheNormalsAngleToTheDirection) {

@@ -223,7 +223,7 @@ TEST(PluginSyntax, APatternFunctionRendersAsAReadOfItsPattern) {
   ASSERT_EQ((*f)->pigment_reads.size(), 1u);
   const description::Pigment& pigment = *(*f)->pigment_reads[0].pigment;
   EXPECT_EQ(pigment.pattern, description::Pattern::Bozo);
-  EXPECT_EQ((*f)->pigment_reads[0].component, FunctionPigmentRead::Red);
+  EXPECT_EQ((*f)->pigment_reads[0].component, FunctionPigmentRead::PatternValue);
   ASSERT_EQ(pigment.color_map.size(), 2u);
   EXPECT_EQ(pigment.color_map[0].value, 0.0);
   EXPECT_EQ(pigment.color_map[1].color.red, 1.0);

@@ -40,8 +40,11 @@ class FunctionSource {
 /// `F(x, y, z).red` of a pigment function F (POV-Ray 3.7 "User-Defined
 /// Functions", `function { pigment { ... } }`): which pigment, as the
 /// scene describes it, and which component (fncode.cpp's member access).
+/// PatternValue reads the pigment's pattern value itself, before any
+/// colour map (`function { pattern { ... } }`, fnintern.cpp's f_pattern:
+/// Evaluate_TPat, which can exceed 1: hexagon gives 2).
 struct FunctionPigmentRead {
-  enum Component { Red, Green, Blue, Filter, Transmit, Gray };  ///< .x .y .z .t are Red .. Filter
+  enum Component { Red, Green, Blue, Filter, Transmit, Gray, PatternValue };  ///< .x .y .z .t are Red .. Filter
   std::shared_ptr<const description::Pigment> pigment;
   Component component = Red;
 };
