@@ -82,10 +82,9 @@ constexpr Group kGroups[] = {
     {"Functions", WordKind::Function, KeywordStatus::Partial,
      "needs the renderer's geometry: an error without it (vermeer check and render provide it)",
      "trace inside min_extent max_extent"},
-    {"Functions", WordKind::Function, KeywordStatus::Partial,
-     "functions.inc's internal functions 17, 29, 47, 57, 59, 60, 61, 68, 69, 70, 76 and 78 (f_ellipsoid, f_hetero_mf, "
-     "f_ph, f_r, f_ridged_mf, f_rounded_box, f_sphere, f_superellipsoid, f_th, f_torus, f_noise3d, f_noise_generator) "
-     "evaluate while parsing and while rendering; the others are declared, and a function using one is not rendered",
+    {"Functions", WordKind::Function, KeywordStatus::Works,
+     "functions.inc's internal functions, all 78 it declares (internal(0) f_algbr_cyl1 to internal(78) "
+     "f_noise_generator; 77, POV-Ray's own f_pattern, is not declared), evaluate while parsing and while rendering",
      "internal"},
     {"Colours", WordKind::ColorWord, KeywordStatus::Works, "", "color colour"},
     {"Colours", WordKind::ColorPrefix, KeywordStatus::Works, "", "rgb rgbf rgbt rgbft srgb srgbf srgbt srgbft"},
@@ -139,6 +138,10 @@ constexpr Group kGroups[] = {
      "form metric solid exterior image_map map_type interpolate once uv_mapping warp black_hole toroidal dist_exp "
      "major_radius pigment_map"},
     {"Scene", WordKind::Statement, KeywordStatus::Works, "pigments layered over the background", "sky_sphere"},
+    {"Patterns", WordKind::Statement, KeywordStatus::Works,
+     "in global_settings (1, 2 or 3) and in a pattern (0 for the scene's): POV-Ray's original noise, its "
+     "range-corrected one and its Perlin-style solid noise, bit for bit",
+     "noise_generator"},
     {"Patterns", WordKind::Statement, KeywordStatus::Works,
      "slope <direction> and slope { [point_at] <direction>, low, high altitude <direction>, low, high }: the "
      "shading normal's angle (after the layer's normal), mixed with the height",

@@ -164,9 +164,9 @@ TEST(PluginSyntax, ComponentBlocksAndListKeywordsAppendEntries) {
 }
 
 TEST(PluginSyntax, AnObjectWhoseFunctionCannotRenderIsLeftOutWithAWarning) {
-  // functions.inc's f_bicorn (internal 4) is not provided yet.
-  auto r = load(R"(#declare P = function { internal(4) }
-    isosurface { function { P(x, y, z, 1, 1) } }
+  // internal(77) is POV-Ray's own f_pattern, which functions.inc does not declare.
+  auto r = load(R"(#declare P = function { internal(77) }
+    isosurface { function { P(x, y, z) } }
     sphere { 0, 1 })",
                 shape_options());
   ASSERT_TRUE(r.ok()) << all_diagnostics(r);
@@ -224,7 +224,7 @@ TEST(PluginSyntax, APatternFunctionRendersAsAReadOfItsPattern) {
   ASSERT_EQ((*f)->pigment_reads.size(), 1u);
   const description::Pigment& pigment = *(*f)->pigment_reads[0].pigment;
   EXPECT_EQ(pigment.pattern, description::Pattern::Bozo);
-  EXPECT_EQ((*f)->pigment_reads[0].component, FunctionPigmentRead::Red);
+  EXPECT_EQ((*f)->pigment_reads[0].component, FunctionPigmentRead::PatternValue);
   ASSERT_EQ(pigment.color_map.size(), 2u);
   EXPECT_EQ(pigment.color_map[0].value, 0.0);
   EXPECT_EQ(pigment.color_map[1].color.red, 1.0);
