@@ -1,8 +1,11 @@
 #include "compiled_texture.hpp"
 
 #include "function_binding.hpp"
+#include "image_map.hpp"
 
 #include <vermeer/description/scene.hpp>
+
+#include <algorithm>
 
 namespace vermeer {
 namespace {
@@ -27,6 +30,7 @@ void compile_into(CompiledTexture& out, const description::Texture& t, const Mat
     if (map.map_pattern->pigment.noise_generator == 0) map.map_pattern->pigment.noise_generator = g.noise_generator;
     map.map_pattern->pigment.number_of_waves = g.number_of_waves;
     map.map_pattern->pigment.function = bind_function(pattern.function, g);
+    if (t.material_map()) map.material_image = ImageMapImage::load(pattern.image, g);
     for (const auto& e : t.texture_map)
       map.map.push_back({e.value, std::make_shared<CompiledTexture>(
                                       compile_texture(e.texture, pattern.transform, object_to_world, g))});
@@ -34,8 +38,9 @@ void compile_into(CompiledTexture& out, const description::Texture& t, const Mat
       out = std::move(map);
       return;
     }
-    // A patterned layer over others: rare in scenes; POV-Ray lights each
-    // layer in turn. We keep the pattern and drop the layers below it.
+    // A patterned layer over others: POV-Ray's parser refuses it
+    // (Link_Textures), and so does the language; a description built
+    // otherwise keeps the pattern and loses the layers below it.
     out = std::move(map);
     return;
   }
@@ -56,7 +61,7 @@ void compile_into(CompiledTexture& out, const description::Texture& t, const Mat
   }
   out.layers.push_back(std::move(layer));
   for (const auto& below : t.layers) {
-    if (below.patterned()) break;  // see above
+    if (below.patterned()) break;  // refused by the language, as above
     compile_into(out, below, texture_to_object, object_to_world, g);
   }
 }
@@ -73,6 +78,21 @@ CompiledTexture compile_texture(const description::Texture& texture, const Mat4&
 double CompiledTexture::map_value(const Vec3& object_point, const Vec2& uv) const {
   const Vec3 p = map_pattern->pattern_point(object_point, uv);
   return shaped_pattern_value(map_pattern->pigment, p);
+}
+
+size_t CompiledTexture::material_at(const Vec3& object_point, const Vec2& uv) const {
+  const Vec3 p = warp_pattern_point(map_pattern->pigment, map_pattern->pattern_point(object_point, uv));
+  const description::ImageMap& im = map_pattern->pigment.image;
+  double x = 0.0, y = 0.0;
+  long number = 0;
+  if (image_map_position(im, *material_image, p, x, y)) {
+    int index = -1;
+    const Color5 c = image_map_sample(im, *material_image, x, y, index);
+    number = index >= 0 ? index : static_cast<long>(c.red * 255.0);
+  }
+  const long count = static_cast<long>(map.size());
+  if (number > count) number %= count;
+  return static_cast<size_t>(std::clamp(number, 0L, count - 1));
 }
 
 void search_texture_map(const std::vector<CompiledTexture::Entry>& map, double value, size_t& prev, size_t& cur,
@@ -97,6 +117,7 @@ Rgb CompiledTexture::shadow_filter(const Vec3& object_point, const Vec2& uv) con
     }
     return total != 0.0 ? f / total : f;
   }
+  if (material_mapped()) return map[material_at(object_point, uv)].texture->shadow_filter(object_point, uv);
   if (patterned()) {
     size_t prev, cur;
     double w;

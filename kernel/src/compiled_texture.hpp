@@ -34,8 +34,16 @@ struct CompiledTexture {
     std::shared_ptr<const CompiledTexture> texture;
   };
   std::vector<Entry> map;
+  /// material_map: the image whose pixels number the entries.
+  std::shared_ptr<const ImageMapImage> material_image;
 
   bool patterned() const { return map_pattern.has_value(); }
+  bool material_mapped() const { return material_image != nullptr; }
+  /// material_map: the entry the image names at a point in the object's
+  /// space (imageutil.cpp's material_map): its palette index, or its red
+  /// times 255; 0 outside a `once` image; a number past the entries taken
+  /// modulo their count, and at most the last.
+  size_t material_at(const Vec3& object_point, const Vec2& uv = Vec2(0.0)) const;
   /// `average`: the map's entries are averaged by weight, not picked by a value.
   bool averaged() const { return map_pattern && map_pattern->pigment.pattern == description::Pattern::Average; }
   /// The value of the map's pattern at a point in the object's space.

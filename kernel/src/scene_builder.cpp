@@ -296,6 +296,8 @@ BuiltScene build_kernel_scene(const description::Scene& scene, const PluginRegis
   built.sky.emission = scene.sky_sphere.emission;
   for (const auto& fog : scene.fogs)
     if (std::abs(fog.distance) > 1e-10) built.fogs.push_back(fog);  // POV-Ray skips a fog of distance 0
+  for (const auto& rainbow : scene.rainbows)  // as POV-Ray's ComputeRainbow skips the others
+    if (!rainbow.color_map.empty() && rainbow.distance != 0.0 && rainbow.width != 0.0) built.rainbows.push_back(rainbow);
   built.globals = scene.globals;
 
   built.camera.camera = plugins.create_camera(scene.camera.projection);

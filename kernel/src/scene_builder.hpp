@@ -118,6 +118,7 @@ struct BuiltScene {
   Color5 background;
   BuiltSky sky;
   std::vector<description::Fog> fogs;  ///< those with a distance
+  std::vector<description::Rainbow> rainbows;  ///< those with a colour map, a distance and a width
   description::GlobalSettings globals;
   /// The plugins' warnings, formatted (BuildStatistics::warnings).
   std::vector<std::string> warnings;

@@ -174,6 +174,7 @@ class Whitted final : public Integrator {
     if (!accel_.intersect(ray, 0.0, kInfinity, record)) {
       TraceResult sky = background(ray);
       // A ray that leaves the scene has gone POV-Ray's BOUND_HUGE.
+      if (!scene_.rainbows.empty()) apply_rainbows(ray, 2.0e10, inside, sky);
       if (!scene_.fogs.empty()) apply_fog(ray, 2.0e10, inside, sky);
       return sky;
     }
@@ -204,6 +205,7 @@ class Whitted final : public Integrator {
     sp.geometric_normal = n;
     set_shadow_origin(placed, seen_from_front ? record.hit.lift_front : record.hit.lift_back, sp);
     TraceResult result = shade(ray, sp, weight, level + 1, inside, counters);
+    if (!scene_.rainbows.empty()) apply_rainbows(ray, sp.depth, inside, result);
     if (!scene_.fogs.empty()) apply_fog(ray, sp.depth, inside, result);
     return result;
   }
@@ -265,6 +267,9 @@ class Whitted final : public Integrator {
   TraceResult shade_texture(const CompiledTexture& texture, const Ray& ray, const ShadingPoint& sp, double weight,
                             int level, const InteriorList& inside, RayCounters& counters) const noexcept {
     if (!texture.patterned()) return shade_layers(texture, ray, sp, weight, level, inside, counters);
+    if (texture.material_mapped())
+      return shade_texture(*texture.map[texture.material_at(sp.object_point, sp.uv)].texture, ray, sp, weight, level,
+                           inside, counters);
     if (texture.averaged()) {
       // "average": every entry's lit colour, weighed by its value.
       TraceResult sum;
@@ -427,7 +432,7 @@ class Whitted final : public Integrator {
       Ray next{offset_ray_origin(sp.point, sp.error, raw, r), r, ray.time};
       c = secondary(next, weight, level, true, inside, counters.reflection, counters).color;
     }
-    if (f.irid > 0.0) c *= iridescence(f, r, dir, N);
+    if (f.irid > 0.0) c *= iridescence(f, r, dir, N, sp.pattern_point);
     return c;
   }
 
@@ -624,10 +629,19 @@ class Whitted final : public Integrator {
   static constexpr int kMaxStraightChain = 256;
 
   /// POV-Ray's thin-film interference factor ("Iridescence";
-  /// ComputeIridColour) for light from `light_dir` seen along `view`.
-  Rgb iridescence(const description::Finish& f, const Vec3& light_dir, const Vec3& view, const Vec3& N) const {
+  /// ComputeIridColour) for light from `light_dir` seen along `view` at
+  /// the world point `p`. `turbulence` varies the film's thickness by
+  /// 1 +/- turbulence with five octaves of the scene's noise at the point
+  /// (omega 0.5, lambda 2: fixed in POV-Ray's ComputeIridColour).
+  Rgb iridescence(const description::Finish& f, const Vec3& light_dir, const Vec3& view, const Vec3& N,
+                  const Vec3& p) const {
+    double thickness = f.irid_thickness;
+    if (f.irid_turbulence != 0.0) {
+      const double noise = 2.0 * pov_turbulence(p, 5, 0.5, 2.0, scene_.globals.noise_generator) - 1.0;
+      thickness *= 1.0 + noise * f.irid_turbulence;
+    }
     const double phase =
-        2.0 * kPi * f.irid_thickness * (std::abs(glm::dot(N, light_dir)) + std::abs(glm::dot(N, view)));
+        2.0 * kPi * thickness * (std::abs(glm::dot(N, light_dir)) + std::abs(glm::dot(N, view)));
     const Rgb& wl = scene_.globals.irid_wavelength;
     return {1.0 + f.irid * std::cos(phase / wl.x), 1.0 + f.irid * std::cos(phase / wl.y),
             1.0 + f.irid * std::cos(phase / wl.z)};
@@ -721,7 +735,7 @@ class Whitted final : public Integrator {
         }
       }
     }
-    if (f.irid > 0.0) out *= iridescence(f, L, view, N);
+    if (f.irid > 0.0) out *= iridescence(f, L, view, N, sp.pattern_point);
     return out;
   }
 
@@ -824,6 +838,53 @@ class Whitted final : public Integrator {
     }
     result.color = added + attenuation * result.color;
     result.transmit *= greyscale(attenuation);
+  }
+
+  /// POV-Ray's ComputeRainbow, for a ray of length `depth` outside every
+  /// solid object: each rainbow whose arc holds the ray's direction and
+  /// whose band holds its angle to the antisolar direction reads its colour
+  /// map there, and the ray's colour goes towards that colour by
+  /// 1 - exp(-depth / distance) (at least the colour's transmit, or the
+  /// fade towards the arc's ends), filtered by the colour's filter; the
+  /// rainbows that show are averaged. Jitter spreads the index by a hash of
+  /// the direction where POV-Ray draws a random number (DESIGN-NOTES 5).
+  void apply_rainbows(const Ray& ray, double depth, const InteriorList& inside, TraceResult& result) const noexcept {
+    for (int i = 0; i < inside.size(); ++i)
+      if (!scene_.objects[static_cast<size_t>(inside[i])].hollow) return;
+    const Vec3 dir = glm::normalize(ray.direction);
+    Rgb sum{0.0};
+    double transmit = 1.0;
+    int shown = 0;
+    for (const description::Rainbow& rb : scene_.rainbows) {
+      const double x = glm::dot(dir, rb.right);
+      double y = glm::dot(dir, rb.up);
+      const double l = x * x + y * y;
+      if (l > 0.0) y /= std::sqrt(l);
+      const double angle = std::abs(std::acos(std::clamp(y, -1.0, 1.0)));
+      if (angle > rb.arc_angle) continue;
+      const double along = glm::dot(dir, rb.direction);
+      if (along < 0.0) continue;
+      double index = (std::acos(std::min(along, 1.0)) - rb.angle) / rb.width;
+      if (rb.jitter > 0.0) index += (2.0 * point_hash(dir, 0x7261696e626f7701ull) - 1.0) * rb.jitter;
+      if (!(index >= 0.0 && index <= 1.0 - kPovEpsilon)) continue;
+      const Color5 c = color_map_at(rb.color_map, index);
+      double fade = 0.0;
+      if (rb.falloff_width > 0.0 && angle > rb.falloff_angle) {
+        fade = (angle - rb.falloff_angle) / rb.falloff_width;
+        fade = (3.0 - 2.0 * fade) * fade * fade;
+      }
+      double k = std::exp(-depth / rb.distance);
+      k = std::max(k, fade * (1.0 - c.transmit) + c.transmit);
+      const double ki = 1.0 - k;
+      const double f = c.filter * ki;
+      const Rgb cr = rgb_of(c);
+      sum += k * result.color * ((1.0 - f) + f * cr) + ki * cr;
+      transmit *= k * c.transmit;
+      ++shown;
+    }
+    if (shown == 0) return;
+    result.color = sum / static_cast<double>(shown);
+    result.transmit *= transmit;
   }
 
   /// An area light's shadow (POV-Ray's TraceAreaLightShadowRay and

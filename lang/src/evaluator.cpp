@@ -718,6 +718,16 @@ Value Evaluator::block_value(const ast::Item& block) {
     if (values.empty()) reporter_.fail(block.where, "a layered texture needs a texture");
     auto* top = std::get_if<TextureValue>(&values.back());
     if (!top) return std::move(values.back());
+    // POV-Ray's Link_Textures: no layer over a patterned texture, and a
+    // patterned texture over none.
+    for (std::size_t i = 0; i + 1 < values.size(); ++i) {
+      const auto* below = std::get_if<TextureValue>(&values[i]);
+      const auto* above = std::get_if<TextureValue>(&values[i + 1]);
+      if (below && below->texture.patterned())
+        reporter_.fail(block.items[i + 1].where, "cannot layer over a patterned texture");
+      if (above && above->texture.patterned())
+        reporter_.fail(block.items[i + 1].where, "cannot layer a patterned texture over another");
+    }
     for (std::size_t i = values.size() - 1; i-- > 0;) {
       auto* below = std::get_if<TextureValue>(&values[i]);
       if (!below) reporter_.fail(block.where, "every layer of a layered texture must be a texture");

@@ -117,7 +117,7 @@ constexpr Group kGroups[] = {
      "cutaway_textures split_union sturm open"},
     {"Textures", WordKind::Statement, KeywordStatus::Partial,
      "colours and the patterns listed under Patterns; layered textures, texture_map and checker/hexagon/brick "
-     "texture lists (a texture_map under another layer drops the layers below it)",
+     "texture lists (a patterned texture in a layered one is an error, as in POV-Ray)",
      "pigment texture"},
     {"Textures", WordKind::Statement, KeywordStatus::Works, "POV-Ray's normal patterns and slopes",
      "normal bump_size slope_map normal_map accuracy no_bump_scale texture_map material"},
@@ -150,8 +150,16 @@ constexpr Group kGroups[] = {
     {"Textures", WordKind::Statement, KeywordStatus::Works, "",
      "finish ambient diffuse brilliance phong phong_size specular roughness reflection emission"},
     {"Textures", WordKind::Statement, KeywordStatus::ParsedOnly, "",
-     "interior media fog rainbow photons radiosity light_group color_map colour_map "
-     "material_map density density_map"},
+     "interior media fog photons radiosity light_group color_map colour_map "
+     "density density_map"},
+    {"Scene", WordKind::Statement, KeywordStatus::Works,
+     "rainbow: angle, width, distance, jitter (a hash of the direction, not POV-Ray's random numbers), "
+     "direction, up, arc_angle, falloff_angle, colour_map; declared rainbows",
+     "rainbow arc_angle falloff_angle"},
+    {"Textures", WordKind::Statement, KeywordStatus::Works,
+     "material_map: an image's palette index (or red times 255) picks one of the textures listed; once, "
+     "interpolate, map_type (not repeat, offset)",
+     "material_map"},
     {"Scene", WordKind::Statement, KeywordStatus::Works, "", "camera light_source background"},
     {"Scene", WordKind::Statement, KeywordStatus::Partial, "assumed_gamma, max_trace_level, adc_bailout, ambient_light",
      "global_settings"},

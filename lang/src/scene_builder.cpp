@@ -57,7 +57,7 @@ bool povray_form_not_rendered_yet(const std::string& object, const std::string& 
 }
 
 bool ignored_statement(const std::string& k) {
-  return k == "media" || k == "rainbow" || k == "photons" ||
+  return k == "media" || k == "photons" ||
          k == "density_map" || k == "light_group" ||
          k == "radiosity" ||
          k == "pigment_map" ||
@@ -493,6 +493,9 @@ bool SceneBuilder::object_modifier(ObjectValue& object, const EItem& item, bool 
         // Link_Textures): layered textures.
         description::Texture top = texture(item, default_texture_);
         if (part.textured) {
+          // POV-Ray's Link_Textures refuses a patterned texture on either side.
+          if (t.patterned()) reporter_.fail(item.where, "cannot layer over a patterned texture");
+          if (top.patterned()) reporter_.fail(item.where, "cannot layer a patterned texture over another");
           description::Texture below = std::move(t);
           std::vector<description::Texture> rest = std::move(below.layers);
           below.layers.clear();
@@ -502,18 +505,10 @@ bool SceneBuilder::object_modifier(ObjectValue& object, const EItem& item, bool 
         t = std::move(top);
       } else {
         // pigment, normal and finish change the top layer; over a
-        // patterned texture they start a new layer from the default.
-        if (!part.textured) {
-          t = default_texture_;
-        } else if (t.patterned()) {
-          description::Texture top = default_texture_;
-          description::Texture below = std::move(t);
-          std::vector<description::Texture> rest = std::move(below.layers);
-          below.layers.clear();
-          top.layers.push_back(std::move(below));
-          for (auto& r : rest) top.layers.push_back(std::move(r));
-          t = std::move(top);
-        }
+        // patterned texture they would start a new layer from the
+        // default, which POV-Ray's Link_Textures refuses (Parse_Object_Mods).
+        if (!part.textured) t = default_texture_;
+        else if (t.patterned()) reporter_.fail(item.where, "cannot layer over a patterned texture");
         if (k == "pigment") t.pigment = pigment(item, t.pigment);
         else if (k == "finish") t.finish = finish_block(item, t.finish);
         else t.normal = normal(item, t.normal);
@@ -1090,6 +1085,7 @@ void SceneBuilder::add(const EItem& item) {
     return;
   }
   if (k == "fog") { scene_.fogs.push_back(fog(item, description::Fog{})); return; }
+  if (k == "rainbow") { scene_.rainbows.push_back(rainbow(item)); return; }
   if (k == "sky_sphere") {
     // A second sky_sphere replaces the first (POV-Ray's Parse_Frame).
     scene_.sky_sphere = sky_sphere(item, description::SkySphere{});

@@ -75,6 +75,7 @@ class SceneBuilder {
   description::Interior interior(const EItem& block, description::Interior base);
   description::Texture texture(const EItem& block, description::Texture base);
   description::Texture patterned_texture(const EItem& block, const description::Texture& base);
+  description::Texture material_map_texture(const EItem& block);
   std::vector<description::TextureMapEntry> texture_map(const EItem& block);
   std::vector<description::PigmentMapEntry> pigment_map(const EItem& block);
   /// Applies `m` to every pattern a transform of the texture moves.
@@ -86,6 +87,7 @@ class SceneBuilder {
   void material(ObjectValue& object, const EItem& block);
   description::SkySphere sky_sphere(const EItem& block, description::SkySphere base);
   description::Fog fog(const EItem& block, description::Fog base);
+  description::Rainbow rainbow(const EItem& block);
   description::Camera camera(const EItem& block);
   description::Light light(const EItem& block);
   void global_settings(const EItem& block);

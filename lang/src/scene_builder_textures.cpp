@@ -847,8 +847,7 @@ void SceneBuilder::irid_block(const EItem& block, description::Finish& f) {
     if (item.kind == EItem::Kind::Keyword && item.keyword == "turbulence") {
       Vec3 t;
       if (!to_vec3(one_value(item), t)) reporter_.fail(item.arg_where[0], "expected a float or vector after 'turbulence'");
-      f.irid_turbulence = t.x;
-      if (t.x != 0.0) reporter_.unsupported("irid 'turbulence'", item.where);
+      f.irid_turbulence = t.x;  // POV-Ray's Parse_Finish keeps the x of a vector
       continue;
     }
     reporter_.fail(item.where, "'" + item.keyword + "' is not allowed in 'irid'; it takes an amount, thickness, turbulence");
@@ -930,6 +929,8 @@ description::Texture SceneBuilder::texture(const EItem& block, description::Text
     mark(mark, t);
     return t;
   }
+  for (const auto& item : block.children)
+    if (item.kind == EItem::Kind::Block && item.keyword == "material_map") return material_map_texture(block);
   bool patterned = false;
   for (const auto& item : block.children)
     if ((item.kind == EItem::Kind::Keyword && pattern_word(item.keyword)) ||
@@ -995,6 +996,55 @@ description::Texture SceneBuilder::patterned_texture(const EItem& block, const d
     reporter_.fail(listed.front()->where, "a texture with a texture_map takes no other textures");
   }
   if (t.texture_map.empty()) reporter_.fail(block.where, "a patterned texture needs a texture_map or a list of textures");
+  return t;
+}
+
+description::Texture SceneBuilder::material_map_texture(const EItem& block) {
+  // `texture { material_map { png "file" [once] [interpolate N] [map_type N]
+  // texture { T0 } texture { T1 } … } [transforms] }` (POV-Ray 3.7
+  // "Material Maps", Parse_Material_Map): the image's palette index (or
+  // its red times 255) picks the texture of that number. The image is read
+  // as stored, without gamma (Parse_Image without GammaCorrect), unless
+  // `gamma` is given; only transforms may follow the map.
+  description::Texture t;
+  bool mapped = false;
+  for (const auto& item : block.children) {
+    if (item.kind == EItem::Kind::Block && item.keyword == "material_map") {
+      if (mapped) reporter_.fail(item.where, "a texture has one 'material_map'");
+      mapped = true;
+      EItem image = item;
+      image.children.clear();
+      for (const auto& child : item.children) {
+        if (child.kind == EItem::Kind::Block && child.keyword == "texture") {
+          description::TextureMapEntry e;
+          e.value = static_cast<double>(t.texture_map.size());
+          e.texture = texture(child, default_texture_);
+          t.texture_map.push_back(std::move(e));
+        } else if (child.kind == EItem::Kind::Keyword && (child.keyword == "repeat" || child.keyword == "offset")) {
+          reporter_.unsupported("material_map '" + child.keyword + "'", child.where);
+        } else {
+          if (!t.texture_map.empty())
+            reporter_.fail(child.where, "'" + (child.keyword.empty() ? std::string("a value") : child.keyword) +
+                                            "' after the textures of 'material_map'");
+          image.children.push_back(child);
+        }
+      }
+      if (t.texture_map.empty()) reporter_.fail(item.where, "'material_map' needs at least one texture");
+      t.map_pattern.pattern = description::Pattern::ImageMap;
+      t.map_pattern.image = image_map(image);
+      t.map_pattern.image.data = true;
+      t.map_pattern.image.use_index = true;
+      t.map_pattern.where = item.where;
+      continue;
+    }
+    if (auto m = transform_item(item)) {
+      if (mapped) move_patterns(t, *m);
+      else reporter_.fail(item.where, "expected 'material_map' before the transforms");
+      continue;
+    }
+    reporter_.fail(item.where, "'" + (item.keyword.empty() ? std::string("a value") : item.keyword) +
+                                   "' is not allowed in a texture with a 'material_map'; only transforms may follow it");
+  }
   return t;
 }
 

@@ -4,6 +4,7 @@
 #include "kernel_test_support.hpp"
 
 #include <vermeer/kernel/renderer.hpp>
+#include <vermeer/noise.hpp>
 
 #include <gtest/gtest.h>
 
@@ -216,6 +217,56 @@ TEST(Finish, IridescenceModulatesEachChannelByFilmInterference) {
   const Rgb wl{0.70, 0.52, 0.48};
   const Rgb factor{1 + 0.4 * std::cos(phase / wl.x), 1 + 0.4 * std::cos(phase / wl.y), 1 + 0.4 * std::cos(phase / wl.z)};
   expect_rgb(centre(s), 0.6 * Rgb(0.8, 0.4, 0.2) * factor, 1e-6);
+}
+
+TEST(Finish, IridTurbulenceVariesTheFilmThicknessByTheScenesNoiseAtThePoint) {
+  // A plane at y = 0.21 seen from straight above (0.37, 5, 0.53), the light
+  // at the eye: the centre ray hits (0.37, 0.21, 0.53 + 4.79 * 0.001 / 5).
+  description::Scene s;
+  s.camera = camera({0.37, 5, 0.53}, {0.37, 0, 0.531});
+  s.lights.push_back(point_light({0.37, 5, 0.53}, rgb(1, 1, 1)));
+  s.objects.push_back(plane({0, 1, 0}, 0.21, rgb(0.8, 0.4, 0.2)));
+  description::Finish& f = s.objects[0].texture.edit().finish;
+  f.ambient = Rgb(0);
+  f.irid = 0.4;
+  f.irid_thickness = 0.3;
+  f.irid_turbulence = 0.75;
+  const Vec3 hit{0.37, 0.21, 0.53 + 4.79 * 0.001 / 5};
+  // POV-Ray's ComputeIridColour: thickness * (1 + turbulence * (2 T - 1)),
+  // T five octaves of the scene's noise (generator 2) at the point.
+  const double noise = 2.0 * pov_turbulence(hit, 5, 0.5, 2.0, 2) - 1.0;
+  ASSERT_GT(std::abs(noise), 0.05);  // the point is one where the noise is felt
+  const double t = 0.3 * (1.0 + 0.75 * noise);
+  auto factor = [](double thickness) {
+    const double phase = 2 * kPi * thickness * 2;
+    const Rgb wl{0.70, 0.52, 0.48};
+    return Rgb{1 + 0.4 * std::cos(phase / wl.x), 1 + 0.4 * std::cos(phase / wl.y), 1 + 0.4 * std::cos(phase / wl.z)};
+  };
+  const Rgb got = centre(s);
+  expect_rgb(got, 0.6 * Rgb(0.8, 0.4, 0.2) * factor(t), 1e-6);
+  EXPECT_GT(glm::length(got - 0.6 * Rgb(0.8, 0.4, 0.2) * factor(0.3)), 0.01);
+}
+
+TEST(Rainbow, TheSkySeenInTheBandTakesTheMapsColourThroughItsFilterAndTransmit) {
+  // The centre ray looks along the antisolar direction, the middle of a
+  // band from -5 to 5 degrees: index 0.5. A ray that leaves the scene has
+  // gone 2e10, so exp(-depth / distance) is 0 and the colour's transmit
+  // (0.25) is what is left of the sky (POV-Ray's ComputeRainbow).
+  description::Scene s;
+  s.camera = camera({0, 0, 0}, {0, 0, 1});
+  s.background = Color5{kBackground.x, kBackground.y, kBackground.z, 0, 0};
+  description::Rainbow r;
+  r.direction = Vec3(0, 0, 1);
+  r.angle = -5 * kPi / 180;
+  r.width = 10 * kPi / 180;
+  r.color_map = {{0.0, Color5{1, 0.5, 0, 0.4, 0.25}}, {1.0, Color5{0, 0.5, 1, 0.4, 0.25}}};
+  s.rainbows.push_back(r);
+  const Rgb cr{0.5, 0.5, 0.5};
+  const double k = 0.25, f = 0.4 * (1 - k);
+  expect_rgb(centre(s), k * kBackground * (Rgb(1 - f) + f * cr) + (1 - k) * cr, 1e-6);
+  // An arc of 10 degrees either side of `up` leaves out the centre ray (at 90).
+  s.rainbows[0].arc_angle = 10 * kPi / 180;
+  expect_rgb(centre(s), kBackground, 1e-9);
 }
 
 TEST(Finish, CrandDimsByHalfItsAmountOnAverage) {

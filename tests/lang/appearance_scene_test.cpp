@@ -119,6 +119,37 @@ TEST(AppearanceScene, IridWavelengthIsAGlobalSetting) {
   EXPECT_EQ(scene("").globals.irid_wavelength, Rgb(0.70, 0.52, 0.48));
 }
 
+TEST(AppearanceScene, RainbowIsSetUpAsPovraysParseRainbow) {
+  auto s = scene("#declare R = rainbow { angle 40 width 4 direction <0, 0, 2> up <0, 1, 1>\n"
+                 "  color_map { [0 rgb 1 filter 1] [1 rgb <1, 0, 0>] } }\n"
+                 "rainbow { R distance 1e5 jitter 0.01 arc_angle 120 }\n"
+                 "rainbow { angle 30 width 2 direction z color_map { [0 rgb 1] } }");
+  ASSERT_EQ(s.rainbows.size(), 2u);
+  const auto& r = s.rainbows[0];
+  const double degree = kPi / 180.0;
+  EXPECT_NEAR(r.angle, 38 * degree, 1e-12);  // the band's inner edge: angle - width / 2
+  EXPECT_NEAR(r.width, 4 * degree, 1e-12);
+  EXPECT_DOUBLE_EQ(r.distance, 1e5);
+  EXPECT_DOUBLE_EQ(r.jitter, 0.01);
+  EXPECT_NEAR(glm::length(r.direction - Vec3(0, 0, 1)), 0.0, 1e-12);
+  EXPECT_NEAR(glm::length(r.up - Vec3(0, 1, 0)), 0.0, 1e-12);  // made perpendicular to the direction
+  EXPECT_NEAR(glm::length(r.right - Vec3(1, 0, 0)), 0.0, 1e-12);
+  EXPECT_NEAR(r.arc_angle, 60 * degree, 1e-12);       // halved
+  EXPECT_NEAR(r.falloff_angle, 60 * degree, 1e-12);   // the arc angle when not given
+  EXPECT_DOUBLE_EQ(r.falloff_width, 0.0);
+  ASSERT_EQ(r.color_map.size(), 2u);
+  // Without arc_angle POV-Ray keeps its raw 180: wider than any angle.
+  EXPECT_DOUBLE_EQ(s.rainbows[1].arc_angle, 180.0);
+  auto bad = load("rainbow { angle 30 width 2 up z direction z color_map { [0 rgb 1] } }");
+  EXPECT_NE(all_diagnostics(bad).find("scene.pov:1:1: error: rainbow's up and direction vectors are co-linear"),
+            std::string::npos)
+      << all_diagnostics(bad);
+  bad = load("rainbow { direction z arc_angle 30 falloff_angle 40 }");
+  EXPECT_NE(all_diagnostics(bad).find("arc angle is smaller than falloff angle"), std::string::npos) << all_diagnostics(bad);
+  bad = load("rainbow { direction z arc_angle 400 }");
+  EXPECT_NE(all_diagnostics(bad).find("scene.pov:1:33: error: illegal arc angle"), std::string::npos) << all_diagnostics(bad);
+}
+
 TEST(AppearanceScene, Errors) {
   EXPECT_NE(all_diagnostics(load("sphere { 0, 1 finish { reflection { 0.5 fresnel 2 } } }"))
                 .find("fresnel must be true or false"), std::string::npos);

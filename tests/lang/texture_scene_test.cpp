@@ -120,6 +120,54 @@ TEST(TextureScene, TextureMapsAndLists) {
   EXPECT_EQ(c.texture_map[1].texture.pigment.color, (Color5{1, 0, 0, 0, 0}));
 }
 
+TEST(TextureScene, MaterialMapsNumberTheirTexturesAndReadTheImageAsData) {
+  auto s = scene("sphere { 0, 1 texture { material_map { png \"/usr/share/povray-3.7/include/povmap.png\" once map_type 1\n"
+                 "  texture { pigment { rgb 1 } } texture { pigment { rgb <1, 0, 0> } finish { phong 1 } }\n"
+                 "  texture { pigment { rgb <0, 0, 1> } } } scale 3 } }");
+  const auto& t = *s.objects[0].texture;
+  ASSERT_TRUE(t.material_map());
+  EXPECT_EQ(t.map_pattern.image.map_type, 1);
+  EXPECT_TRUE(t.map_pattern.image.once);
+  EXPECT_TRUE(t.map_pattern.image.data);       // no gamma: the numbers as stored
+  EXPECT_TRUE(t.map_pattern.image.use_index);  // a palette's index, not its colour
+  EXPECT_DOUBLE_EQ(t.map_pattern.transform[1][1], 3.0);
+  ASSERT_EQ(t.texture_map.size(), 3u);
+  for (std::size_t i = 0; i < 3; ++i) EXPECT_DOUBLE_EQ(t.texture_map[i].value, static_cast<double>(i));
+  EXPECT_DOUBLE_EQ(t.texture_map[1].texture.finish.phong, 1.0);
+  EXPECT_EQ(t.texture_map[2].texture.pigment.color, (Color5{0, 0, 1, 0, 0}));
+  // Only transforms may follow the map, and it needs a texture.
+  auto r = load("sphere { 0, 1 texture { material_map { png \"/usr/share/povray-3.7/include/povmap.png\"\n"
+                "  texture { pigment { rgb 1 } } } pigment { rgb 1 } } }");
+  EXPECT_FALSE(r.ok());
+  EXPECT_NE(all_diagnostics(r).find("scene.pov:2:35: error: 'pigment' is not allowed in a texture with a 'material_map'"),
+            std::string::npos)
+      << all_diagnostics(r);
+  r = load("sphere { 0, 1 texture { material_map { png \"/usr/share/povray-3.7/include/povmap.png\" } } }");
+  EXPECT_NE(all_diagnostics(r).find("'material_map' needs at least one texture"), std::string::npos) << all_diagnostics(r);
+}
+
+TEST(TextureScene, APatternedTextureCannotBeLayeredAsInPovray) {
+  // POV-Ray's Link_Textures: nothing over a patterned texture, and a
+  // patterned texture over nothing else (in objects and in declarations).
+  const char* map = "texture { checker texture { pigment { rgb 1 } } texture { pigment { rgb 0 } } }";
+  auto r = load(std::string("sphere { 0, 1 texture { pigment { rgb 1 } }\n  ") + map + " }");
+  EXPECT_NE(all_diagnostics(r).find("scene.pov:2:3: error: cannot layer a patterned texture over another"),
+            std::string::npos)
+      << all_diagnostics(r);
+  r = load(std::string("sphere { 0, 1 ") + map + "\n  texture { pigment { rgb 1 } } }");
+  EXPECT_NE(all_diagnostics(r).find("scene.pov:2:3: error: cannot layer over a patterned texture"), std::string::npos)
+      << all_diagnostics(r);
+  r = load(std::string("sphere { 0, 1 ") + map + "\n  pigment { rgb 1 } }");
+  EXPECT_NE(all_diagnostics(r).find("scene.pov:2:3: error: cannot layer over a patterned texture"), std::string::npos)
+      << all_diagnostics(r);
+  r = load(std::string("#declare T = texture { pigment { rgb 1 } }\n  ") + map + "\nsphere { 0, 1 texture { T } }");
+  EXPECT_NE(all_diagnostics(r).find("scene.pov:2:3: error: cannot layer a patterned texture over another"),
+            std::string::npos)
+      << all_diagnostics(r);
+  // A union's texture does not layer over its children's own.
+  EXPECT_TRUE(load(std::string("union { sphere { 0, 1 ") + map + " } sphere { 1, 1 } pigment { rgb 1 } }").ok());
+}
+
 TEST(TextureScene, MaterialGivesTextureAndInterior) {
   auto s = scene("#declare M = material { texture { pigment { rgbf <1, 1, 1, 0.9> } } interior { ior 1.5 } }\n"
                  "sphere { 0, 1 material { M } }");

@@ -21,3 +21,7 @@ oiiotool --pattern checker:width=4:height=4:color1=0.2,0.8,0.3,1:color2=1,1,1,1 
 # image_height_at), 48 x 40.
 oiiotool --pattern fill:topleft=0.1:topright=0.9:bottomleft=0.7:bottomright=0.2 48x40 1 -d uint16 -o saddle16.png
 oiiotool --pattern fill:topleft=0.2,0.9,0:topright=0.8,0.1,0:bottomleft=0.5,0.5,0:bottomright=0.3,0.7,0 48x40 3 -d uint8 -o bytes.png
+# A material_map's numbers in the red channel of an RGB PNG (no palette):
+# a checker of red 1/255 and 5/255, so texture 1 and texture 5 (past the
+# end of a list of three: 5 modulo 3).
+oiiotool --pattern checker:width=8:height=8:color1=0.0039215686,0,0:color2=0.0196078431,0,0 32x32 3 -d uint8 -o numbers.png

@@ -42,4 +42,25 @@ struct Fog {
   SourceLocation where;
 };
 
+/// POV-Ray 3.7 "rainbow": a fog-like glow in a band of directions round
+/// the antisolar direction, coloured by its colour map from the band's
+/// inner edge (0) to its outer edge (1), and limited to an arc of angles
+/// about `up` (fading over falloff_width towards its ends). The language
+/// leaves it as POV-Ray's Parse_Rainbow does: unit vectors at right angles,
+/// angles in radians, `angle` the band's inner edge, the arc and falloff
+/// angles halved (POV-Ray's M_PI_360); left unset, arc and falloff keep
+/// POV-Ray's raw 180, wider than any angle, so the arc is the whole circle.
+struct Rainbow {
+  Vec3 direction{0.0, 0.0, 1.0};  ///< antisolar, unit
+  Vec3 up{0.0, 1.0, 0.0};         ///< unit, at right angles to direction
+  Vec3 right{1.0, 0.0, 0.0};      ///< unit, up × direction
+  double angle = 0.0;             ///< radians: the band's inner edge
+  double width = 0.0;             ///< radians; 0: no rainbow
+  double distance = 1.0e7;        ///< the glow fades as exp(-depth / distance); 0: no rainbow
+  double jitter = 0.0;            ///< random spread of the colour map's index
+  double arc_angle = 180.0, falloff_angle = 180.0, falloff_width = 0.0;
+  std::vector<ColorMapEntry> color_map;  ///< empty: no rainbow
+  SourceLocation where;
+};
+
 }  // namespace vermeer::description

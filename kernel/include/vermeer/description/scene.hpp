@@ -44,6 +44,7 @@ struct Scene {
   Color5 background{};  ///< what rays that hit nothing see, behind the sky sphere
   SkySphere sky_sphere; ///< none unless the scene has one
   std::vector<Fog> fogs; ///< every fog applies, one after the other
+  std::vector<Rainbow> rainbows; ///< their colours averaged where several show
   GlobalSettings globals;
   std::string main_file;
 };

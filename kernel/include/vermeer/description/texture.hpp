@@ -304,7 +304,10 @@ struct TextureMapEntry;
 /// POV-Ray's layered textures (`texture { A } texture { B }`: B over A).
 /// A patterned texture (`texture_map`, `checker texture {…} texture {…}`)
 /// has a pattern in `map_pattern` whose value blends the lit colours of
-/// the textures in `texture_map`.
+/// the textures in `texture_map`. A `material_map` is a patterned texture
+/// whose map pattern is an ImageMap: the image's palette index (or its
+/// red times 255) at the point picks the entry of that number (entries at
+/// 0, 1, 2, …; POV-Ray's imageutil.cpp material_map).
 struct Texture {
   Pigment pigment;
   Finish finish;
@@ -314,6 +317,7 @@ struct Texture {
   std::vector<Texture> layers;            ///< beneath this one, top first
 
   bool patterned() const { return !texture_map.empty(); }
+  bool material_map() const { return patterned() && map_pattern.pattern == Pattern::ImageMap; }
   /// Whether light can pass: some map entry lets it through, or every
   /// layer filters or transmits somewhere.
   bool transmits() const;
