@@ -224,13 +224,13 @@ TEST(Transforms, ZeroScaleWarnsAndBecomesOne) {
 }
 
 TEST(Scene, UnsupportedStatementsWarnOncePerKind) {
-  LoadResult r = load("#version 3.7; rainbow { angle 42 width 5 distance 100 direction -z color_map { [0 rgb 1] [1 rgb 0] } }\n"
-                      "sphere { 0, 1 }\nrainbow { angle 40 }\n"
+  LoadResult r = load("#version 3.7; media { intervals 10 samples 1, 1 }\n"
+                      "sphere { 0, 1 }\nmedia { intervals 5 }\n"
                       "fog { distance 10 color rgb 1 }\n"
                       "sky_sphere { pigment { gradient y color_map { [0 rgb 1] [1 rgb 0] } } }");
   ASSERT_TRUE(r.ok()) << all_diagnostics(r);
   ASSERT_EQ(r.diagnostics.size(), 1u) << all_diagnostics(r);
-  EXPECT_EQ(r.diagnostics[0].message, "'rainbow' is not rendered yet; ignored (2 uses)");
+  EXPECT_EQ(r.diagnostics[0].message, "'media' is not rendered yet; ignored (2 uses)");
   EXPECT_EQ(r.diagnostics[0].where.line, 1);
   EXPECT_EQ(r.scene->objects.size(), 1u);
   EXPECT_EQ(r.scene->sky_sphere.pigments.size(), 1u);  // sky_sphere and fog are rendered
