@@ -69,8 +69,8 @@ EffectDecision reflection(const description::Scene& scene) {
   for (const auto& top : scene.objects)
     description::for_each_object(top, [&](const description::Object& object) {
       if (object.texture->reflects()) d.cause.push_back(object.texture->finish.where);
-      if (object.interior_textured && object.interior_texture.reflects())
-        d.cause.push_back(object.interior_texture.finish.where);
+      if (object.interior_textured && object.interior_texture->reflects())
+        d.cause.push_back(object.interior_texture->finish.where);
       for (const auto& t : object.texture_list)  // per-face textures
         if (t.reflects()) d.cause.push_back(t.finish.where);
     });
@@ -87,8 +87,8 @@ EffectDecision refraction(const description::Scene& scene) {
       // A pattern lets light through if any colour of its map does; a
       // layered texture if every layer does (Texture::transmits).
       if (object.texture->transmits()) d.cause.push_back(object.texture->pigment.where);
-      if (object.interior_textured && object.interior_texture.transmits())
-        d.cause.push_back(object.interior_texture.pigment.where);
+      if (object.interior_textured && object.interior_texture->transmits())
+        d.cause.push_back(object.interior_texture->pigment.where);
       for (const auto& t : object.texture_list)  // per-face textures
         if (t.transmits()) d.cause.push_back(t.pigment.where);
     });
@@ -151,7 +151,7 @@ EffectDecision glossy(const description::Scene& scene) {
         ++reflecting;
       }
       if (object.interior_textured)
-        if (const description::Finish* f = blurred_reflection(object.interior_texture)) {
+        if (const description::Finish* f = blurred_reflection(*object.interior_texture)) {
           d.cause.push_back(f->where);
           ++reflecting;
         }
@@ -172,7 +172,7 @@ EffectDecision dispersion(const description::Scene& scene, bool refraction) {
   for (const auto& top : scene.objects)
     description::for_each_object(top, [&](const description::Object& object) {
       const bool transmits =
-          object.texture->transmits() || (object.interior_textured && object.interior_texture.transmits());
+          object.texture->transmits() || (object.interior_textured && object.interior_texture->transmits());
       if (object.interior.dispersion != 1.0 && transmits) d.cause.push_back(object.interior.where);
     });
   if (d.cause.empty()) {

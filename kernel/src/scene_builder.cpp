@@ -73,7 +73,7 @@ class TreeBuilder {
     const description::Texture* const outer_inside = inside_texture_;
     const Mat4 outer_inside_world = inside_texture_world_;
     if (object.interior_textured) {
-      inside_texture_ = &object.interior_texture;
+      inside_texture_ = &*object.interior_texture;
       inside_texture_world_ = world;
     }
     no_shadow = no_shadow || object.no_shadow;

@@ -1235,9 +1235,9 @@ void SceneBuilder::material(ObjectValue& object, const EItem& block) {
         move_patterns(part.object.texture.edit(), *m);
         move_patterns(part.object.texture.edit(), glm::inverse(to_world));
         if (part.object.interior_textured) {
-          move_patterns(part.object.interior_texture, to_world);
-          move_patterns(part.object.interior_texture, *m);
-          move_patterns(part.object.interior_texture, glm::inverse(to_world));
+          move_patterns(part.object.interior_texture.edit(), to_world);
+          move_patterns(part.object.interior_texture.edit(), *m);
+          move_patterns(part.object.interior_texture.edit(), glm::inverse(to_world));
         }
       }
       continue;

@@ -375,7 +375,7 @@ TEST(InteriorTexture, TheInnerSideWearsItAndTheOuterSideTheTexture) {
   description::Object ball = sphere({0, 0, 0}, 1, Color5{});
   lit_by_ambient(ball.texture.edit(), Color5{0, 1, 0, 0, 0});
   ball.interior_textured = true;
-  lit_by_ambient(ball.interior_texture, Color5{1, 0, 0, 0, 0});
+  lit_by_ambient(ball.interior_texture.edit(), Color5{1, 0, 0, 0, 0});
   s.objects.push_back(ball);
   s.camera = camera({0, 0, -5}, {0, 0, 0});
   expect_rgb(centre(s), Rgb(0, 1, 0));  // outside: the texture
@@ -453,7 +453,7 @@ TEST(InteriorTexture, CsgChildrenWithoutOneInheritTheirParents) {
   group.texture.edit().finish.diffuse = 0;
   group.interior_textured = true;
   group.interior_texture = *group.texture;
-  group.interior_texture.pigment.color = Color5{1, 1, 0, 0, 0};
+  group.interior_texture.edit().pigment.color = Color5{1, 1, 0, 0, 0};
   s.objects.push_back(group);
   expect_rgb(centre(s), Rgb(1, 1, 0));
 }

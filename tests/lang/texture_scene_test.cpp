@@ -236,10 +236,10 @@ TEST(TextureScene, InteriorTextureOnObjectsAndInMaterials) {
                  "sphere { 0, 1 pigment { rgb 1 } }");
   ASSERT_EQ(s.objects.size(), 3u);
   EXPECT_TRUE(s.objects[0].interior_textured);
-  EXPECT_EQ(s.objects[0].interior_texture.pigment.color, (Color5{0, 0, 1, 0, 0}));
+  EXPECT_EQ(s.objects[0].interior_texture->pigment.color, (Color5{0, 0, 1, 0, 0}));
   EXPECT_EQ(s.objects[0].texture->pigment.color, (Color5{0.5, 0.5, 0.5, 0, 0}));
   EXPECT_TRUE(s.objects[1].interior_textured);
-  EXPECT_EQ(s.objects[1].interior_texture.pigment.color, (Color5{1, 0, 0, 0, 0}));
+  EXPECT_EQ(s.objects[1].interior_texture->pigment.color, (Color5{1, 0, 0, 0, 0}));
   EXPECT_FALSE(s.objects[2].interior_textured);
   EXPECT_EQ(all_diagnostics(load("sphere { 0, 1 pigment { rgb 1 } interior_texture { pigment { rgb 0 } } }"))
                 .find("not rendered"),

@@ -82,7 +82,7 @@ struct Object {
   /// texture of the surface's inner side, where the ray meets the surface
   /// from inside (its normal points away from the viewer). Meaningful when
   /// `interior_textured`; children without one inherit their CSG parent's.
-  Texture interior_texture;
+  SharedTexture interior_texture;  ///< shared by copies, as `texture` (copy on write)
   bool interior_textured = false;
   bool no_shadow = false;        ///< applies to the whole subtree
   bool inverse = false;          ///< inside and outside swapped
