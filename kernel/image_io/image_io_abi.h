@@ -3,9 +3,10 @@
 /*
  * The boundary between the kernel and its image-file module, the one piece
  * of Vermeer that links OpenImageIO. OpenImageIO brings some 260 shared
- * libraries whose symbol binding costs about 0.4 s of CPU before main();
- * kept in a module, it is loaded in the background while the scene is read
- * and rendered (kernel/src/image_io.cpp). Internal: same build, same ABI.
+ * libraries whose symbol binding costs 0.6-0.7 s of CPU (docs/performance.md);
+ * kept in a module, it is loaded only for formats other than PNG output (which
+ * the kernel writes with libpng) and for reading images, in the background
+ * while a render runs (kernel/src/image_io.cpp). Internal: same build, same ABI.
  */
 #include <stddef.h>
 
