@@ -7,12 +7,12 @@
 #include <vermeer/kernel/image_io.hpp>
 #include <vermeer/kernel/image_output.hpp>
 
+#include "file_extension.hpp"
 #include "gamma.hpp"
 #include "image_io_module.hpp"
 #include "png_writer.hpp"
 
 #include <algorithm>
-#include <cctype>
 #include <string>
 #include <system_error>
 #include <unistd.h>
@@ -22,8 +22,7 @@ namespace vermeer {
 namespace {
 
 bool is_float_format(const std::filesystem::path& path) {
-  std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  const std::string ext = lowercase_extension(path);
   return ext == ".exr" || ext == ".hdr" || ext == ".pfm";
 }
 

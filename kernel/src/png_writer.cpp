@@ -3,11 +3,11 @@
 // file gAMA 1.0, where ours are sRGB- or gamma-encoded like the 8-bit ones.
 #include "png_writer.hpp"
 
+#include "file_extension.hpp"
+
 #include <png.h>
 
-#include <algorithm>
 #include <bit>
-#include <cctype>
 #include <csetjmp>
 #include <cstdio>
 #include <cerrno>
@@ -69,9 +69,7 @@ bool write_rows(std::FILE* file, const PngPixels& p, png_bytep* rows, PngTransfe
 }  // namespace
 
 bool is_png_path(const std::filesystem::path& path) {
-  std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  return ext == ".png";
+  return lowercase_extension(path) == ".png";
 }
 
 std::string write_png(const std::filesystem::path& path, const PngPixels& p, PngTransfer transfer, double gamma) {
