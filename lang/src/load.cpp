@@ -1,6 +1,7 @@
 // The entry point: text to scene description.
 
 #include <vermeer/lang/load.hpp>
+#include <vermeer/sanitizers.hpp>
 
 #include "evaluator.hpp"
 #include "keywords.hpp"
@@ -52,13 +53,19 @@ LoadResult load(std::string text, const std::string& name, const std::filesystem
   return result;
 }
 
+/// How many times a level of recursion's stack a build needs: a macro call
+/// takes under 16 kB in a normal build and 95-126 kB under AddressSanitizer
+/// at -O1 (measured: R(N) recursion on a 1.9 GB stack overflows between
+/// N = 15,000 and 20,000).
+constexpr double kStackPerLevelScale = kAddressSanitizer ? 16.0 : 1.0;
+
 /// The stack a load needs for its limits: recursion the scene drives is
 /// bounded by them, and each level of nesting, macro call or include costs
 /// at most this much stack (measured with room to spare). Address space
 /// is only touched as used.
 std::size_t stack_for(const Limits& l) {
-  const double bytes = 256.0 * (1 << 20) + 4096.0 * l.nesting_depth + 16384.0 * l.macro_depth +
-                       65536.0 * l.include_depth;
+  const double per_levels = 4096.0 * l.nesting_depth + 16384.0 * l.macro_depth + 65536.0 * l.include_depth;
+  const double bytes = 256.0 * (1 << 20) + kStackPerLevelScale * per_levels;
   return static_cast<std::size_t>(bytes);
 }
 

@@ -8,11 +8,14 @@
 
 #include "process.hpp"
 
+#include <vermeer/sanitizers.hpp>
+
 #include <gtest/gtest.h>
 
 #include <unistd.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -36,6 +39,12 @@ sphere { <0, 0.5 + clock, 1.5>, 0.4 pigment { rgb <0.2, 0.4, 0.9> } }
 class Cluster : public ::testing::Test {
  protected:
   void SetUp() override {
+    // Under AddressSanitizer the ranks run without its leak checker: Open
+    // MPI never frees what MPI_Init allocates, and the stacks of those
+    // blocks end in its unloaded plug-in components (frames the checker
+    // names "<unknown module>"), so no suppression can match them. The
+    // programs the ranks run are leak-checked by every other test.
+    if constexpr (vermeer::kAddressSanitizer) setenv("LSAN_OPTIONS", "detect_leaks=0", 1);
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
     std::string name = info->name();
     for (char& c : name) c = c == '/' ? '_' : c;

@@ -3,6 +3,8 @@
 
 #include "test_support.hpp"
 
+#include <vermeer/sanitizers.hpp>
+
 #include <filesystem>
 #include <fstream>
 
@@ -140,10 +142,13 @@ TEST(Errors, RunawayMacroRecursion) {
 TEST(Errors, RaisedLimitsDoNotOverflowTheStack) {
   // 300,000 nested macro calls: an error at the default limit, and fine
   // once the limit is raised (the parser thread's stack grows with it).
-  const std::string scene = "#macro R(N) #if (N > 0) R(N-1) #end #end\nR(300000)";
+  // Under AddressSanitizer a call needs 16 times the stack, so 3,000 calls
+  // (still past the default) keep that build's stack within memory.
+  const int calls = kAddressSanitizer ? 3000 : 300000;
+  const std::string scene = "#macro R(N) #if (N > 0) R(N-1) #end #end\nR(" + std::to_string(calls) + ")";
   EXPECT_EQ(error_of(load(scene)).message, "macros nested deeper than 1000 calls (runaway recursion in 'R'?)");
   LoadOptions o = options();
-  o.limits.macro_depth = 400000;
+  o.limits.macro_depth = calls + calls / 3;
   EXPECT_TRUE(load(scene, o).ok());
   o.limits.macro_depth = 100'000'000;
   EXPECT_NE(error_of(load(scene, o)).message.find("need more than 16 GiB of stack"), std::string::npos);
