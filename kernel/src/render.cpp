@@ -345,7 +345,7 @@ void RenderedScene::render(const RenderOptions& options, RenderStatistics& stats
   auto run_recursive = [&] {
     const double gamma = built_.globals.assumed_gamma;
     const size_t corners_x = static_cast<size_t>(width) + 1;
-    std::vector<SubdivisionSample> corners(corners_x * (static_cast<size_t>(height) + 1));
+    LargeBuffer<SubdivisionSample> corners(corners_x * (static_cast<size_t>(height) + 1));
     auto corner = [&](int cx, int cy) -> SubdivisionSample& {
       return corners[static_cast<size_t>(cy) * corners_x + static_cast<size_t>(cx)];
     };

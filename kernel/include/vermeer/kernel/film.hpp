@@ -3,6 +3,7 @@
 // and their count (DESIGN-NOTES 6), so every render can estimate its own
 // error. Linear RGB plus alpha (coverage), in double.
 
+#include <vermeer/kernel/large_buffer.hpp>
 #include <vermeer/math.hpp>
 
 #include <cstdint>
@@ -43,7 +44,7 @@ class Film {
     return static_cast<size_t>(y) * static_cast<size_t>(width_) + static_cast<size_t>(x);
   }
   int width_ = 0, height_ = 0;
-  std::vector<Accumulator> pixels_;
+  LargeBuffer<Accumulator> pixels_;  ///< huge pages: a big film is not a page fault per 4 KiB
 };
 
 }  // namespace vermeer
