@@ -140,6 +140,7 @@ OutputOptions output_options(const RenderRequest& request, const description::Sc
   output.file_gamma = request.file_gamma;
   output.alpha = request.alpha;
   output.bits_per_channel = request.bits_per_channel;
+  output.threads = request.threads;
   return output;
 }
 

@@ -6,10 +6,15 @@
 #include <vermeer/kernel/error.hpp>
 #include <vermeer/kernel/image_io.hpp>
 #include <vermeer/kernel/image_output.hpp>
+#include <vermeer/kernel/large_buffer.hpp>
 
 #include "gamma.hpp"
 #include "image_io_module.hpp"
 #include "png_writer.hpp"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <cctype>
@@ -72,12 +77,19 @@ void write_image(const Film& film, const std::filesystem::path& path, const Outp
   const bool srgb = !linear_file && options.gamma_correction && options.file_gamma <= 0.0;
 
   const unsigned max_value = options.bits_per_channel == 16 ? 65535u : 255u;
-  std::vector<float> fpixels;
-  std::vector<uint16_t> ipixels;
   const size_t count = static_cast<size_t>(w) * static_cast<size_t>(h) * static_cast<size_t>(channels);
-  if (linear_file) fpixels.resize(count); else ipixels.resize(count);
+  // The samples go straight into the buffer of the file's type, in huge
+  // pages (a 1920 x 1440 image is 8-33 MB), converted row by row on the
+  // render threads: the gamma curve is two pow calls per channel. Each row
+  // is converted alone, so the bytes do not depend on the thread count.
+  LargeBuffer<float> fpixels;
+  LargeBuffer<uint16_t> wide;
+  LargeBuffer<uint8_t> bytes;
+  if (linear_file) fpixels.resize(count);
+  else if (max_value == 255u) bytes.resize(count);
+  else wide.resize(count);
 
-  for (int y = 0; y < h; ++y)
+  auto convert_row = [&](int y) {
     for (int x = 0; x < w; ++x) {
       const double a = options.alpha ? std::clamp(film.alpha(x, y), 0.0, 1.0) : 1.0;
       // The film's colour is premultiplied by coverage under +UA. Integer
@@ -87,31 +99,33 @@ void write_image(const Film& film, const std::filesystem::path& path, const Outp
       const Rgb c = options.alpha && !linear_file && a > 0.0 ? film.mean(x, y) / a : film.mean(x, y);
       const size_t base = (static_cast<size_t>(y) * static_cast<size_t>(w) + static_cast<size_t>(x)) *
                           static_cast<size_t>(channels);
-      for (int k = 0; k < 3; ++k) {
-        const double v = file_value(c[k], linear_file, options);
-        if (linear_file)
-          fpixels[base + k] = static_cast<float>(v);
-        else
-          ipixels[base + k] = static_cast<uint16_t>(gamma::quantize(v, max_value));
-      }
-      if (options.alpha) {
-        if (linear_file) fpixels[base + 3] = static_cast<float>(a);
-        else ipixels[base + 3] = static_cast<uint16_t>(gamma::quantize(a, max_value));
-      }
+      auto store = [&](size_t i, double v) {
+        if (linear_file) fpixels[i] = static_cast<float>(v);
+        else if (max_value == 255u) bytes[i] = static_cast<uint8_t>(gamma::quantize(v, max_value));
+        else wide[i] = static_cast<uint16_t>(gamma::quantize(v, max_value));
+      };
+      for (int k = 0; k < 3; ++k) store(base + static_cast<size_t>(k), file_value(c[k], linear_file, options));
+      if (options.alpha) store(base + 3, a);
     }
+  };
+  auto convert = [&] {
+    tbb::parallel_for(tbb::blocked_range<int>(0, h), [&](const tbb::blocked_range<int>& rows) {
+      for (int y = rows.begin(); y != rows.end(); ++y) convert_row(y);
+    });
+  };
+  if (options.threads > 0) tbb::task_arena(options.threads).execute(convert);
+  else convert();
 
   const bool png = is_png_path(path);
-  std::vector<uint8_t> bytes;
   const void* data = nullptr;
   int data_type = VM_IMAGE_UINT8;
   if (linear_file) {
     data = fpixels.data();
     data_type = VM_IMAGE_FLOAT;
   } else if (max_value == 255u) {
-    bytes.assign(ipixels.begin(), ipixels.end());
     data = bytes.data();
   } else {
-    data = ipixels.data();
+    data = wide.data();
     data_type = VM_IMAGE_UINT16;
   }
 

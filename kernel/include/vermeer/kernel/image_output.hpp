@@ -20,6 +20,7 @@ struct OutputOptions {
   double file_gamma = 0.0;
   bool alpha = false;          ///< write an alpha channel (POV-Ray +UA)
   int bits_per_channel = 8;    ///< 8 or 16 for integer formats
+  int threads = 0;             ///< threads converting samples to file values (0: all cores)
 };
 
 /// Writes to a temporary file beside `path`, then renames it over `path`,
