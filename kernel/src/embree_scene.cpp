@@ -28,7 +28,26 @@ struct QueryContext {
   bool refine_in_filter; ///< closest-hit query: refine every triangle candidate in the filter
   const std::vector<int>* instance_nodes;  ///< node of each instance geometry, by Embree geometry ID
   bool occluded;
+  /// Occlusion query of shadow_blockers: only opaque objects occlude; a
+  /// shadow caster that is not opaque sets saw_translucent and the
+  /// traversal goes on.
+  bool opaque_only = false;
+  bool saw_translucent = false;
+  /// Under opaque_only, an opaque hit at or beyond this t is passed too
+  /// (and noted in saw_translucent): where the segment ends on a surface
+  /// (projected_through ends it on the object), whether that surface
+  /// counts depends on rounding, and the walk must decide it as it did.
+  double opaque_before = kInfinity;
 };
+
+/// Whether an object a shadow-casting occlusion query met at t ends it;
+/// under opaque_only, one that lets light through, or lies at the very
+/// end of the segment, is noted and passed.
+bool blocks(QueryContext& q, const SceneObject& object, double t) {
+  if (!q.opaque_only || (object.material.opaque && t < q.opaque_before)) return true;
+  q.saw_translucent = true;
+  return false;
+}
 
 float round_down(double v) {
   float f = static_cast<float>(v);
@@ -65,12 +84,13 @@ class ClosestCsgHit final : public CsgSink {
   bool shadow_casters_only_;
 };
 
-/// Any shadow-casting CSG crossing.
+/// Any shadow-casting CSG crossing (under opaque_only, any opaque one).
 class AnyCsgHit final : public CsgSink {
  public:
-  AnyCsgHit(const BuiltScene& scene, double t_max) : scene_(scene), t_max_(t_max) {}
+  AnyCsgHit(QueryContext& q, double t_max) : q_(q), t_max_(t_max) {}
   bool add(const CsgHit& h) noexcept override {
-    if (scene_.objects[static_cast<size_t>(h.object)].no_shadow) return true;
+    const SceneObject& object = q_.scene->objects[static_cast<size_t>(h.object)];
+    if (object.no_shadow || !blocks(q_, object, h.hit.t)) return true;
     found = true;
     return false;
   }
@@ -78,7 +98,7 @@ class AnyCsgHit final : public CsgSink {
   bool found = false;
 
  private:
-  const BuiltScene& scene_;
+  QueryContext& q_;
   double t_max_;
 };
 
@@ -119,18 +139,27 @@ bool hit_object(const QueryContext& q, int node_index, double t_max, HitRecord& 
   return true;
 }
 
-bool occludes(const QueryContext& q, int node_index, double t_max) {
+bool occludes(QueryContext& q, int node_index, double t_max) {
   const CsgNode& node = q.scene->nodes[static_cast<size_t>(node_index)];
   Ray storage;
   const Ray& ray = solid_ray(q, node, storage);
   if (!node.simple()) {
-    AnyCsgHit any(*q.scene, t_max);
+    AnyCsgHit any(q, t_max);
     csg_hits(*q.scene, node_index, ray, q.t_min, t_max, any);
     return any.found;
   }
   const SceneObject& object = q.scene->objects[static_cast<size_t>(node.object)];
   if (object.no_shadow) return false;
-  return object.primitive->occluded(object.transform.ray_to_object(ray), q.t_min, t_max);
+  const Ray local = object.transform.ray_to_object(ray);
+  if (q.opaque_only) {
+    // The primitive's closest-hit test, not its occlusion test: the answer
+    // must be the one the filtered shadow walk's own query would give
+    // (the two tests can differ on grazing rays, as a torus's do).
+    SurfaceHit hit;
+    if (!object.primitive->intersect(local, q.t_min, t_max, hit) || !(hit.t > q.t_min && hit.t < t_max)) return false;
+    return blocks(q, object, hit.t);
+  }
+  return object.primitive->occluded(local, q.t_min, t_max);
 }
 
 void bounds_callback(const RTCBoundsFunctionArguments* args) {
@@ -241,7 +270,8 @@ void triangle_filter(const RTCFilterFunctionNArguments* args) {
     return;
   }
   if (q->any_hit) {
-    q->occluded = true;
+    if (blocks(*q, object, hit.t)) q->occluded = true;
+    else args->valid[0] = 0;  // passed: the traversal goes on
     return;
   }
   q->best->t = hit.t;
@@ -528,6 +558,18 @@ bool EmbreeScene::intersect(const Ray& ray, double t_min, double t_max, HitRecor
 }
 
 bool EmbreeScene::occluded(const Ray& ray, double t_min, double t_max) const noexcept {
+  bool saw_translucent = false;
+  return any_blocker(ray, t_min, t_max, false, saw_translucent);
+}
+
+EmbreeScene::Blockers EmbreeScene::shadow_blockers(const Ray& ray, double t_min, double t_max) const noexcept {
+  bool saw_translucent = false;
+  if (any_blocker(ray, t_min, t_max, true, saw_translucent)) return Blockers::opaque;
+  return saw_translucent ? Blockers::translucent_only : Blockers::none;
+}
+
+bool EmbreeScene::any_blocker(const Ray& ray, double t_min, double t_max, bool opaque_only,
+                              bool& saw_translucent) const noexcept {
   QueryContext q;
   rtcInitIntersectContext(&q.embree);
   HitRecord limit;
@@ -541,14 +583,23 @@ bool EmbreeScene::occluded(const Ray& ray, double t_min, double t_max) const noe
   q.refine_in_filter = false;
   q.instance_nodes = &instance_nodes_;
   q.occluded = false;
+  q.opaque_only = opaque_only;
+  q.opaque_before = t_max * (1.0 - 0x1.0p-20);
   q.embree.filter = triangle_filter;  // each candidate refined; the first that holds occludes
+  bool found = false;
   for (int index : unbounded_)
-    if (occludes(q, index, t_max)) return true;
-  if (geometries_.empty()) return false;
-  RTCRay r;
-  set_ray(ray, t_min, t_max, r);
-  rtcOccluded1(scene_, &q.embree, &r);
-  return q.occluded;
+    if (occludes(q, index, t_max)) {
+      found = true;
+      break;
+    }
+  if (!found && !geometries_.empty()) {
+    RTCRay r;
+    set_ray(ray, t_min, t_max, r);
+    rtcOccluded1(scene_, &q.embree, &r);
+    found = q.occluded;
+  }
+  saw_translucent = q.saw_translucent;
+  return found;
 }
 
 }  // namespace vermeer

@@ -57,6 +57,13 @@ class EmbreeScene {
   /// Whether any shadow-casting object is hit in (t_min, t_max).
   bool occluded(const Ray& ray, double t_min, double t_max) const noexcept;
 
+  /// What a filtered shadow ray meets in (t_min, t_max), found by one
+  /// any-hit query: nothing, an opaque shadow caster (the light is
+  /// blocked, whatever else lies on the way), or only shadow casters that
+  /// are not opaque (then the crossings must be walked in order).
+  enum class Blockers { none, opaque, translucent_only };
+  Blockers shadow_blockers(const Ray& ray, double t_min, double t_max) const noexcept;
+
   size_t unbounded_count() const { return unbounded_.size(); }
   /// How many solids are native triangle geometries.
   size_t triangle_geometry_count() const { return triangle_geometries_; }
@@ -65,6 +72,10 @@ class EmbreeScene {
 
  private:
   void set_ray(const Ray& ray, double t_min, double t_max, RTCRay& out) const noexcept;
+  /// The occlusion query of occluded (every shadow caster blocks) and of
+  /// shadow_blockers (only opaque ones; saw_translucent says whether any
+  /// other was met).
+  bool any_blocker(const Ray& ray, double t_min, double t_max, bool opaque_only, bool& saw_translucent) const noexcept;
   void add_triangles(EmbreeGeometryRecord& record);
   void add_instance(EmbreeGeometryRecord& record);
   RTCGeometry triangle_geometry(const Primitive& primitive, const Transform* to_world, EmbreeGeometryRecord* record,

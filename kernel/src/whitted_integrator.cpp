@@ -793,7 +793,17 @@ class Whitted final : public Integrator {
     } else {
       // Filtered shadows: each surface crossed multiplies the light by
       // what it lets through (POV-Ray's ComputeShadowTexture), by faked
-      // caustics and by fading inside the object.
+      // caustics and by fading inside the object. One any-hit query first
+      // settles the common cases without walking the crossings: nothing
+      // on the way (the walk's first query would find nothing either), or
+      // an opaque caster (the walk would end at it with black). Area light
+      // shadows on a scene with one glass object were 0.67 of POV-Ray's
+      // speed with every shadow ray a closest-hit walk.
+      switch (accel_.shadow_blockers(ray, 0.0, distance)) {
+        case EmbreeScene::Blockers::none: return color;
+        case EmbreeScene::Blockers::opaque: return Rgb{0};
+        case EmbreeScene::Blockers::translucent_only: break;
+      }
       double remaining = distance;
       for (int crossings = 0; crossings < 1024; ++crossings) {
         HitRecord record;
