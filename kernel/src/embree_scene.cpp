@@ -114,6 +114,9 @@ const Ray& solid_ray(const QueryContext& q, const CsgNode& node, Ray& storage) {
   return storage;
 }
 
+/// The closest hit of one solid below t_max. `out` must be blank
+/// (blank_hit_record): the primitive writes its hit straight into it, so
+/// on a miss it may hold a partial record, which callers discard.
 bool hit_object(const QueryContext& q, int node_index, double t_max, HitRecord& out) {
   const CsgNode& node = q.scene->nodes[static_cast<size_t>(node_index)];
   Ray storage;
@@ -130,12 +133,10 @@ bool hit_object(const QueryContext& q, int node_index, double t_max, HitRecord& 
   const SceneObject& object = q.scene->objects[static_cast<size_t>(node.object)];
   if (q.shadow_casters_only && object.no_shadow) return false;
   const Ray local = object.transform.ray_to_object(ray);
-  SurfaceHit hit;
-  if (!object.primitive->intersect(local, q.t_min, t_max, hit)) return false;
-  if (!(hit.t > q.t_min && hit.t < t_max)) return false;
-  out.t = hit.t;
+  if (!object.primitive->intersect(local, q.t_min, t_max, out.hit)) return false;
+  if (!(out.hit.t > q.t_min && out.hit.t < t_max)) return false;
+  out.t = out.hit.t;
   out.object = node.object;
-  out.hit = hit;
   return true;
 }
 
@@ -155,7 +156,7 @@ bool occludes(QueryContext& q, int node_index, double t_max) {
     // The primitive's closest-hit test, not its occlusion test: the answer
     // must be the one the filtered shadow walk's own query would give
     // (the two tests can differ on grazing rays, as a torus's do).
-    SurfaceHit hit;
+    SurfaceHit hit = blank_surface_hit();
     if (!object.primitive->intersect(local, q.t_min, t_max, hit) || !(hit.t > q.t_min && hit.t < t_max)) return false;
     return blocks(q, object, hit.t);
   }
@@ -192,7 +193,7 @@ void intersect_callback(const RTCIntersectFunctionNArguments* args) {
   auto* q = reinterpret_cast<QueryContext*>(args->context);
   auto* rayhit = reinterpret_cast<RTCRayHit*>(args->rayhit);
   const int index = static_cast<const EmbreeGeometryRecord*>(args->geometryUserPtr)->node;
-  HitRecord candidate;
+  HitRecord candidate = blank_hit_record();
   // Within both the closest double hit so far and Embree's current range,
   // which a native triangle found in float may have shortened.
   const double limit = std::min(q->best->t, static_cast<double>(rayhit->ray.tfar));
@@ -264,7 +265,7 @@ void triangle_filter(const RTCFilterFunctionNArguments* args) {
   // unless that was refused: then every candidate is refined here.
   if (!q->any_hit && !q->refine_in_filter) return;
   const unsigned prim = RTCHitN_primID(args->hit, 1, 0);
-  SurfaceHit hit;
+  SurfaceHit hit = blank_surface_hit();
   if (!object.primitive->intersect_triangle(object.transform.ray_to_object(*q->ray), prim, q->t_min, q->best->t, hit)) {
     args->valid[0] = 0;
     return;
@@ -498,7 +499,7 @@ void EmbreeScene::set_ray(const Ray& ray, double t_min, double t_max, RTCRay& ou
 
 bool EmbreeScene::intersect(const Ray& ray, double t_min, double t_max, HitRecord& record,
                             bool shadow_casters_only) const noexcept {
-  record = HitRecord{};
+  record = blank_hit_record();
   record.t = t_max;
   QueryContext q;
   rtcInitIntersectContext(&q.embree);
@@ -516,7 +517,7 @@ bool EmbreeScene::intersect(const Ray& ray, double t_min, double t_max, HitRecor
   q.embree.filter = shadow_casters_only ? triangle_filter : nullptr;
   // Unbounded objects first: their hit (if any) tightens Embree's range.
   for (int index : unbounded_) {
-    HitRecord candidate;
+    HitRecord candidate = blank_hit_record();
     if (hit_object(q, index, record.t, candidate)) record = candidate;
   }
   if (geometries_.empty()) return record.object >= 0;
@@ -539,7 +540,7 @@ bool EmbreeScene::intersect(const Ray& ray, double t_min, double t_max, HitRecor
   if (node_index < 0) return record.object >= 0;  // user geometry: its callback has recorded the hit
   const CsgNode& node = built_.nodes[static_cast<size_t>(node_index)];
   const SceneObject& object = built_.objects[static_cast<size_t>(node.object)];
-  SurfaceHit hit;
+  SurfaceHit hit = blank_surface_hit();
   if (object.primitive->intersect_triangle(object.transform.ray_to_object(ray), rayhit.hit.primID, t_min, record.t,
                                            hit)) {
     record.t = hit.t;

@@ -31,6 +31,24 @@ struct HitRecord {
   SurfaceHit hit;
 };
 
+/// A default HitRecord / SurfaceHit made by copying a blank one. GCC
+/// zeroes a fresh ~200-byte record with `rep stos`, whose start-up cost
+/// was 60% of hit_object's own time, itself 16% of a dispersion.pov render
+/// (perf annotate); a copy from memory the compiler cannot see into is a
+/// few vector moves. Used where records are made per ray-object test.
+inline HitRecord blank_hit_record() noexcept {
+  static const HitRecord blank{};
+  const HitRecord* p = &blank;
+  asm("" : "+r"(p));  // hides the value, so the copy is not turned back into a memset
+  return *p;
+}
+inline SurfaceHit blank_surface_hit() noexcept {
+  static const SurfaceHit blank{};
+  const SurfaceHit* p = &blank;
+  asm("" : "+r"(p));
+  return *p;
+}
+
 /// The user data of one Embree geometry: the solid's node index and its box.
 struct EmbreeGeometryRecord {
   int node;

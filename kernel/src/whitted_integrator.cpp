@@ -209,7 +209,7 @@ class Whitted final : public Integrator {
   /// `inside` the interiors the ray travels in.
   TraceResult trace(const Ray& ray, double weight, int level, const InteriorList& inside,
                     RayCounters& counters) const noexcept {
-    HitRecord record;
+    HitRecord record = blank_hit_record();
     if (!accel_.intersect(ray, 0.0, kInfinity, record)) {
       TraceResult sky = background(ray);
       // A ray that leaves the scene has gone POV-Ray's BOUND_HUGE.
@@ -806,7 +806,7 @@ class Whitted final : public Integrator {
       }
       double remaining = distance;
       for (int crossings = 0; crossings < 1024; ++crossings) {
-        HitRecord record;
+        HitRecord record = blank_hit_record();
         if (!accel_.intersect(ray, 0.0, remaining, record, true)) return color;
         const SceneObject& object = scene_.objects[static_cast<size_t>(record.object)];
         if (object.material.opaque) return Rgb{0};
