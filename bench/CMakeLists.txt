@@ -55,3 +55,10 @@ if(VERMEER_WITH_MPI)
   add_dependencies(bench_cluster_message vermeer_mpi)
   vermeer_warnings(bench_cluster_message)
 endif()
+
+# The render hot paths: film allocation, image writing, filtered shadows.
+add_executable(bench_render_paths bench_render_paths.cpp)
+target_link_libraries(bench_render_paths PRIVATE vermeer::kernel benchmark::benchmark)
+target_compile_definitions(bench_render_paths PRIVATE VERMEER_PLUGIN_BUILD_DIR="${VERMEER_PLUGIN_OUTPUT_DIR}")
+add_dependencies(bench_render_paths vermeer_plugins)
+vermeer_warnings(bench_render_paths)
