@@ -28,7 +28,26 @@ struct QueryContext {
   bool refine_in_filter; ///< closest-hit query: refine every triangle candidate in the filter
   const std::vector<int>* instance_nodes;  ///< node of each instance geometry, by Embree geometry ID
   bool occluded;
+  /// Occlusion query of shadow_blockers: only opaque objects occlude; a
+  /// shadow caster that is not opaque sets saw_translucent and the
+  /// traversal goes on.
+  bool opaque_only = false;
+  bool saw_translucent = false;
+  /// Under opaque_only, an opaque hit at or beyond this t is passed too
+  /// (and noted in saw_translucent): where the segment ends on a surface
+  /// (projected_through ends it on the object), whether that surface
+  /// counts depends on rounding, and the walk must decide it as it did.
+  double opaque_before = kInfinity;
 };
+
+/// Whether an object a shadow-casting occlusion query met at t ends it;
+/// under opaque_only, one that lets light through, or lies at the very
+/// end of the segment, is noted and passed.
+bool blocks(QueryContext& q, const SceneObject& object, double t) {
+  if (!q.opaque_only || (object.material.opaque && t < q.opaque_before)) return true;
+  q.saw_translucent = true;
+  return false;
+}
 
 float round_down(double v) {
   float f = static_cast<float>(v);
@@ -65,12 +84,13 @@ class ClosestCsgHit final : public CsgSink {
   bool shadow_casters_only_;
 };
 
-/// Any shadow-casting CSG crossing.
+/// Any shadow-casting CSG crossing (under opaque_only, any opaque one).
 class AnyCsgHit final : public CsgSink {
  public:
-  AnyCsgHit(const BuiltScene& scene, double t_max) : scene_(scene), t_max_(t_max) {}
+  AnyCsgHit(QueryContext& q, double t_max) : q_(q), t_max_(t_max) {}
   bool add(const CsgHit& h) noexcept override {
-    if (scene_.objects[static_cast<size_t>(h.object)].no_shadow) return true;
+    const SceneObject& object = q_.scene->objects[static_cast<size_t>(h.object)];
+    if (object.no_shadow || !blocks(q_, object, h.hit.t)) return true;
     found = true;
     return false;
   }
@@ -78,7 +98,7 @@ class AnyCsgHit final : public CsgSink {
   bool found = false;
 
  private:
-  const BuiltScene& scene_;
+  QueryContext& q_;
   double t_max_;
 };
 
@@ -94,6 +114,9 @@ const Ray& solid_ray(const QueryContext& q, const CsgNode& node, Ray& storage) {
   return storage;
 }
 
+/// The closest hit of one solid below t_max. `out` must be blank
+/// (blank_hit_record): the primitive writes its hit straight into it, so
+/// on a miss it may hold a partial record, which callers discard.
 bool hit_object(const QueryContext& q, int node_index, double t_max, HitRecord& out) {
   const CsgNode& node = q.scene->nodes[static_cast<size_t>(node_index)];
   Ray storage;
@@ -110,27 +133,34 @@ bool hit_object(const QueryContext& q, int node_index, double t_max, HitRecord& 
   const SceneObject& object = q.scene->objects[static_cast<size_t>(node.object)];
   if (q.shadow_casters_only && object.no_shadow) return false;
   const Ray local = object.transform.ray_to_object(ray);
-  SurfaceHit hit;
-  if (!object.primitive->intersect(local, q.t_min, t_max, hit)) return false;
-  if (!(hit.t > q.t_min && hit.t < t_max)) return false;
-  out.t = hit.t;
+  if (!object.primitive->intersect(local, q.t_min, t_max, out.hit)) return false;
+  if (!(out.hit.t > q.t_min && out.hit.t < t_max)) return false;
+  out.t = out.hit.t;
   out.object = node.object;
-  out.hit = hit;
   return true;
 }
 
-bool occludes(const QueryContext& q, int node_index, double t_max) {
+bool occludes(QueryContext& q, int node_index, double t_max) {
   const CsgNode& node = q.scene->nodes[static_cast<size_t>(node_index)];
   Ray storage;
   const Ray& ray = solid_ray(q, node, storage);
   if (!node.simple()) {
-    AnyCsgHit any(*q.scene, t_max);
+    AnyCsgHit any(q, t_max);
     csg_hits(*q.scene, node_index, ray, q.t_min, t_max, any);
     return any.found;
   }
   const SceneObject& object = q.scene->objects[static_cast<size_t>(node.object)];
   if (object.no_shadow) return false;
-  return object.primitive->occluded(object.transform.ray_to_object(ray), q.t_min, t_max);
+  const Ray local = object.transform.ray_to_object(ray);
+  if (q.opaque_only) {
+    // The primitive's closest-hit test, not its occlusion test: the answer
+    // must be the one the filtered shadow walk's own query would give
+    // (the two tests can differ on grazing rays, as a torus's do).
+    SurfaceHit hit = blank_surface_hit();
+    if (!object.primitive->intersect(local, q.t_min, t_max, hit) || !(hit.t > q.t_min && hit.t < t_max)) return false;
+    return blocks(q, object, hit.t);
+  }
+  return object.primitive->occluded(local, q.t_min, t_max);
 }
 
 void bounds_callback(const RTCBoundsFunctionArguments* args) {
@@ -163,7 +193,7 @@ void intersect_callback(const RTCIntersectFunctionNArguments* args) {
   auto* q = reinterpret_cast<QueryContext*>(args->context);
   auto* rayhit = reinterpret_cast<RTCRayHit*>(args->rayhit);
   const int index = static_cast<const EmbreeGeometryRecord*>(args->geometryUserPtr)->node;
-  HitRecord candidate;
+  HitRecord candidate = blank_hit_record();
   // Within both the closest double hit so far and Embree's current range,
   // which a native triangle found in float may have shortened.
   const double limit = std::min(q->best->t, static_cast<double>(rayhit->ray.tfar));
@@ -235,13 +265,14 @@ void triangle_filter(const RTCFilterFunctionNArguments* args) {
   // unless that was refused: then every candidate is refined here.
   if (!q->any_hit && !q->refine_in_filter) return;
   const unsigned prim = RTCHitN_primID(args->hit, 1, 0);
-  SurfaceHit hit;
+  SurfaceHit hit = blank_surface_hit();
   if (!object.primitive->intersect_triangle(object.transform.ray_to_object(*q->ray), prim, q->t_min, q->best->t, hit)) {
     args->valid[0] = 0;
     return;
   }
   if (q->any_hit) {
-    q->occluded = true;
+    if (blocks(*q, object, hit.t)) q->occluded = true;
+    else args->valid[0] = 0;  // passed: the traversal goes on
     return;
   }
   q->best->t = hit.t;
@@ -468,7 +499,7 @@ void EmbreeScene::set_ray(const Ray& ray, double t_min, double t_max, RTCRay& ou
 
 bool EmbreeScene::intersect(const Ray& ray, double t_min, double t_max, HitRecord& record,
                             bool shadow_casters_only) const noexcept {
-  record = HitRecord{};
+  record = blank_hit_record();
   record.t = t_max;
   QueryContext q;
   rtcInitIntersectContext(&q.embree);
@@ -486,7 +517,7 @@ bool EmbreeScene::intersect(const Ray& ray, double t_min, double t_max, HitRecor
   q.embree.filter = shadow_casters_only ? triangle_filter : nullptr;
   // Unbounded objects first: their hit (if any) tightens Embree's range.
   for (int index : unbounded_) {
-    HitRecord candidate;
+    HitRecord candidate = blank_hit_record();
     if (hit_object(q, index, record.t, candidate)) record = candidate;
   }
   if (geometries_.empty()) return record.object >= 0;
@@ -509,7 +540,7 @@ bool EmbreeScene::intersect(const Ray& ray, double t_min, double t_max, HitRecor
   if (node_index < 0) return record.object >= 0;  // user geometry: its callback has recorded the hit
   const CsgNode& node = built_.nodes[static_cast<size_t>(node_index)];
   const SceneObject& object = built_.objects[static_cast<size_t>(node.object)];
-  SurfaceHit hit;
+  SurfaceHit hit = blank_surface_hit();
   if (object.primitive->intersect_triangle(object.transform.ray_to_object(ray), rayhit.hit.primID, t_min, record.t,
                                            hit)) {
     record.t = hit.t;
@@ -528,6 +559,18 @@ bool EmbreeScene::intersect(const Ray& ray, double t_min, double t_max, HitRecor
 }
 
 bool EmbreeScene::occluded(const Ray& ray, double t_min, double t_max) const noexcept {
+  bool saw_translucent = false;
+  return any_blocker(ray, t_min, t_max, false, saw_translucent);
+}
+
+EmbreeScene::Blockers EmbreeScene::shadow_blockers(const Ray& ray, double t_min, double t_max) const noexcept {
+  bool saw_translucent = false;
+  if (any_blocker(ray, t_min, t_max, true, saw_translucent)) return Blockers::opaque;
+  return saw_translucent ? Blockers::translucent_only : Blockers::none;
+}
+
+bool EmbreeScene::any_blocker(const Ray& ray, double t_min, double t_max, bool opaque_only,
+                              bool& saw_translucent) const noexcept {
   QueryContext q;
   rtcInitIntersectContext(&q.embree);
   HitRecord limit;
@@ -541,14 +584,23 @@ bool EmbreeScene::occluded(const Ray& ray, double t_min, double t_max) const noe
   q.refine_in_filter = false;
   q.instance_nodes = &instance_nodes_;
   q.occluded = false;
+  q.opaque_only = opaque_only;
+  q.opaque_before = t_max * (1.0 - 0x1.0p-20);
   q.embree.filter = triangle_filter;  // each candidate refined; the first that holds occludes
+  bool found = false;
   for (int index : unbounded_)
-    if (occludes(q, index, t_max)) return true;
-  if (geometries_.empty()) return false;
-  RTCRay r;
-  set_ray(ray, t_min, t_max, r);
-  rtcOccluded1(scene_, &q.embree, &r);
-  return q.occluded;
+    if (occludes(q, index, t_max)) {
+      found = true;
+      break;
+    }
+  if (!found && !geometries_.empty()) {
+    RTCRay r;
+    set_ray(ray, t_min, t_max, r);
+    rtcOccluded1(scene_, &q.embree, &r);
+    found = q.occluded;
+  }
+  saw_translucent = q.saw_translucent;
+  return found;
 }
 
 }  // namespace vermeer

@@ -31,6 +31,24 @@ struct HitRecord {
   SurfaceHit hit;
 };
 
+/// A default HitRecord / SurfaceHit made by copying a blank one. GCC
+/// zeroes a fresh ~200-byte record with `rep stos`, whose start-up cost
+/// was 60% of hit_object's own time, itself 16% of a dispersion.pov render
+/// (perf annotate); a copy from memory the compiler cannot see into is a
+/// few vector moves. Used where records are made per ray-object test.
+inline HitRecord blank_hit_record() noexcept {
+  static const HitRecord blank{};
+  const HitRecord* p = &blank;
+  asm("" : "+r"(p));  // hides the value, so the copy is not turned back into a memset
+  return *p;
+}
+inline SurfaceHit blank_surface_hit() noexcept {
+  static const SurfaceHit blank{};
+  const SurfaceHit* p = &blank;
+  asm("" : "+r"(p));
+  return *p;
+}
+
 /// The user data of one Embree geometry: the solid's node index and its box.
 struct EmbreeGeometryRecord {
   int node;
@@ -57,6 +75,13 @@ class EmbreeScene {
   /// Whether any shadow-casting object is hit in (t_min, t_max).
   bool occluded(const Ray& ray, double t_min, double t_max) const noexcept;
 
+  /// What a filtered shadow ray meets in (t_min, t_max), found by one
+  /// any-hit query: nothing, an opaque shadow caster (the light is
+  /// blocked, whatever else lies on the way), or only shadow casters that
+  /// are not opaque (then the crossings must be walked in order).
+  enum class Blockers { none, opaque, translucent_only };
+  Blockers shadow_blockers(const Ray& ray, double t_min, double t_max) const noexcept;
+
   size_t unbounded_count() const { return unbounded_.size(); }
   /// How many solids are native triangle geometries.
   size_t triangle_geometry_count() const { return triangle_geometries_; }
@@ -65,6 +90,10 @@ class EmbreeScene {
 
  private:
   void set_ray(const Ray& ray, double t_min, double t_max, RTCRay& out) const noexcept;
+  /// The occlusion query of occluded (every shadow caster blocks) and of
+  /// shadow_blockers (only opaque ones; saw_translucent says whether any
+  /// other was met).
+  bool any_blocker(const Ray& ray, double t_min, double t_max, bool opaque_only, bool& saw_translucent) const noexcept;
   void add_triangles(EmbreeGeometryRecord& record);
   void add_instance(EmbreeGeometryRecord& record);
   RTCGeometry triangle_geometry(const Primitive& primitive, const Transform* to_world, EmbreeGeometryRecord* record,

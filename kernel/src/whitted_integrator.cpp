@@ -209,7 +209,7 @@ class Whitted final : public Integrator {
   /// `inside` the interiors the ray travels in.
   TraceResult trace(const Ray& ray, double weight, int level, const InteriorList& inside,
                     RayCounters& counters) const noexcept {
-    HitRecord record;
+    HitRecord record = blank_hit_record();
     if (!accel_.intersect(ray, 0.0, kInfinity, record)) {
       TraceResult sky = background(ray);
       // A ray that leaves the scene has gone POV-Ray's BOUND_HUGE.
@@ -793,10 +793,20 @@ class Whitted final : public Integrator {
     } else {
       // Filtered shadows: each surface crossed multiplies the light by
       // what it lets through (POV-Ray's ComputeShadowTexture), by faked
-      // caustics and by fading inside the object.
+      // caustics and by fading inside the object. One any-hit query first
+      // settles the common cases without walking the crossings: nothing
+      // on the way (the walk's first query would find nothing either), or
+      // an opaque caster (the walk would end at it with black). Area light
+      // shadows on a scene with one glass object were 0.67 of POV-Ray's
+      // speed with every shadow ray a closest-hit walk.
+      switch (accel_.shadow_blockers(ray, 0.0, distance)) {
+        case EmbreeScene::Blockers::none: return color;
+        case EmbreeScene::Blockers::opaque: return Rgb{0};
+        case EmbreeScene::Blockers::translucent_only: break;
+      }
       double remaining = distance;
       for (int crossings = 0; crossings < 1024; ++crossings) {
-        HitRecord record;
+        HitRecord record = blank_hit_record();
         if (!accel_.intersect(ray, 0.0, remaining, record, true)) return color;
         const SceneObject& object = scene_.objects[static_cast<size_t>(record.object)];
         if (object.material.opaque) return Rgb{0};
