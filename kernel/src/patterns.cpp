@@ -7,6 +7,7 @@
 #include "noise.hpp"
 #include "surface_context.hpp"
 #include "pigment.hpp"
+#include "tiling.hpp"
 #include "warps.hpp"
 
 #include <algorithm>
@@ -78,7 +79,11 @@ double hexagon(const Vec3& p) {
 /// Bricks of brick_size with mortar between, every other course offset by
 /// half a brick in x and z ("Brick"): 0 in the mortar, 1 in a brick.
 double brick(const description::Pigment& pg, const Vec3& p) {
-  const double mortar = pg.mortar - 2.0 * kEpsilon;  // as POV-Ray's parser stores it
+  // As POV-Ray's parser stores it: less 2 EPSILON, in single precision (its
+  // TPATTERN's Brick.Mortar is an SNGL), so 0.5 stays exactly 0.5 and a face
+  // lying on a mortar plane (a box side at a multiple of the brick size less
+  // the mortar) falls in the mortar as in POV-Ray.
+  const double mortar = static_cast<double>(static_cast<float>(pg.mortar - 2.0 * kEpsilon));
   const double fudge = kEpsilon + mortar;
   const double x = p.x + fudge, y = p.y + fudge, z = p.z + fudge;
   const Vec3& size = pg.brick_size;
@@ -426,6 +431,7 @@ double warped_pattern_value(const description::Pigment& pg, const Vec3& p) {
     case Pattern::Julia: return pg.magnet ? magnet(pg, p, true) : fractal(pg, p, true);
     case Pattern::Average: return 0.0;  // its map's entries are averaged, not picked  // a colour, not a value (PatternedPigment::at)
     case Pattern::Slope: return slope(pg.slope, p);
+    case Pattern::Tiling: return tiling_value(pg.tiling, p);
   }
   return 0.0;
 }

@@ -63,7 +63,7 @@ Color5 color_map_at(const std::vector<description::ColorMapEntry>& map, double v
 }
 
 PatternedPigment::PatternedPigment(const description::Pigment& p) : pigment(p) {
-  if (pigment.color_map.empty()) pigment.color_map = description::default_color_map(pigment.pattern);
+  if (pigment.color_map.empty()) pigment.color_map = description::default_color_map(pigment);
   object_to_pattern = glm::inverse(pigment.transform);
 }
 

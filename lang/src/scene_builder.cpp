@@ -1064,6 +1064,14 @@ void SceneBuilder::global_settings(const EItem& block) {
       const double g = std::trunc(one_float(item));
       if (!(g >= 1 && g <= 3)) reporter_.fail(item.arg_where[0], "noise_generator must be 1, 2 or 3");
       scene_.globals.noise_generator = static_cast<int>(g);
+    } else if (k == "number_of_waves") {
+      // The wave sources of ripples and waves (POV-Ray 3.7, "Number_Of_Waves");
+      // parse.cpp truncates the value and changes one below 1 to 1 with a warning.
+      // (More than a million sources is refused: each costs every ripple sample.)
+      const double f = std::trunc(one_float(item));
+      if (f > 1e6) reporter_.fail(item.arg_where[0], "number_of_waves must be at most 1000000");
+      if (!(f >= 1)) reporter_.warn(item.arg_where[0], "number_of_waves must be greater than 0; changed to 1");
+      scene_.globals.number_of_waves = f >= 1 ? static_cast<int>(f) : 1;
     } else if (item.kind == EItem::Kind::Value) {
       reporter_.fail(item.where, "unexpected value in 'global_settings'");
     } else {

@@ -31,6 +31,7 @@ std::optional<Pattern> pattern_word(const std::string& k) {
       {"waves", Pattern::Waves},       {"wrinkles", Pattern::Wrinkles},       {"crackle", Pattern::Crackle},
       {"cells", Pattern::Cells},       {"spiral1", Pattern::Spiral1},         {"spiral2", Pattern::Spiral2},
       {"average", Pattern::Average},   {"mandel", Pattern::Mandel},           {"julia", Pattern::Julia},
+      {"tiling", Pattern::Tiling},
   };
   for (const auto& [word, pattern] : words)
     if (k == word) return pattern;
@@ -49,7 +50,7 @@ std::size_t list_size(Pattern p) {
 
 bool pattern_not_rendered(const std::string& k) {
   return          k == "facets" || k == "image_pattern" || k == "object" || k == "square" || k == "triangular" || k == "cubic" ||
-         k == "tiling" || k == "pavement" || k == "aoi" || k == "density_file";
+         k == "pavement" || k == "aoi" || k == "density_file";
 }
 
 /// `slope <direction>` or `slope { [point_at] <direction> [, low [, high]]
@@ -308,6 +309,30 @@ description::Warp SceneBuilder::warp(const EItem& block) {
     if (!kind_given || w.kind != kind)
       reporter_.fail(item.where, "'" + item.keyword + "' is only allowed after '" + kind_name + "' in 'warp'");
   };
+  // POV-Ray's Check_BH_Parameters, run after a black hole's repeat and its
+  // turbulence once it repeats: along each repeated axis the centre is at
+  // least the radius from 0, and the block holds the hole, radius and
+  // uncertainty (the repeat grows, with a warning); a repeat below EPSILON
+  // is dropped.
+  bool hole_repeats = false;
+  auto check_black_hole = [&](const EItem& item) {
+    if (!hole_repeats) return;
+    static const char* const axis_name[] = {"X", "Y", "Z"};
+    for (int i = 0; i < 3; ++i) {
+      if (!(w.repeat[i] > 0.0)) continue;
+      if (w.center[i] < w.radius) w.center[i] = w.radius;
+      const double needed = w.center[i] + w.radius + w.uncertainty[i];
+      if (w.repeat[i] < needed) {
+        w.repeat[i] = needed;
+        reporter_.warn(item.where, std::string("black hole repeat vector ") + axis_name[i] + " too small; increased to " +
+                                       std::to_string(needed));
+      }
+      if (w.repeat[i] < 1e-10) {
+        reporter_.warn(item.where, std::string("black hole repeat vector ") + axis_name[i] + " is less than EPSILON; ignored");
+        w.repeat[i] = 0.0;
+      }
+    }
+  };
   static const std::pair<const char*, WarpKind> kinds[] = {
       {"turbulence", WarpKind::Turbulence}, {"repeat", WarpKind::Repeat},       {"black_hole", WarpKind::BlackHole},
       {"cylindrical", WarpKind::Cylindrical}, {"spherical", WarpKind::Spherical}, {"toroidal", WarpKind::Toroidal},
@@ -373,8 +398,15 @@ description::Warp SceneBuilder::warp(const EItem& block) {
       modifier_of(item, WarpKind::BlackHole, "black_hole");
       if (one_float(item) != 0.0) reporter_.unsupported("black_hole 'type' other than 0 (no effect, as in POV-Ray 3.7)", item.where);
     }
-    else if (k == "repeat") { w.repeat = vec(item, 0, "a vector"); }
-    else if (k == "turbulence") { w.uncertainty = vec(item, 0, "a vector"); }
+    else if (k == "repeat") {
+      w.repeat = vec(item, 0, "a vector");
+      hole_repeats = true;
+      check_black_hole(item);
+    }
+    else if (k == "turbulence") {
+      w.uncertainty = vec(item, 0, "a vector");
+      check_black_hole(item);
+    }
     else if (k == "orientation") {
       if (!kind_given || (w.kind != WarpKind::Cylindrical && w.kind != WarpKind::Spherical && w.kind != WarpKind::Toroidal))
         reporter_.fail(item.where, "'orientation' is only allowed after cylindrical, spherical or toroidal in 'warp'");
@@ -542,6 +574,15 @@ description::Pigment SceneBuilder::pigment(const EItem& block, description::Pigm
           // `spiral1 N`: the arms, a short in POV-Ray; a triangle wave by default.
           base.arms = static_cast<int>(static_cast<short>(one_float(item)));
           base.wave = description::WaveType::Triangle;
+        } else if (*pattern == Pattern::Tiling) {
+          // `tiling N`, 1 to 27 (Parse_Pattern's TILING_TOKEN).
+          double n;
+          if (item.args.size() != 1 || !to_float(item.args[0], n))
+            reporter_.fail(item.args.empty() ? item.after : item.arg_where[0], "expected the tiling's number after 'tiling'");
+          n = std::trunc(n);
+          if (!(n >= 1 && n <= 27)) reporter_.fail(item.arg_where[0], "Tiling number must be between 1 and 27.");
+          base.tiling = static_cast<int>(n);
+          if (!description::tiling_rendered(base.tiling)) reporter_.unsupported("'tiling " + std::to_string(base.tiling) + "'", item.where);
         } else if (*pattern == Pattern::Gradient) {
           Vec3 g;
           if (!to_vec3(one_value(item), g)) reporter_.fail(item.arg_where[0], "expected a vector after 'gradient'");
@@ -681,7 +722,7 @@ description::Pigment SceneBuilder::pigment(const EItem& block, description::Pigm
     // crackle's metric, mandel's magnet ...): reported once, skipped.
     reporter_.unsupported("'" + k + "' in 'pigment'", item.where);
   }
-  if (base.patterned() && !map_given) base.color_map = description::default_color_map(base.pattern);
+  if (base.patterned() && !map_given) base.color_map = description::default_color_map(base);
   return base;
 }
 
@@ -1099,7 +1140,7 @@ description::Normal SceneBuilder::normal(const EItem& block, description::Normal
         // `bumps 0.5`, `gradient x, 0.5`: the amount follows the pattern.
         EItem stripped = item;
         const std::size_t keep = *pattern == Pattern::Julia ? 2
-                                 : *pattern == Pattern::Gradient || *pattern == Pattern::Spiral1 ||
+                                 : *pattern == Pattern::Gradient || *pattern == Pattern::Spiral1 || *pattern == Pattern::Tiling ||
                                            *pattern == Pattern::Spiral2 || *pattern == Pattern::Mandel
                                      ? 1
                                      : 0;
@@ -1134,7 +1175,9 @@ description::Normal SceneBuilder::normal(const EItem& block, description::Normal
       if (listed_normals == 0) base.normal_map.clear();
       description::NormalMapEntry e;
       e.value = static_cast<double>(listed_normals++);
-      e.normal = normal(item, description::Normal{});
+      // Each listed normal starts from the #default normal, as a
+      // normal_map's entries (express.cpp's Parse_Blend_List).
+      e.normal = normal(item, default_texture_.normal);
       base.normal_map.push_back(std::move(e));
       continue;
     }
@@ -1196,7 +1239,9 @@ std::vector<description::NormalMapEntry> SceneBuilder::normal_map(const EItem& b
                                           "a normal map needs at least one entry", 0, ""};
   return read_entry_map<description::NormalMapEntry>(
       block, kSyntax, reporter_, [&](const EItem& declared) { return normal_map(declared); },
-      [&](const EItem& body, description::NormalMapEntry& e) { e.normal = normal(body, description::Normal{}); });
+      // An entry starts from the #default normal (its bump_size, say), as
+      // express.cpp's Parse_Blend_Map copies Default_Texture->Tnormal.
+      [&](const EItem& body, description::NormalMapEntry& e) { e.normal = normal(body, default_texture_.normal); });
 }
 
 void SceneBuilder::set_default(const EItem& block) {

@@ -3,6 +3,7 @@
 #include "function_binding.hpp"
 #include "pigment.hpp"
 #include "surface_context.hpp"
+#include "tiling.hpp"
 
 #include <gtest/gtest.h>
 
@@ -67,6 +68,66 @@ TEST(Pattern, BrickHasMortarBetweenCoursesAndOffsetEnds) {
   EXPECT_EQ(pattern_value(pg, {3.75, 4.5, 1}), 0.0);     // ... and has its joint there
   pg.mortar = 0.1;
   EXPECT_EQ(pattern_value(pg, {2, -0.25, 1}), 1.0);  // thinner mortar: brick there
+}
+
+TEST(Pattern, TilingsGiveTheKindAndDepthOfTheTileAsPovrays) {
+  // POV-Ray 3.7's own values (pattern.cpp's tiling_* functions, run at
+  // these x, z): which tile holds the point and how far inside it it is.
+  struct Expected {
+    int tiling;
+    double values[5];
+  };
+  const Vec2 points[5] = {{0.3, 0.2}, {-1.7, 2.45}, {2.2, -0.9}, {5.05, 3.3}, {-3.4, -7.1}};
+  const Expected expected[] = {
+      {1, {0.600000000000, 0.400000000000, 0.800000000000, 0.900000000000, 0.800000000000}},
+      {2, {0.769059892324, 0.885491840485, 0.960769515459, 0.189488223348, 0.699186911246}},
+      {3, {0.223205080757, 0.828237760728, 0.941154273188, 0.432883832489, 0.702439266261}},
+      {4, {0.630940107676, 0.770983680971, 0.921539030917, 0.710511776652, 0.603252355015}},
+      {5, {0.210313369225, 0.256994560324, 0.973846343639, 0.236837258884, 0.201084118338}},
+      {6, {0.800000000000, 0.700000000000, 0.800000000000, 0.200000000000, 0.600000000000}},
+      {7, {0.500000000001, 0.507106781187, 0.692893218813, 0.678679656440, 0.778679656440}},
+      {8, {0.769059925657, 0.769059925657, 0.960769548792, 0.133888683280, 0.666666700000}},
+      {9, {0.769059892324, 0.885491840485, 0.719615242271, 0.855255888326, 0.468292844174}},
+      {10, {0.600000000000, 0.400000000000, 0.800000000000, 0.400000000000, 0.800000000000}},
+      {11, {0.866666666667, 0.366666666667, 0.866666666667, 0.466666666667, 0.733333333333}},
+      {12, {0.866666666667, 0.466666666667, 0.600000000000, 0.466666666667, 0.933333333333}},
+      {13, {0.600000000000, 0.356784514791, 0.925820108519, 0.576479083841, 0.872217408046}},
+      {14, {0.560000000000, 0.614070708874, 0.155492065112, 0.545887450305, 0.123330444827}},
+      {15, {0.300000000000, 0.550000010000, 0.900000010000, 0.700000010000, 0.900000010000}},
+      {16, {0.306538414090, 0.862842109675, 0.230298844794, 0.000000000000, 0.666666700000}},
+      {17, {0.319936040378, 0.931421054838, 0.281816255730, 0.166666833333, 0.833333500000}},
+      {18, {0.800000000000, 0.700000000000, 0.800000000000, 0.200000000000, 0.600000000000}},
+      {19, {0.148803387171, 0.666667000000, 0.719615242271, 0.855255888326, 0.468292844174}},
+      {20, {0.148803387171, 0.552158507152, 0.627436182125, 0.288589221659, 0.666667000000}},
+      {21, {0.103269207045, 0.331741686279, 0.682777983387, 0.846484564299, 0.913546265191}},
+      {23, {0.800000333333, 0.666667000000, 0.644016935856, 0.288033871713, 0.621539030917}},
+      {24, {0.880000200000, 0.800000200000, 0.386410161514, 0.172820323028, 0.572923418550}},
+  };
+  for (const auto& e : expected) {
+    Pigment pg = with(Pattern::Tiling);
+    pg.tiling = e.tiling;
+    for (int i = 0; i < 5; ++i) {
+      // (1e-6: POV-Ray adds 1e-7 to 1e-6 here and there, its "magic numbers".)
+      EXPECT_NEAR(tiling_value(e.tiling, {points[i].x, 7.0, points[i].y}), e.values[i], 1e-6) << e.tiling << " " << i;
+      EXPECT_NEAR(pattern_value(pg, {points[i].x, -3.0, points[i].y}), e.values[i], 1e-6);  // y plays no part
+    }
+  }
+  // Tiling 22's dodecagons are flat inside: points nearer their edges.
+  const Vec2 near_edges[5] = {{0.3, 0.2}, {0.1, 0.75}, {3.5, 1.6}, {1.866, 3.6}, {-2.0, 2.9}};
+  const double tiling22[5] = {0.666666700000, 0.077670900631, 0.767949225764, 0.847520894740, 0.666666700000};
+  for (int i = 0; i < 5; ++i) EXPECT_NEAR(tiling_value(22, {near_edges[i].x, 0, near_edges[i].y}), tiling22[i], 1e-6) << i;
+  for (int n = 0; n <= 28; ++n) EXPECT_EQ(tiling_drawn(n), description::tiling_rendered(n)) << n;
+  EXPECT_EQ(tiling_value(27, {0.3, 0, 0.2}), 0.0);  // Penrose: not drawn
+}
+
+TEST(Pattern, BrickMortarIsSinglePrecisionSoAFaceOnAJointIsMortar) {
+  // x = 7.5 is a joint plane less the mortar (8 - 0.5): POV-Ray's mortar, an
+  // SNGL, rounds 0.5 - 2e-10 back to 0.5, so x + mortar + EPSILON is just past
+  // the joint, in the mortar of the odd courses (patterns/brick.pov's box).
+  Pigment pg = with(Pattern::Brick);
+  pg.frequency = 0;
+  EXPECT_EQ(pattern_value(pg, {7.5, 1.5, 1}), 0.0);
+  EXPECT_EQ(pattern_value(pg, {7.5, 4.5, 1}), 1.0);  // the even course's joint is half a brick on
 }
 
 TEST(Pattern, RadialOnionAndDensityShapes) {

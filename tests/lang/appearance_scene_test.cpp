@@ -119,6 +119,16 @@ TEST(AppearanceScene, IridWavelengthIsAGlobalSetting) {
   EXPECT_EQ(scene("").globals.irid_wavelength, Rgb(0.70, 0.52, 0.48));
 }
 
+TEST(AppearanceScene, NumberOfWavesIsTruncatedAndAtLeastOneAsPovraysParser) {
+  EXPECT_EQ(scene("").globals.number_of_waves, 10);
+  EXPECT_EQ(scene("global_settings { number_of_waves 3.7 }").globals.number_of_waves, 3);
+  auto r = load("global_settings { number_of_waves 0 }");
+  ASSERT_TRUE(r.ok());
+  EXPECT_EQ(r.scene->globals.number_of_waves, 1);
+  EXPECT_NE(all_diagnostics(r).find("number_of_waves must be greater than 0"), std::string::npos);
+  EXPECT_FALSE(load("global_settings { number_of_waves 1e9 }").ok());
+}
+
 TEST(AppearanceScene, RainbowIsSetUpAsPovraysParseRainbow) {
   auto s = scene("#declare R = rainbow { angle 40 width 4 direction <0, 0, 2> up <0, 1, 1>\n"
                  "  color_map { [0 rgb 1 filter 1] [1 rgb <1, 0, 0>] } }\n"

@@ -225,6 +225,18 @@ TEST(PigmentScene, MagnetAndFractalExponents) {
   EXPECT_NE(all_diagnostics(warned).find("Supported exponents are 2 to 33"), std::string::npos) << all_diagnostics(warned);
 }
 
+TEST(PigmentScene, OnlyThePlainMandelbrotSetHasPovraysMandelColourMap) {
+  auto s = scene("sphere { 0, 1 pigment { mandel 256 } }\n"
+                 "sphere { 0, 1 pigment { mandel 20 exponent 3 } }\n"
+                 "sphere { 0, 1 pigment { magnet 1 mandel 30 } }\n"
+                 "sphere { 0, 1 pigment { julia <0.2, 0.3>, 40 } }");
+  ASSERT_EQ(pigment_of(s, 0).color_map.size(), 5u);  // pigment.cpp's Mandel_Entries
+  EXPECT_DOUBLE_EQ(pigment_of(s, 0).color_map[1].value, 0.001);
+  EXPECT_EQ(pigment_of(s, 0).color_map[1].color, (Color5{0, 1, 1, 0, 0}));
+  for (std::size_t i = 1; i < 4; ++i)
+    EXPECT_EQ(pigment_of(s, i).color_map, description::default_color_map(Pattern::Julia)) << i;  // black to white
+}
+
 TEST(PigmentScene, CrackleAndCells) {
   auto s = scene("sphere { 0, 1 pigment { crackle } }\n"
                  "sphere { 0, 1 pigment { crackle form <1, 0, 0> metric <3, 0, 0> offset 0.2 solid } }\n"
@@ -314,6 +326,26 @@ TEST(PigmentScene, WarpsKeepTheSpaceTheyWereWrittenIn) {
   auto empty = test::load("sphere { 0, 1 pigment { bozo warp { octaves 3 } } }");
   EXPECT_FALSE(empty.ok());
   EXPECT_NE(test::all_diagnostics(empty).find("only allowed after 'turbulence'"), std::string::npos);
+}
+
+TEST(PigmentScene, ARepeatedBlackHoleIsCheckedAsPovraysCheckBhParameters) {
+  // blkhole.pov's first hole: the centre moves out to the radius on each
+  // repeated axis; the repeat already holds centre + radius + uncertainty.
+  auto s = test::scene(
+      "sphere { 0, 1 pigment { bozo warp { black_hole <0, 0, 0>, 0.5 repeat <2, 1.5, 0> turbulence <1.0, 0.5, 0> } } }\n"
+      "sphere { 0, 1 pigment { bozo warp { black_hole <0, 0.2, 3>, 0.5 repeat <1, 1, 0> turbulence <1, 0, 0> } } }\n"
+      "sphere { 0, 1 pigment { bozo warp { black_hole <0, 0, 0>, 0.5 turbulence <1, 0, 0> } } }");
+  const auto& a = s.objects.at(0).texture->pigment.warps.at(0);
+  EXPECT_EQ(a.center, Vec3(0.5, 0.5, 0));
+  EXPECT_EQ(a.repeat, Vec3(2, 1.5, 0));
+  const auto& b = s.objects.at(1).texture->pigment.warps.at(0);
+  EXPECT_EQ(b.center, Vec3(0.5, 0.5, 3));  // z does not repeat: kept
+  EXPECT_EQ(b.repeat, Vec3(2, 1, 0));      // x grown to 0.5 + 0.5 + 1
+  const auto& c = s.objects.at(2).texture->pigment.warps.at(0);
+  EXPECT_EQ(c.center, Vec3(0));  // no repeat: nothing checked
+  auto warned = test::load("sphere { 0, 1 pigment { bozo warp { black_hole 0, 1 repeat <1, 0, 0> } } }");
+  ASSERT_TRUE(warned.ok());
+  EXPECT_NE(test::all_diagnostics(warned).find("repeat vector X too small"), std::string::npos);
 }
 
 }  // namespace

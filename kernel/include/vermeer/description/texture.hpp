@@ -38,6 +38,9 @@ enum class Pattern {
   // The surface's slope ("Slope"): the angle of the shading normal to a
   // direction (or towards a point), optionally mixed with the altitude.
   Slope,
+  // POV-Ray's periodic tilings of the x-z plane ("Tiling"): `tiling N`,
+  // the tile's kind and how far inside it the point is.
+  Tiling,
 };
 
 /// POV-Ray 3.7 "slope { [point_at] <direction> [, low, high] [altitude
@@ -172,6 +175,7 @@ struct Pigment {
   double exterior_factor = 1.0, interior_factor = 1.0;
   int fractal_exponent = 2;          ///< mandel, julia: z -> z^exponent + c, 2 to 33
   int magnet = 0;                    ///< `magnet 1 mandel`, `magnet 2 julia`: the magnet maps; 0 none
+  int tiling = 1;                    ///< `tiling N`: which of POV-Ray's 27 tilings
   FunctionRef function;              ///< Function: compiled where it was declared
   ImageMap image;                    ///< ImageMap
   /// `uv_mapping`: the pattern is read at (u, v, 0), the surface's uv
@@ -206,6 +210,23 @@ struct PigmentMapEntry {
   double value = 0.0;
   Pigment pigment;
 };
+
+/// Which of POV-Ray's 27 tilings (`tiling N`) vermeer draws; the language
+/// warns about the others (they render as the map's value 0).
+inline constexpr bool tiling_rendered(int n) { return n >= 1 && n <= 24; }
+
+/// The default colour map of a pigment written without one: its pattern's
+/// (above), except that POV-Ray's MANDEL_PATTERN, the plain Mandelbrot set
+/// (exponent 2, no magnet), has a map of its own (pigment.cpp's
+/// Mandel_Entries); the other exponents and the magnet maps are other
+/// pattern types there and take the grey one.
+inline std::vector<ColorMapEntry> default_color_map(const Pigment& p) {
+  if (p.pattern == Pattern::Mandel && p.fractal_exponent == 2 && p.magnet == 0) {
+    auto c = [](double r, double g, double b) { return Color5{r, g, b, 0.0, 0.0}; };
+    return {{0.001, c(0, 0, 0)}, {0.001, c(0, 1, 1)}, {0.012, c(1, 1, 0)}, {0.015, c(1, 0, 1)}, {0.1, c(0, 1, 1)}};
+  }
+  return default_color_map(p.pattern);
+}
 
 inline bool Pigment::transparent() const {
   if (!patterned()) return color.filter != 0.0 || color.transmit != 0.0;
