@@ -31,6 +31,11 @@ void compile_into(CompiledTexture& out, const description::Texture& t, const Mat
     map.map_pattern->pigment.number_of_waves = g.number_of_waves;
     map.map_pattern->pigment.function = bind_function(pattern.function, g);
     if (t.material_map()) map.material_image = ImageMapImage::load(pattern.image, g);
+    // (Marble and wood take their turbulence inside the pattern, as POV-Ray's
+    // Warp_EPoint skips it for them: it moves no entry.)
+    const bool classic_turbulence = pattern.turbulent && pattern.pattern != description::Pattern::Marble &&
+                                    pattern.pattern != description::Pattern::Wood && pattern.turbulence != Vec3(0.0);
+    map.warps_entries = !pattern.uv_mapping && (!pattern.warps.empty() || classic_turbulence);
     for (const auto& e : t.texture_map)
       map.map.push_back({e.value, std::make_shared<CompiledTexture>(
                                       compile_texture(e.texture, pattern.transform, object_to_world, g))});
@@ -80,6 +85,12 @@ double CompiledTexture::map_value(const Vec3& object_point, const Vec2& uv) cons
   return shaped_pattern_value(map_pattern->pigment, p);
 }
 
+Vec3 CompiledTexture::entry_point(const Vec3& object_point, const Vec2& uv) const {
+  if (!warps_entries) return object_point;
+  const Vec3 warped = warp_pattern_point(map_pattern->pigment, map_pattern->pattern_point(object_point, uv));
+  return Vec3(map_pattern->pigment.transform * Vec4(warped, 1.0));
+}
+
 size_t CompiledTexture::material_at(const Vec3& object_point, const Vec2& uv) const {
   const Vec3 p = warp_pattern_point(map_pattern->pigment, map_pattern->pattern_point(object_point, uv));
   const description::ImageMap& im = map_pattern->pigment.image;
@@ -108,22 +119,24 @@ void search_texture_map(const std::vector<CompiledTexture::Entry>& map, double v
 }
 
 Rgb CompiledTexture::shadow_filter(const Vec3& object_point, const Vec2& uv) const {
-  if (averaged()) {
-    Rgb f{0.0};
-    double total = 0.0;
-    for (const auto& e : map) {
-      f += e.value * e.texture->shadow_filter(object_point, uv);
-      total += e.value;
-    }
-    return total != 0.0 ? f / total : f;
-  }
-  if (material_mapped()) return map[material_at(object_point, uv)].texture->shadow_filter(object_point, uv);
   if (patterned()) {
+    // The entries at the map's warped point, as when lit.
+    const Vec3 p = entry_point(object_point, uv);
+    if (averaged()) {
+      Rgb f{0.0};
+      double total = 0.0;
+      for (const auto& e : map) {
+        f += e.value * e.texture->shadow_filter(p, uv);
+        total += e.value;
+      }
+      return total != 0.0 ? f / total : f;
+    }
+    if (material_mapped()) return map[material_at(object_point, uv)].texture->shadow_filter(p, uv);
     size_t prev, cur;
     double w;
     search_texture_map(map, map_value(object_point, uv), prev, cur, w);
-    Rgb f = map[cur].texture->shadow_filter(object_point, uv);
-    if (prev != cur) f = w * f + (1.0 - w) * map[prev].texture->shadow_filter(object_point, uv);
+    Rgb f = map[cur].texture->shadow_filter(p, uv);
+    if (prev != cur) f = w * f + (1.0 - w) * map[prev].texture->shadow_filter(p, uv);
     return f;
   }
   Rgb f{1.0};

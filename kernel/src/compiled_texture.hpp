@@ -48,6 +48,14 @@ struct CompiledTexture {
   bool averaged() const { return map_pattern && map_pattern->pigment.pattern == description::Pattern::Average; }
   /// The value of the map's pattern at a point in the object's space.
   double map_value(const Vec3& object_point, const Vec2& uv = Vec2(0.0)) const;
+  /// Whether the map's pattern has warps or turbulence that move the point
+  /// its entries are read at (set when compiled).
+  bool warps_entries = false;
+  /// The point, in the object's space, that the map's entries are read at:
+  /// the map pattern's warped point (trace.cpp's ComputeOneTextureColour
+  /// passes Warp_EPoint's point down), so the map's turbulence and warps
+  /// move its entries' patterns too. Lighting stays at the surface.
+  Vec3 entry_point(const Vec3& object_point, const Vec2& uv = Vec2(0.0)) const;
   /// What a shadow ray lets through at the point: each layer's colour
   /// times filter plus transmit, multiplied (ComputeShadowTexture); a map's
   /// entries blended.

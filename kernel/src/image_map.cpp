@@ -297,9 +297,11 @@ std::shared_ptr<const ImageMapImage> ImageMapImage::load(const description::Imag
 bool image_map_position(const description::ImageMap& m, const ImageMapImage& img, const Vec3& p, double& x,
                         double& y) {
   const double w = img.width(), h = img.height();
-  if (!map_point(m, w, h, p, x, y)) return false;
-  x += kEpsilon;
-  y += kEpsilon;
+  // The mappers scale by the repeated size; the offset, the once test and
+  // the wrap work in the image's own pixels (imageutil.cpp's map_pos).
+  if (!map_point(m, w * m.repeat.x, h * m.repeat.y, p, x, y)) return false;
+  x += -m.offset.x * w + kEpsilon;
+  y += -m.offset.y * h + kEpsilon;
   if (m.once && (x >= w || y >= h || x < 0.0 || y < 0.0)) return false;
   x = wrap(x, w);
   y = wrap(-y, h);  // image rows run from the top

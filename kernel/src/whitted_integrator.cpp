@@ -306,15 +306,30 @@ class Whitted final : public Integrator {
   TraceResult shade_texture(const CompiledTexture& texture, const Ray& ray, const ShadingPoint& sp, double weight,
                             int level, const InteriorList& inside, RayCounters& counters) const noexcept {
     if (!texture.patterned()) return shade_layers(texture, ray, sp, weight, level, inside, counters);
+    if (texture.warps_entries) {
+      // The entries see the map's warped point (ComputeOneTextureColour's
+      // tpoint); the lighting stays at the surface.
+      ShadingPoint warped = sp;
+      warped.object_point = texture.entry_point(sp.object_point, sp.uv);
+      warped.pattern_point = sp.object->transform.point_to_world(warped.object_point);  // the normals' point
+      return shade_texture_entries(texture, ray, sp, warped, weight, level, inside, counters);
+    }
+    return shade_texture_entries(texture, ray, sp, sp, weight, level, inside, counters);
+  }
+
+  /// shade_texture's map: the value at `sp`, the entries lit at `entry`.
+  TraceResult shade_texture_entries(const CompiledTexture& texture, const Ray& ray, const ShadingPoint& sp,
+                                    const ShadingPoint& entry, double weight, int level, const InteriorList& inside,
+                                    RayCounters& counters) const noexcept {
     if (texture.material_mapped())
-      return shade_texture(*texture.map[texture.material_at(sp.object_point, sp.uv)].texture, ray, sp, weight, level,
+      return shade_texture(*texture.map[texture.material_at(sp.object_point, sp.uv)].texture, ray, entry, weight, level,
                            inside, counters);
     if (texture.averaged()) {
       // "average": every entry's lit colour, weighed by its value.
       TraceResult sum;
       double total = 0.0;
       for (const auto& e : texture.map) {
-        const TraceResult r = shade_texture(*e.texture, ray, sp, weight, level, inside, counters);
+        const TraceResult r = shade_texture(*e.texture, ray, entry, weight, level, inside, counters);
         sum.color += e.value * r.color;
         sum.transmit += e.value * r.transmit;
         total += e.value;
@@ -328,9 +343,9 @@ class Whitted final : public Integrator {
     size_t prev, cur;
     double w;
     search_texture_map(texture.map, texture.map_value(sp.object_point, sp.uv), prev, cur, w);
-    TraceResult a = shade_texture(*texture.map[cur].texture, ray, sp, weight, level, inside, counters);
+    TraceResult a = shade_texture(*texture.map[cur].texture, ray, entry, weight, level, inside, counters);
     if (prev != cur) {
-      const TraceResult b = shade_texture(*texture.map[prev].texture, ray, sp, weight, level, inside, counters);
+      const TraceResult b = shade_texture(*texture.map[prev].texture, ray, entry, weight, level, inside, counters);
       a.color = w * a.color + (1.0 - w) * b.color;
       a.transmit = w * a.transmit + (1.0 - w) * b.transmit;
     }

@@ -282,8 +282,19 @@ description::ImageMap SceneBuilder::image_map(const EItem& block, double* bump_s
       } else {
         reporter_.unsupported("image_map '" + k + "' of one palette entry", item.where);
       }
-    } else if (k == "use_index" || k == "use_alpha" || k == "premultiplied" || k == "repeat" || k == "offset" ||
-               k == "alpha") {
+    } else if (k == "repeat" || k == "offset") {
+      // `repeat <u, v>` (both above 0), `offset <u, v>` (Parse_Image_Map's
+      // Parse_UV_Vect: a float is both).
+      Vec3 v;
+      if (item.args.size() != 1 || !to_vec3(item.args[0], v))
+        reporter_.fail(item.args.empty() ? item.after : item.arg_where[0], "expected <u, v> after '" + k + "'");
+      if (k == "repeat") {
+        if (!(v.x > 0.0 && v.y > 0.0)) reporter_.fail(item.arg_where[0], "Zero or Negative Image Repeat Vector.");
+        m.repeat = Vec2(v.x, v.y);
+      } else {
+        m.offset = Vec2(v.x, v.y);
+      }
+    } else if (k == "use_index" || k == "use_alpha" || k == "premultiplied" || k == "alpha") {
       reporter_.unsupported(block.keyword + " '" + k + "'", item.where);
     } else {
       reporter_.fail(item.where, "'" + k + "' is not allowed in '" + block.keyword + "'");
@@ -1061,8 +1072,6 @@ description::Texture SceneBuilder::material_map_texture(const EItem& block) {
           e.value = static_cast<double>(t.texture_map.size());
           e.texture = texture(child, default_texture_);
           t.texture_map.push_back(std::move(e));
-        } else if (child.kind == EItem::Kind::Keyword && (child.keyword == "repeat" || child.keyword == "offset")) {
-          reporter_.unsupported("material_map '" + child.keyword + "'", child.where);
         } else {
           if (!t.texture_map.empty())
             reporter_.fail(child.where, "'" + (child.keyword.empty() ? std::string("a value") : child.keyword) +

@@ -39,6 +39,23 @@ TEST(ImageMap, OnceIsClearOutsideTheUnitSquare) {
   EXPECT_EQ(image_map_color(m, img, {0.25, 0.75, 0}), (Color5{1, 0, 0, 0, 0}));
 }
 
+TEST(ImageMap, RepeatShrinksTheImageAndOffsetMovesItByAFractionOfOne) {
+  // imageutil.cpp: the mapper scales by iwidth * repeat, the offset moves
+  // by -offset * iwidth pixels, and once keeps only the first copy.
+  const ImageMapImage img = four_pixels();
+  ImageMap m;
+  m.repeat = Vec2(2.0, 1.0);
+  EXPECT_EQ(image_map_color(m, img, {0.125, 0.75, 0}), (Color5{1, 0, 0, 0, 0}));  // first copy, top left
+  EXPECT_EQ(image_map_color(m, img, {0.375, 0.75, 0}), (Color5{0, 1, 0, 0, 0}));  // ... its top right
+  EXPECT_EQ(image_map_color(m, img, {0.625, 0.75, 0}), (Color5{1, 0, 0, 0, 0}));  // second copy
+  m.once = true;
+  EXPECT_EQ(image_map_color(m, img, {0.625, 0.75, 0}), (Color5{1, 1, 1, 0, 1}));  // beyond the first: clear
+  ImageMap o;
+  o.offset = Vec2(0.5, 0.0);  // half an image: x - 0.5
+  EXPECT_EQ(image_map_color(o, img, {0.75, 0.75, 0}), (Color5{1, 0, 0, 0, 0}));
+  EXPECT_EQ(image_map_color(o, img, {0.25, 0.75, 0}), (Color5{0, 1, 0, 0, 0}));
+}
+
 TEST(ImageMap, FilterAndTransmitAllAddToEveryPixel) {
   const ImageMapImage img = four_pixels();
   ImageMap m;

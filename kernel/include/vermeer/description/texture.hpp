@@ -73,6 +73,11 @@ struct ImageMap {
   /// bump_map `use_index`: a palette image's index (0-255) is the height,
   /// not its colour's grey (`use_color`, the default).
   bool use_index = false;
+  /// `repeat <u, v>`: the image spans 1 / u of the map across and 1 / v up
+  /// (Parse_Image_Map's width = iwidth * u); `offset <u, v>`: moved by that
+  /// fraction of an image (imageutil.cpp's map_pos).
+  Vec2 repeat{1.0, 1.0};
+  Vec2 offset{0.0, 0.0};
   SourceLocation where;
 };
 
