@@ -706,6 +706,9 @@ class Whitted final : public Integrator {
   Rgb direct(const SceneLight& light, size_t light_index, const ShadingPoint& sp, const description::Finish& f,
              const Vec3& N, const Vec3& view, const InteriorList& inside, const Rgb& pigment, double opacity,
              RayCounters& counters) const noexcept {
+    if constexpr (kArea)
+      if (light.area && light.area->area_illumination && !light.projected_through)
+        return area_illumination(light, light_index, sp, f, N, view, inside, pigment, opacity, counters);
     LightSample sample;
     const Vec3 local = light.transform.point_to_object(sp.point);
     if (!light.light->sample(local, Vec2{0.5}, sample)) return Rgb{0};
@@ -791,6 +794,123 @@ class Whitted final : public Integrator {
       }
     }
     if (f.irid > 0.0) out *= iridescence(f, L, view, N, sp.pattern_point);
+    return out;
+  }
+
+  /// An area light with area_illumination (POV-Ray 3.7 "Area Lights";
+  /// trace.cpp's ComputeFullAreaDiffuseLight): the shadow is taken over the
+  /// grid as without it, and then every grid point lights the surface with
+  /// a 1 / (size1 size2) share of the light, from its own direction and
+  /// faded (and, for a spotlight, cut off) by its own position; a surface
+  /// facing away from the centre may still face some of the points. A
+  /// point's share is the light's sample at the shading point moved by
+  /// minus the point's offset, which is the light moved by the offset.
+  Rgb area_illumination(const SceneLight& light, size_t light_index, const ShadingPoint& sp,
+                        const description::Finish& f, const Vec3& N, const Vec3& view, const InteriorList& inside,
+                        const Rgb& pigment, double opacity, RayCounters& counters) const noexcept {
+    const AreaLightGrid& g = *light.area;
+    const Vec3 local = light.transform.point_to_object(sp.point);
+    LightSample centre_sample;
+    if (!light.light->sample(local, Vec2{0.5}, centre_sample)) return Rgb{0};
+    const Vec3 centre = centre_sample.at_infinity ? sp.point + light.transform.vector_to_world(centre_sample.position) * 1e30
+                                                  : light.transform.point_to_world(centre_sample.position);
+    const Vec3 to_centre = centre - sp.point;
+    if (!(glm::length(to_centre) > 0)) return Rgb{0};
+    const Vec3 Lc = glm::normalize(to_centre);
+    // The shadow carries the centre's colour (POV-Ray's unfaded light colour,
+    // the same for a light that neither fades nor is a spot), which sets how
+    // much the grid's corners may differ before it is refined; what comes
+    // through is that colour's fraction.
+    Rgb through{1.0};
+    if constexpr (kShadows)
+      if (light.casts_shadows) {
+        const Rgb carried = negligible(centre_sample.radiance) ? Rgb{1.0} : centre_sample.radiance;
+        const Rgb shadowed = area_shadow(light, light_index, sp, centre, Lc, carried, inside, counters);
+        for (int k = 0; k < 3; ++k) through[k] = carried[k] > 0.0 ? shadowed[k] / carried[k] : 0.0;
+        if (negligible(through)) return Rgb{0};
+      }
+    Vec3 axis1 = light.transform.vector_to_world(g.axis1);
+    Vec3 axis2 = light.transform.vector_to_world(g.axis2);
+    if (g.orient) {  // as area_shadow turns them
+      const double length = glm::length(axis1);
+      const Vec3 up = std::abs(std::abs(Lc.z) - 1.0) < 0.01 ? Vec3(0, 1, 0) : Vec3(0, 0, 1);
+      axis1 = glm::normalize(glm::cross(Lc, up));
+      axis2 = glm::normalize(glm::cross(Lc, axis1)) * length;
+      axis1 *= length;
+    }
+    const double share = 1.0 / (static_cast<double>(g.size1) * static_cast<double>(g.size2));
+    Rgb out{0};
+    for (int v = 0; v < g.size2; ++v) {
+      for (int u = 0; u < g.size1; ++u) {
+        double ju = u, jv = v;
+        if (g.jitter) {
+          const uint64_t cell = static_cast<uint64_t>(u) * static_cast<uint64_t>(g.size2) + static_cast<uint64_t>(v);
+          const uint64_t salt = (static_cast<uint64_t>(light_index) << 40) ^ (cell << 1) ^ 0x5bd1e995ull;
+          ju += point_hash(sp.point, salt) - 0.5;
+          jv += point_hash(sp.point, salt | 1) - 0.5;
+        }
+        Vec3 offset{0};
+        if (g.circular && g.size1 > 1 && g.size2 > 1) {
+          ju = ju / (g.size1 - 1) - 0.5 + 0.001;
+          jv = jv / (g.size2 - 1) - 0.5 + 0.001;
+          const double scale = std::max(std::abs(ju), std::abs(jv)) / std::sqrt(ju * ju + jv * jv);
+          offset = axis1 * (ju * scale) + axis2 * (jv * scale);
+        } else {
+          if (g.size1 > 1) offset += axis1 * (ju / (g.size1 - 1) - 0.5);
+          if (g.size2 > 1) offset += axis2 * (jv / (g.size2 - 1) - 0.5);
+        }
+        const Vec3 local_offset = light.transform.vector_to_object(offset);
+        LightSample s;
+        if (!light.light->sample(local - local_offset, Vec2{0.5}, s)) continue;
+        Vec3 L;
+        if (s.at_infinity) {
+          L = glm::normalize(light.transform.vector_to_world(s.position));
+        } else {
+          L = light.transform.point_to_world(s.position + local_offset) - sp.point;
+          const double distance = glm::length(L);
+          if (!(distance > 0)) continue;
+          L /= distance;
+        }
+        const Rgb color = through * s.radiance * share;
+        const double cos_incidence = glm::dot(N, L);
+        bool backside = false;
+        if (cos_incidence < kPovEpsilon) {
+          if (f.diffuse_back == 0.0) continue;
+          backside = true;
+        }
+        const double diffuse = backside ? f.diffuse_back : f.diffuse;
+        if (diffuse > 0.0) {
+          const double c = std::abs(cos_incidence);
+          double intensity = (f.brilliance != 1.0 ? std::pow(c, f.brilliance) : c) * diffuse * opacity;
+          if (f.crand > 0.0) intensity -= point_hash(sp.point, light_index + 1) * f.crand;
+          out += intensity * pigment * color;
+        }
+        if (light.casts_shadows && !backside) {
+          const double metal_fresnel = f.metallic > 0.0 ? metallic_fresnel(cos_incidence) : 0.0;
+          const Rgb highlight = f.metallic > 0.0 ? metallic_tint(color, pigment, f.metallic, metal_fresnel) : color;
+          if (f.phong > 0.0) {
+            const Vec3 reflected = view - 2.0 * glm::dot(view, N) * N;
+            const double c = glm::dot(reflected, L);
+            if (c > 0.0) {
+              const double intensity = (f.phong_size < 60 || c > 0.0008) ? f.phong * std::pow(c, f.phong_size) : 0.0;
+              out += intensity * highlight;
+            }
+          }
+          if (f.specular > 0.0) {
+            const Vec3 halfway = 0.5 * (-view + L);
+            const double hl = glm::length(halfway);
+            if (hl > 0.0) {
+              const double c = glm::dot(halfway, N) / hl;
+              const double exponent = f.roughness != 0.0 ? 1.0 / f.roughness : 0.0;
+              if (c > 0.0) out += f.specular * std::pow(c, exponent) * highlight;
+            }
+          }
+        }
+      }
+    }
+    // Iridescence takes the centre's direction for every point (POV-Ray's
+    // lightsourceray), so it scales the sum.
+    if (f.irid > 0.0) out *= iridescence(f, Lc, view, N, sp.pattern_point);
     return out;
   }
 

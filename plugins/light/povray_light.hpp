@@ -24,7 +24,6 @@ struct Common {
   bool shadowless = false;
   AreaLightGrid area;
   bool is_area = false;           ///< area_light with more than one point
-  bool area_illumination = false; ///< accepted; lighting still comes from the centre
 
   explicit Common(const ParameterMap& p)
       : location(p.get_vector("location")),
@@ -47,7 +46,7 @@ struct Common {
     area.jitter = p.get_bool("jitter");
     area.circular = p.get_bool("circular");
     area.orient = p.get_bool("orient");
-    area_illumination = p.get_bool("area_illumination");
+    area.area_illumination = p.get_bool("area_illumination");
     is_area = area.size1 > 1 || area.size2 > 1;
   }
 
@@ -105,4 +104,4 @@ inline double cubic_spline(double low, double high, double pos) {
       flag("jitter", "area light: each point moved within its cell (deterministically)"),                    \
       flag("circular", "area light: the grid bent into a disc"),                                             \
       flag("orient", "area light: the grid turned to face each shading point"),                              \
-      flag("area_illumination", "accepted; vermeer lights from the centre, as POV-Ray does without it")
+      flag("area_illumination", "area light: each point lights the surface from its own direction")

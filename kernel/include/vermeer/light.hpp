@@ -13,6 +13,8 @@ struct LightSample {
 /// POV-Ray 3.7's area light ("Area Lights"): lit from its centre, its
 /// shadow taken over a size1 x size2 grid of points spread along axis1
 /// and axis2 (light space), refined where the corners of a cell disagree.
+/// With area_illumination each grid point lights the surface itself, from
+/// its own direction and with its own fading, a 1 / (size1 size2) share.
 struct AreaLightGrid {
   Vec3 axis1{0}, axis2{0};
   int size1 = 1, size2 = 1;
@@ -20,6 +22,7 @@ struct AreaLightGrid {
   bool jitter = false;    ///< each point moved within its cell
   bool circular = false;  ///< the grid bent into a disc
   bool orient = false;    ///< the grid turned to face each shading point
+  bool area_illumination = false;  ///< each point lights the surface (ABI version 12)
 };
 
 class Light {

@@ -19,13 +19,14 @@ extern "C" {
 
 /* Bump on any change to this file or to the C++ interfaces the created
  * objects implement (primitive.hpp, camera.hpp, light.hpp, parameters.hpp). */
-#define VERMEER_PLUGIN_ABI_VERSION 11u /* 2: Primitive::all_hits; 3: triangles, VM_PARAM_VECTOR_LIST;
+#define VERMEER_PLUGIN_ABI_VERSION 12u /* 2: Primitive::all_hits; 3: triangles, VM_PARAM_VECTOR_LIST;
                                           4: ParameterMap::warn; 5: VM_PARAM_FILE, VM_PARAM_FUNCTION (vermeer/function.hpp);
                                           6: VectorList shared (copy on write); 7: Light::area_grid;
                                           8: SurfaceHit::lift_front/lift_back;
                                           9: VM_PARAM_IMAGE (vermeer/image.hpp);
                                           10: Function::pigment_reads, sources, FunctionOpCode::Read;
-                                          11: SurfaceHit::texture, texture_weight (per-face textures) */
+                                          11: SurfaceHit::texture, texture_weight (per-face textures);
+                                          12: AreaLightGrid::area_illumination */
 
 #define VERMEER_PLUGIN_ENTRY_SYMBOL "vermeer_plugin_descriptor"
 
