@@ -161,7 +161,7 @@ constexpr Group kGroups[] = {
      "rainbow arc_angle falloff_angle"},
     {"Textures", WordKind::Statement, KeywordStatus::Works,
      "material_map: an image's palette index (or red times 255) picks one of the textures listed; once, "
-     "interpolate, map_type (not repeat, offset)",
+     "interpolate, map_type, repeat, offset",
      "material_map"},
     {"Scene", WordKind::Statement, KeywordStatus::Works, "", "camera light_source background"},
     {"Scene", WordKind::Statement, KeywordStatus::Partial, "assumed_gamma, max_trace_level, adc_bailout, ambient_light",
@@ -182,6 +182,15 @@ constexpr Group kGroups[] = {
      "not in POV-Ray 3.7; glossy reflection and refraction: `reflection { C blur B samples N }`, "
      "`interior { ior I blur B samples N }`, B from 0 (sharp) to 1, N rays (default 8) at the first glossy "
      "surface (docs/user-guide.md, \"Glossy reflection and refraction\")", "blur"},
+    {"Patterns", WordKind::Statement, KeywordStatus::Partial,
+     "tiling 1 to 24 as POV-Ray draws them, as a pigment, normal or texture pattern; the Penrose tilings 25 to 27 "
+     "are not rendered yet",
+     "tiling"},
+    {"Patterns", WordKind::Statement, KeywordStatus::Works, "in global_settings: the wave sources of ripples and waves",
+     "number_of_waves"},
+    {"Scene", WordKind::Statement, KeywordStatus::Works,
+     "area light: each grid point lights the surface from its own direction, with its own fading",
+     "area_illumination"},
 };
 
 std::vector<std::string> split(const char* words) {
