@@ -335,12 +335,12 @@ void SceneBuilder::component_entry(VectorList& list, const std::string& owner, c
       if (!textures->empty())
         reporter_.fail(item.where, "a triangle of 'mesh' takes one 'texture' or one 'texture_list'");
       if (item.keyword == "texture") {
-        textures->push_back(this->texture(item, default_texture_));
+        textures->push_back(this->texture(item, *default_texture_));
         continue;
       }
       for (const EItem& t : item.children) {
         if (t.kind == EItem::Kind::Block && t.keyword == "texture") {
-          textures->push_back(this->texture(t, default_texture_));
+          textures->push_back(this->texture(t, *default_texture_));
         } else if (const auto* v = t.kind == EItem::Kind::Value ? std::get_if<TextureValue>(&t.args[0]) : nullptr) {
           textures->push_back(v->texture);
         } else {
@@ -512,7 +512,7 @@ bool SceneBuilder::object_modifier(ObjectValue& object, const EItem& item, bool 
       if (k == "texture") {
         // A second texture goes on top of the first (POV-Ray's
         // Link_Textures): layered textures.
-        description::Texture top = texture(item, default_texture_);
+        description::Texture top = texture(item, *default_texture_);
         if (part.textured) {
           // POV-Ray's Link_Textures refuses a patterned texture on either side.
           if (t.patterned()) reporter_.fail(item.where, "cannot layer over a patterned texture");
@@ -528,7 +528,7 @@ bool SceneBuilder::object_modifier(ObjectValue& object, const EItem& item, bool 
         // pigment, normal and finish change the top layer; over a
         // patterned texture they would start a new layer from the
         // default, which POV-Ray's Link_Textures refuses (Parse_Object_Mods).
-        if (!part.textured) t = default_texture_;
+        if (!part.textured) t = *default_texture_;
         else if (t.patterned()) reporter_.fail(item.where, "cannot layer over a patterned texture");
         if (k == "pigment") t.pigment = pigment(item, t.pigment);
         else if (k == "finish") t.finish = finish_block(item, t.finish);
@@ -548,7 +548,7 @@ bool SceneBuilder::object_modifier(ObjectValue& object, const EItem& item, bool 
     // "Interior Texture": the texture of the surface's inner side, written
     // in the object's present space as `texture` is.
     for (auto& part : object.parts) {
-      description::Texture t = texture(item, default_texture_);
+      description::Texture t = texture(item, *default_texture_);
       move_patterns(t, glm::inverse(part.object.transform));
       part.object.interior_texture = std::move(t);
       part.object.interior_textured = true;
@@ -852,7 +852,7 @@ ObjectValue SceneBuilder::primitive(const PluginDeclaration& decl, const EItem& 
       for (const EItem& t : item.children) {
         description::Texture texture;
         if (t.kind == EItem::Kind::Block && t.keyword == "texture") {
-          texture = this->texture(t, default_texture_);
+          texture = this->texture(t, *default_texture_);
         } else if (t.kind == EItem::Kind::Value && count < 0 && to_float(t.args[0], count)) {
           continue;
         } else if (const auto* v = t.kind == EItem::Kind::Value ? std::get_if<TextureValue>(&t.args[0]) : nullptr) {
@@ -1076,9 +1076,9 @@ void SceneBuilder::global_settings(const EItem& block) {
 
 std::optional<Value> SceneBuilder::value_of(const EItem& block) {
   const std::string& k = block.keyword;
-  if (k == "pigment") return Value{PigmentValue{pigment(block, default_texture_.pigment)}};
-  if (k == "finish") return Value{FinishValue{finish_block(block, default_texture_.finish)}};
-  if (k == "texture") return Value{TextureValue{texture(block, default_texture_)}};
+  if (k == "pigment") return Value{PigmentValue{pigment(block, default_texture_->pigment)}};
+  if (k == "finish") return Value{FinishValue{finish_block(block, default_texture_->finish)}};
+  if (k == "texture") return Value{TextureValue{texture(block, *default_texture_)}};
   if (k == "interior") return Value{InteriorValue{interior(block, description::Interior{})}};
   if (k == "color_map" || k == "colour_map") return Value{ColorMapValue{color_map(block)}};
   if (k == "transform") return Value{TransformValue{transform_block(block)}};

@@ -122,7 +122,9 @@ class SceneBuilder {
   uint64_t max_elements_;
   FileFinder find_file_;
   description::Scene scene_;
-  description::Texture default_texture_;
+  /// The #default texture, shared by every object made without one of its
+  /// own (copy on write: an object's texture is edited as its own copy).
+  description::SharedTexture default_texture_;
   bool camera_given_ = false;
   bool gamma_given_ = false;
   std::set<std::string> list_keywords_;

@@ -989,7 +989,7 @@ description::Texture SceneBuilder::patterned_texture(const EItem& block, const d
       e.value = static_cast<double>(i);
       const EItem& item = *listed[i];
       if (item.kind == EItem::Kind::Value) e.texture = std::get<TextureValue>(item.args[0]).texture;
-      else e.texture = texture(item, default_texture_);
+      else e.texture = texture(item, *default_texture_);
       t.texture_map.push_back(std::move(e));
     }
   } else if (!listed.empty()) {
@@ -1018,7 +1018,7 @@ description::Texture SceneBuilder::material_map_texture(const EItem& block) {
         if (child.kind == EItem::Kind::Block && child.keyword == "texture") {
           description::TextureMapEntry e;
           e.value = static_cast<double>(t.texture_map.size());
-          e.texture = texture(child, default_texture_);
+          e.texture = texture(child, *default_texture_);
           t.texture_map.push_back(std::move(e));
         } else if (child.kind == EItem::Kind::Keyword && (child.keyword == "repeat" || child.keyword == "offset")) {
           reporter_.unsupported("material_map '" + child.keyword + "'", child.where);
@@ -1065,7 +1065,7 @@ std::vector<description::TextureMapEntry> SceneBuilder::texture_map(const EItem&
                                           "texture map too long (at most 256 entries)"};
   return read_entry_map<description::TextureMapEntry>(
       block, kSyntax, reporter_, [&](const EItem& declared) { return texture_map(declared); },
-      [&](const EItem& body, description::TextureMapEntry& e) { e.texture = texture(body, default_texture_); });
+      [&](const EItem& body, description::TextureMapEntry& e) { e.texture = texture(body, *default_texture_); });
 }
 
 description::Normal SceneBuilder::normal(const EItem& block, description::Normal base) {
@@ -1201,12 +1201,26 @@ std::vector<description::NormalMapEntry> SceneBuilder::normal_map(const EItem& b
 
 void SceneBuilder::set_default(const EItem& block) {
   for (const auto& item : block.children) {
-    if (item.kind == EItem::Kind::Block && item.keyword == "texture") default_texture_ = texture(item, default_texture_);
-    else if (item.kind == EItem::Kind::Block && item.keyword == "pigment") default_texture_.pigment = pigment(item, default_texture_.pigment);
-    else if (item.kind == EItem::Kind::Block && item.keyword == "finish") default_texture_.finish = finish_block(item, default_texture_.finish);
-    else if (item.kind == EItem::Kind::Block && item.keyword == "normal") default_texture_.normal = normal(item, default_texture_.normal);
-    else if (ignored_statement(item.keyword)) reporter_.unsupported("'" + item.keyword + "' in #default", item.where);
-    else reporter_.fail(item.where, "'" + item.keyword + "' is not allowed in '#default'");
+    // Each change makes a new shared default: the objects made before keep theirs.
+    if (item.kind == EItem::Kind::Block && item.keyword == "texture") {
+      default_texture_ = texture(item, *default_texture_);
+    } else if (item.kind == EItem::Kind::Block && item.keyword == "pigment") {
+      description::Texture t = *default_texture_;
+      t.pigment = pigment(item, t.pigment);
+      default_texture_ = std::move(t);
+    } else if (item.kind == EItem::Kind::Block && item.keyword == "finish") {
+      description::Texture t = *default_texture_;
+      t.finish = finish_block(item, t.finish);
+      default_texture_ = std::move(t);
+    } else if (item.kind == EItem::Kind::Block && item.keyword == "normal") {
+      description::Texture t = *default_texture_;
+      t.normal = normal(item, t.normal);
+      default_texture_ = std::move(t);
+    } else if (ignored_statement(item.keyword)) {
+      reporter_.unsupported("'" + item.keyword + "' in #default", item.where);
+    } else {
+      reporter_.fail(item.where, "'" + item.keyword + "' is not allowed in '#default'");
+    }
   }
 }
 
