@@ -173,7 +173,7 @@ Value Evaluator::call_function(const FunctionValue& f, const ast::Expr& call) {
     }
     if (const auto* tr = std::get_if<TransformValue>(&v)) {
       // function { transform {...} }: the point <x, y, z> transformed.
-      const Vec4 p = tr->matrix * Vec4(frame.at(params[0]), frame.at(params[1]), frame.at(params[2]), 1.0);
+      const Vec4 p = *tr->matrix * Vec4(frame.at(params[0]), frame.at(params[1]), frame.at(params[2]), 1.0);
       Vector r;
       r.size = 3;
       r.c = {p.x, p.y, p.z, 0, 0};
@@ -231,7 +231,7 @@ Value Evaluator::call_pigment(const FunctionValue& f, const ast::Expr& call) {
   if (!bound || bound->noise_generator != globals.noise_generator) {
     auto reads = std::make_shared<Function>();
     reads->parameters = {"x", "y", "z"};
-    reads->where = f.where;
+    reads->where = f.body->where;
     reads->code = {{FunctionOpCode::Argument, 0}, {FunctionOpCode::Argument, 1}, {FunctionOpCode::Argument, 2},
                    {FunctionOpCode::Read, 0}};
     for (auto c : {FunctionPigmentRead::Red, FunctionPigmentRead::Green, FunctionPigmentRead::Blue,

@@ -185,7 +185,7 @@ void Evaluator::pattern_function(const ast::Item& pattern, FunctionValue& f) {
                    {FunctionOpCode::Read, 0}};
   program->pigment_reads = {{std::move(ramp), FunctionPigmentRead::PatternValue}};
   f.program = std::move(program);
-  f.compile_error.clear();
+  f.compile_error.reset();
 }
 
 EItem Evaluator::evaluate_block(const ast::Item& item) {
@@ -198,7 +198,6 @@ EItem Evaluator::evaluate_block(const ast::Item& item) {
     FunctionValue f;
     f.params = item.params;
     f.body = std::make_shared<const ast::Item>(item);
-    f.where = item.where;
     // Compiled here, where its identifiers have the values POV-Ray gives them.
     CompiledFunction compiled = compile_function(item.params, item, [this](const ast::Expr& e) -> std::optional<Value> {
       if (e.kind == ast::Expr::Kind::Constant) {
@@ -217,8 +216,9 @@ EItem Evaluator::evaluate_block(const ast::Item& item) {
         if (const auto* p = std::get_if<PigmentValue>(&*v))
           f.pigment = std::make_shared<const description::Pigment>(p->pigment);
     }
-    f.compile_error = std::move(compiled.error);
-    f.compile_error_where = compiled.error_where;
+    if (!compiled.error.empty() || compiled.error_where.known())
+      f.compile_error = std::make_shared<const FunctionValue::CompileError>(
+          FunctionValue::CompileError{std::move(compiled.error), compiled.error_where});
     if (item.items.size() == 1 && item.items[0].kind == ast::Item::Kind::Block && item.items[0].keyword == "pattern")
       pattern_function(item.items[0], f);
     out.args.push_back(std::move(f));
@@ -730,9 +730,9 @@ Value Evaluator::block_value(const ast::Item& block) {
     for (std::size_t i = 0; i + 1 < values.size(); ++i) {
       const auto* below = std::get_if<TextureValue>(&values[i]);
       const auto* above = std::get_if<TextureValue>(&values[i + 1]);
-      if (below && below->texture.patterned())
+      if (below && below->texture->patterned())
         reporter_.fail(block.items[i + 1].where, "cannot layer over a patterned texture");
-      if (above && above->texture.patterned())
+      if (above && above->texture->patterned())
         reporter_.fail(block.items[i + 1].where, "cannot layer a patterned texture over another");
     }
     for (std::size_t i = values.size() - 1; i-- > 0;) {
@@ -741,8 +741,9 @@ Value Evaluator::block_value(const ast::Item& block) {
       description::Texture t = below->texture;
       std::vector<description::Texture> rest = std::move(t.layers);
       t.layers.clear();
-      top->texture.layers.push_back(std::move(t));
-      for (auto& r : rest) top->texture.layers.push_back(std::move(r));
+      description::Texture& layered = top->texture.edit();
+      layered.layers.push_back(std::move(t));
+      for (auto& r : rest) layered.layers.push_back(std::move(r));
     }
     return std::move(values.back());
   }

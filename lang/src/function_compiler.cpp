@@ -228,7 +228,7 @@ class Compiler {
     const auto* f = std::get_if<FunctionValue>(&*v);
     if (!f) throw CompileError{"'" + e.text + "' is " + type_name(*v) + ", not a function", e.where};
     if (!f->program)
-      throw CompileError{"function '" + e.text + "' cannot be evaluated while rendering: " + f->compile_error, e.where};
+      throw CompileError{"function '" + e.text + "' cannot be evaluated while rendering: " + f->compile_message(), e.where};
     const Function& callee = *f->program;
     if (static_cast<int>(e.operands.size()) != callee.arity())
       throw CompileError{"function '" + e.text + "' takes " + std::to_string(callee.arity()) + " argument(s), " +

@@ -192,7 +192,7 @@ Mat4 SceneBuilder::transform_block(const EItem& block) {
   Mat4 m(1.0);
   for (const auto& item : block.children) {
     if (item.kind == EItem::Kind::Value) {
-      if (const auto* t = std::get_if<TransformValue>(&item.args[0])) { m = t->matrix * m; continue; }
+      if (const auto* t = std::get_if<TransformValue>(&item.args[0])) { m = *t->matrix * m; continue; }
       reporter_.fail(item.where, "expected a transform in 'transform', found " + type_name(item.args[0]));
     }
     if (item.kind == EItem::Kind::Keyword && item.keyword == "inverse") { m = glm::inverse(m); continue; }
@@ -282,9 +282,9 @@ Parameter SceneBuilder::positional(const ParameterDeclaration& decl, const std::
       const auto* f = std::get_if<FunctionValue>(&v);
       if (!f) wrong("a function");
       if (!f->program)
-        reporter_.fail(f->compile_error_where.known() ? f->compile_error_where : where,
+        reporter_.fail(f->compile_where().known() ? f->compile_where() : where,
                        "the function for '" + decl.name + "' of '" + owner + "' cannot be evaluated while rendering: " +
-                           f->compile_error);
+                           f->compile_message());
       p.value = FunctionRef(f->program);
       break;
     }
@@ -805,8 +805,8 @@ ObjectValue SceneBuilder::primitive(const PluginDeclaration& decl, const EItem& 
         // functions, functions.inc internals not provided): the object is
         // reported once as not rendered and left out.
         reporter_.unsupported("'" + decl.keyword + "' with a function that cannot be evaluated while rendering (" +
-                                  f->compile_error + ")",
-                              f->compile_error_where.known() ? f->compile_error_where : item.where);
+                                  f->compile_message() + ")",
+                              f->compile_where().known() ? f->compile_where() : item.where);
         return {};
       }
       add_parameter(out.parts[0].object.shape, positional(*p, decl.keyword, item.args[0], item.where));
@@ -1011,7 +1011,7 @@ ObjectValue SceneBuilder::csg(const EItem& block) {
     if (is_light) {
       // A light in a CSG is no child of it (it has no surface); it moves
       // with the CSG's transforms (POV-Ray 3.7, "Light Sources").
-      lights.push_back(item.kind == EItem::Kind::Block ? light(item) : std::get<LightValue>(item.args[0]).light);
+      lights.push_back(item.kind == EItem::Kind::Block ? light(item) : *std::get<LightValue>(item.args[0]).light);
       continue;
     }
     if (!is_object) {

@@ -433,7 +433,7 @@ description::Pigment SceneBuilder::pigment(const EItem& block, description::Pigm
       // function's value at the pattern's point.
       const auto* f = std::get_if<FunctionValue>(&item.args[0]);
       if (!f || !f->program) {
-        reporter_.unsupported("pigment function" + (f ? " (" + f->compile_error + ")" : std::string()), item.where);
+        reporter_.unsupported("pigment function" + (f ? " (" + f->compile_message() + ")" : std::string()), item.where);
         continue;
       }
       base.pattern = Pattern::Function;

@@ -40,17 +40,40 @@ struct ObjectValue {
   std::vector<description::Light> lights;
 };
 
-struct TransformValue {
-  Mat4 matrix{1.0};
+/// A declared description value held once and shared by its copies until
+/// one is changed (copy on write), so that a Value stays small: a texture
+/// is 2.9 kB, and every Value (a macro parameter, a #local, an evaluated
+/// item's argument) used to be as large as the largest alternative. The
+/// language's copy-on-use semantics are unchanged: edit() gives the holder
+/// its own copy first, and nothing else writes.
+template <class T>
+class CopyOnWrite {
+ public:
+  CopyOnWrite() : data_(std::make_shared<T>()) {}
+  CopyOnWrite(T value) : data_(std::make_shared<T>(std::move(value))) {}  // NOLINT: a value converts
+  const T& operator*() const { return *data_; }
+  const T* operator->() const { return data_.get(); }
+  operator const T&() const { return *data_; }  // NOLINT: reads as the value
+  T& edit() {
+    if (data_.use_count() > 1) data_ = std::make_shared<T>(*data_);
+    return *data_;
+  }
+
+ private:
+  std::shared_ptr<T> data_;
 };
 
-struct PigmentValue { description::Pigment pigment; };
-struct FinishValue { description::Finish finish; };
-struct TextureValue { description::Texture texture; };
-struct InteriorValue { description::Interior interior; };
+struct TransformValue {
+  CopyOnWrite<Mat4> matrix{Mat4{1.0}};
+};
+
+struct PigmentValue { CopyOnWrite<description::Pigment> pigment; };
+struct FinishValue { CopyOnWrite<description::Finish> finish; };
+struct TextureValue { CopyOnWrite<description::Texture> texture; };
+struct InteriorValue { CopyOnWrite<description::Interior> interior; };
 struct ColorMapValue { std::vector<description::ColorMapEntry> map; };
-struct CameraValue { description::Camera camera; };
-struct LightValue { description::Light light; };
+struct CameraValue { CopyOnWrite<description::Camera> camera; };
+struct LightValue { CopyOnWrite<description::Light> light; };
 
 /// A block the language evaluates but the scene builders do not turn into
 /// description data yet (normal, interior, media, fog, maps, ...): kept as
@@ -69,8 +92,7 @@ struct BlockValue {
 /// parameter list the parameters are x, y, z.
 struct FunctionValue {
   std::vector<std::string> params;
-  std::shared_ptr<const ast::Item> body;  ///< the `function` block
-  SourceLocation where;
+  std::shared_ptr<const ast::Item> body;  ///< the `function` block (its position is the function's)
   /// The body compiled where it was declared, for plugins that evaluate it
   /// while rendering (VM_PARAM_FUNCTION; function_compiler.hpp); null with
   /// the reason in compile_error when it cannot run there.
@@ -78,8 +100,20 @@ struct FunctionValue {
   /// `function { pigment { ... } }`: the pigment, read by other functions
   /// as `F(x, y, z).red` (FunctionPigmentRead); program is null.
   std::shared_ptr<const description::Pigment> pigment;
-  std::string compile_error;
-  SourceLocation compile_error_where;
+  /// Why the body does not compile (held apart to keep a Value small).
+  struct CompileError {
+    std::string message;
+    SourceLocation where;
+  };
+  std::shared_ptr<const CompileError> compile_error;
+  const std::string& compile_message() const {
+    static const std::string none;
+    return compile_error ? compile_error->message : none;
+  }
+  const SourceLocation& compile_where() const {
+    static const SourceLocation none;
+    return compile_error ? compile_error->where : none;
+  }
 };
 
 /// `spline { type  t0, P0  t1, P1 ... }` ("Splines").
