@@ -186,7 +186,7 @@ Value Evaluator::call_function(const FunctionValue& f, const ast::Expr& call) {
   }
   if (macro_depth_ >= options_.limits.macro_depth)
     reporter_.fail(call.where, "functions nested deeper than " + std::to_string(options_.limits.macro_depth) + " calls");
-  reporter_.stack.push_back({"in function '" + call.text + "' called from here", call.where});
+  reporter_.stack.push_back({"in function '", &call.text, "' called from here", &call.where});
   function_frames_.push_back(std::move(frame));
   ++macro_depth_;
   Value r = eval(body[0].args.at(0));

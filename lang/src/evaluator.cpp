@@ -77,32 +77,42 @@ std::shared_ptr<const ast::ItemList> Evaluator::parse_span(int file, std::size_t
   }
 }
 
-std::pair<std::size_t, std::string> Evaluator::resolve(const std::string& name) const {
-  std::string n = name;
+Evaluator::Found Evaluator::find(const std::string& name) {
+  // One hash lookup per scope searched, and no copy of the name: this runs
+  // for every identifier a macro-heavy scene evaluates.
+  const std::string* n = &name;
   std::size_t top = scopes_.size();
   // A reference points to a scope outside its own, so following them ends.
   while (true) {
-    std::size_t found = std::string::npos;
-    if (local_names_.count(n) == 0) {
-      if (scopes_.front().count(n)) found = 0;
+    Found f{std::string::npos, nullptr, n};
+    auto search = [&](std::size_t i) {
+      auto& scope = scopes_[i];
+      const auto it = scope.find(*n);
+      if (it == scope.end()) return false;
+      f = {i, &it->second, &it->first};
+      return true;
+    };
+    const auto local = local_names_.find(*n);
+    if (local == local_names_.end() || local->second == 0) {
+      search(0);
     } else {
       for (std::size_t i = top; i-- > 0;)
-        if (scopes_[i].count(n)) { found = i; break; }
+        if (search(i)) break;
     }
-    if (found == std::string::npos) return {found, n};
-    const Symbol& s = scopes_[found].at(n);
-    const Ref* r = std::get_if<Ref>(&s);
-    if (!r) return {found, n};
-    top = std::min(found, r->scope + 1);
-    n = r->name;
+    if (!f.symbol) return f;
+    const Ref* r = std::get_if<Ref>(f.symbol);
+    if (!r) return f;
+    top = std::min(f.scope, r->scope + 1);
+    n = &r->name;
   }
 }
 
-const Symbol* Evaluator::lookup(const std::string& name) const {
-  const auto [scope, n] = resolve(name);
-  if (scope == std::string::npos) return nullptr;
-  return &scopes_[scope].at(n);
+std::pair<std::size_t, std::string> Evaluator::resolve(const std::string& name) const {
+  const Found f = const_cast<Evaluator*>(this)->find(name);
+  return {f.scope, *f.name};
 }
+
+const Symbol* Evaluator::lookup(const std::string& name) const { return const_cast<Evaluator*>(this)->find(name).symbol; }
 
 void Evaluator::declare(const std::string& name, Symbol value, bool local) {
   // "#declare vs. #local" (3.3.2.2), as POV-Ray 3.7's parser does it:
@@ -114,14 +124,13 @@ void Evaluator::declare(const std::string& name, Symbol value, bool local) {
   if (local) {
     auto it = current.find(name);
     if (it != current.end() && std::holds_alternative<Ref>(it->second)) {
-      const auto [scope, n] = resolve(name);
-      if (scope != std::string::npos) { scopes_[scope][n] = std::move(value); return; }
+      if (const Found f = find(name); f.symbol) { *f.symbol = std::move(value); return; }
     }
+    if (it != current.end()) { it->second = std::move(value); return; }
     assign(scopes_.size() - 1, name, std::move(value));
     return;
   }
-  const auto [scope, n] = resolve(name);
-  if (scope != std::string::npos) { scopes_[scope][n] = std::move(value); return; }
+  if (const Found f = find(name); f.symbol) { *f.symbol = std::move(value); return; }
   scopes_.front()[name] = std::move(value);
 }
 
@@ -131,21 +140,22 @@ void Evaluator::assign(std::size_t scope, const std::string& name, Symbol value)
   if (inserted && scope > 0) ++local_names_[name];
 }
 
+// A name's count stays in local_names_ at zero: a macro called in a loop
+// would otherwise add and remove its parameters' entries at every call.
 void Evaluator::push_scope(std::unordered_map<std::string, Symbol> scope) {
   for (const auto& entry : scope) ++local_names_[entry.first];
   scopes_.push_back(std::move(scope));
 }
 
 void Evaluator::pop_scope() {
-  for (const auto& entry : scopes_.back())
-    if (--local_names_[entry.first] == 0) local_names_.erase(entry.first);
+  for (const auto& entry : scopes_.back()) --local_names_[entry.first];
   scopes_.pop_back();
 }
 
 void Evaluator::undefine(const std::string& name) {
   for (std::size_t i = scopes_.size(); i-- > 0;) {
     if (scopes_[i].erase(name)) {
-      if (i > 0 && --local_names_[name] == 0) local_names_.erase(name);
+      if (i > 0) --local_names_[name];
       return;
     }
   }
@@ -278,10 +288,10 @@ Evaluator::Flow Evaluator::run_item(const ast::Item& item, Sink& sink) {
           // items of the enclosing block. A macro that gives one value is
           // an argument like any other.
           const Symbol* s = lookup(a.text);
-          if (const Macro* m = s ? std::get_if<Macro>(s) : nullptr) {
-            const Macro copy = *m;
+          if (const MacroRef* m = s ? std::get_if<MacroRef>(s) : nullptr) {
+            const MacroRef keep = *m;
             Collect expanded;
-            invoke(copy, a, expanded);
+            invoke(*keep, a, expanded);
             if (expanded.items.size() == 1 && expanded.items[0].kind == EItem::Kind::Value) {
               out.args.push_back(std::move(expanded.items[0].args.front()));
               out.arg_where.push_back(a.where);
@@ -328,9 +338,9 @@ Evaluator::Flow Evaluator::run_item(const ast::Item& item, Sink& sink) {
         // A macro used as a statement: its body's items join this list.
         const Symbol* s = lookup(e.text);
         if (!s) reporter_.fail(e.where, "undeclared identifier '" + e.text + "'");
-        if (const Macro* m = std::get_if<Macro>(s)) {
-          const Macro copy = *m;  // the body may redefine or #undef it
-          invoke(copy, e, sink);
+        if (const MacroRef* m = std::get_if<MacroRef>(s)) {
+          const MacroRef keep = *m;  // the body may redefine or #undef it
+          invoke(*keep, e, sink);
           return Flow::Normal;
         }
       }
@@ -456,8 +466,8 @@ Evaluator::Flow Evaluator::run_directive(const ast::Directive& d, Sink& sink) {
       declare(d.name, Value{i}, true);
       while (true) {
         const Symbol* s = lookup(d.name);
-        const double* cur = s ? std::get_if<double>(&std::get<Value>(*s)) : nullptr;
-        if (s && !std::holds_alternative<Value>(*s)) cur = nullptr;
+        const Value* value = s ? std::get_if<Value>(s) : nullptr;
+        const double* cur = value ? std::get_if<double>(value) : nullptr;
         i = cur ? *cur : i;
         if (step > 0 ? i > end + 1e-10 * std::abs(end) : i < end - 1e-10 * std::abs(end)) break;
         check_parse_time(d.where);
@@ -473,7 +483,7 @@ Evaluator::Flow Evaluator::run_directive(const ast::Directive& d, Sink& sink) {
       return Flow::Normal;
     }
     case K::Macro:
-      declare(d.name, Macro{d.name, d.params, d.body, d.where}, false);
+      declare(d.name, std::make_shared<const Macro>(Macro{d.name, d.params, d.body, d.where}), false);
       return Flow::Normal;
     case K::Debug:
       console(eval_string(d.exprs.at(0), "#debug"));
@@ -584,7 +594,7 @@ void Evaluator::include(const ast::Directive& d, Sink& sink) {
   }
   const auto items = parse_span(file, 0, files_.at(file).text.size(), 1, 1);
   // An include file's #local identifiers are its own.
-  reporter_.stack.push_back({"included from here", d.where});
+  reporter_.stack.push_back({"included from here", nullptr, "", &d.where});
   push_scope({});
   folders_.push_back(found->parent_path());
   ++include_depth_;
@@ -608,8 +618,9 @@ void Evaluator::check_parse_time(const SourceLocation& where) {
 }
 
 std::vector<Evaluator::MacroArgument> Evaluator::macro_arguments(const ast::Expr& call, std::size_t wanted,
-                                                                  std::deque<ast::Expr>& made) {
+                                                                  std::list<ast::Expr>& made) {
   std::vector<MacroArgument> out;
+  out.reserve(call.operands.size());
   for (const ast::Expr& a : call.operands) out.push_back({&a, std::nullopt});
   if (out.size() >= wanted) return out;
   // POV-Ray reads each macro argument as a value of its own kind, and the
@@ -665,7 +676,7 @@ std::vector<Evaluator::MacroArgument> Evaluator::macro_arguments(const ast::Expr
 
 void Evaluator::invoke(const Macro& m, const ast::Expr& call, Sink& sink) {
   check_parse_time(call.where);
-  std::deque<ast::Expr> made;
+  std::list<ast::Expr> made;
   std::vector<MacroArgument> args = macro_arguments(call, m.params.size(), made);
   if (args.size() != m.params.size())
     reporter_.fail(call.where, "macro '" + m.name + "' takes " + std::to_string(m.params.size()) +
@@ -692,7 +703,7 @@ void Evaluator::invoke(const Macro& m, const ast::Expr& call, Sink& sink) {
     }
   }
   const auto body = parse_span(m.body.file, m.body.begin, m.body.end, m.body.line, m.body.column);
-  reporter_.stack.push_back({"in macro '" + m.name + "' called from here", call.where});
+  reporter_.stack.push_back({"in macro '", &m.name, "' called from here", &call.where});
   push_scope(std::move(params));
   ++macro_depth_;
   run_items(*body, sink);

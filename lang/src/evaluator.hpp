@@ -19,6 +19,7 @@
 #include <cstdint>
 #include <deque>
 #include <fstream>
+#include <list>
 #include <map>
 #include <memory>
 #include <unordered_map>
@@ -41,7 +42,10 @@ struct Ref {
   std::string name;
 };
 
-using Symbol = std::variant<Value, Macro, Ref>;
+/// A macro is held shared: a call keeps its definition alive while the body
+/// runs (the body may redefine or #undef it) without copying it.
+using MacroRef = std::shared_ptr<const Macro>;
+using Symbol = std::variant<Value, MacroRef, Ref>;
 
 class Evaluator {
  public:
@@ -116,7 +120,7 @@ class Evaluator {
     const ast::Expr* expr;
     std::optional<Value> value;
   };
-  std::vector<MacroArgument> macro_arguments(const ast::Expr& call, std::size_t wanted, std::deque<ast::Expr>& made);
+  std::vector<MacroArgument> macro_arguments(const ast::Expr& call, std::size_t wanted, std::list<ast::Expr>& made);
   /// Makes `function { pattern { ... } }`'s program: a read of the pattern.
   void pattern_function(const ast::Item& pattern, FunctionValue& f);
   /// A function whose compiled program is what runs while parsing too
@@ -132,6 +136,14 @@ class Evaluator {
 
   /// The symbol a name means here (references followed), or nullptr.
   const Symbol* lookup(const std::string& name) const;
+  /// Where a name's symbol is (references followed): its scope (npos when
+  /// undeclared), the symbol (null then) and the name it has there.
+  struct Found {
+    std::size_t scope;
+    Symbol* symbol;
+    const std::string* name;
+  };
+  Found find(const std::string& name);
   /// The scope and name that hold `name`'s value (references followed);
   /// scope == npos when undeclared.
   std::pair<std::size_t, std::string> resolve(const std::string& name) const;

@@ -87,9 +87,9 @@ Value Evaluator::eval(const ast::Expr& e) {
     case K::MacroCall: {
       const Symbol* s = lookup(e.text);
       if (!s) reporter_.fail(e.where, "undeclared identifier '" + e.text + "'");
-      if (const Macro* m = std::get_if<Macro>(s)) {
-        const Macro copy = *m;
-        return macro_value(copy, e);
+      if (const MacroRef* m = std::get_if<MacroRef>(s)) {
+        const MacroRef keep = *m;  // the body may redefine or #undef it
+        return macro_value(*keep, e);
       }
       const Value v = std::get<Value>(*s);
       return call_value(v, e);
@@ -146,44 +146,79 @@ Value Evaluator::constant(const ast::Expr& e) {
   reporter_.fail(e.where, "'" + w + "' is not supported yet");
 }
 
+namespace {
+
+/// The operators of a Binary chain, decoded once per use from their text
+/// (comparing the text against each operator's cost a tenth of a macro-heavy
+/// scene's evaluation).
+enum class Op { And, Or, Less, LessEqual, Greater, GreaterEqual, Equal, NotEqual, Add, Subtract, Multiply, Divide };
+
+Op op_code(const std::string& op) {
+  const bool two = op.size() > 1;
+  switch (op[0]) {
+    case '&': return Op::And;
+    case '|': return Op::Or;
+    case '<': return two ? Op::LessEqual : Op::Less;
+    case '>': return two ? Op::GreaterEqual : Op::Greater;
+    case '=': return Op::Equal;
+    case '!': return Op::NotEqual;
+    case '+': return Op::Add;
+    case '-': return Op::Subtract;
+    case '*': return Op::Multiply;
+    default: return Op::Divide;
+  }
+}
+
+}  // namespace
+
 Value Evaluator::binary(const std::string& op, const Value& a, const Value& b, const SourceLocation& where) {
+  const Op code = op_code(op);
   const double* fa = std::get_if<double>(&a);
   const double* fb = std::get_if<double>(&b);
-  if (op == "&" || op == "|") {
-    if (!fa || !fb) reporter_.fail(where, "'" + op + "' needs floats, found " + type_name(fa ? b : a));
-    return op == "&" ? ((*fa != 0 && *fb != 0) ? 1.0 : 0.0) : ((*fa != 0 || *fb != 0) ? 1.0 : 0.0);
+  if (fa && fb) {
+    // The common case first: two floats.
+    const double x = *fa, y = *fb;
+    switch (code) {
+      case Op::And: return (x != 0 && y != 0) ? 1.0 : 0.0;
+      case Op::Or: return (x != 0 || y != 0) ? 1.0 : 0.0;
+      case Op::Less: return x < y ? 1.0 : 0.0;
+      case Op::LessEqual: return x <= y ? 1.0 : 0.0;
+      case Op::Greater: return x > y ? 1.0 : 0.0;
+      case Op::GreaterEqual: return x >= y ? 1.0 : 0.0;
+      case Op::Equal: return std::abs(x - y) < kEqualEpsilon ? 1.0 : 0.0;
+      case Op::NotEqual: return std::abs(x - y) >= kEqualEpsilon ? 1.0 : 0.0;
+      case Op::Add: return x + y;
+      case Op::Subtract: return x - y;
+      case Op::Multiply: return x * y;
+      case Op::Divide:
+        if (y == 0.0) reporter_.fail(where, "division by zero");
+        return x / y;
+    }
   }
-  if (op == "<" || op == "<=" || op == ">" || op == ">=" || op == "=" || op == "!=") {
+  if (code == Op::And || code == Op::Or)
+    reporter_.fail(where, "'" + op + "' needs floats, found " + type_name(fa ? b : a));
+  if (code <= Op::NotEqual) {
     const auto* sa = std::get_if<std::string>(&a);
     const auto* sb = std::get_if<std::string>(&b);
     if (sa && sb) {
       // Strings compare as strcmp does.
       const int c = sa->compare(*sb);
-      const bool r = op == "<" ? c < 0 : op == "<=" ? c <= 0 : op == ">" ? c > 0 : op == ">=" ? c >= 0 : op == "=" ? c == 0 : c != 0;
+      const bool r = code == Op::Less ? c < 0 : code == Op::LessEqual ? c <= 0 : code == Op::Greater ? c > 0
+                   : code == Op::GreaterEqual ? c >= 0 : code == Op::Equal ? c == 0 : c != 0;
       return r ? 1.0 : 0.0;
     }
-    if (!fa || !fb) reporter_.fail(where, "'" + op + "' compares floats, found " + type_name(fa ? b : a));
-    const double x = *fa, y = *fb;
-    bool r = false;
-    if (op == "<") r = x < y;
-    else if (op == "<=") r = x <= y;
-    else if (op == ">") r = x > y;
-    else if (op == ">=") r = x >= y;
-    else if (op == "=") r = std::abs(x - y) < kEqualEpsilon;
-    else r = std::abs(x - y) >= kEqualEpsilon;
-    return r ? 1.0 : 0.0;
+    reporter_.fail(where, "'" + op + "' compares floats, found " + type_name(fa ? b : a));
   }
   auto apply = [&](double x, double y) {
-    switch (op[0]) {
-      case '+': return x + y;
-      case '-': return x - y;
-      case '*': return x * y;
+    switch (code) {
+      case Op::Add: return x + y;
+      case Op::Subtract: return x - y;
+      case Op::Multiply: return x * y;
       default:
         if (y == 0.0) reporter_.fail(where, "division by zero");
         return x / y;
     }
   };
-  if (fa && fb) return apply(*fa, *fb);
   // A colour on either side makes a colour: floats fill all five channels,
   // vectors give rgb (and f, t when they have them).
   if (std::holds_alternative<Color5>(a) || std::holds_alternative<Color5>(b)) {

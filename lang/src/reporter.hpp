@@ -50,18 +50,29 @@ class Reporter {
     std::size_t i = 0;
     for (auto it = stack.rbegin(); it != stack.rend(); ++it, ++i) {
       if (stack.size() > 2 * kShown && i == kShown) {
-        d.stack.push_back({"... " + std::to_string(stack.size() - 2 * kShown) + " more calls ...", it->where});
+        d.stack.push_back({"... " + std::to_string(stack.size() - 2 * kShown) + " more calls ...", *it->where});
         it += static_cast<long>(stack.size() - 2 * kShown - 1);
         i += stack.size() - 2 * kShown - 1;
         continue;
       }
-      d.stack.push_back(*it);
+      d.stack.push_back({it->what(), *it->where});
     }
     return d;
   }
 
+  /// An include or a macro or function call being run: its text is made
+  /// only when a diagnostic shows it (a macro-heavy scene makes millions of
+  /// calls and no diagnostic). The pointers are to the syntax tree and the
+  /// macro being run, which outlive the frame.
+  struct Frame {
+    const char* before;
+    const std::string* name;  ///< null for an include
+    const char* after;
+    const SourceLocation* where;
+    std::string what() const { return name ? before + *name + after : std::string(before); }
+  };
   std::vector<Diagnostic> diagnostics;
-  std::vector<StackFrame> stack;  ///< outermost first
+  std::vector<Frame> stack;  ///< outermost first
 
  private:
   struct Unsupported {
