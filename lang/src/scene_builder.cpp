@@ -655,6 +655,7 @@ ObjectValue SceneBuilder::primitive(const PluginDeclaration& decl, const EItem& 
   std::vector<const ParameterDeclaration*> positionals;
   for (const auto& p : decl.parameters)
     if (p.positional) positionals.push_back(&p);
+  part.object.shape.parameters.reserve(positionals.size());
   ObjectValue out;
   out.parts.push_back(std::move(part));
   std::size_t next = 0;
