@@ -192,7 +192,7 @@ Mat4 SceneBuilder::transform_block(const EItem& block) {
   Mat4 m(1.0);
   for (const auto& item : block.children) {
     if (item.kind == EItem::Kind::Value) {
-      if (const auto* t = std::get_if<TransformValue>(&item.args[0])) { m = t->matrix * m; continue; }
+      if (const auto* t = std::get_if<TransformValue>(&item.args[0])) { m = *t->matrix * m; continue; }
       reporter_.fail(item.where, "expected a transform in 'transform', found " + type_name(item.args[0]));
     }
     if (item.kind == EItem::Kind::Keyword && item.keyword == "inverse") { m = glm::inverse(m); continue; }
@@ -282,9 +282,9 @@ Parameter SceneBuilder::positional(const ParameterDeclaration& decl, const std::
       const auto* f = std::get_if<FunctionValue>(&v);
       if (!f) wrong("a function");
       if (!f->program)
-        reporter_.fail(f->compile_error_where.known() ? f->compile_error_where : where,
+        reporter_.fail(f->compile_where().known() ? f->compile_where() : where,
                        "the function for '" + decl.name + "' of '" + owner + "' cannot be evaluated while rendering: " +
-                           f->compile_error);
+                           f->compile_message());
       p.value = FunctionRef(f->program);
       break;
     }
@@ -335,12 +335,12 @@ void SceneBuilder::component_entry(VectorList& list, const std::string& owner, c
       if (!textures->empty())
         reporter_.fail(item.where, "a triangle of 'mesh' takes one 'texture' or one 'texture_list'");
       if (item.keyword == "texture") {
-        textures->push_back(this->texture(item, default_texture_));
+        textures->push_back(this->texture(item, *default_texture_));
         continue;
       }
       for (const EItem& t : item.children) {
         if (t.kind == EItem::Kind::Block && t.keyword == "texture") {
-          textures->push_back(this->texture(t, default_texture_));
+          textures->push_back(this->texture(t, *default_texture_));
         } else if (const auto* v = t.kind == EItem::Kind::Value ? std::get_if<TextureValue>(&t.args[0]) : nullptr) {
           textures->push_back(v->texture);
         } else {
@@ -512,7 +512,7 @@ bool SceneBuilder::object_modifier(ObjectValue& object, const EItem& item, bool 
       if (k == "texture") {
         // A second texture goes on top of the first (POV-Ray's
         // Link_Textures): layered textures.
-        description::Texture top = texture(item, default_texture_);
+        description::Texture top = texture(item, *default_texture_);
         if (part.textured) {
           // POV-Ray's Link_Textures refuses a patterned texture on either side.
           if (t.patterned()) reporter_.fail(item.where, "cannot layer over a patterned texture");
@@ -528,7 +528,7 @@ bool SceneBuilder::object_modifier(ObjectValue& object, const EItem& item, bool 
         // pigment, normal and finish change the top layer; over a
         // patterned texture they would start a new layer from the
         // default, which POV-Ray's Link_Textures refuses (Parse_Object_Mods).
-        if (!part.textured) t = default_texture_;
+        if (!part.textured) t = *default_texture_;
         else if (t.patterned()) reporter_.fail(item.where, "cannot layer over a patterned texture");
         if (k == "pigment") t.pigment = pigment(item, t.pigment);
         else if (k == "finish") t.finish = finish_block(item, t.finish);
@@ -548,7 +548,7 @@ bool SceneBuilder::object_modifier(ObjectValue& object, const EItem& item, bool 
     // "Interior Texture": the texture of the surface's inner side, written
     // in the object's present space as `texture` is.
     for (auto& part : object.parts) {
-      description::Texture t = texture(item, default_texture_);
+      description::Texture t = texture(item, *default_texture_);
       move_patterns(t, glm::inverse(part.object.transform));
       part.object.interior_texture = std::move(t);
       part.object.interior_textured = true;
@@ -655,6 +655,7 @@ ObjectValue SceneBuilder::primitive(const PluginDeclaration& decl, const EItem& 
   std::vector<const ParameterDeclaration*> positionals;
   for (const auto& p : decl.parameters)
     if (p.positional) positionals.push_back(&p);
+  part.object.shape.parameters.reserve(positionals.size());
   ObjectValue out;
   out.parts.push_back(std::move(part));
   std::size_t next = 0;
@@ -805,8 +806,8 @@ ObjectValue SceneBuilder::primitive(const PluginDeclaration& decl, const EItem& 
         // functions, functions.inc internals not provided): the object is
         // reported once as not rendered and left out.
         reporter_.unsupported("'" + decl.keyword + "' with a function that cannot be evaluated while rendering (" +
-                                  f->compile_error + ")",
-                              f->compile_error_where.known() ? f->compile_error_where : item.where);
+                                  f->compile_message() + ")",
+                              f->compile_where().known() ? f->compile_where() : item.where);
         return {};
       }
       add_parameter(out.parts[0].object.shape, positional(*p, decl.keyword, item.args[0], item.where));
@@ -852,7 +853,7 @@ ObjectValue SceneBuilder::primitive(const PluginDeclaration& decl, const EItem& 
       for (const EItem& t : item.children) {
         description::Texture texture;
         if (t.kind == EItem::Kind::Block && t.keyword == "texture") {
-          texture = this->texture(t, default_texture_);
+          texture = this->texture(t, *default_texture_);
         } else if (t.kind == EItem::Kind::Value && count < 0 && to_float(t.args[0], count)) {
           continue;
         } else if (const auto* v = t.kind == EItem::Kind::Value ? std::get_if<TextureValue>(&t.args[0]) : nullptr) {
@@ -1011,7 +1012,7 @@ ObjectValue SceneBuilder::csg(const EItem& block) {
     if (is_light) {
       // A light in a CSG is no child of it (it has no surface); it moves
       // with the CSG's transforms (POV-Ray 3.7, "Light Sources").
-      lights.push_back(item.kind == EItem::Kind::Block ? light(item) : std::get<LightValue>(item.args[0]).light);
+      lights.push_back(item.kind == EItem::Kind::Block ? light(item) : *std::get<LightValue>(item.args[0]).light);
       continue;
     }
     if (!is_object) {
@@ -1084,9 +1085,9 @@ void SceneBuilder::global_settings(const EItem& block) {
 
 std::optional<Value> SceneBuilder::value_of(const EItem& block) {
   const std::string& k = block.keyword;
-  if (k == "pigment") return Value{PigmentValue{pigment(block, default_texture_.pigment)}};
-  if (k == "finish") return Value{FinishValue{finish_block(block, default_texture_.finish)}};
-  if (k == "texture") return Value{TextureValue{texture(block, default_texture_)}};
+  if (k == "pigment") return Value{PigmentValue{pigment(block, default_texture_->pigment)}};
+  if (k == "finish") return Value{FinishValue{finish_block(block, default_texture_->finish)}};
+  if (k == "texture") return Value{TextureValue{texture(block, *default_texture_)}};
   if (k == "interior") return Value{InteriorValue{interior(block, description::Interior{})}};
   if (k == "color_map" || k == "colour_map") return Value{ColorMapValue{color_map(block)}};
   if (k == "transform") return Value{TransformValue{transform_block(block)}};
