@@ -1186,7 +1186,7 @@ description::Normal SceneBuilder::normal(const EItem& block, description::Normal
       e.value = static_cast<double>(listed_normals++);
       // Each listed normal starts from the #default normal, as a
       // normal_map's entries (express.cpp's Parse_Blend_List).
-      e.normal = normal(item, default_texture_.normal);
+      e.normal = normal(item, default_texture_->normal);
       base.normal_map.push_back(std::move(e));
       continue;
     }
@@ -1250,7 +1250,7 @@ std::vector<description::NormalMapEntry> SceneBuilder::normal_map(const EItem& b
       block, kSyntax, reporter_, [&](const EItem& declared) { return normal_map(declared); },
       // An entry starts from the #default normal (its bump_size, say), as
       // express.cpp's Parse_Blend_Map copies Default_Texture->Tnormal.
-      [&](const EItem& body, description::NormalMapEntry& e) { e.normal = normal(body, default_texture_.normal); });
+      [&](const EItem& body, description::NormalMapEntry& e) { e.normal = normal(body, default_texture_->normal); });
 }
 
 void SceneBuilder::set_default(const EItem& block) {
