@@ -759,18 +759,31 @@ class Whitted final : public Integrator {
       }
     }
 
+    Rgb out = diffuse_and_highlights(f, sp.point, light_index, light.casts_shadows, N, view, L, cos_incidence,
+                                     backside, color, pigment, opacity);
+    if (f.irid > 0.0) out *= iridescence(f, L, view, N, sp.pattern_point);
+    return out;
+  }
+
+  /// The diffuse light and the highlights that light of colour `color`
+  /// arriving from direction `L` (cos_incidence = N . L) gives the point:
+  /// POV-Ray's ComputeOneDiffuseLight and, per grid point,
+  /// ComputeFullAreaDiffuseLight (trace.cpp) share it.
+  Rgb diffuse_and_highlights(const description::Finish& f, const Vec3& point, size_t light_index, bool casts_shadows,
+                             const Vec3& N, const Vec3& view, const Vec3& L, double cos_incidence, bool backside,
+                             const Rgb& color, const Rgb& pigment, double opacity) const noexcept {
     Rgb out{0};
     const double diffuse = backside ? f.diffuse_back : f.diffuse;
     if (diffuse > 0.0) {
       const double c = std::abs(cos_incidence);
       double intensity = (f.brilliance != 1.0 ? std::pow(c, f.brilliance) : c) * diffuse * opacity;
-      if (f.crand > 0.0) intensity -= point_hash(sp.point, light_index + 1) * f.crand;
+      if (f.crand > 0.0) intensity -= point_hash(point, light_index + 1) * f.crand;
       out += intensity * pigment * color;
     }
     // A shadowless light is POV-Ray's "fill light": it gives diffuse light
     // but no highlights (trace.cpp, ComputeOneDiffuseLight); nor does light
     // from behind.
-    if (light.casts_shadows && !backside) {
+    if (casts_shadows && !backside) {
       const double metal_fresnel = f.metallic > 0.0 ? metallic_fresnel(cos_incidence) : 0.0;
       const Rgb highlight = f.metallic > 0.0 ? metallic_tint(color, pigment, f.metallic, metal_fresnel) : color;
       if (f.phong > 0.0) {
@@ -793,7 +806,6 @@ class Whitted final : public Integrator {
         }
       }
     }
-    if (f.irid > 0.0) out *= iridescence(f, L, view, N, sp.pattern_point);
     return out;
   }
 
@@ -878,34 +890,8 @@ class Whitted final : public Integrator {
           if (f.diffuse_back == 0.0) continue;
           backside = true;
         }
-        const double diffuse = backside ? f.diffuse_back : f.diffuse;
-        if (diffuse > 0.0) {
-          const double c = std::abs(cos_incidence);
-          double intensity = (f.brilliance != 1.0 ? std::pow(c, f.brilliance) : c) * diffuse * opacity;
-          if (f.crand > 0.0) intensity -= point_hash(sp.point, light_index + 1) * f.crand;
-          out += intensity * pigment * color;
-        }
-        if (light.casts_shadows && !backside) {
-          const double metal_fresnel = f.metallic > 0.0 ? metallic_fresnel(cos_incidence) : 0.0;
-          const Rgb highlight = f.metallic > 0.0 ? metallic_tint(color, pigment, f.metallic, metal_fresnel) : color;
-          if (f.phong > 0.0) {
-            const Vec3 reflected = view - 2.0 * glm::dot(view, N) * N;
-            const double c = glm::dot(reflected, L);
-            if (c > 0.0) {
-              const double intensity = (f.phong_size < 60 || c > 0.0008) ? f.phong * std::pow(c, f.phong_size) : 0.0;
-              out += intensity * highlight;
-            }
-          }
-          if (f.specular > 0.0) {
-            const Vec3 halfway = 0.5 * (-view + L);
-            const double hl = glm::length(halfway);
-            if (hl > 0.0) {
-              const double c = glm::dot(halfway, N) / hl;
-              const double exponent = f.roughness != 0.0 ? 1.0 / f.roughness : 0.0;
-              if (c > 0.0) out += f.specular * std::pow(c, exponent) * highlight;
-            }
-          }
-        }
+        out += diffuse_and_highlights(f, sp.point, light_index, light.casts_shadows, N, view, L, cos_incidence,
+                                      backside, color, pigment, opacity);
       }
     }
     // Iridescence takes the centre's direction for every point (POV-Ray's
